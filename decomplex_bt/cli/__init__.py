@@ -1,0 +1,73 @@
+"""The ``decomplex-bt`` command line: a thin layer that parses options and calls the library.
+
+Each command lives in its own module here and exposes ``register(subparsers)``,
+which adds its sub-parser and sets ``func`` to a handler taking the parsed
+arguments and returning the exit code. Errors of the project's own types
+become one line on stderr and their exit code; nothing else reaches the user
+as a traceback unless ``--debug`` is given.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from decomplex_bt.errors import DecomplexError
+
+#: command modules, in the order ``--help`` lists them
+COMMANDS: tuple[str, ...] = (
+    "parse",
+    "train",
+    "evaluate",
+    "plan",
+    "tree",
+    "run",
+    "world",
+    "serve",
+    "send",
+    "inspect",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The top-level parser with every command module that is present registered."""
+    parser = argparse.ArgumentParser(
+        prog="decomplex-bt",
+        description="Turn a complex English instruction into a behaviour tree and run it on a robot.",
+    )
+    parser.add_argument("--debug", action="store_true", help="show full tracebacks on errors")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        try:
+            module = importlib.import_module(f"decomplex_bt.cli.{name}")
+        except ModuleNotFoundError as exc:  # a command whose module is not written yet
+            if exc.name == f"decomplex_bt.cli.{name}":
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``decomplex-bt`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except DecomplexError as exc:
+        if args.debug:
+            raise
+        print(f"decomplex-bt {args.command}: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print(f"decomplex-bt {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

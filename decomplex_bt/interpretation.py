@@ -1,0 +1,236 @@
+"""What the language stages produce: tasks, their arguments, and the control flow graph.
+
+These dataclasses are the hand-off between the language pipeline
+(:mod:`decomplex_bt.nlu`), the graph builder (:mod:`decomplex_bt.graph`) and
+planning (:mod:`decomplex_bt.planning`). Their ``to_dict`` forms are the
+Interpretation JSON fixed in CONTRACT.md §2; ``from_dict`` reads it back, so a
+hand-written or stored Interpretation can be planned like a parsed one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+TASK_TYPES: tuple[str, ...] = (
+    "motion",
+    "bringing",
+    "taking",
+    "placing",
+    "searching",
+    "check_state",
+    "switching",
+    "opening",
+    "closing",
+)
+"""The nine task types of CONTRACT.md §1 (every other token is ``O``)."""
+
+CORE_ROLES: tuple[str, ...] = ("theme", "goal", "source", "beneficiary", "location", "state")
+"""The six core argument roles of CONTRACT.md §1."""
+
+DEPENDENCY_LABELS: tuple[str, ...] = (
+    "conditional",
+    "dependent_positive",
+    "dependent_negative",
+    "sequential",
+)
+"""The seed paper's Table I dependency labels."""
+
+CONDITIONAL_TYPES: tuple[str, ...] = ("searching", "check_state")
+"""Task types whose outcome (found / true) can choose a branch at run time."""
+
+
+@dataclass(frozen=True)
+class Span:
+    """A piece of the instruction: its text and character offsets (end exclusive)."""
+
+    text: str
+    start: int
+    end: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"text": self.text, "start": self.start, "end": self.end}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Span":
+        return cls(text=d["text"], start=int(d["start"]), end=int(d["end"]))
+
+
+@dataclass(frozen=True)
+class Argument:
+    """A role-labelled span attached to one task (``resolved`` is filled by co-reference)."""
+
+    role: str
+    text: str
+    start: int
+    end: int
+    resolved: str | None = None
+
+    @property
+    def value(self) -> str:
+        """The argument's meaning after co-reference: the antecedent's text, else its own."""
+        return self.resolved if self.resolved is not None else self.text
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"role": self.role, "text": self.text, "start": self.start, "end": self.end}
+        if self.resolved is not None:
+            d["resolved"] = self.resolved
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Argument":
+        return cls(
+            role=d["role"],
+            text=d["text"],
+            start=int(d["start"]),
+            end=int(d["end"]),
+            resolved=d.get("resolved"),
+        )
+
+
+@dataclass
+class Task:
+    """One task evoked by one word of the instruction.
+
+    ``sentence`` is the index of the sentence the lexical unit stands in (the
+    graph rules of CONTRACT.md §1b look for the nearest conditional in the same
+    sentence first). ``confidence`` holds the models' marginal probabilities of
+    the chosen ``type`` and ``dependency`` labels (1.0 for gold annotations).
+    """
+
+    id: str
+    type: str
+    lexical_unit: Span
+    arguments: list[Argument] = field(default_factory=list)
+    dependency: str = "sequential"
+    sentence: int = 0
+    confidence: dict[str, float] = field(default_factory=lambda: {"type": 1.0, "dependency": 1.0})
+
+    def argument(self, role: str) -> Argument | None:
+        """The first argument with ``role``, or None."""
+        for arg in self.arguments:
+            if arg.role == role:
+                return arg
+        return None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "type": self.type,
+            "lexical_unit": self.lexical_unit.to_dict(),
+            "arguments": [a.to_dict() for a in self.arguments],
+            "dependency": self.dependency,
+            "sentence": self.sentence,
+            "confidence": {k: round(float(v), 4) for k, v in self.confidence.items()},
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Task":
+        return cls(
+            id=d["id"],
+            type=d["type"],
+            lexical_unit=Span.from_dict(d["lexical_unit"]),
+            arguments=[Argument.from_dict(a) for a in d.get("arguments", [])],
+            dependency=d.get("dependency", "sequential"),
+            sentence=int(d.get("sentence", 0)),
+            confidence=dict(d.get("confidence", {"type": 1.0, "dependency": 1.0})),
+        )
+
+
+@dataclass
+class GraphNode:
+    """One node of the control flow graph.
+
+    A plain node only names its task. A conditional node also has ``then``
+    (run when the task's outcome is positive) and ``else_`` (run when it is
+    negative), and ``merged``: ids of later restatements of the same condition
+    that were folded into it.
+    """
+
+    task: str
+    then: list["GraphNode"] | None = None
+    else_: list["GraphNode"] | None = None
+    merged: list[str] = field(default_factory=list)
+
+    @property
+    def is_conditional(self) -> bool:
+        return self.then is not None or self.else_ is not None
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"task": self.task}
+        if self.is_conditional:
+            d["then"] = [n.to_dict() for n in (self.then or [])]
+            d["else"] = [n.to_dict() for n in (self.else_ or [])]
+        if self.merged:
+            d["merged"] = list(self.merged)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "GraphNode":
+        conditional = "then" in d or "else" in d
+        return cls(
+            task=d["task"],
+            then=[cls.from_dict(n) for n in d.get("then", [])] if conditional else None,
+            else_=[cls.from_dict(n) for n in d.get("else", [])] if conditional else None,
+            merged=list(d.get("merged", [])),
+        )
+
+    def walk(self) -> "list[GraphNode]":
+        """This node and every node under it, depth first, then before else."""
+        out = [self]
+        for child in (self.then or []) + (self.else_ or []):
+            out.extend(child.walk())
+        return out
+
+
+@dataclass
+class ControlFlowGraph:
+    """The ordered top-level nodes the robot executes (CONTRACT.md §1b, §2 ``graph``)."""
+
+    nodes: list[GraphNode] = field(default_factory=list)
+
+    def to_list(self) -> list[dict[str, Any]]:
+        return [n.to_dict() for n in self.nodes]
+
+    @classmethod
+    def from_list(cls, items: list[dict[str, Any]]) -> "ControlFlowGraph":
+        return cls(nodes=[GraphNode.from_dict(n) for n in items])
+
+    def walk(self) -> list[GraphNode]:
+        """Every node, in execution-tree order."""
+        out: list[GraphNode] = []
+        for n in self.nodes:
+            out.extend(n.walk())
+        return out
+
+
+@dataclass
+class Interpretation:
+    """An instruction with its tasks (textual order) and its control flow graph."""
+
+    instruction: str
+    tasks: list[Task] = field(default_factory=list)
+    graph: ControlFlowGraph = field(default_factory=ControlFlowGraph)
+
+    def task(self, task_id: str) -> Task:
+        """The task with ``task_id`` (KeyError if there is none)."""
+        for t in self.tasks:
+            if t.id == task_id:
+                return t
+        raise KeyError(task_id)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The Interpretation JSON of CONTRACT.md §2."""
+        return {
+            "instruction": self.instruction,
+            "tasks": [t.to_dict() for t in self.tasks],
+            "graph": self.graph.to_list(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Interpretation":
+        return cls(
+            instruction=d["instruction"],
+            tasks=[Task.from_dict(t) for t in d.get("tasks", [])],
+            graph=ControlFlowGraph.from_list(d.get("graph", [])),
+        )

@@ -1,0 +1,1 @@
+"""Zenoh: the key space the robot and its clients share, and how sessions are opened."""

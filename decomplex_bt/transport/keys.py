@@ -1,0 +1,93 @@
+"""The Zenoh key space of one robot (CONTRACT.md §5 and the project's own additions).
+
+Everything a robot named NAME uses lives under ``decomplex/NAME``. The keys
+listed in CONTRACT.md §5 (``instruction``, ``status/<id>``, ``interpret``) are
+fixed; the others are this project's design and are documented here and in
+the README.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+DEFAULT_ROBOT = "robot"
+_NAME = re.compile(r"^[A-Za-z0-9_\-]{1,64}$")
+
+
+def valid_robot_name(name: str) -> bool:
+    """True when ``name`` can be one chunk of a Zenoh key (no ``/``, ``*``, ``$``, ...)."""
+    return bool(_NAME.match(name))
+
+
+@dataclass(frozen=True)
+class RobotKeys:
+    """All keys of one robot.
+
+    ====================  =========================================================
+    key                   meaning
+    ====================  =========================================================
+    instruction           client → service: ``{"id", "text"}`` or a bare string
+    status/<id>           service → client: progress of one instruction
+    interpret             queryable: text in, Interpretation JSON out
+    cancel                client → service: ``{"id"}`` (or ``{"cancel": id}`` on instruction)
+    question/<id>         service → client: a question about instruction <id>
+    answer/<id>           client → service: the answer to that question
+    alive                 liveliness token of the service
+    bt/snapshot           executor → viewers: the behaviour tree with node statuses
+    world/skill/<skill>   queryable of the world: one skill request, one reply
+    world/cancel          executor → world: stop the running skill ``{"request_id"}``
+    world/state           world → anyone: the simulated world's state, at a steady rate
+    world/alive           liveliness token of the world
+    ====================  =========================================================
+    """
+
+    robot: str = DEFAULT_ROBOT
+
+    @property
+    def prefix(self) -> str:
+        return f"decomplex/{self.robot}"
+
+    @property
+    def instruction(self) -> str:
+        return f"{self.prefix}/instruction"
+
+    def status(self, instruction_id: str = "*") -> str:
+        return f"{self.prefix}/status/{instruction_id}"
+
+    @property
+    def interpret(self) -> str:
+        return f"{self.prefix}/interpret"
+
+    @property
+    def cancel(self) -> str:
+        return f"{self.prefix}/cancel"
+
+    def question(self, instruction_id: str = "*") -> str:
+        return f"{self.prefix}/question/{instruction_id}"
+
+    def answer(self, instruction_id: str = "*") -> str:
+        return f"{self.prefix}/answer/{instruction_id}"
+
+    @property
+    def alive(self) -> str:
+        return f"{self.prefix}/alive"
+
+    @property
+    def bt_snapshot(self) -> str:
+        return f"{self.prefix}/bt/snapshot"
+
+    def skill(self, name: str = "*") -> str:
+        return f"{self.prefix}/world/skill/{name}"
+
+    @property
+    def skill_cancel(self) -> str:
+        return f"{self.prefix}/world/cancel"
+
+    @property
+    def world_state(self) -> str:
+        return f"{self.prefix}/world/state"
+
+    @property
+    def world_alive(self) -> str:
+        return f"{self.prefix}/world/alive"
