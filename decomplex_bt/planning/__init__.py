@@ -1,0 +1,1 @@
+"""Grounding and planning: from a control flow graph to an ExecutionPlan (PDDL, pyperplan)."""

@@ -1,0 +1,150 @@
+"""The ExecutionPlan: the control flow graph with every task's grounded action sequence.
+
+This is the hand-off from planning to the behaviour-tree compiler
+(:mod:`decomplex_bt.bt`). Action names are the robot's skill names (the PDDL
+operator names of :mod:`decomplex_bt.planning.domain`), their ``args`` are
+world entity names, so an action can be sent to the robot as it is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+#: skills whose reply carries an outcome (found / true) instead of only success
+CONDITION_SKILLS: tuple[str, ...] = ("search", "check")
+
+
+@dataclass(frozen=True)
+class Action:
+    """One grounded robot action, e.g. ``Action("pick", ("pen", "desk"))``."""
+
+    name: str
+    args: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.name}({', '.join(self.args)})"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"action": self.name, "args": list(self.args)}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Action":
+        return cls(name=d["action"], args=tuple(d.get("args", ())))
+
+
+@dataclass
+class TaskPlan:
+    """The plan of one task: what it means in the world and the actions that achieve it.
+
+    ``grounded`` maps each role to the world entity it was resolved to.
+    ``condition`` is the action whose outcome decides a conditional task's
+    branch (the last ``search`` or the ``check``); it is also the last entry of
+    ``actions``. ``negated`` is True when the instruction tests the opposite
+    (kept for display; branch choice uses ``then``/``else`` of the node).
+    """
+
+    task_id: str
+    task_type: str
+    description: str
+    grounded: dict[str, str] = field(default_factory=dict)
+    actions: list[Action] = field(default_factory=list)
+    condition: Action | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "task": self.task_id,
+            "type": self.task_type,
+            "description": self.description,
+            "grounded": dict(self.grounded),
+            "actions": [a.to_dict() for a in self.actions],
+            "condition": self.condition.to_dict() if self.condition else None,
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "TaskPlan":
+        return cls(
+            task_id=d["task"],
+            task_type=d["type"],
+            description=d.get("description", ""),
+            grounded=dict(d.get("grounded", {})),
+            actions=[Action.from_dict(a) for a in d.get("actions", [])],
+            condition=Action.from_dict(d["condition"]) if d.get("condition") else None,
+        )
+
+
+@dataclass
+class PlanNode:
+    """A node of the ExecutionPlan: a task's plan, and for a conditional its two branches.
+
+    Branches are planned separately: ``then`` from the state that assumes the
+    positive outcome, ``else_`` from the negative one. ``merged`` lists the ids
+    of restated conditionals folded into this node.
+    """
+
+    plan: TaskPlan
+    then: list["PlanNode"] | None = None
+    else_: list["PlanNode"] | None = None
+    merged: list[str] = field(default_factory=list)
+
+    @property
+    def is_conditional(self) -> bool:
+        return self.then is not None or self.else_ is not None
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = self.plan.to_dict()
+        if self.is_conditional:
+            d["then"] = [n.to_dict() for n in (self.then or [])]
+            d["else"] = [n.to_dict() for n in (self.else_ or [])]
+        if self.merged:
+            d["merged"] = list(self.merged)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "PlanNode":
+        conditional = "then" in d or "else" in d
+        return cls(
+            plan=TaskPlan.from_dict(d),
+            then=[cls.from_dict(n) for n in d.get("then", [])] if conditional else None,
+            else_=[cls.from_dict(n) for n in d.get("else", [])] if conditional else None,
+            merged=list(d.get("merged", [])),
+        )
+
+    def walk(self) -> list["PlanNode"]:
+        out = [self]
+        for child in (self.then or []) + (self.else_ or []):
+            out.extend(child.walk())
+        return out
+
+
+@dataclass
+class ExecutionPlan:
+    """What the robot will do for one instruction: ordered PlanNodes over one world."""
+
+    instruction: str
+    world: str
+    nodes: list[PlanNode] = field(default_factory=list)
+    planning_ms: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "instruction": self.instruction,
+            "world": self.world,
+            "nodes": [n.to_dict() for n in self.nodes],
+            "planning_ms": round(self.planning_ms, 3),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "ExecutionPlan":
+        return cls(
+            instruction=d["instruction"],
+            world=d.get("world", ""),
+            nodes=[PlanNode.from_dict(n) for n in d.get("nodes", [])],
+            planning_ms=float(d.get("planning_ms", 0.0)),
+        )
+
+    def walk(self) -> list[PlanNode]:
+        out: list[PlanNode] = []
+        for n in self.nodes:
+            out.extend(n.walk())
+        return out
