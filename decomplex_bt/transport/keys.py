@@ -40,6 +40,11 @@ class RobotKeys:
     world/state           world → anyone: the simulated world's state, at a steady rate
     world/alive           liveliness token of the world
     ====================  =========================================================
+
+    Recordings (and the in-process event sink) add topics that are not Zenoh
+    traffic: ``interpretation``, ``graph``, ``plan``, ``bt/tree``,
+    ``world/skill/<skill>/request`` and ``.../reply``, and ``log``
+    (``foxglove.Log``-shaped).
     """
 
     robot: str = DEFAULT_ROBOT
@@ -91,3 +96,32 @@ class RobotKeys:
     @property
     def world_alive(self) -> str:
         return f"{self.prefix}/world/alive"
+
+    # Recording topics: named like the keys above; these extra ones exist only
+    # in recordings (and on the event sink), never as Zenoh traffic.
+
+    @property
+    def interpretation(self) -> str:
+        return f"{self.prefix}/interpretation"
+
+    @property
+    def graph(self) -> str:
+        return f"{self.prefix}/graph"
+
+    @property
+    def plan(self) -> str:
+        return f"{self.prefix}/plan"
+
+    @property
+    def bt_tree(self) -> str:
+        return f"{self.prefix}/bt/tree"
+
+    def skill_request(self, name: str) -> str:
+        return f"{self.skill(name)}/request"
+
+    def skill_reply(self, name: str) -> str:
+        return f"{self.skill(name)}/reply"
+
+    @property
+    def log(self) -> str:
+        return f"{self.prefix}/log"
