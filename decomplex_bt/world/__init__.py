@@ -1,0 +1,13 @@
+"""The robot's world: the symbolic model read from YAML (:mod:`.model`) and its simulation."""
+
+from decomplex_bt.world.model import (
+    Person,
+    Place,
+    WorldModel,
+    WorldObject,
+    generate_world,
+    load_world,
+    resolve_world_path,
+)
+
+__all__ = ["Person", "Place", "WorldModel", "WorldObject", "generate_world", "load_world", "resolve_world_path"]
