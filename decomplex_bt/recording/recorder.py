@@ -1,0 +1,136 @@
+"""McapRecorder: an EventSink that writes one MCAP file per run.
+
+Messages are JSON with a JSON Schema per channel (:mod:`.schemas`), one
+channel per topic, created on first use. The file is written without chunks
+and flushed after every message: shared/NOTES.md measured that a killed
+Python writer loses its whole open chunk, so an unchunked file keeps every
+message written before a SIGKILL (readable with the streaming reader, see
+:mod:`.reader`), at the price of no compression. ``close()`` (or leaving the
+``with`` block, also through SIGINT/SIGTERM turned into exceptions) writes the
+summary so seeking readers and Foxglove open the file directly.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import re
+import threading
+import time
+from pathlib import Path
+from typing import Any, BinaryIO
+
+from mcap.writer import Writer
+
+from decomplex_bt import __version__
+from decomplex_bt.errors import RecordingError
+from decomplex_bt.recording.schemas import schema_for
+
+DEFAULT_DIRECTORY = Path("recordings")
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]+")
+
+
+def default_recording_path(world: str, *, directory: str | Path = DEFAULT_DIRECTORY,
+                           when: _dt.datetime | None = None) -> Path:
+    """``recordings/2026-12-13T10-00-00_apartment.mcap`` (made unique with a counter if taken)."""
+    when = when or _dt.datetime.now()
+    stem = f"{when.strftime('%Y-%m-%dT%H-%M-%S')}_{_UNSAFE.sub('_', world) or 'world'}"
+    directory = Path(directory)
+    path = directory / f"{stem}.mcap"
+    n = 1
+    while path.exists():
+        path = directory / f"{stem}-{n}.mcap"
+        n += 1
+    return path
+
+
+def safe_recording_path(path: str | Path, *, root: str | Path = DEFAULT_DIRECTORY) -> Path:
+    """``path`` if it lies inside ``root`` and ends in ``.mcap``; RecordingError otherwise.
+
+    Recordings are the only files decomplex_bt writes on behalf of a request,
+    so a path that escapes the recordings folder (``../``, absolute paths
+    elsewhere, symlinks out) is refused rather than written.
+    """
+    root_resolved = Path(root).resolve()
+
+    def inside(p: Path) -> bool:
+        return p == root_resolved or root_resolved in p.parents
+
+    candidate = Path(path)
+    if not candidate.is_absolute() and not inside(candidate.resolve()):
+        candidate = root_resolved / candidate  # a bare name goes into the recordings folder
+    resolved = candidate.resolve()
+    if resolved.suffix != ".mcap":
+        raise RecordingError(f"recording path {path} must end in .mcap")
+    if not inside(resolved.parent):
+        raise RecordingError(f"recording path {path} is outside the recordings folder {root_resolved}")
+    return resolved
+
+
+class McapRecorder:
+    """Records events to an MCAP file; thread-safe; a context manager.
+
+    ``metadata`` (instruction, world, robot, ...) is written as an MCAP
+    metadata record named ``decomplex_bt`` when the file is closed.
+    """
+
+    def __init__(self, path: str | Path, *, metadata: dict[str, str] | None = None) -> None:
+        self.path = Path(path)
+        self.metadata: dict[str, str] = dict(metadata or {})
+        self._lock = threading.Lock()
+        self._channels: dict[str, int] = {}
+        self._schemas: dict[str, int] = {}
+        self._sequence = 0
+        self._closed = False
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._file: BinaryIO = self.path.open("wb")
+        except OSError as exc:
+            raise RecordingError(f"cannot write recording {self.path}: {exc.strerror}") from exc
+        self._writer = Writer(self._file, use_chunking=False)
+        self._writer.start(profile="", library=f"decomplex_bt/{__version__}")
+        self._file.flush()
+
+    def __enter__(self) -> "McapRecorder":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _channel(self, topic: str) -> int:
+        channel = self._channels.get(topic)
+        if channel is None:
+            schema = schema_for(topic)
+            name = schema["title"]
+            schema_id = self._schemas.get(name)
+            if schema_id is None:
+                schema_id = self._writer.register_schema(name, "jsonschema", json.dumps(schema).encode())
+                self._schemas[name] = schema_id
+            channel = self._writer.register_channel(topic, "json", schema_id)
+            self._channels[topic] = channel
+        return channel
+
+    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
+        """Append ``message`` on ``topic``; silently ignored once the recorder is closed."""
+        data = json.dumps(message, default=str, separators=(",", ":")).encode("utf-8")
+        now = log_time_ns or time.time_ns()
+        with self._lock:
+            if self._closed:
+                return
+            channel = self._channel(topic)
+            self._sequence += 1
+            self._writer.add_message(channel, log_time=now, data=data, publish_time=now, sequence=self._sequence)
+            self._file.flush()
+
+    def close(self) -> None:
+        """Write the summary and close the file (idempotent)."""
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+            try:
+                if self.metadata:
+                    self._writer.add_metadata("decomplex_bt", {k: str(v) for k, v in self.metadata.items()})
+                self._writer.finish()
+            finally:
+                self._file.close()
