@@ -318,11 +318,16 @@ class _Checker:
         return tuple(self.word(v, where, key) for v in value)
 
 
-def _entries(check: _Checker, data: dict[str, Any], key: str) -> list[Any]:
+def _entries(check: _Checker, data: dict[str, Any], key: str) -> list[tuple[str, Any]]:
+    """The entries of a top-level list, each with its position (and name) for messages."""
     items = data.get(key) or []
     if not isinstance(items, list):
         raise check.fail(key, "expected a list of entries")
-    return items
+    out = []
+    for i, raw in enumerate(items):
+        name = raw.get("name") if isinstance(raw, dict) else None
+        out.append((f"{key}[{i}]" + (f" ({name})" if isinstance(name, str) else ""), raw))
+    return out
 
 
 def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
@@ -339,11 +344,9 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
 
     # places: rooms first in any order, so furniture may name a room listed later
     raw_places: list[tuple[str, dict[str, Any]]] = []
-    for i, raw in enumerate(_entries(check, data, "places")):
-        where = f"places[{i}]"
+    for where, raw in _entries(check, data, "places"):
         entry = check.mapping(raw, where, _PLACE_KEYS)
         pname = check.name(entry, where)
-        where = f"places[{i}] ({pname})"
         claim(pname, where)
         raw_places.append((where, entry))
     room_names = {e["name"] for _, e in raw_places if e.get("type") == "room"}
@@ -371,9 +374,6 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
                 raise check.fail(where, f"'in: {room}' is not a room of this world")
         if is_open is not None and not openable:
             raise check.fail(where, "'open' is given but the place is not 'openable: true'")
-        if openable and not container:
-            # a door is openable but holds nothing; that is fine
-            pass
         places[entry["name"]] = Place(
             name=entry["name"],
             type=ptype,
@@ -386,11 +386,9 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
         )
 
     objects: dict[str, WorldObject] = {}
-    for i, raw in enumerate(_entries(check, data, "objects")):
-        where = f"objects[{i}]"
+    for where, raw in _entries(check, data, "objects"):
         entry = check.mapping(raw, where, _OBJECT_KEYS)
         oname = check.name(entry, where)
-        where = f"objects[{i}] ({oname})"
         claim(oname, where)
         otype = check.word(entry.get("type", oname), where, "type")
         if "on" in entry and "in" in entry:
@@ -428,11 +426,9 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
         )
 
     people: dict[str, Person] = {}
-    for i, raw in enumerate(_entries(check, data, "people")):
-        where = f"people[{i}]"
+    for where, raw in _entries(check, data, "people"):
         entry = check.mapping(raw, where, _PERSON_KEYS)
         hname = check.name(entry, where)
-        where = f"people[{i}] ({hname})"
         claim(hname, where)
         at = check.word(entry.get("at"), where, "at")
         if at not in places:

@@ -1,0 +1,2 @@
+name: broken
+places: [ {name: kitchen, type: room

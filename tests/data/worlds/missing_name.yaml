@@ -1,0 +1,6 @@
+name: broken
+robot: {at: kitchen}
+places:
+  - {name: kitchen, type: room}
+objects:
+  - {type: mug, in: kitchen}

@@ -1,0 +1,5 @@
+name: broken
+robot: {at: kitchen}
+places:
+  - {name: kitchen, type: room}
+  - {name: table, type: table, in: kitchen, surface: true, colour: red}
