@@ -1,0 +1,218 @@
+"""What a person wants to know about a recorded run, without reading code.
+
+:func:`summarize` turns a :class:`~decomplex_bt.recording.reader.Recording`
+into a :class:`RunSummary` (instruction, outcome, duration, tasks, actions
+with results and times, questions, channels); :func:`format_summary` prints
+it; :func:`replay_tree` gives the behaviour tree's status over time as text;
+:func:`plot_timeline` draws tasks and actions on a time axis.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from decomplex_bt.errors import RecordingError
+from decomplex_bt.recording.reader import Recording
+
+TERMINAL_STATES = ("success", "failure", "rejected")
+
+
+@dataclass
+class ActionRecord:
+    """One skill call: when it was sent, when it ended, and how."""
+
+    skill: str
+    args: list[str]
+    request_id: str
+    start_s: float
+    end_s: float | None = None
+    result: str = "no reply"
+    message: str = ""
+    outcome: bool | None = None
+    task: str | None = None
+
+
+@dataclass
+class RunSummary:
+    """The facts of one recorded run."""
+
+    path: Path
+    complete: bool
+    instruction: str = ""
+    outcome: str = "unknown"
+    error: str = ""
+    duration_s: float = 0.0
+    tasks: list[dict[str, Any]] = field(default_factory=list)
+    actions: list[ActionRecord] = field(default_factory=list)
+    questions: list[dict[str, Any]] = field(default_factory=list)
+    failed_nodes: list[dict[str, str]] = field(default_factory=list)
+    channels: dict[str, int] = field(default_factory=dict)
+    sim_time_s: float | None = None
+
+
+def _skill_of(topic: str) -> str:
+    # .../world/skill/<skill>/request
+    parts = topic.split("/")
+    return parts[-2] if len(parts) >= 2 else topic
+
+
+def _failed_nodes(snapshot: dict[str, Any]) -> list[dict[str, str]]:
+    """Deepest failed nodes of a tree snapshot: the ones whose failure is not only a child's."""
+    nodes = snapshot.get("nodes", [])
+    by_id = {n.get("id"): n for n in nodes}
+    failed = []
+    for node in nodes:
+        if str(node.get("status", "")).upper() != "FAILURE":
+            continue
+        children = [by_id.get(c) for c in node.get("children", [])]
+        if any(c and str(c.get("status", "")).upper() == "FAILURE" for c in children):
+            continue
+        failed.append({"name": str(node.get("name", "?")), "message": str(node.get("message", ""))})
+    return failed
+
+
+def summarize(recording: Recording) -> RunSummary:
+    """Collect the summary of one recorded run."""
+    t0 = recording.start_ns
+    rel = lambda ns: (ns - t0) / 1e9  # noqa: E731 - seconds since the first message
+    summary = RunSummary(path=recording.path, complete=recording.complete, channels=dict(recording.counts()))
+    summary.duration_s = rel(recording.end_ns) if recording.messages else 0.0
+    pending: dict[str, ActionRecord] = {}
+    for msg in recording.messages:
+        topic, data = msg.topic, msg.data
+        if topic.endswith("/instruction") and not summary.instruction:
+            summary.instruction = str(data.get("text", ""))
+        elif topic.endswith("/interpretation"):
+            summary.instruction = summary.instruction or str(data.get("instruction", ""))
+            summary.tasks = list(data.get("tasks", []))
+        elif "/status/" in topic:
+            state = str(data.get("state", ""))
+            if state in TERMINAL_STATES:
+                summary.outcome = state
+                summary.error = str(data.get("error", "") or "")
+        elif topic.endswith("/request") and "/world/skill/" in topic:
+            action = ActionRecord(
+                skill=_skill_of(topic),
+                args=[str(a) for a in data.get("args", [])],
+                request_id=str(data.get("request_id", "")),
+                start_s=rel(msg.log_time_ns),
+                task=data.get("task"),
+            )
+            summary.actions.append(action)
+            pending[action.request_id] = action
+        elif topic.endswith("/reply") and "/world/skill/" in topic:
+            action = pending.pop(str(data.get("request_id", "")), None)
+            if action is not None:
+                action.end_s = rel(msg.log_time_ns)
+                action.result = str(data.get("result", "?"))
+                action.message = str(data.get("message", "") or "")
+                action.outcome = data.get("outcome")
+            if isinstance(data.get("sim_time"), (int, float)):
+                summary.sim_time_s = float(data["sim_time"])
+        elif "/question/" in topic or "/answer/" in topic:
+            summary.questions.append({"kind": "question" if "/question/" in topic else "answer",
+                                      "t": rel(msg.log_time_ns), **data})
+    snapshots = recording.on("bt/snapshot")
+    if snapshots:
+        summary.failed_nodes = _failed_nodes(snapshots[-1].data)
+    if summary.outcome == "unknown" and not recording.complete:
+        summary.outcome = "interrupted (recording has no end)"
+    return summary
+
+
+def format_summary(summary: RunSummary) -> str:
+    """A plain-text report of the run."""
+    lines = [
+        f"recording   {summary.path}{'' if summary.complete else '  (cut short: read without its summary)'}",
+        f"instruction {summary.instruction!r}",
+        f"outcome     {summary.outcome}" + (f": {summary.error}" if summary.error else ""),
+        f"duration    {summary.duration_s:.2f} s wall" + (
+            f", {summary.sim_time_s:.1f} s simulated" if summary.sim_time_s is not None else ""),
+    ]
+    if summary.tasks:
+        lines.append("tasks")
+        for t in summary.tasks:
+            args = ", ".join(f"{a['role']}={a.get('resolved') or a['text']}" for a in t.get("arguments", []))
+            lines.append(f"  {t['id']:<4} {t['type']:<12} {t['lexical_unit']['text']!r:<12} "
+                         f"{t.get('dependency', ''):<19} {args}")
+    if summary.actions:
+        lines.append("actions")
+        for a in summary.actions:
+            end = f"{a.end_s:7.2f}" if a.end_s is not None else "      ?"
+            outcome = "" if a.outcome is None else f" outcome={'yes' if a.outcome else 'no'}"
+            why = f"  ({a.message})" if a.message and a.result != "success" else ""
+            lines.append(f"  {a.start_s:7.2f} → {end} s  {a.skill}({', '.join(a.args)})  {a.result}{outcome}{why}")
+    if summary.failed_nodes:
+        lines.append("failed")
+        for node in summary.failed_nodes:
+            lines.append(f"  {node['name']}" + (f": {node['message']}" if node["message"] else ""))
+    if summary.questions:
+        lines.append("questions")
+        for q in summary.questions:
+            text = q.get("text") or q.get("answer") or ""
+            lines.append(f"  {q['t']:7.2f} s  {q['kind']}: {text}")
+    lines.append("channels")
+    for topic, count in sorted(summary.channels.items()):
+        lines.append(f"  {count:6d}  {topic}")
+    return "\n".join(lines)
+
+
+_MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "*", "INVALID": "-"}
+
+
+def replay_tree(recording: Recording) -> str:
+    """The behaviour tree's status after each recorded change, as indented text blocks."""
+    snapshots = recording.on("bt/snapshot")
+    if not snapshots:
+        raise RecordingError(f"{recording.path} has no behaviour-tree snapshots")
+    t0 = recording.start_ns
+    blocks = []
+    for msg in snapshots:
+        nodes = msg.data.get("nodes", [])
+        by_id = {n.get("id"): n for n in nodes}
+        roots = [n for n in nodes if n.get("parent") in (None, "")]
+        lines = [f"--- t = {(msg.log_time_ns - t0) / 1e9:.2f} s"]
+
+        def walk(node: dict[str, Any], depth: int) -> None:
+            status = str(node.get("status", "INVALID")).upper()
+            lines.append(f"{'    ' * depth}[{_MARK.get(status, '?')}] {node.get('name', '?')}"
+                         + (f"  -- {node['message']}" if node.get("message") else ""))
+            for child in node.get("children", []):
+                if child in by_id:
+                    walk(by_id[child], depth + 1)
+
+        for root in roots:
+            walk(root, 0)
+        blocks.append("\n".join(lines))
+    return "\n".join(blocks)
+
+
+def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
+    """Draw the run's actions (and the tasks they serve) on a time axis into a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if not summary.actions:
+        raise RecordingError(f"{summary.path} has no actions to plot")
+    colours = {"success": "#4caf50", "failure": "#e53935", "no reply": "#9e9e9e"}
+    fig, ax = plt.subplots(figsize=(10, 0.45 * len(summary.actions) + 1.6))
+    labels = []
+    for i, a in enumerate(summary.actions):
+        end = a.end_s if a.end_s is not None else summary.duration_s
+        ax.barh(i, max(end - a.start_s, 0.002), left=a.start_s, color=colours.get(a.result, "#2196f3"))
+        mark = "" if a.outcome is None else (" ✓" if a.outcome else " ✗")
+        labels.append(f"{a.task + ': ' if a.task else ''}{a.skill}({', '.join(a.args)}){mark}")
+    ax.set_yticks(range(len(labels)), labels, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("seconds since the instruction (wall clock)")
+    title = summary.instruction if len(summary.instruction) < 90 else summary.instruction[:87] + "..."
+    ax.set_title(f"{title}\noutcome: {summary.outcome}", fontsize=9)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
