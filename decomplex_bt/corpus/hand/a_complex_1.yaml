@@ -22,7 +22,7 @@
 - id: ha-0004
   text: "The milk is in the fridge. Bring it to me."
   tasks:
-    - "bringing Bring s | theme=it->The milk | beneficiary=to me"
+    - "bringing Bring s | theme=it | beneficiary=to me"
   note: "plain statement of fact is context only"
 - id: ha-0005
   text: "Check whether the kettle is on. If it is, switch it off."
@@ -67,10 +67,10 @@
     - "motion come s | goal=here"
   note: "first ... then, get without beneficiary is taking"
 - id: ha-0011
-  text: "Look for a pen on the desk. If there isn't one, check the kitchen drawer."
+  text: "Look for a pen on the desk. If you can't find one there, check the kitchen drawer."
   tasks:
     - "searching Look c | theme=a pen | location=on the desk"
-    - "check_state is c | theme=one->a pen"
+    - "searching find c | theme=one->a pen | location=there->on the desk"
     - "searching check dn | location=the kitchen drawer"
   note: "restated existential condition, negative branch"
 - id: ha-0012
@@ -88,7 +88,7 @@
 - id: ha-0014
   text: "Tom left his laptop on the desk. Could you bring it to him in the living room?"
   tasks:
-    - "bringing bring s | theme=it->his laptop | beneficiary=to him | goal=in the living room"
+    - "bringing bring s | theme=it | beneficiary=to him | goal=in the living room"
   note: "first sentence is context only"
 - id: ha-0015
   text: "When you get a chance, close the fridge, it's been open all morning, and then switch the radio off."
@@ -114,8 +114,8 @@
 - id: ha-0018
   text: "grandma needs her pills, they're probably in the medicine cabinet in the bathroom. Would you fetch them for her?"
   tasks:
-    - "check_state 're c | theme=they->her pills | location=in the medicine cabinet"
-    - "bringing fetch dp | theme=them->her pills | beneficiary=for her"
+    - "check_state 're c | theme=they | location=in the medicine cabinet"
+    - "bringing fetch dp | theme=them | beneficiary=for her"
   note: "hedged with probably, implicit dependency across sentences"
 - id: ha-0019
   text: "Head to the kitchen. If the kettle is on, turn it off. Then bring me an apple from the counter."
@@ -174,7 +174,7 @@
     - "check_state is@2 c | theme=it->the fan"
     - "switching stop dp | theme=it->the fan"
 - id: ha-0027
-  text: "I need you to look for my keys on the shoe rack, and if they aren't there, search the kitchen table."
+  text: "I need you to look for my keys on the shoe rack, and if they are not there, search the kitchen table."
   tasks:
     - "searching look c | theme=my keys | location=on the shoe rack"
     - "check_state are c | theme=they->my keys | location=there->on the shoe rack"
@@ -190,7 +190,7 @@
 - id: ha-0029
   text: "dad wants the newspaper, its on the kitchen table, hand it to him and after that close the front door"
   tasks:
-    - "bringing hand s | theme=it->the newspaper | beneficiary=to him"
+    - "bringing hand s | theme=it | beneficiary=to him"
     - "closing close s | theme=the front door"
   note: "run-on, typo its, context clause carries no task"
 - id: ha-0030
@@ -210,12 +210,11 @@
     - "bringing Get s | beneficiary=me | theme=the book | source=from the top shelf"
   note: "context clause in the middle"
 - id: ha-0032
-  text: "Would you check if there is any milk left in the fridge? If there is, bring me a glass, if there isn't, get me some juice instead."
+  text: "Would you check if there is any milk left in the fridge? If there is, bring me a glass, if not, get me some juice instead."
   tasks:
     - "check_state check c | theme=any milk | location=in the fridge"
     - "check_state is@2 c"
     - "bringing bring dp | beneficiary=me | theme=a glass"
-    - "check_state is c"
     - "bringing get dn | beneficiary=me | theme=some juice"
   note: "restated conditions without arguments merge into the check"
 - id: ha-0033
@@ -240,10 +239,10 @@
     - "opening open s | theme=the garage door"
   note: "noise at the start, garage outside the apartment vocabulary"
 - id: ha-0036
-  text: "The water bottle might be on the counter, if it isn't there grab one out of the fridge. Then bring it to mom in the living room."
+  text: "The water bottle might be on the counter, if it's not there grab one out of the fridge. Then bring it to mom in the living room."
   tasks:
     - "check_state be c | theme=The water bottle | location=on the counter"
-    - "check_state is c | theme=it->The water bottle | location=there->on the counter"
+    - "check_state 's c | theme=it->The water bottle | location=there->on the counter"
     - "taking grab dn | theme=one->The water bottle | source=out of the fridge"
     - "bringing bring s | theme=it->The water bottle | beneficiary=to mom | goal=in the living room"
   note: "hedge with restated negative condition, then a sequential task"
