@@ -1,0 +1,97 @@
+"""Snapshots of a running tree: every node's status, parent, children and blackboard keys, as JSON.
+
+A snapshot is built after every tick; :class:`SnapshotPublisher` publishes it
+on ``bt/snapshot`` (Zenoh) and records it to the run's sink only when it
+differs from the last one, so a tree waiting on a long navigate costs nothing.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from typing import Any
+
+import py_trees
+import zenoh
+
+from decomplex_bt.bt.behaviours import SkillAction
+from decomplex_bt.bt.conditions import OutcomeIs
+from decomplex_bt.recording.sink import EventSink, NullSink
+from decomplex_bt.transport.keys import RobotKeys
+
+Behaviour = py_trees.behaviour.Behaviour
+
+
+def node_kind(node: Behaviour) -> str:
+    """``sequence``, ``selector``, ``action`` or ``condition`` (a check or an outcome test)."""
+    if isinstance(node, py_trees.composites.Selector):
+        return "selector"
+    if isinstance(node, py_trees.composites.Composite):
+        return "sequence"
+    if isinstance(node, OutcomeIs) or (isinstance(node, SkillAction) and node.action.name == "check"):
+        return "condition"
+    return "action"
+
+
+def preorder(root: Behaviour) -> list[Behaviour]:
+    """``root`` and every node under it, parents before children (py_trees' iterate() is post-order)."""
+    out = [root]
+    for child in root.children:
+        out.extend(preorder(child))
+    return out
+
+
+def tree_snapshot(root: Behaviour, *, tick: int = 0) -> dict[str, Any]:
+    """The JSON-able state of the tree under ``root`` (node ids are py_trees' UUIDs as text)."""
+    nodes = []
+    board: dict[str, Any] = {}
+    for node in preorder(root):
+        reads = sorted(k for c in node.blackboards for k in c.read)
+        writes = sorted(k for c in node.blackboards for k in c.write)
+        entry: dict[str, Any] = {
+            "id": str(node.id),
+            "name": node.name,
+            "kind": node_kind(node),
+            "status": node.status.value.lower(),
+            "parent": str(node.parent.id) if node.parent is not None else None,
+            "children": [str(c.id) for c in node.children],
+            "reads": reads,
+            "writes": writes,
+            "message": node.feedback_message,
+        }
+        if isinstance(node, SkillAction):
+            entry["action"] = node.action.to_dict()
+        nodes.append(entry)
+        for key in writes:
+            if py_trees.blackboard.Blackboard.exists(key):
+                board[key] = py_trees.blackboard.Blackboard.get(key)
+    return {"tick": tick, "status": root.status.value.lower(), "nodes": nodes, "blackboard": board}
+
+
+class SnapshotPublisher:
+    """Publishes a tree's snapshot on ``keys.bt_snapshot`` and the sink whenever it changed."""
+
+    def __init__(self, keys: RobotKeys, *, session: zenoh.Session | None = None,
+                 sink: EventSink | None = None) -> None:
+        self.keys = keys
+        self.session = session
+        self.sink = sink or NullSink()
+        self._last: str | None = None
+        self.published = 0
+
+    def __call__(self, root: Behaviour, tick: int) -> bool:
+        """Snapshot ``root``; publish and record it if it changed. True when it was published."""
+        snapshot = tree_snapshot(root, tick=tick)
+        fingerprint = json.dumps({k: v for k, v in snapshot.items() if k != "tick"}, sort_keys=True, default=str)
+        if fingerprint == self._last:
+            return False
+        self._last = fingerprint
+        snapshot["time"] = time.time()
+        self.sink.record(self.keys.bt_snapshot, snapshot)
+        if self.session is not None:
+            try:
+                self.session.put(self.keys.bt_snapshot, json.dumps(snapshot, default=str))
+            except Exception:  # a closed session must not stop the tree; the sink still has it
+                pass
+        self.published += 1
+        return True
