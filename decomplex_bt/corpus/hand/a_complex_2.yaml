@@ -1,0 +1,145 @@
+# Hand-written corpus A, part 2: complex instructions in everyday wording.
+# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+- id: ha-0041
+  text: "Can you please grab the apple from the counter and leave it on the coffee table for Luis"
+  tasks:
+    - "taking grab s | theme=the apple | source=from the counter"
+    - "placing leave s | theme=it->the apple | goal=on the coffee table | beneficiary=for Luis"
+- id: ha-0042
+  text: "Go into the bedroom, find the laptop and deliver it to Priya, she is working in the kitchen."
+  tasks:
+    - "motion Go s | goal=into the bedroom"
+    - "searching find s | theme=the laptop"
+    - "bringing deliver s | theme=it->the laptop | beneficiary=to Priya"
+  note: "find and bring with no failure clause: all sequential"
+- id: ha-0043
+  text: "Find the laptop and bring it to me, if you can't find it just check the desk in the bedroom."
+  tasks:
+    - "searching Find c | theme=the laptop"
+    - "bringing bring dp | theme=it->the laptop | beneficiary=to me"
+    - "searching find c | theme=it->the laptop"
+    - "searching check dn | location=the desk in the bedroom"
+  note: "later failure clause makes the find conditional"
+- id: ha-0044
+  text: "if mom is in the kitchen tell her dinner is ready, otherwise go to the bedroom and switch off the lamp"
+  tasks:
+    - "check_state is c | theme=mom | location=in the kitchen"
+    - "motion go dn | goal=to the bedroom"
+    - "switching switch dn | state=off | theme=the lamp"
+  note: "telling is not a task type; only the else branch has tasks"
+- id: ha-0045
+  text: "Would you mind shutting the wardrobe? And close the bedroom drawer too, then turn off the fan."
+  tasks:
+    - "closing shutting s | theme=the wardrobe"
+    - "closing close s | theme=the bedroom drawer"
+    - "switching turn s | state=off | theme=the fan"
+- id: ha-0046
+  text: "The remote should be on the coffee table. If it is, bring it to me, if it is not, check the sofa."
+  tasks:
+    - "check_state be c | theme=The remote | location=on the coffee table"
+    - "check_state is c | theme=it->The remote"
+    - "bringing bring dp | theme=it->The remote | beneficiary=to me"
+    - "check_state is c | theme=it->The remote"
+    - "searching check dn | location=the sofa"
+  note: "hedge, then both restated branches merge"
+- id: ha-0047
+  text: "Switch on the kettle, and once it has boiled pour a cup and bring it to grandma."
+  tasks:
+    - "switching Switch s | state=on | theme=the kettle"
+    - "bringing bring s | theme=it | beneficiary=to grandma"
+  note: "boiling and pouring are not task types"
+- id: ha-0048
+  text: "when you find the keys put them in the bowl by the door"
+  tasks:
+    - "searching find c | theme=the keys"
+    - "placing put dp | theme=them->the keys | goal=in the bowl by the door"
+  note: "when as condition"
+- id: ha-0049
+  text: "Please open the fridge, take out the juice and the milk, close it again and put both on the kitchen table."
+  tasks:
+    - "opening open s | theme=the fridge"
+    - "taking take s | theme=the juice and the milk"
+    - "closing close s | theme=it->the fridge"
+    - "placing put s | theme=both->the juice and the milk | goal=on the kitchen table"
+- id: ha-0050
+  text: "I'm not sure where my phone is. Could you look on the sofa, and if you find it bring it to me."
+  tasks:
+    - "searching look c | location=on the sofa"
+    - "searching find c | theme=it"
+    - "bringing bring dp | theme=it | beneficiary=to me"
+  note: "the phone is named only in a context clause"
+- id: ha-0051
+  text: "Could you check if the front door is open and if it is, close it? Then switch off the hallway light."
+  tasks:
+    - "check_state check c | theme=the front door | state=open"
+    - "check_state is@2 c | theme=it->the front door"
+    - "closing close dp | theme=it->the front door"
+    - "switching switch s | state=off | theme=the hallway light"
+- id: ha-0052
+  text: "Take the towel to the bathroom and hang it up, then come back to the living room."
+  tasks:
+    - "bringing Take s | theme=the towel | goal=to the bathroom"
+    - "motion come s | goal=to the living room"
+  note: "take to a place = bringing; hanging is not a task type"
+- id: ha-0053
+  text: "Hey robot, anna is cold. Please close the window in the bedroom and turn off the fan, and bring her a blanket from the wardrobe."
+  tasks:
+    - "closing close s | theme=the window | location=in the bedroom"
+    - "switching turn s | state=off | theme=the fan"
+    - "bringing bring s | beneficiary=her | theme=a blanket | source=from the wardrobe"
+  note: "context sentence then three sequential tasks"
+- id: ha-0054
+  text: "Look in the kitchen drawer for the scissors and if they're there, give them to Tom, if not try the desk."
+  tasks:
+    - "searching Look c | location=in the kitchen drawer | theme=the scissors"
+    - "check_state 're c | theme=they->the scissors | location=there->in the kitchen drawer"
+    - "bringing give dp | theme=them->the scissors | beneficiary=to Tom"
+    - "searching try dn | location=the desk"
+  note: "try as searching in the else branch"
+- id: ha-0055
+  text: "is the milk still in the fridge? bring it over if it is, and if it's not there, get me the juice."
+  tasks:
+    - "check_state is c | theme=the milk | location=in the fridge"
+    - "bringing bring dp | theme=it->the milk"
+    - "check_state is c | theme=it->the milk"
+    - "check_state 's c | theme=it->the milk | location=there->in the fridge"
+    - "bringing get dn | beneficiary=me | theme=the juice"
+  note: "question as condition, both branches restated"
+- id: ha-0056
+  text: "First collect the dirty cups from the living room, put them in the dishwasher and turn the dishwasher on. After that, open the blinds."
+  tasks:
+    - "taking collect s | theme=the dirty cups | source=from the living room"
+    - "placing put s | theme=them->the dirty cups | goal=in the dishwasher"
+    - "switching turn s | theme=the dishwasher | state=on"
+    - "opening open s | theme=the blinds"
+  note: "first ... after that; dishwasher and blinds outside the apartment"
+- id: ha-0057
+  text: "Drop the keys on the shoe rack before you go to the kitchen, and when you are there switch on the radio."
+  tasks:
+    - "placing Drop s | theme=the keys | goal=on the shoe rack"
+    - "motion go s | goal=to the kitchen"
+    - "switching switch s | state=on | theme=the radio"
+  note: "before you, keeping textual order; when you are there is not a test"
+- id: ha-0058
+  text: "I'd like a coffee. If it's still hot, bring it to me; if it has gone cold, just switch the kettle on."
+  tasks:
+    - "check_state 's c | theme=it | state=hot"
+    - "bringing bring dp | theme=it | beneficiary=to me"
+    - "check_state gone c | theme=it | state=cold"
+    - "switching switch dp | theme=the kettle | state=on"
+  note: "two different tests, each with a positive dependent"
+- id: ha-0059
+  text: "Can you go and see whether the bathroom light is on, and turn it off if it is? Then close the cabinet."
+  tasks:
+    - "motion go s"
+    - "check_state see c | theme=the bathroom light | state=on"
+    - "switching turn dp | theme=it->the bathroom light | state=off"
+    - "check_state is c | theme=it->the bathroom light"
+    - "closing close s | theme=the cabinet"
+- id: ha-0060
+  text: "Tom wants his notebook, it might be on the desk or on the bookshelf. Could you find it and hand it to him?"
+  tasks:
+    - "check_state be c | theme=it | location=on the desk or on the bookshelf"
+    - "searching find dp | theme=it"
+    - "bringing hand dp | theme=it | beneficiary=to him"
+  note: "hedge with two locations"
