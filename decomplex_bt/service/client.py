@@ -1,0 +1,91 @@
+"""InstructionClient: submit an instruction to a robot over Zenoh and follow it to its end.
+
+This is what ``decomplex-bt send`` uses; any Zenoh client can do the same
+with a ``put`` on ``decomplex/<robot>/instruction`` and a subscriber on
+``decomplex/<robot>/status/<id>`` (see the README).
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import time
+from collections.abc import Callable
+from typing import Any
+
+import zenoh
+
+from decomplex_bt.errors import TransportError
+from decomplex_bt.service.messages import TERMINAL_STATES, new_id
+from decomplex_bt.transport.keys import RobotKeys
+
+#: what ``follow`` calls for each question: the question's JSON in, an answer (or None) out
+QuestionHandler = Callable[[dict[str, Any]], "str | None"]
+
+
+class InstructionClient:
+    """Talks to one robot's instruction service on an open session."""
+
+    def __init__(self, session: zenoh.Session, robot: str = "robot") -> None:
+        self.session = session
+        self.keys = RobotKeys(robot)
+
+    def robot_present(self, timeout_s: float = 3.0) -> bool:
+        """True when the robot's service liveliness token is visible within ``timeout_s``."""
+        end = time.monotonic() + timeout_s
+        while True:
+            replies = self.session.liveliness().get(self.keys.alive, timeout=min(1.0, max(timeout_s, 0.1)))
+            if any(r.ok is not None for r in replies):
+                return True
+            if time.monotonic() >= end:
+                return False
+            time.sleep(0.1)
+
+    def submit(self, text: str, instruction_id: str | None = None) -> str:
+        """Publish one instruction and return its id (without waiting)."""
+        instruction_id = instruction_id or new_id()
+        self.session.put(self.keys.instruction, json.dumps({"id": instruction_id, "text": text}))
+        return instruction_id
+
+    def cancel(self, instruction_id: str) -> None:
+        """Ask the service to stop a queued or running instruction."""
+        self.session.put(self.keys.cancel, json.dumps({"id": instruction_id}))
+
+    def run(self, text: str, *, instruction_id: str | None = None, timeout_s: float = 600.0,
+            on_status: Callable[[dict[str, Any]], None] | None = None,
+            on_question: QuestionHandler | None = None) -> dict[str, Any]:
+        """Submit ``text`` and follow it; returns its terminal status message."""
+        instruction_id = instruction_id or new_id()
+        inbox: queue.Queue[tuple[str, bytes]] = queue.Queue()
+        subscribers = [
+            self.session.declare_subscriber(self.keys.status(instruction_id),
+                                            lambda s: inbox.put(("status", s.payload.to_bytes()))),
+            self.session.declare_subscriber(self.keys.question(instruction_id),
+                                            lambda s: inbox.put(("question", s.payload.to_bytes()))),
+        ]
+        try:
+            self.submit(text, instruction_id)
+            end = time.monotonic() + timeout_s
+            while (left := end - time.monotonic()) > 0:
+                try:
+                    kind, payload = inbox.get(timeout=min(left, 0.25))
+                except queue.Empty:
+                    continue
+                try:
+                    msg = json.loads(payload)
+                except ValueError:
+                    continue
+                if kind == "question":
+                    answer = on_question(msg) if on_question else None
+                    if answer is not None:
+                        self.session.put(self.keys.answer(instruction_id),
+                                         json.dumps({"question": msg.get("question"), "answer": answer}))
+                    continue
+                if on_status:
+                    on_status(msg)
+                if msg.get("state") in TERMINAL_STATES:
+                    return msg
+            raise TransportError(f"no final status for instruction {instruction_id} within {timeout_s:.0f} s")
+        finally:
+            for sub in subscribers:
+                sub.undeclare()

@@ -1,0 +1,315 @@
+"""ExecutorService: the long-running robot side that takes instructions over Zenoh.
+
+Instructions arrive on ``instruction`` and are answered on ``status/<id>``
+(received → planned → running → success / failure / rejected). They run one
+at a time in arrival order; the queue is unbounded, so none is dropped, and
+each ends in exactly one terminal status, also when the run itself breaks.
+The ``interpret`` queryable answers with the Interpretation JSON. Questions go
+out on ``question/<id>`` and their answers come back on ``answer/<id>``
+(:mod:`.answerer`). A liveliness token on ``alive`` tells clients a robot is
+there.
+
+Zenoh callbacks only put what they receive on a Python queue; everything
+else happens on the service's own threads (shared/NOTES.md).
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import logging
+import queue
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import zenoh
+
+from decomplex_bt.errors import DecomplexError
+from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
+from decomplex_bt.recording.sink import EventSink, NullSink
+from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
+from decomplex_bt.service.messages import (
+    TERMINAL_STATES,
+    BadRequest,
+    CancelRequest,
+    InstructionRequest,
+    parse_cancel_payload,
+    parse_instruction_payload,
+    status_message,
+)
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.world.model import WorldModel
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class ServiceOptions:
+    """How the service runs instructions; every default works on one machine."""
+
+    robot: str = "robot"
+    recordings_dir: Path = Path("recordings")
+    record: bool = True
+    question_timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S
+    world_wait_s: float = 10.0
+    run_timeout_s: float = 600.0
+
+
+@dataclass
+class _Job:
+    request: InstructionRequest
+    cancel: threading.Event = field(default_factory=threading.Event)
+    finished: bool = False  # its terminal status has been published
+
+
+class ExecutorService:
+    """Serve instructions for one robot on an open Zenoh session (a context manager).
+
+    ``run`` is the function that carries out one instruction; it defaults to
+    :func:`decomplex_bt.runner.run_instruction` and is injectable so the
+    queueing can be exercised on its own.
+    """
+
+    def __init__(self, session: zenoh.Session, world: WorldModel, *, interpreter: Any = None,
+                 options: ServiceOptions | None = None,
+                 run: Callable[..., Any] | None = None) -> None:
+        self.session = session
+        self.world = world
+        self.options = options or ServiceOptions()
+        self.keys = RobotKeys(self.options.robot)
+        self.interpreter = interpreter
+        self._run = run
+        self._inbox: queue.Queue[tuple[str, Any]] = queue.Queue()
+        self._jobs: collections.deque[_Job] = collections.deque()
+        self._jobs_ready = threading.Condition()
+        self._active: dict[str, _Job] = {}  # queued or running, by id
+        self._running: _Job | None = None
+        self._stop = threading.Event()
+        self._router = AnswerRouter()
+        self._declared: list[Any] = []
+        self._threads: list[threading.Thread] = []
+        self.completed = 0
+
+    # -- lifecycle -----------------------------------------------------------------
+
+    def __enter__(self) -> "ExecutorService":
+        if self.interpreter is None:
+            from decomplex_bt.nlu.interpreter import Interpreter
+
+            self.interpreter = Interpreter.load()
+        if self._run is None:
+            from decomplex_bt.runner import run_instruction
+
+            self._run = run_instruction
+        s = self.session
+        self._declared = [
+            s.declare_subscriber(self.keys.instruction, lambda smp: self._inbox.put(("instruction", smp.payload.to_bytes()))),
+            s.declare_subscriber(self.keys.cancel, lambda smp: self._inbox.put(("cancel", smp.payload.to_bytes()))),
+            s.declare_subscriber(self.keys.answer("*"), self._router.on_sample),
+            s.declare_queryable(self.keys.interpret, lambda q: self._inbox.put(("interpret", q))),
+            s.liveliness().declare_token(self.keys.alive),
+        ]
+        for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop)):
+            thread = threading.Thread(target=target, name=f"decomplex-service-{name}", daemon=True)
+            thread.start()
+            self._threads.append(thread)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Stop taking instructions, cancel the running one, and undeclare everything."""
+        self._stop.set()
+        with self._jobs_ready:
+            if self._running is not None:
+                self._running.cancel.set()
+            self._jobs_ready.notify_all()
+        for thread in self._threads:
+            thread.join(timeout=30)
+        for declared in reversed(self._declared):
+            try:
+                declared.undeclare()
+            except Exception:  # already gone with the session
+                pass
+        self._declared = []
+        # Whatever is still queued ends here, with a status, not in silence.
+        while self._jobs:
+            job = self._jobs.popleft()
+            self._publish(job.request.id, "rejected", job=job,
+                          error="the service shut down before this instruction ran")
+
+    def wait_idle(self, timeout: float = 30.0) -> bool:
+        """Block until nothing is queued or running (for tests and orderly shutdown)."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            with self._jobs_ready:
+                if not self._jobs and self._running is None and self._inbox.empty():
+                    return True
+            time.sleep(0.02)
+        return False
+
+    # -- status ----------------------------------------------------------------------
+
+    def _publish(self, instruction_id: str, state: str, *, job: _Job | None = None,
+                 sink: EventSink | None = None, **fields: Any) -> None:
+        if job is not None:
+            if job.finished:
+                return  # exactly one terminal status per instruction
+            if state in TERMINAL_STATES:
+                job.finished = True
+                with self._jobs_ready:
+                    self._active.pop(instruction_id, None)
+                self.completed += 1
+        msg = status_message(instruction_id, state, **fields)
+        topic = self.keys.status(instruction_id)
+        if sink is not None:
+            sink.record(topic, msg)
+        try:
+            self.session.put(topic, json.dumps(msg, default=str))
+        except Exception as exc:  # the session is closing; the recording still has it
+            log.warning("could not publish %s for %s: %s", state, instruction_id, exc)
+
+    # -- threads ---------------------------------------------------------------------
+
+    def _dispatch_loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                kind, item = self._inbox.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            try:
+                if kind == "instruction":
+                    self._on_instruction(parse_instruction_payload(item))
+                elif kind == "cancel":
+                    request = parse_cancel_payload(item)
+                    if request is not None:
+                        self._cancel(request.id)
+                elif kind == "interpret":
+                    self._on_interpret(item)
+            except Exception:  # a bug must not stop the service
+                log.exception("error while handling a %s message", kind)
+            finally:
+                item = None  # a Query sends its final reply when dropped
+
+    def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> None:
+        if isinstance(request, CancelRequest):
+            self._cancel(request.id)
+            return
+        if isinstance(request, BadRequest):
+            self._publish(request.id, "rejected", error=request.error)
+            return
+        if request.id in self._active:
+            # Not a new instruction: the one with this id keeps its own status stream.
+            log.warning("instruction id %s is already queued or running; ignoring the duplicate", request.id)
+            return
+        job = _Job(request)
+        with self._jobs_ready:
+            self._active[request.id] = job
+            self._jobs.append(job)
+            position = len(self._jobs) + (1 if self._running else 0)
+            self._jobs_ready.notify()
+        self._publish(request.id, "received", job=job, text=request.text, queue_position=position)
+
+    def _cancel(self, instruction_id: str) -> None:
+        with self._jobs_ready:
+            job = self._active.get(instruction_id)
+            if job is None:
+                return
+            job.cancel.set()
+            queued = job in self._jobs
+            if queued:
+                self._jobs.remove(job)
+        if queued:
+            self._publish(instruction_id, "failure", job=job, cancelled=True, error="cancelled before it started")
+
+    def _on_interpret(self, query: zenoh.Query) -> None:
+        payload = query.payload.to_bytes() if query.payload is not None else b""
+        try:
+            text = payload[: 64 * 1024].decode("utf-8")
+            reply = self.interpreter.interpret(text).to_dict()
+        except UnicodeDecodeError:
+            reply = {"error": "query payload is not UTF-8 text"}
+        except DecomplexError as exc:
+            reply = {"error": str(exc)}
+        query.reply(self.keys.interpret, json.dumps(reply))
+
+    def _worker_loop(self) -> None:
+        while True:
+            with self._jobs_ready:
+                while not self._jobs and not self._stop.is_set():
+                    self._jobs_ready.wait(timeout=0.2)
+                if self._stop.is_set():
+                    return
+                job = self._jobs.popleft()
+                self._running = job
+            try:
+                self._execute(job)
+            except Exception as exc:  # the runner broke: still one terminal status
+                log.exception("instruction %s failed inside the service", job.request.id)
+                self._publish(job.request.id, "failure", job=job, error=f"internal error: {exc}")
+            finally:
+                with self._jobs_ready:
+                    self._running = None
+
+    def _world_present(self) -> bool:
+        end = time.monotonic() + self.options.world_wait_s
+        while True:
+            replies = self.session.liveliness().get(self.keys.world_alive, timeout=1.0)
+            if any(r.ok is not None for r in replies):
+                return True
+            if time.monotonic() >= end or self._stop.is_set():
+                return False
+            time.sleep(0.2)
+
+    def _execute(self, job: _Job) -> None:
+        rid = job.request.id
+        if not self._world_present():
+            self._publish(rid, "rejected", job=job, error=f"no world is serving {self.keys.prefix}/world "
+                          f"(waited {self.options.world_wait_s:.0f} s); start one with `decomplex-bt world`")
+            return
+        recorder: Any = NullSink()
+        path: Path | None = None
+        if self.options.record:
+            path = default_recording_path(f"{self.world.name}_{rid}", directory=self.options.recordings_dir)
+            recorder = McapRecorder(path, metadata={"instruction_id": rid, "world": self.world.name,
+                                                     "robot": self.options.robot})
+        try:
+            answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
+                                     timeout_s=self.options.question_timeout_s, sink=recorder)
+
+            def on_status(state: str, payload: dict[str, Any]) -> None:
+                extra = dict(payload)
+                if state in TERMINAL_STATES and path is not None:
+                    extra["recording"] = str(path)
+                extra.pop("id", None)
+                extra.pop("state", None)
+                self._publish(rid, state, job=job, sink=recorder, **extra)
+
+            report = self._run(
+                job.request.text,
+                world=self.world,
+                session=self.session,
+                robot=self.options.robot,
+                interpreter=self.interpreter,
+                answerer=answerer,
+                sink=recorder,
+                on_status=on_status,
+                cancel=job.cancel,
+                instruction_id=rid,
+            )
+            if not job.finished:  # the runner ended without saying how
+                result = report.to_dict() if hasattr(report, "to_dict") else {}
+                state = result.get("status", "failure")
+                result.pop("status", None)
+                self._publish(rid, state if state in TERMINAL_STATES else "failure", job=job, sink=recorder,
+                              **result, recording=str(path) if path else None)
+        finally:
+            self._router.close(rid)
+            recorder_close = getattr(recorder, "close", None)
+            if recorder_close:
+                recorder_close()
