@@ -143,3 +143,142 @@
     - "searching find dp | theme=it"
     - "bringing hand dp | theme=it | beneficiary=to him"
   note: "hedge with two locations"
+- id: ha-0061
+  text: "Could you fetch my spectacles from the bedside table, and if they're not there check the bathroom shelf"
+  tasks:
+    - "bringing fetch s | theme=my spectacles | source=from the bedside table"
+    - "check_state 're c | theme=they->my spectacles | location=there->from the bedside table"
+    - "searching check dn | location=the bathroom shelf"
+  note: "failure clause restates where the object should be"
+- id: ha-0062
+  text: "Walk to the kitchen, open the cupboard and get two mugs out, then put them on the counter next to the kettle and switch the kettle on."
+  tasks:
+    - "motion Walk s | goal=to the kitchen"
+    - "opening open s | theme=the cupboard"
+    - "taking get s | theme=two mugs"
+    - "placing put s | theme=them->two mugs | goal=on the counter next to the kettle"
+    - "switching switch s | theme=the kettle | state=on"
+  note: "five sequential tasks"
+- id: ha-0063
+  text: "unless the kids are asleep, switch the tv on for them"
+  tasks:
+    - "check_state are c | theme=the kids | state=asleep"
+    - "switching switch dn | theme=the tv | state=on | beneficiary=for them->the kids"
+  note: "unless before the dependent"
+- id: ha-0064
+  text: "If you can find the remote, turn the tv off. If you can't, never mind."
+  tasks:
+    - "searching find c | theme=the remote"
+    - "switching turn dp | theme=the tv | state=off"
+  note: "negative branch names no task the robot can do"
+- id: ha-0065
+  text: "The kitchen light is probably still on, can you go and switch it off and also close the fridge door if it is open"
+  tasks:
+    - "check_state is c | theme=The kitchen light | state=on"
+    - "motion go dp"
+    - "switching switch dp | theme=it->The kitchen light | state=off"
+    - "closing close dp | theme=the fridge door"
+    - "check_state is c | theme=it->the fridge door | state=open"
+  note: "hedge; the closing depends on the later condition"
+- id: ha-0066
+  text: "Grab the laptop off the desk, carry it to the living room and set it down on the sofa."
+  tasks:
+    - "taking Grab s | theme=the laptop | source=off the desk"
+    - "bringing carry s | theme=it->the laptop | goal=to the living room"
+    - "placing set s | theme=it->the laptop | goal=on the sofa"
+- id: ha-0067
+  text: "Please locate my wallet, I think it's in my jacket in the hallway. If it's not there look on the shoe rack."
+  tasks:
+    - "searching locate s | theme=my wallet"
+    - "check_state 's c | theme=it->my wallet | location=in my jacket in the hallway"
+    - "check_state 's c | theme=it->my wallet | location=there->in my jacket in the hallway"
+    - "searching look dn | location=on the shoe rack"
+  note: "hedge after the request, restated negative condition"
+- id: ha-0068
+  text: "Provided the bathroom door is shut, open it, grab the towel from the shelf and bring it to Priya."
+  tasks:
+    - "check_state is c | theme=the bathroom door | state=shut"
+    - "opening open dp | theme=it->the bathroom door"
+    - "taking grab dp | theme=the towel | source=from the shelf"
+    - "bringing bring dp | theme=it->the towel | beneficiary=to Priya"
+  note: "provided, three dependents"
+- id: ha-0069
+  text: "Is there an apple on the counter? If yes, bring it to me. If not, get me a banana from the fridge instead."
+  tasks:
+    - "check_state Is c | theme=an apple | location=on the counter"
+    - "bringing bring dp | theme=it->an apple | beneficiary=to me"
+    - "bringing get dn | beneficiary=me | theme=a banana | source=from the fridge"
+  note: "question as condition, if yes / if not"
+- id: ha-0070
+  text: "go to the bedroom and check the wardrobe for my grey sweater, if you find it put it on the bed"
+  tasks:
+    - "motion go s | goal=to the bedroom"
+    - "searching check c | location=the wardrobe | theme=my grey sweater"
+    - "searching find c | theme=it->my grey sweater"
+    - "placing put dp | theme=it->my grey sweater | goal=on the bed"
+- id: ha-0071
+  text: "When the kettle is on, stop it, I do not want it to boil dry. Then go and close the window in the kitchen."
+  tasks:
+    - "check_state is c | theme=the kettle | state=on"
+    - "switching stop dp | theme=it->the kettle"
+    - "motion go s"
+    - "closing close s | theme=the window | location=in the kitchen"
+- id: ha-0072
+  text: "Hand me my phone, it should be charging on the desk, and then turn off the lamp please."
+  tasks:
+    - "bringing Hand dp | beneficiary=me | theme=my phone"
+    - "check_state be c | theme=it->my phone | location=on the desk"
+    - "switching turn s | state=off | theme=the lamp"
+  note: "hedge after the dependent"
+- id: ha-0073
+  text: "Can you see if grandma's medicine is in the cabinet? If it is, take it to her. If it's not, look in the kitchen drawer and tell me."
+  tasks:
+    - "check_state see c | theme=grandma's medicine | location=in the cabinet"
+    - "check_state is@2 c | theme=it->grandma's medicine"
+    - "bringing take dp | theme=it->grandma's medicine | beneficiary=to her"
+    - "check_state 's c | theme=it->grandma's medicine"
+    - "searching look dn | location=in the kitchen drawer"
+- id: ha-0074
+  text: "I need you to put the milk back in the fridge, then close the fridge and wipe the table. After that come to the lounge."
+  tasks:
+    - "placing put s | theme=the milk | goal=in the fridge"
+    - "closing close s | theme=the fridge"
+    - "motion come s | goal=to the lounge"
+  note: "wiping is not a task type"
+- id: ha-0075
+  text: "if dad is asleep leave the book on the bedside table, otherwise hand it to him"
+  tasks:
+    - "check_state is c | theme=dad | state=asleep"
+    - "placing leave dp | theme=the book | goal=on the bedside table"
+    - "bringing hand dn | theme=it->the book | beneficiary=to him"
+- id: ha-0076
+  text: "Search the garage for the toolbox; if you can't find it there, check the balcony. When you find it, bring it to Luis."
+  tasks:
+    - "searching Search c | location=the garage | theme=the toolbox"
+    - "searching find c | theme=it->the toolbox | location=there->the garage"
+    - "searching check dn | location=the balcony"
+    - "searching find c | theme=it->the toolbox"
+    - "bringing bring dp | theme=it->the toolbox | beneficiary=to Luis"
+- id: ha-0077
+  text: "Please power off the laptop and shut the bedroom drawer, then head back to the hallway"
+  tasks:
+    - "switching power s | state=off | theme=the laptop"
+    - "closing shut s | theme=the bedroom drawer"
+    - "motion head s | goal=to the hallway"
+- id: ha-0078
+  text: "If the tv is on, turn it off, otherwise do not bother."
+  tasks:
+    - "check_state is c | theme=the tv | state=on"
+    - "switching turn dp | theme=it->the tv | state=off"
+- id: ha-0079
+  text: "There should be a bottle of water on the counter. Get it for Tom, and if it's empty fill it up first."
+  tasks:
+    - "check_state be c | theme=a bottle of water | location=on the counter"
+    - "bringing Get dp | theme=it->a bottle of water | beneficiary=for Tom"
+  note: "existential hedge; filling is not a task type"
+- id: ha-0080
+  text: "take the red mug off the desk and drop it in the dishwasher, then start the dishwasher"
+  tasks:
+    - "taking take s | theme=the red mug | source=off the desk"
+    - "placing drop s | theme=it->the red mug | goal=in the dishwasher"
+    - "switching start s | theme=the dishwasher"
