@@ -1,0 +1,44 @@
+"""``decomplex-bt tree TEXT --world WORLD``: the behaviour tree an instruction compiles to, without running it."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from decomplex_bt.errors import ExecutionError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "tree", help="show the behaviour tree of an instruction (text, dot, PNG, BehaviorTree.CPP XML)",
+        description="Interpret TEXT, plan it in WORLD's initial state and print the compiled behaviour tree. "
+        "--xml writes BehaviorTree.CPP v4 XML that Groot2 opens; --png needs Graphviz's dot.")
+    p.add_argument("text", help="the instruction")
+    p.add_argument("--world", required=True, help="world file or name under worlds/ (e.g. apartment)")
+    p.add_argument("--dot", metavar="FILE", help="also write Graphviz dot text to FILE")
+    p.add_argument("--png", metavar="FILE", help="also render a PNG to FILE (needs graphviz installed)")
+    p.add_argument("--xml", metavar="FILE", help="also write BehaviorTree.CPP v4 XML to FILE")
+    p.add_argument("--ascii", action="store_true", help="plain ASCII instead of unicode")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from decomplex_bt.bt.compiler import compile_plan
+    from decomplex_bt.bt.display import text_tree, write_dot, write_png
+    from decomplex_bt.bt.xml import tree_to_xml
+    from decomplex_bt.runner import interpret, plan_for
+    from decomplex_bt.world.model import load_world, resolve_world_path
+
+    world = load_world(resolve_world_path(args.world))
+    tree = compile_plan(plan_for(interpret(args.text), world), world=world)
+    print(text_tree(tree.root, unicode=not args.ascii), end="")
+    if args.dot:
+        write_dot(tree.root, args.dot)
+    if args.png:
+        write_png(tree.root, args.png)
+    if args.xml:
+        try:
+            Path(args.xml).write_text(tree_to_xml(tree.root), encoding="utf-8")
+        except OSError as exc:
+            raise ExecutionError(f"cannot write the XML file {args.xml}: {exc.strerror}") from exc
+    return 0
