@@ -1,0 +1,191 @@
+"""Stage 2, argument identification: a CRF labels BIO roles for one task at a time.
+
+Which tokens a task may take its arguments from is its *association*. Every
+task owns a contiguous region of tokens around its lexical unit; the regions
+of neighbouring tasks meet at a split point somewhere between their lexical
+units (tokens before the first task belong to it, tokens after the last to
+the last). Three variants decide the split points:
+
+- ``none``: no association at all; one labelling over the whole text without
+  the task-association feature, shared by every task (the paper's ablation);
+- ``naive``: a token between two tasks goes to the task whose clause it is in
+  (the nearest of the two lexical units above it in the parse), else to the
+  nearest task;
+- ``max_joint`` (the seed's method): every split point between task i and
+  task i+1 is a hypothesis; the one maximising P(best labels of i's region) ·
+  P(best labels of i+1's region) is kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+from spacy.tokens import Doc
+
+from decomplex_bt.errors import InputError
+from decomplex_bt.interpretation import Argument, Task
+from decomplex_bt.nlu.crf import CRFModel
+from decomplex_bt.nlu.features import DocFeatures, association_items, plain_items, token_span
+
+ASSOCIATIONS: tuple[str, ...] = ("none", "naive", "max_joint")
+OUTSIDE = "O"
+
+
+def model_file(association: str) -> str:
+    """File name of the argument model of one association variant."""
+    return f"arguments_{association}.crfsuite"
+
+
+def check_association(association: str) -> str:
+    """``association`` itself, or InputError naming the choices."""
+    if association not in ASSOCIATIONS:
+        raise InputError(f"unknown association {association!r}; choose one of {', '.join(ASSOCIATIONS)}")
+    return association
+
+
+# -- gold labels and regions -------------------------------------------------
+def argument_token_spans(doc: Doc, task: Task) -> list[tuple[str, int, int]]:
+    """(role, first token, end token) of each gold argument of ``task``."""
+    out = []
+    for arg in task.arguments:
+        span = token_span(doc, arg.start, arg.end)
+        if span is not None:
+            out.append((arg.role, span[0], span[1]))
+    return out
+
+
+def bio_labels(n: int, spans: Sequence[tuple[str, int, int]], lo: int = 0, hi: int | None = None) -> list[str]:
+    """BIO labels for tokens [lo, hi) from (role, start, end) spans; spans crossing the edge are cut."""
+    hi = n if hi is None else hi
+    labels = [OUTSIDE] * (hi - lo)
+    for role, start, end in spans:
+        first = True
+        for i in range(max(start, lo), min(end, hi)):
+            labels[i - lo] = ("B-" if first else "I-") + role
+            first = False
+    return labels
+
+
+def arguments_from_labels(doc: Doc, labels: Sequence[str], lo: int = 0) -> list[Argument]:
+    """Arguments from BIO labels of tokens starting at ``lo`` (an I- without B- opens a span)."""
+    args: list[Argument] = []
+    current: tuple[str, int, int] | None = None
+
+    def close() -> None:
+        if current is not None:
+            role, s, e = current
+            span = doc[s:e]
+            args.append(Argument(role=role, text=span.text, start=span.start_char, end=span.end_char))
+
+    for k, label in enumerate(labels):
+        i = lo + k
+        if label == OUTSIDE:
+            close()
+            current = None
+            continue
+        prefix, role = label.split("-", 1)
+        if prefix == "I" and current is not None and current[0] == role and current[2] == i:
+            current = (role, current[1], i + 1)
+        else:
+            close()
+            current = (role, i, i + 1)
+    close()
+    return args
+
+
+def regions_from_splits(lus: Sequence[int], splits: Sequence[int], n: int) -> list[tuple[int, int]]:
+    """Token range of each task, given the split point (first token of task j+1) of each gap j."""
+    bounds = [0, *splits, n]
+    return [(bounds[k], bounds[k + 1]) for k in range(len(lus))]
+
+
+def naive_splits(df: DocFeatures, lus: Sequence[int]) -> list[int]:
+    """Split points by the parse: a gap token goes to the task whose lexical unit governs it."""
+    lu_set = set(lus)
+    splits = []
+    for j in range(len(lus) - 1):
+        left, right = lus[j], lus[j + 1]
+        split = right
+        for i in range(left + 1, right):
+            governor = next((a for a in df.ancestors(i) if a in lu_set), None)
+            if governor is None or governor not in (left, right):
+                goes_right = (right - i) < (i - left)
+            else:
+                goes_right = governor == right
+            if goes_right:
+                split = i
+                break
+        splits.append(split)
+    return splits
+
+
+def gold_splits(lus: Sequence[int], spans: Sequence[Sequence[tuple[str, int, int]]]) -> list[int]:
+    """Training split points: right after the last argument token of task j inside the gap.
+
+    With no argument of task j in the gap, the whole gap goes to task j+1
+    (the words before a lexical unit, "if you can", belong to its clause).
+    """
+    splits = []
+    for j in range(len(lus) - 1):
+        left, right = lus[j], lus[j + 1]
+        ends = [e for _, s, e in spans[j] if left < s < right]
+        splits.append(min(max(ends), right) if ends else left + 1)
+    return splits
+
+
+class ArgumentTagger:
+    """The trained argument CRF of one association variant."""
+
+    def __init__(self, model: CRFModel, association: str = "max_joint"):
+        self.model = model
+        self.association = check_association(association)
+
+    @classmethod
+    def load(cls, models_dir: Path, association: str = "max_joint") -> "ArgumentTagger":
+        check_association(association)
+        return cls(CRFModel.load(models_dir / model_file(association)), association)
+
+    def tag(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[list[Argument]]:
+        """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""
+        if not lus:
+            return []
+        model, doc = self.model, df.doc
+        if self.association == "none":
+            labels, _ = model.tag(model.emissions(plain_items(df)))
+            shared = arguments_from_labels(doc, labels)
+            return [list(shared) for _ in lus]
+        emissions = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
+        splits = naive_splits(df, lus)
+        if self.association == "max_joint":
+            splits = self._max_joint_splits(emissions, lus, splits, len(doc))
+        out = []
+        for (lo, hi), e in zip(regions_from_splits(lus, splits, len(doc)), emissions):
+            path, _ = model.viterbi(e[lo:hi])
+            out.append(arguments_from_labels(doc, [model.labels[y] for y in path], lo))
+        return out
+
+    def _max_joint_splits(
+        self, emissions: list[np.ndarray], lus: Sequence[int], provisional: list[int], n: int
+    ) -> list[int]:
+        """Choose each gap's split by the joint probability of the two neighbouring regions.
+
+        Gaps are decided left to right: task j's region starts where the
+        previous gap was split; task j+1's region ends at the provisional
+        (naive) split of the next gap.
+        """
+        model = self.model
+        splits = list(provisional)
+        lo = 0
+        for j in range(len(lus) - 1):
+            left, right = lus[j], lus[j + 1]
+            hi = splits[j + 1] if j + 1 < len(splits) else n
+            # candidate split s in [left+1, right]: task j gets [lo, s), task j+1 gets [s, hi)
+            prefix = model.prefix_best_logprob(emissions[j][lo:right])  # index s-1-lo
+            suffix = model.suffix_best_logprob(emissions[j + 1][left + 1 : hi])  # index s-left-1
+            candidates = np.arange(left + 1, right + 1)
+            joint = prefix[candidates - 1 - lo] + suffix[candidates - left - 1]
+            splits[j] = int(candidates[int(np.argmax(joint))])
+            lo = splits[j]
+        return splits

@@ -1,0 +1,195 @@
+"""A trained linear-chain CRF (a CRFsuite model file) and fast inference on it.
+
+Training and the model files are CRFsuite's (python-crfsuite). For inference
+the weights are read out of the model once and scored with numpy: the
+argument stage evaluates many association hypotheses per task (slices of one
+token sequence), and one pass over a sequence yields the best path and the
+partition function of *every* prefix (or suffix) at once, which CRFsuite's
+Tagger cannot do without re-tagging each slice. The scores are exactly
+CRFsuite's: the sum of state-feature weights of an item's attributes plus the
+transition weight from the previous label (CRFsuite's CRF1d has no start/end
+transitions).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pycrfsuite
+
+from decomplex_bt.errors import ModelError
+
+ItemSeq = Sequence[Sequence[str]]
+"""A sequence of items, each a list of attribute names (weight 1.0 each)."""
+
+
+def train_crf(
+    xseqs: Sequence[ItemSeq], yseqs: Sequence[Sequence[str]], path: str | Path, params: dict[str, Any]
+) -> None:
+    """Train a CRF with L-BFGS on ``xseqs``/``yseqs`` and write the CRFsuite model to ``path``.
+
+    Deterministic: L-BFGS from zero weights, no shuffling.
+    """
+    if not xseqs:
+        raise ModelError(f"no training sequences for {Path(path).name}; the corpus has no examples of this stage")
+    trainer = pycrfsuite.Trainer(algorithm="lbfgs", verbose=False)
+    for x, y in zip(xseqs, yseqs):
+        trainer.append([list(item) for item in x], list(y))
+    trainer.set_params(params)
+    trainer.train(str(path))
+
+
+class CRFModel:
+    """A CRFsuite model's labels and weights, with Viterbi, marginals and slice scores."""
+
+    def __init__(self, labels: Sequence[str], attributes: dict[str, int], state: np.ndarray, transition: np.ndarray):
+        self.labels: tuple[str, ...] = tuple(labels)
+        self.label_index = {label: i for i, label in enumerate(self.labels)}
+        self.attributes = attributes
+        # One extra all-zero row: every item points at it, so an item whose
+        # attributes are all unknown still has a (zero) score row.
+        self.state = np.vstack([state, np.zeros((1, len(self.labels)))])
+        self.transition = transition
+        self._exp_transition = np.exp(transition)
+        self._pad = len(attributes)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "CRFModel":
+        """Read a CRFsuite model file (ModelError if it is missing or not a model)."""
+        path = Path(path)
+        if not path.is_file():
+            raise ModelError(f"model file {path} not found; run `decomplex-bt train` or pass --models DIR")
+        tagger = pycrfsuite.Tagger()
+        try:
+            tagger.open(str(path))
+            info = tagger.info()
+        except (OSError, ValueError, RuntimeError) as exc:
+            raise ModelError(f"{path} is not a CRFsuite model ({exc}); retrain with `decomplex-bt train`") from exc
+        finally:
+            tagger.close()
+        labels = sorted(info.labels, key=info.labels.get)
+        label_index = {label: i for i, label in enumerate(labels)}
+        attrs: dict[str, int] = {}
+        rows: list[tuple[int, int, float]] = []
+        for (attr, label), weight in info.state_features.items():
+            a = attrs.setdefault(attr, len(attrs))
+            rows.append((a, label_index[label], weight))
+        state = np.zeros((len(attrs), len(labels)))
+        for a, y, w in rows:
+            state[a, y] = w
+        transition = np.zeros((len(labels), len(labels)))
+        for (src, dst), weight in info.transitions.items():
+            transition[label_index[src], label_index[dst]] = weight
+        return cls(labels, attrs, state, transition)
+
+    # -- scoring ------------------------------------------------------------
+    def emissions(self, xseq: ItemSeq) -> np.ndarray:
+        """State scores, one row per item and one column per label."""
+        index = self.attributes
+        pad = self._pad
+        flat: list[int] = []
+        starts: list[int] = []
+        for item in xseq:
+            starts.append(len(flat))
+            flat.append(pad)
+            flat.extend(index[a] for a in item if a in index)
+        if not starts:
+            return np.zeros((0, len(self.labels)))
+        return np.add.reduceat(self.state[flat], starts, axis=0)
+
+    def viterbi(self, emissions: np.ndarray) -> tuple[list[int], float]:
+        """The best label path (label indices) and its score."""
+        n = len(emissions)
+        if n == 0:
+            return [], 0.0
+        delta = emissions[0]
+        back = np.zeros((n, len(self.labels)), dtype=np.int64)
+        for t in range(1, n):
+            m = delta[:, None] + self.transition
+            back[t] = m.argmax(axis=0)
+            delta = m.max(axis=0) + emissions[t]
+        path = [int(delta.argmax())]
+        for t in range(n - 1, 0, -1):
+            path.append(int(back[t, path[-1]]))
+        path.reverse()
+        return path, float(delta.max())
+
+    # Forward/backward run in the probability domain, rescaled at every item
+    # (rows of the emissions are shifted by their maximum first), which is
+    # several times faster than log-sum-exp on these tiny matrices.
+    def _scaled(self, emissions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        shift = emissions.max(axis=1)
+        return np.exp(emissions - shift[:, None]), shift
+
+    def _forward(self, emissions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Normalised forward vectors, the scales, and log Z of every prefix."""
+        expe, shift = self._scaled(emissions)
+        n = len(emissions)
+        alpha = np.empty_like(expe)
+        scale = np.empty(n)
+        a = expe[0]
+        for t in range(n):
+            if t:
+                a = (a @ self._exp_transition) * expe[t]
+            c = a.sum()
+            alpha[t] = a = a / c
+            scale[t] = c
+        return alpha, scale, np.cumsum(np.log(scale) + shift)
+
+    def marginals(self, emissions: np.ndarray) -> np.ndarray:
+        """P(label y at item t | the whole sequence), one row per item."""
+        n = len(emissions)
+        if n == 0:
+            return np.zeros((0, len(self.labels)))
+        alpha, scale, _ = self._forward(emissions)
+        expe, _ = self._scaled(emissions)
+        beta = np.ones_like(alpha)
+        for t in range(n - 2, -1, -1):
+            beta[t] = (self._exp_transition @ (expe[t + 1] * beta[t + 1])) / scale[t + 1]
+        return alpha * beta
+
+    def tag(self, emissions: np.ndarray) -> tuple[list[str], np.ndarray]:
+        """The best labels and, for each item, the marginal probability of its chosen label."""
+        path, _ = self.viterbi(emissions)
+        marg = self.marginals(emissions)
+        return [self.labels[y] for y in path], marg[np.arange(len(path)), path] if path else np.zeros(0)
+
+    def sequence_logprob(self, emissions: np.ndarray, labels: Sequence[str]) -> float:
+        """log P(labels | items): what CRFsuite's ``Tagger.probability`` returns, in log."""
+        ys = [self.label_index[y] for y in labels]
+        score = float(sum(emissions[t, y] for t, y in enumerate(ys)))
+        score += float(sum(self.transition[a, b] for a, b in zip(ys, ys[1:])))
+        return score - float(self._forward(emissions)[2][-1])
+
+    def prefix_best_logprob(self, emissions: np.ndarray) -> np.ndarray:
+        """out[k] = log P(best labelling of items[:k+1] | items[:k+1]), for every prefix."""
+        n = len(emissions)
+        best = np.empty(n)
+        delta = emissions[0]
+        best[0] = delta.max()
+        for t in range(1, n):
+            delta = (delta[:, None] + self.transition).max(axis=0) + emissions[t]
+            best[t] = delta.max()
+        return best - self._forward(emissions)[2]
+
+    def suffix_best_logprob(self, emissions: np.ndarray) -> np.ndarray:
+        """out[k] = log P(best labelling of items[k:] | items[k:]), for every suffix."""
+        n = len(emissions)
+        best = np.empty(n)
+        expe, shift = self._scaled(emissions)
+        log_scale = np.empty(n)
+        delta = emissions[-1]
+        g = expe[-1]
+        for t in range(n - 1, -1, -1):
+            if t < n - 1:
+                delta = (self.transition + delta[None, :]).max(axis=1) + emissions[t]
+                g = (self._exp_transition @ g) * expe[t]
+            best[t] = delta.max()
+            c = g.sum()
+            g = g / c
+            log_scale[t] = c
+        log_z = np.cumsum((np.log(log_scale) + shift)[::-1])[::-1]
+        return best - log_z

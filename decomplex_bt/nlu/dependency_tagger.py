@@ -1,0 +1,52 @@
+"""Stage 4, dependency resolution: a CRF over the sequence of tasks of one instruction.
+
+Each task (one item per task, in textual order) is labelled conditional,
+dependent_positive, dependent_negative or sequential from the features of its
+lexical unit (:func:`decomplex_bt.nlu.features.dependency_items`). The
+``full`` model sees the task types; the ``tf`` model is the paper's "-TF"
+variant without them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from decomplex_bt.errors import InputError
+from decomplex_bt.nlu.crf import CRFModel
+from decomplex_bt.nlu.features import DocFeatures, dependency_items
+
+DEPENDENCY_MODELS: tuple[str, ...] = ("full", "tf")
+
+
+def model_file(variant: str) -> str:
+    """File name of the dependency model ``full`` or ``tf``."""
+    return f"dependency_{variant}.crfsuite"
+
+
+def check_variant(variant: str) -> str:
+    """``variant`` itself, or InputError naming the choices."""
+    if variant not in DEPENDENCY_MODELS:
+        raise InputError(f"unknown dependency model {variant!r}; choose one of {', '.join(DEPENDENCY_MODELS)}")
+    return variant
+
+
+class DependencyTagger:
+    """The trained dependency CRF (``full`` or ``tf``)."""
+
+    def __init__(self, model: CRFModel, variant: str = "full"):
+        self.model = model
+        self.variant = check_variant(variant)
+
+    @classmethod
+    def load(cls, models_dir: Path, variant: str = "full") -> "DependencyTagger":
+        check_variant(variant)
+        return cls(CRFModel.load(models_dir / model_file(variant)), variant)
+
+    def label(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[tuple[str, float]]:
+        """(dependency label, its marginal probability) for each task."""
+        if not lus:
+            return []
+        items = dependency_items(df, lus, types, with_type=self.variant == "full")
+        labels, confidence = self.model.tag(self.model.emissions(items))
+        return [(label, float(p)) for label, p in zip(labels, confidence)]

@@ -1,0 +1,161 @@
+"""The Interpreter: one instruction text to an Interpretation (tasks, arguments, graph).
+
+Loads the spaCy pipeline and the trained CRFs once; each instruction is parsed
+once and the stages share that parse (:class:`DocFeatures`). The stages are
+also exposed one by one (:meth:`Interpreter.tag_tasks`,
+:meth:`Interpreter.tag_arguments`, :meth:`Interpreter.label_dependencies`) so
+the evaluation can feed a stage gold input.
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from collections.abc import Iterable, Sequence
+from dataclasses import replace
+from pathlib import Path
+
+from spacy.language import Language
+from spacy.tokens import Doc
+
+from decomplex_bt.errors import InputError
+from decomplex_bt.graph import build_graph
+from decomplex_bt.interpretation import Argument, ControlFlowGraph, Interpretation, Task
+from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
+from decomplex_bt.nlu.coreference import resolve_references
+from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
+from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
+from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+
+MAX_INSTRUCTION_CHARS = 10_000
+"""Longest instruction accepted (characters); longer text is an InputError."""
+
+
+def check_text(text: object) -> str:
+    """``text`` if it is an instruction the pipeline can read, else InputError saying why.
+
+    Control characters other than tab and newline (binary junk) are refused;
+    any other script or emoji is accepted (it just evokes no task).
+    """
+    if isinstance(text, (bytes, bytearray)):
+        raise InputError("the instruction must be text, not bytes; decode it first (UTF-8)")
+    if not isinstance(text, str):
+        raise InputError(f"the instruction must be a string, not {type(text).__name__}")
+    if len(text) > MAX_INSTRUCTION_CHARS:
+        raise InputError(
+            f"the instruction is {len(text)} characters long; the limit is {MAX_INSTRUCTION_CHARS}: split it up"
+        )
+    for ch in text:
+        if ch not in "\t\n\r" and unicodedata.category(ch) in ("Cc", "Cs", "Co"):
+            raise InputError(f"the instruction contains the control character U+{ord(ch):04X}; send plain text")
+    return text
+
+
+def lexical_unit_tokens(doc: Doc, tasks: Sequence[Task]) -> list[int]:
+    """Token index of each task's lexical unit (InputError if one is not on a token)."""
+    out = []
+    for task in tasks:
+        span = token_span(doc, task.lexical_unit.start, task.lexical_unit.end)
+        if span is None:
+            raise InputError(f"task {task.id}: lexical unit {task.lexical_unit.text!r} is not a token of the text")
+        out.append(span[0])
+    return out
+
+
+class Interpreter:
+    """The DeComplex language pipeline with its models loaded."""
+
+    def __init__(
+        self,
+        nlp: Language,
+        tasks: TaskTagger,
+        arguments: ArgumentTagger,
+        dependencies: DependencyTagger,
+        merge: bool = True,
+    ):
+        self.nlp = nlp
+        self.task_tagger = tasks
+        self.argument_tagger = arguments
+        self.dependency_tagger = dependencies
+        self.merge = merge
+
+    @classmethod
+    def load(
+        cls,
+        models_dir: str | Path | None = None,
+        spacy_model: str | None = None,
+        association: str = "max_joint",
+        dependency_model: str = "full",
+        merge: bool = True,
+    ) -> "Interpreter":
+        """Load the spaCy model and the trained models (the shipped ones by default)."""
+        check_association(association)
+        check_variant(dependency_model)
+        root = Path(models_dir) if models_dir is not None else DEFAULT_MODELS_DIR
+        return cls(
+            nlp=load_language(spacy_model),
+            tasks=TaskTagger.load(root),
+            arguments=ArgumentTagger.load(root, association),
+            dependencies=DependencyTagger.load(root, dependency_model),
+            merge=merge,
+        )
+
+    # -- the stages ---------------------------------------------------------
+    def features(self, doc: Doc) -> DocFeatures:
+        """The shared per-token features of a parsed instruction."""
+        return doc_features(doc)
+
+    def tag_tasks(self, df: DocFeatures) -> list[Task]:
+        """Stage 1: the tasks (type, lexical unit, sentence, type confidence), no arguments."""
+        return mention_tasks(df, self.task_tagger.tag(df))
+
+    def tag_arguments(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
+        """Stage 2 (+3): ``tasks`` with their arguments tagged and pronouns resolved."""
+        lus = lexical_unit_tokens(df.doc, tasks)
+        found = self.argument_tagger.tag(df, lus, [t.type for t in tasks])
+        with_args = [replace(t, arguments=args) for t, args in zip(tasks, found)]
+        return resolve_references(df.doc, with_args)
+
+    def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
+        """Stage 4: ``tasks`` with dependency labels and their confidences."""
+        lus = lexical_unit_tokens(df.doc, tasks)
+        labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
+        return [
+            replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
+            for t, (label, p) in zip(tasks, labels)
+        ]
+
+    def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
+        """Stage 5: the control flow graph (merging as configured)."""
+        return build_graph(list(tasks), merge=self.merge)
+
+    # -- whole instructions -------------------------------------------------
+    def interpret_doc(self, text: str, doc: Doc) -> Interpretation:
+        """Run every stage on an instruction already parsed by :attr:`nlp`."""
+        if not text.strip():
+            return Interpretation(instruction=text)
+        df = self.features(doc)
+        tasks = self.tag_tasks(df)
+        if not tasks:
+            return Interpretation(instruction=text)
+        tasks = self.label_dependencies(df, self.tag_arguments(df, tasks))
+        return Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks))
+
+    def interpret(self, text: str) -> Interpretation:
+        """The Interpretation of one instruction (InputError for unusable text)."""
+        text = check_text(text)
+        if not text.strip():
+            return Interpretation(instruction=text)
+        return self.interpret_doc(text, self.nlp(text))
+
+    def interpret_batch(self, texts: Iterable[str]) -> list[Interpretation]:
+        """Interpretations of many instructions, parsed together with ``nlp.pipe`` (order kept)."""
+        checked = [check_text(t) for t in texts]
+        docs = self.nlp.pipe(checked)
+        return [self.interpret_doc(text, doc) for text, doc in zip(checked, docs)]
+
+
+def gold_arguments(task: Task) -> list[Argument]:
+    """A task's arguments without co-reference results (what the argument stage predicts)."""
+    return [replace(a, resolved=None) for a in task.arguments]

@@ -1,0 +1,152 @@
+"""Training every model of the language pipeline from annotated examples.
+
+One spaCy parse per example feeds all six CRFs: the task CRF, the argument
+CRFs of the three association variants (none / naive / max_joint) and the
+dependency CRFs (full and -TF). Training is deterministic (L-BFGS from zero,
+fixed parameters); the models and a ``manifest.json`` (corpus hash, sizes,
+parameters, seconds) are written into one directory.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from decomplex_bt.corpus import Example
+from decomplex_bt.errors import CorpusError, ModelError
+from decomplex_bt.nlu.argument_tagger import (
+    ASSOCIATIONS,
+    argument_token_spans,
+    bio_labels,
+    gold_splits,
+    model_file as argument_model_file,
+    naive_splits,
+    regions_from_splits,
+)
+from decomplex_bt.nlu.crf import train_crf
+from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, model_file as dependency_model_file
+from decomplex_bt.nlu.features import association_items, dependency_items, doc_features, plain_items, token_span
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE, task_labels
+
+DEFAULT_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+MANIFEST_FILE = "manifest.json"
+
+CRF_PARAMS: dict[str, Any] = {
+    "c1": 0.05,
+    "c2": 0.05,
+    "max_iterations": 150,
+    "feature.minfreq": 2,
+    "feature.possible_transitions": True,
+}
+"""CRFsuite L-BFGS parameters used for every model (c1/c2 chosen on the dev split)."""
+
+
+@dataclass
+class TrainingData:
+    """Item and label sequences for each model file."""
+
+    sequences: dict[str, tuple[list[list[list[str]]], list[list[str]]]] = field(default_factory=dict)
+
+    def add(self, name: str, items: list[list[str]], labels: list[str]) -> None:
+        xs, ys = self.sequences.setdefault(name, ([], []))
+        xs.append(items)
+        ys.append(labels)
+
+
+def corpus_hash(examples: Iterable[Example]) -> str:
+    """A short hash of the examples' annotations (which corpus a model was trained on)."""
+    h = hashlib.sha1()
+    for ex in sorted(examples, key=lambda e: e.id):
+        h.update(json.dumps(ex.to_dict(), sort_keys=True).encode("utf-8"))
+    return h.hexdigest()[:16]
+
+
+def training_data(examples: Sequence[Example], spacy_model: str | None = None) -> TrainingData:
+    """Parse every example once and turn its gold annotation into each CRF's sequences."""
+    nlp = load_language(spacy_model)
+    data = TrainingData()
+    for ex, doc in zip(examples, nlp.pipe(ex.text for ex in examples)):
+        if len(doc) == 0:
+            continue
+        df = doc_features(doc)
+        data.add(TASK_MODEL_FILE, df.task_items, task_labels(doc, ex.tasks))
+        tasks = [t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)]
+        tasks.sort(key=lambda t: t.lexical_unit.start)
+        if not tasks:
+            continue
+        lus = [token_span(doc, t.lexical_unit.start, t.lexical_unit.end)[0] for t in tasks]  # type: ignore[index]
+        if len(set(lus)) != len(lus):
+            raise CorpusError(f"{ex.id}: two tasks share the lexical-unit token of {doc[lus[0]].text!r}")
+        types = [t.type for t in tasks]
+        spans = [argument_token_spans(doc, t) for t in tasks]
+        n = len(doc)
+        plain = plain_items(df)
+        regions = {
+            "naive": regions_from_splits(lus, naive_splits(df, lus), n),
+            "max_joint": regions_from_splits(lus, gold_splits(lus, spans), n),
+        }
+        for k, (lu, tt) in enumerate(zip(lus, types)):
+            data.add(argument_model_file("none"), plain, bio_labels(n, spans[k]))
+            items = association_items(df, lu, tt, lus)
+            for variant, bounds in regions.items():
+                lo, hi = bounds[k]
+                data.add(argument_model_file(variant), items[lo:hi], bio_labels(n, spans[k], lo, hi))
+        deps = [t.dependency for t in tasks]
+        for variant in DEPENDENCY_MODELS:
+            data.add(dependency_model_file(variant), dependency_items(df, lus, types, with_type=variant == "full"), deps)
+    return data
+
+
+def model_files() -> list[str]:
+    """Every model file the interpreter loads."""
+    return (
+        [TASK_MODEL_FILE]
+        + [argument_model_file(a) for a in ASSOCIATIONS]
+        + [dependency_model_file(v) for v in DEPENDENCY_MODELS]
+    )
+
+
+def train_models(
+    examples: Sequence[Example],
+    output_dir: str | Path | None = None,
+    spacy_model: str | None = None,
+    params: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Train all models on ``examples`` into ``output_dir``; returns the manifest it wrote."""
+    if not examples:
+        raise CorpusError("no training examples; build the corpus first (python -m decomplex_bt.corpus.build)")
+    out = Path(output_dir) if output_dir is not None else DEFAULT_MODELS_DIR
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ModelError(f"cannot create the model directory {out}: {exc}") from exc
+    params = {**CRF_PARAMS, **(params or {})}
+    t0 = time.perf_counter()
+    data = training_data(examples, spacy_model)
+    models: dict[str, Any] = {}
+    for name in model_files():
+        xs, ys = data.sequences.get(name, ([], []))
+        t = time.perf_counter()
+        train_crf(xs, ys, out / name, params)
+        models[name] = {
+            "sequences": len(xs),
+            "bytes": (out / name).stat().st_size,
+            "seconds": round(time.perf_counter() - t, 2),
+        }
+    manifest = {
+        "corpus_hash": corpus_hash(examples),
+        "examples": len(examples),
+        "spacy_model": spacy_model or "default",
+        "params": params,
+        "models": models,
+        "total_bytes": sum(m["bytes"] for m in models.values()),
+        "seconds": round(time.perf_counter() - t0, 2),
+    }
+    (out / MANIFEST_FILE).write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
+    return manifest
