@@ -147,3 +147,135 @@
     - "bringing bring dp | theme=it->coffee | beneficiary=to dad | goal=in the lounge"
     - "bringing bring dn | beneficiary=him | theme=water"
   note: "pouring and making are not task types"
+- id: ha-0101
+  text: "Anna's phone might be in the hallway. If you spot it, take it to her, she's in the garden."
+  tasks:
+    - "check_state be c | theme=Anna's phone | location=in the hallway"
+    - "searching spot c | theme=it->Anna's phone"
+    - "bringing take dp | theme=it->Anna's phone | beneficiary=to her"
+- id: ha-0102
+  text: "Turn right at the end of the hallway, go into the bathroom and switch on the light."
+  tasks:
+    - "motion Turn s | direction=right | path=at the end of the hallway"
+    - "motion go s | goal=into the bathroom"
+    - "switching switch s | state=on | theme=the light"
+- id: ha-0103
+  text: "would you please close the kitchen drawer and the cupboard, they are both open, and then shut the fridge as well"
+  tasks:
+    - "closing close s | theme=the kitchen drawer and the cupboard"
+    - "closing shut s | theme=the fridge"
+  note: "plain statement in the middle is context"
+- id: ha-0104
+  text: "In case it gets dark before I'm back, switch on the lamp in the living room and close the blinds."
+  tasks:
+    - "check_state gets c | state=dark"
+    - "switching switch dp | state=on | theme=the lamp | location=in the living room"
+    - "closing close dp | theme=the blinds"
+  note: "in case with a change-of-state predicate"
+- id: ha-0105
+  text: "Can you get the milk out of the fridge and put it on the kitchen table? If it's empty, throw it away and bring me the juice instead."
+  tasks:
+    - "taking get s | theme=the milk | source=out of the fridge"
+    - "placing put s | theme=it->the milk | goal=on the kitchen table"
+    - "check_state 's c | theme=it->the milk | state=empty"
+    - "bringing bring dp | beneficiary=me | theme=the juice"
+  note: "throwing away is not a task type"
+- id: ha-0106
+  text: "Go to the kitchen, if the coffee is hot bring me a cup, if it is cold switch on the kettle, and either way close the cupboard."
+  tasks:
+    - "motion Go s | goal=to the kitchen"
+    - "check_state is c | theme=the coffee | state=hot"
+    - "bringing bring dp | beneficiary=me | theme=a cup"
+    - "check_state is c | theme=it->the coffee | state=cold"
+    - "switching switch dp | state=on | theme=the kettle"
+    - "closing close s | theme=the cupboard"
+  note: "two tests with different states, then a task for either way"
+- id: ha-0107
+  text: "If Tom's keys are not on the shoe rack, look in his coat pocket."
+  tasks:
+    - "check_state are c | theme=Tom's keys | location=on the shoe rack"
+    - "searching look dn | location=in his coat pocket"
+- id: ha-0108
+  text: "Grab me the notebook from the desk, and if there's a pen lying around, bring that too."
+  tasks:
+    - "bringing Grab s | beneficiary=me | theme=the notebook | source=from the desk"
+    - "check_state 's c | theme=a pen"
+    - "bringing bring dp | theme=that->a pen"
+- id: ha-0109
+  text: "Please go to the kitchen, open the fridge and check if we have milk. If we do, bring me the milk, and if we don't, close the fridge and come back."
+  tasks:
+    - "motion go s | goal=to the kitchen"
+    - "opening open s | theme=the fridge"
+    - "check_state check c | theme=milk"
+    - "bringing bring dp | beneficiary=me | theme=the milk"
+    - "closing close dn | theme=the fridge"
+    - "motion come dn"
+  note: "if we do / if we don't carry no task"
+- id: ha-0110
+  text: "Deliver this package to Luis in the living room, and if he's not there leave it on the coffee table."
+  tasks:
+    - "bringing Deliver s | theme=this package | beneficiary=to Luis | goal=in the living room"
+    - "check_state 's c | theme=he | location=there->in the living room"
+    - "placing leave dn | theme=it->this package | goal=on the coffee table"
+- id: ha-0111
+  text: "First switch the fan off, then close the bedroom window, then go to the kitchen, then switch the radio on, and finally bring me a glass of water."
+  tasks:
+    - "switching switch s | theme=the fan | state=off"
+    - "closing close s | theme=the bedroom window"
+    - "motion go s | goal=to the kitchen"
+    - "switching switch s | theme=the radio | state=on"
+    - "bringing bring s | beneficiary=me | theme=a glass of water"
+  note: "long plain sequence with then and finally"
+- id: ha-0112
+  text: "See if the kids left the tv on, turn it off if they did and then close the living room door."
+  tasks:
+    - "check_state See c | theme=the tv | state=on"
+    - "switching turn dp | theme=it->the tv | state=off"
+    - "closing close s | theme=the living room door"
+- id: ha-0113
+  text: "find my red mug, its either on my desk or in the kitchen, and put it in the dishwasher"
+  tasks:
+    - "searching find s | theme=my red mug"
+    - "placing put s | theme=it->my red mug | goal=in the dishwasher"
+  note: "context clause with typo its; plain find then put"
+- id: ha-0114
+  text: "The door to the balcony is open, please close it. And if it's raining, bring the cushions inside."
+  tasks:
+    - "closing close s | theme=it"
+    - "check_state 's c | state=raining"
+    - "bringing bring dp | theme=the cushions | goal=inside"
+- id: ha-0115
+  text: "Hey, could you bring me the towel? It's in the bathroom, on the shelf I think."
+  tasks:
+    - "bringing bring dp | beneficiary=me | theme=the towel"
+    - "check_state 's c | theme=It->the towel | location=in the bathroom"
+  note: "hedge after the request, I think at the end"
+- id: ha-0116
+  text: "Could you move to the kitchen table, pick up the cup and the apple, and carry them to my bedside table"
+  tasks:
+    - "motion move s | goal=to the kitchen table"
+    - "taking pick s | theme=the cup and the apple"
+    - "bringing carry s | theme=them->the cup and the apple | goal=to my bedside table"
+- id: ha-0117
+  text: "If the bathroom cabinet is open close it; if not, leave it alone and just switch off the light."
+  tasks:
+    - "check_state is c | theme=the bathroom cabinet | state=open"
+    - "closing close dp | theme=it->the bathroom cabinet"
+    - "switching switch dn | state=off | theme=the light"
+- id: ha-0118
+  text: "switch on the fan in the bedroom as long as the window is closed, otherwise do nothing"
+  tasks:
+    - "switching switch dp | state=on | theme=the fan | location=in the bedroom"
+    - "check_state is c | theme=the window | state=closed"
+- id: ha-0119
+  text: "Put the towel in the laundry basket, switch on the washing machine, and after that check whether the bathroom window is shut."
+  tasks:
+    - "placing Put s | theme=the towel | goal=in the laundry basket"
+    - "switching switch s | state=on | theme=the washing machine"
+    - "check_state check s | theme=the bathroom window | state=shut"
+  note: "a test with no dependents is sequential"
+- id: ha-0120
+  text: "I'd like to read in bed. Could you bring my book from the bookshelf to the bedroom and turn on the lamp there"
+  tasks:
+    - "bringing bring s | theme=my book | source=from the bookshelf | goal=to the bedroom"
+    - "switching turn s | state=on | theme=the lamp | location=there->to the bedroom"
