@@ -1,0 +1,37 @@
+"""Plans and worlds shared by the behaviour-tree tests (built by hand: the planner is tested elsewhere)."""
+
+from __future__ import annotations
+
+import pytest
+
+from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.world.model import WorldModel, load_world, resolve_world_path
+
+
+@pytest.fixture(scope="session")
+def apartment() -> WorldModel:
+    return load_world(resolve_world_path("apartment"))
+
+
+def _task(task_id: str, task_type: str, description: str, *actions: tuple[str, ...]) -> TaskPlan:
+    steps = [Action(a[0], tuple(a[1:])) for a in actions]
+    condition = steps[-1] if steps and steps[-1].name in ("search", "check") else None
+    return TaskPlan(task_id, task_type, description, actions=steps, condition=condition)
+
+
+@pytest.fixture
+def task():
+    """Build a TaskPlan: ``task("t0", "bringing", "bring mug to user", ("navigate", "kitchen_table"), ...)``."""
+    return _task
+
+
+@pytest.fixture
+def pen_plan() -> ExecutionPlan:
+    """'Bring me a pen if you can find it on the desk, otherwise search the drawer' (then: bring, else: search)."""
+    find = _task("t1", "searching", "find pen on desk", ("navigate", "desk"), ("search", "pen", "desk"))
+    bring = _task("t0", "bringing", "bring pen to user", ("pick", "pen", "desk"), ("navigate", "user"),
+                  ("hand_over", "pen", "user"))
+    search = _task("t2", "searching", "search pen in drawer", ("navigate", "bedroom_drawer"),
+                   ("open", "bedroom_drawer"), ("search", "pen", "bedroom_drawer"))
+    return ExecutionPlan("Bring me a pen if you can find it on the desk, otherwise search the drawer",
+                         "apartment", [PlanNode(find, then=[PlanNode(bring)], else_=[PlanNode(search)])])
