@@ -149,7 +149,8 @@ class WorldSimulation:
         if self._finished is None and self._running is not None:
             run = self._running
             t0 = time.perf_counter()
-            run.elapsed = min(run.activity.duration, run.elapsed + self.time_step)
+            dt = min(self.time_step, run.activity.duration - run.elapsed)
+            run.elapsed += dt
             try:
                 run.activity.advance(run.elapsed / run.activity.duration)
                 if run.activity.physics:
@@ -157,8 +158,8 @@ class WorldSimulation:
             except Exception as exc:  # a PyBullet error mid-skill: report it, do not kill the loop
                 self._running = None
                 self._finished = self._reply(run.request_id, run.skill, run.args, False, None, f"{run.skill} failed in the simulator: {exc}", run.elapsed)
-            self.sim_time += self.time_step
-            self._stepped_sim += self.time_step
+            self.sim_time += dt
+            self._stepped_sim += dt
             self._stepped_wall += time.perf_counter() - t0
             if self._running is not None and run.elapsed >= run.activity.duration:
                 self._end()
