@@ -1,0 +1,141 @@
+# Hand-written corpus A, part 4: complex instructions in everyday wording.
+# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+- id: ha-0121
+  text: "I'm pretty sure I left the fridge open. Close it for me, would you, and put the juice back inside if it's on the counter."
+  tasks:
+    - "closing Close s | theme=it | beneficiary=for me"
+    - "placing put dp | theme=the juice | goal=inside"
+    - "check_state 's c | theme=it->the juice | location=on the counter"
+  note: "I left the fridge open is context, not a copula hedge"
+- id: ha-0122
+  text: "can u get my phone charger from the bedroom and bring it to the kitchen, thx"
+  tasks:
+    - "taking get s | theme=my phone charger | source=from the bedroom"
+    - "bringing bring s | theme=it->my phone charger | goal=to the kitchen"
+  note: "texting style"
+- id: ha-0123
+  text: "If the lamp is off, switch it on. If it is on already, switch off the fan instead."
+  tasks:
+    - "check_state is c | theme=the lamp | state=off"
+    - "switching switch dp | theme=it->the lamp | state=on"
+    - "check_state is c | theme=it->the lamp | state=on"
+    - "switching switch dp | state=off | theme=the fan"
+  note: "the second test has the opposite state: its own conditional"
+- id: ha-0124
+  text: "Could you check the sofa for my glasses, and if they are not there, try the nightstand. Bring them to me once you find them."
+  tasks:
+    - "searching check c | location=the sofa | theme=my glasses"
+    - "check_state are c | theme=they->my glasses | location=there->the sofa"
+    - "searching try dn | location=the nightstand"
+    - "bringing Bring dp | theme=them->my glasses | beneficiary=to me"
+    - "searching find c | theme=them->my glasses"
+  note: "restated location test with a negative branch; the find merges into the check"
+- id: ha-0125
+  text: "Put the red mug on the desk, then take the other mug to the kitchen and leave it in the sink."
+  tasks:
+    - "placing Put s | theme=the red mug | goal=on the desk"
+    - "bringing take s | theme=the other mug | goal=to the kitchen"
+    - "placing leave s | theme=it->the other mug | goal=in the sink"
+- id: ha-0126
+  text: "Dad thinks he left his glasses in the bathroom. Can you look there, and if you find them give them to him, he's in the lounge."
+  tasks:
+    - "searching look c | location=there"
+    - "searching find c | theme=them"
+    - "bringing give dp | theme=them | beneficiary=to him"
+- id: ha-0127
+  text: "Shut the wardrobe door and switch off the light, then go to the hallway and check that the front door is closed."
+  tasks:
+    - "closing Shut s | theme=the wardrobe door"
+    - "switching switch s | state=off | theme=the light"
+    - "motion go s | goal=to the hallway"
+    - "check_state check s | theme=the front door | state=closed"
+- id: ha-0128
+  text: "The milk should be in the fridge, but if it's not, look on the counter. Either way, bring me a glass of it."
+  tasks:
+    - "check_state be c | theme=The milk | location=in the fridge"
+    - "check_state 's c | theme=it->The milk"
+    - "searching look dn | location=on the counter"
+    - "bringing bring s | beneficiary=me | theme=a glass of it"
+  note: "either way starts a sequential task"
+- id: ha-0129
+  text: "If you come across Priya's scarf, hang on to it and give it to her tonight."
+  tasks:
+    - "searching come c | theme=Priya's scarf"
+    - "bringing give dp | theme=it->Priya's scarf | beneficiary=to her"
+  note: "come across = find; hang on to is not a task"
+- id: ha-0130
+  text: "Please open the medicine cabinet, and if there are any pills left, bring them to grandma. Close the cabinet afterwards."
+  tasks:
+    - "opening open s | theme=the medicine cabinet"
+    - "check_state are c | theme=any pills"
+    - "bringing bring dp | theme=them->any pills | beneficiary=to grandma"
+    - "closing Close s | theme=the cabinet"
+- id: ha-0131
+  text: "Go to the bedroom. Is the window open? If it is, close it. If it's not, open it a little. Then come back to me."
+  tasks:
+    - "motion Go s | goal=to the bedroom"
+    - "check_state Is c | theme=the window | state=open"
+    - "check_state is c | theme=it->the window"
+    - "closing close dp | theme=it->the window"
+    - "check_state 's c | theme=it->the window"
+    - "opening open dn | theme=it->the window"
+    - "motion come s | goal=to me"
+  note: "seven tasks: question, both restated branches, then a sequence"
+- id: ha-0132
+  text: "when you find the kitchen scissors, place them in the drawer and close it"
+  tasks:
+    - "searching find c | theme=the kitchen scissors"
+    - "placing place dp | theme=them->the kitchen scissors | goal=in the drawer"
+    - "closing close dp | theme=it"
+- id: ha-0133
+  text: "I need the remote, the tv is on and it's too loud. It's usually on the coffee table. Bring it to me and turn the tv off."
+  tasks:
+    - "check_state 's@2 c | theme=It | location=on the coffee table"
+    - "bringing Bring dp | theme=it | beneficiary=to me"
+    - "switching turn s | theme=the tv | state=off"
+  note: "usually hedges where the remote is; context clauses carry no task"
+- id: ha-0134
+  text: "Stick the notebook in my bag, it's on the chair in the hallway, and put the pen in there too."
+  tasks:
+    - "placing Stick s | theme=the notebook | goal=in my bag"
+    - "placing put s | theme=the pen | goal=in there"
+- id: ha-0135
+  text: "Unless the light in the hallway is already on, switch it on, and open the front door for Luis."
+  tasks:
+    - "check_state is c | theme=the light in the hallway | state=on"
+    - "switching switch dn | theme=it->the light in the hallway | state=on"
+    - "opening open s | theme=the front door | beneficiary=for Luis"
+  note: "unless before the dependent, then an independent task"
+- id: ha-0136
+  text: "Bring the apple and the water bottle from the counter to the living room, and if the kids are there, give the apple to Tom."
+  tasks:
+    - "bringing Bring s | theme=the apple and the water bottle | source=from the counter | goal=to the living room"
+    - "check_state are c | theme=the kids | location=there->to the living room"
+    - "bringing give dp | theme=the apple | beneficiary=to Tom"
+- id: ha-0137
+  text: "Can you go to the kitchen and find out if the kettle is still on? If yes, switch it off, if no, just come back here."
+  tasks:
+    - "motion go s | goal=to the kitchen"
+    - "check_state find c | theme=the kettle | state=on"
+    - "switching switch dp | theme=it->the kettle | state=off"
+    - "motion come dn | goal=here"
+  note: "find out if is a state test"
+- id: ha-0138
+  text: "Take the laundry basket from the bathroom to the balcony, and if it's sunny, open the balcony door."
+  tasks:
+    - "bringing Take s | theme=the laundry basket | source=from the bathroom | goal=to the balcony"
+    - "check_state 's c | state=sunny"
+    - "opening open dp | theme=the balcony door"
+- id: ha-0139
+  text: "Fetch my laptop for me, it should be on the desk. If it is not there, look on the bed."
+  tasks:
+    - "bringing Fetch dp | theme=my laptop | beneficiary=for me"
+    - "check_state be c | theme=it->my laptop | location=on the desk"
+    - "check_state is c | theme=it->my laptop | location=there->on the desk"
+    - "searching look dn | location=on the bed"
+- id: ha-0140
+  text: "Head to the kitchen and put away the groceries. The milk and the juice go in the fridge, the apples on the counter."
+  tasks:
+    - "motion Head s | goal=to the kitchen"
+    - "placing put s | theme=the groceries"
+  note: "the second sentence describes where things go without task verbs"
