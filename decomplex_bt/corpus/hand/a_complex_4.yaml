@@ -139,3 +139,72 @@
     - "motion Head s | goal=to the kitchen"
     - "placing put s | theme=the groceries"
   note: "the second sentence describes where things go without task verbs"
+- id: ha-0141
+  text: "Assuming the bedroom drawer is unlocked, open it, take out my passport and place it on the desk."
+  tasks:
+    - "check_state is c | theme=the bedroom drawer | state=unlocked"
+    - "opening open dp | theme=it->the bedroom drawer"
+    - "taking take dp | theme=my passport"
+    - "placing place dp | theme=it->my passport | goal=on the desk"
+- id: ha-0142
+  text: "bring me the milk when you find it, and if you cant find it bring the juice"
+  tasks:
+    - "bringing bring dp | beneficiary=me | theme=the milk"
+    - "searching find c | theme=it->the milk"
+    - "searching find c | theme=it->the milk"
+    - "bringing bring dn | theme=the juice"
+  note: "dependent before its condition; typo cant"
+- id: ha-0143
+  text: "Turn off the tv with the remote, and if that does not work, go to the living room and switch it off at the wall."
+  tasks:
+    - "switching Turn c | state=off | theme=the tv | manner=with the remote"
+    - "motion go dn | goal=to the living room"
+    - "switching switch dn | theme=it->the tv | state=off"
+  note: "the outcome of an action is the condition; if that does not work"
+- id: ha-0144
+  text: "Locate the notebook Tom was writing in this morning, it might be in the living room, and hand it to him."
+  tasks:
+    - "searching Locate s | theme=the notebook Tom was writing in this morning"
+    - "check_state be c | theme=it->the notebook Tom was writing in this morning | location=in the living room"
+    - "bringing hand dp | theme=it->the notebook Tom was writing in this morning | beneficiary=to him"
+- id: ha-0145
+  text: "Could you walk to the front door and check if it's locked. If it isn't, give me a shout. Then turn off the hallway light."
+  tasks:
+    - "motion walk s | goal=to the front door"
+    - "check_state check s | theme=it | state=locked"
+    - "switching turn s | state=off | theme=the hallway light"
+  note: "giving a shout is not a task; the test has no robot dependents"
+- id: ha-0146
+  text: "Please release the cup gently on the counter and then go back to the living room."
+  tasks:
+    - "placing release s | theme=the cup | goal=on the counter"
+    - "motion go s | goal=to the living room"
+- id: ha-0147
+  text: "If the fan is still running in the bedroom, stop it. Otherwise, switch on the radio for the kids. After that close the bedroom door."
+  tasks:
+    - "check_state is c | theme=the fan | state=running | location=in the bedroom"
+    - "switching stop dp | theme=it->the fan"
+    - "switching switch dn | state=on | theme=the radio | beneficiary=for the kids"
+    - "closing close s | theme=the bedroom door"
+- id: ha-0148
+  text: "Would you collect the books from the sofa and the coffee table and put them back on the bookshelf"
+  tasks:
+    - "taking collect s | theme=the books | source=from the sofa and the coffee table"
+    - "placing put s | theme=them->the books | goal=on the bookshelf"
+- id: ha-0149
+  text: "The kettle might be empty. If it is, tell me; if it is not, just switch it on."
+  tasks:
+    - "check_state be c | theme=The kettle | state=empty"
+    - "check_state is c | theme=it->The kettle"
+    - "check_state is c | theme=it->The kettle"
+    - "switching switch dn | theme=it->The kettle | state=on"
+  note: "hedge with both branches restated; telling is not a task"
+- id: ha-0150
+  text: "Go to the bathroom and look in the cabinet for the pills. In case you don't find them there, check the kitchen drawer. Bring them to grandma."
+  tasks:
+    - "motion Go s | goal=to the bathroom"
+    - "searching look c | location=in the cabinet | theme=the pills"
+    - "searching find c | theme=them->the pills | location=there->in the cabinet"
+    - "searching check dn | location=the kitchen drawer"
+    - "bringing Bring s | theme=them->the pills | beneficiary=to grandma"
+  note: "in case you don't find them: restated negative condition"
