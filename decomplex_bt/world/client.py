@@ -1,0 +1,46 @@
+"""Calling a world's skills and state over Zenoh: the client side of the skill protocol.
+
+The behaviour-tree executor may speak the protocol itself (it is plain
+``get``/``put`` with JSON); these helpers serve scripts, benchmarks and tests.
+Every call has a wall-clock timeout, so a dead world raises
+:class:`~decomplex_bt.errors.TransportError` instead of hanging.
+"""
+
+from __future__ import annotations
+
+import json
+import uuid
+from typing import Any
+
+import zenoh
+
+from decomplex_bt.errors import TransportError
+from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys
+
+DEFAULT_TIMEOUT_S = 30.0
+
+
+def _single_reply(session: zenoh.Session, key: str, payload: str | None, timeout_s: float) -> dict[str, Any]:
+    replies = session.get(key, payload=payload, timeout=timeout_s)
+    for reply in replies:  # the first reply is the answer; the channel ends when the query is finalized
+        if reply.ok is None:
+            raise TransportError(f"{key} answered with an error: {reply.err.payload.to_string()}")
+        return json.loads(reply.ok.payload.to_bytes())
+    raise TransportError(f"no reply on {key} within {timeout_s:g} s; is the world running?")
+
+
+def call_skill(session: zenoh.Session, skill: str, args: list[Any], *, robot: str = DEFAULT_ROBOT,
+               request_id: str | None = None, timeout_s: float = DEFAULT_TIMEOUT_S) -> dict[str, Any]:
+    """Ask the world to run one skill and wait (at most ``timeout_s``) for its reply JSON."""
+    body = {"request_id": request_id or uuid.uuid4().hex, "args": args, "timeout_s": timeout_s}
+    return _single_reply(session, RobotKeys(robot).skill(skill), json.dumps(body), timeout_s)
+
+
+def cancel_skill(session: zenoh.Session, request_id: str, *, robot: str = DEFAULT_ROBOT) -> None:
+    """Ask the world to stop the skill of ``request_id`` where it is."""
+    session.put(RobotKeys(robot).skill_cancel, json.dumps({"request_id": request_id}))
+
+
+def world_state(session: zenoh.Session, *, robot: str = DEFAULT_ROBOT, timeout_s: float = 5.0) -> dict[str, Any]:
+    """The world's current state JSON, from its state queryable."""
+    return _single_reply(session, RobotKeys(robot).world_state, None, timeout_s)
