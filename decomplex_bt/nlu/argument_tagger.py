@@ -121,20 +121,6 @@ def naive_splits(df: DocFeatures, lus: Sequence[int]) -> list[int]:
     return splits
 
 
-def gold_splits(lus: Sequence[int], spans: Sequence[Sequence[tuple[str, int, int]]]) -> list[int]:
-    """Training split points: right after the last argument token of task j inside the gap.
-
-    With no argument of task j in the gap, the whole gap goes to task j+1
-    (the words before a lexical unit, "if you can", belong to its clause).
-    """
-    splits = []
-    for j in range(len(lus) - 1):
-        left, right = lus[j], lus[j + 1]
-        ends = [e for _, s, e in spans[j] if left < s < right]
-        splits.append(min(max(ends), right) if ends else left + 1)
-    return splits
-
-
 class ArgumentTagger:
     """The trained argument CRF of one association variant."""
 
@@ -157,35 +143,48 @@ class ArgumentTagger:
             shared = arguments_from_labels(doc, labels)
             return [list(shared) for _ in lus]
         emissions = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
+        n = len(doc)
         splits = naive_splits(df, lus)
         if self.association == "max_joint":
-            splits = self._max_joint_splits(emissions, lus, splits, len(doc))
+            splits = self._max_joint_splits(emissions, lus, splits, n)
+        outside = model.label_index[OUTSIDE]
         out = []
-        for (lo, hi), e in zip(regions_from_splits(lus, splits, len(doc)), emissions):
-            path, _ = model.viterbi(e[lo:hi])
+        for (lo, hi), e in zip(regions_from_splits(lus, splits, n), emissions):
+            if self.association == "max_joint":
+                # labelled over the whole text: the tokens of other tasks' regions are fixed to O
+                path, _ = model.viterbi(e[lo:hi], outside if lo > 0 else None, outside if hi < n else None)
+            else:
+                path, _ = model.viterbi(e[lo:hi])
             out.append(arguments_from_labels(doc, [model.labels[y] for y in path], lo))
         return out
 
     def _max_joint_splits(
         self, emissions: list[np.ndarray], lus: Sequence[int], provisional: list[int], n: int
     ) -> list[int]:
-        """Choose each gap's split by the joint probability of the two neighbouring regions.
+        """Choose each gap's split by the joint probability of the two tasks' label sequences.
 
-        Gaps are decided left to right: task j's region starts where the
-        previous gap was split; task j+1's region ends at the provisional
-        (naive) split of the next gap.
+        The model labels each task over the whole text (with the task's g
+        feature); a split s between task j and task j+1 fixes the gap tokens
+        from s on to O for task j and those before s to O for task j+1. The
+        input is the same for every hypothesis, so each task's partition
+        function is constant and the joint probability is maximised by the
+        sum of the two constrained best-path scores. Gaps are decided left to
+        right: task j's tokens before the previous split are fixed to O, task
+        j+1's after the provisional (parse-based) split of the next gap too.
         """
         model = self.model
+        outside = model.label_index[OUTSIDE]
         splits = list(provisional)
         lo = 0
         for j in range(len(lus) - 1):
             left, right = lus[j], lus[j + 1]
             hi = splits[j + 1] if j + 1 < len(splits) else n
-            # candidate split s in [left+1, right]: task j gets [lo, s), task j+1 gets [s, hi)
-            prefix = model.prefix_best_logprob(emissions[j][lo:right])  # index s-1-lo
-            suffix = model.suffix_best_logprob(emissions[j + 1][left + 1 : hi])  # index s-left-1
+            # left task: items [lo, n); free up to s, O from s on; index s - lo - 1
+            free_left = model.free_then_fixed(emissions[j][lo:], outside, outside if lo > 0 else None)
+            # right task: items [0, hi); O before s, free from s on; index s
+            free_right = model.fixed_then_free(emissions[j + 1][:hi], outside, outside if hi < n else None)
             candidates = np.arange(left + 1, right + 1)
-            joint = prefix[candidates - 1 - lo] + suffix[candidates - left - 1]
+            joint = free_left[candidates - lo - 1] + free_right[candidates]
             splits[j] = int(candidates[int(np.argmax(joint))])
             lo = splits[j]
         return splits

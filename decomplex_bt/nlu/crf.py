@@ -100,22 +100,63 @@ class CRFModel:
             return np.zeros((0, len(self.labels)))
         return np.add.reduceat(self.state[flat], starts, axis=0)
 
-    def viterbi(self, emissions: np.ndarray) -> tuple[list[int], float]:
-        """The best label path (label indices) and its score."""
+    def viterbi(
+        self, emissions: np.ndarray, enter_from: int | None = None, exit_to: int | None = None
+    ) -> tuple[list[int], float]:
+        """The best label path (label indices) and its score.
+
+        ``enter_from`` / ``exit_to``: the label fixed just before the first /
+        just after the last item (the sequence is a slice of a longer one).
+        """
         n = len(emissions)
         if n == 0:
             return [], 0.0
-        delta = emissions[0]
+        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
         back = np.zeros((n, len(self.labels)), dtype=np.int64)
         for t in range(1, n):
             m = delta[:, None] + self.transition
             back[t] = m.argmax(axis=0)
             delta = m.max(axis=0) + emissions[t]
+        if exit_to is not None:
+            delta = delta + self.transition[:, exit_to]
         path = [int(delta.argmax())]
         for t in range(n - 1, 0, -1):
             path.append(int(back[t, path[-1]]))
         path.reverse()
         return path, float(delta.max())
+
+    def free_then_fixed(self, emissions: np.ndarray, fixed: int, enter_from: int | None = None) -> np.ndarray:
+        """out[s-1], s = 1..n: best score when items [0, s) are free and items [s, n) get label ``fixed``."""
+        n = len(emissions)
+        deltas = np.empty_like(emissions)
+        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
+        deltas[0] = delta
+        for t in range(1, n):
+            delta = (delta[:, None] + self.transition).max(axis=0) + emissions[t]
+            deltas[t] = delta
+        stay = self.transition[fixed, fixed]
+        # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded)
+        tail = np.append(np.cumsum(emissions[::-1, fixed])[::-1] + stay * np.arange(n - 1, -1, -1), 0.0)
+        out = np.empty(n)
+        out[: n - 1] = (deltas[:-1] + self.transition[:, fixed][None, :]).max(axis=1) + tail[1:n]
+        out[n - 1] = deltas[-1].max()
+        return out
+
+    def fixed_then_free(self, emissions: np.ndarray, fixed: int, exit_to: int | None = None) -> np.ndarray:
+        """out[s], s = 0..n-1: best score when items [0, s) get label ``fixed`` and items [s, n) are free."""
+        n = len(emissions)
+        phis = np.empty_like(emissions)
+        phi = emissions[-1] if exit_to is None else emissions[-1] + self.transition[:, exit_to]
+        phis[-1] = phi
+        for t in range(n - 2, -1, -1):
+            phi = (self.transition + phi[None, :]).max(axis=1) + emissions[t]
+            phis[t] = phi
+        stay = self.transition[fixed, fixed]
+        head = np.cumsum(emissions[:, fixed]) + stay * np.arange(n)  # score of [0, s) all fixed, index s-1
+        out = np.empty(n)
+        out[0] = phis[0].max()
+        out[1:] = head[: n - 1] + (self.transition[fixed][None, :] + phis[1:]).max(axis=1)
+        return out
 
     # Forward/backward run in the probability domain, rescaled at every item
     # (rows of the emissions are shifted by their maximum first), which is
@@ -163,33 +204,3 @@ class CRFModel:
         score = float(sum(emissions[t, y] for t, y in enumerate(ys)))
         score += float(sum(self.transition[a, b] for a, b in zip(ys, ys[1:])))
         return score - float(self._forward(emissions)[2][-1])
-
-    def prefix_best_logprob(self, emissions: np.ndarray) -> np.ndarray:
-        """out[k] = log P(best labelling of items[:k+1] | items[:k+1]), for every prefix."""
-        n = len(emissions)
-        best = np.empty(n)
-        delta = emissions[0]
-        best[0] = delta.max()
-        for t in range(1, n):
-            delta = (delta[:, None] + self.transition).max(axis=0) + emissions[t]
-            best[t] = delta.max()
-        return best - self._forward(emissions)[2]
-
-    def suffix_best_logprob(self, emissions: np.ndarray) -> np.ndarray:
-        """out[k] = log P(best labelling of items[k:] | items[k:]), for every suffix."""
-        n = len(emissions)
-        best = np.empty(n)
-        expe, shift = self._scaled(emissions)
-        log_scale = np.empty(n)
-        delta = emissions[-1]
-        g = expe[-1]
-        for t in range(n - 1, -1, -1):
-            if t < n - 1:
-                delta = (self.transition + delta[None, :]).max(axis=1) + emissions[t]
-                g = (self._exp_transition @ g) * expe[t]
-            best[t] = delta.max()
-            c = g.sum()
-            g = g / c
-            log_scale[t] = c
-        log_z = np.cumsum((np.log(log_scale) + shift)[::-1])[::-1]
-        return best - log_z

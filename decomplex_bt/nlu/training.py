@@ -23,7 +23,6 @@ from decomplex_bt.nlu.argument_tagger import (
     ASSOCIATIONS,
     argument_token_spans,
     bio_labels,
-    gold_splits,
     model_file as argument_model_file,
     naive_splits,
     regions_from_splits,
@@ -87,9 +86,11 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
         spans = [argument_token_spans(doc, t) for t in tasks]
         n = len(doc)
         plain = plain_items(df)
+        natural = naive_splits(df, lus)
         regions = {
-            "naive": regions_from_splits(lus, naive_splits(df, lus), n),
-            "max_joint": regions_from_splits(lus, gold_splits(lus, spans), n),
+            "naive": regions_from_splits(lus, natural, n),
+            # the seed labels each task over the whole text, with its g feature
+            "max_joint": [(0, n)] * len(lus),
         }
         for k, (lu, tt) in enumerate(zip(lus, types)):
             data.add(argument_model_file("none"), plain, bio_labels(n, spans[k]))

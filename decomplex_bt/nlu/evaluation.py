@@ -1,0 +1,259 @@
+"""The seed paper's evaluation tables on one split of the corpus.
+
+- tasks: type P/R/F1 per type and micro (a task counts when its lexical-unit
+  token and its type are right), end to end from text;
+- arguments, given the gold tasks, for each association variant: exact match
+  (all arguments of a task exactly right), token-level and span F1;
+- dependencies, given the gold tasks: P/R/F1 per label and weighted F1 for the
+  rule baseline, the -TF model and the full model;
+- control flow graph, end to end from text: exact match and ordering error
+  rate for baseline / -TF / full dependencies, with and without merging.
+
+:func:`evaluate` returns plain dicts (for tests, ``--json`` and the README);
+:func:`render` prints them as rich tables.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+from decomplex_bt.corpus import Example
+from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
+from decomplex_bt.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
+from decomplex_bt.nlu.argument_tagger import ASSOCIATIONS, ArgumentTagger
+from decomplex_bt.nlu.baseline import baseline_dependencies
+from decomplex_bt.nlu.coreference import resolve_references
+from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, DependencyTagger
+from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
+from decomplex_bt.nlu.interpreter import lexical_unit_tokens
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
+from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+
+DEPENDENCY_SYSTEMS: tuple[str, ...] = ("baseline", "tf", "full")
+"""Dependency labellers compared: the rule baseline, -TF and full."""
+
+
+@dataclass
+class PRF:
+    """True positives, predictions and gold counts of one class."""
+
+    tp: int = 0
+    pred: int = 0
+    gold: int = 0
+
+    def to_dict(self) -> dict[str, float]:
+        p = self.tp / self.pred if self.pred else 0.0
+        r = self.tp / self.gold if self.gold else 0.0
+        f = 2 * p * r / (p + r) if p + r else 0.0
+        return {"precision": round(p, 4), "recall": round(r, 4), "f1": round(f, 4), "support": self.gold}
+
+
+def _score_sets(per_class: dict[str, PRF], gold: set[tuple[Any, str]], pred: set[tuple[Any, str]]) -> None:
+    """Count (key, class) items of one example into ``per_class``."""
+    for _, cls in gold:
+        per_class.setdefault(cls, PRF()).gold += 1
+    for _, cls in pred:
+        per_class.setdefault(cls, PRF()).pred += 1
+    for _, cls in gold & pred:
+        per_class[cls].tp += 1
+
+
+def _micro(per_class: dict[str, PRF]) -> dict[str, float]:
+    total = PRF()
+    for c in per_class.values():
+        total.tp += c.tp
+        total.pred += c.pred
+        total.gold += c.gold
+    return total.to_dict()
+
+
+def _weighted_f1(table: dict[str, dict[str, float]]) -> float:
+    support = sum(v["support"] for v in table.values())
+    if not support:
+        return 0.0
+    return round(sum(v["f1"] * v["support"] for v in table.values()) / support, 4)
+
+
+@dataclass
+class Models:
+    """Every tagger the evaluation compares, loaded from one models directory."""
+
+    tasks: TaskTagger
+    arguments: dict[str, ArgumentTagger]
+    dependencies: dict[str, DependencyTagger]
+
+    @classmethod
+    def load(cls, models_dir: str | Path | None = None) -> "Models":
+        root = Path(models_dir) if models_dir is not None else DEFAULT_MODELS_DIR
+        return cls(
+            tasks=TaskTagger.load(root),
+            arguments={a: ArgumentTagger.load(root, a) for a in ASSOCIATIONS},
+            dependencies={v: DependencyTagger.load(root, v) for v in DEPENDENCY_MODELS},
+        )
+
+
+def _arguments(tagger: ArgumentTagger, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
+    lus = lexical_unit_tokens(df.doc, tasks)
+    found = tagger.tag(df, lus, [t.type for t in tasks])
+    return [replace(t, arguments=a) for t, a in zip(tasks, found)]
+
+
+def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[str]:
+    if not tasks:
+        return []
+    if system == "baseline":
+        return baseline_dependencies(df.doc, list(tasks))
+    lus = lexical_unit_tokens(df.doc, tasks)
+    return [label for label, _ in models.dependencies[system].label(df, lus, [t.type for t in tasks])]
+
+
+def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
+    out = set()
+    for a in task.arguments:
+        span = token_span(df.doc, a.start, a.end)
+        if span:
+            out.update((i, a.role) for i in range(*span))
+    return out
+
+
+def evaluate(
+    examples: Sequence[Example], models_dir: str | Path | None = None, spacy_model: str | None = None
+) -> dict[str, Any]:
+    """Every table of the seed paper on ``examples``, as a dict."""
+    models = Models.load(models_dir)
+    nlp = load_language(spacy_model)
+    task_counts: dict[str, PRF] = {}
+    arg_counts = {a: {"exact": 0, "tasks": 0, "token": {}, "span": {}} for a in ASSOCIATIONS}
+    dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
+    graph_counts = {(s, m): [0, 0.0] for s in DEPENDENCY_SYSTEMS for m in (True, False)}
+    usable = [ex for ex in examples if ex.text.strip()]
+    for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
+        df = doc_features(doc)
+        gold = sorted(
+            (t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)),
+            key=lambda t: t.lexical_unit.start,
+        )
+        # 1. tasks, end to end
+        predicted = mention_tasks(df, models.tasks.tag(df))
+        _score_sets(
+            task_counts,
+            {(t.lexical_unit.start, t.type) for t in gold},
+            {(t.lexical_unit.start, t.type) for t in predicted},
+        )
+        # 2. arguments given the gold tasks
+        for variant, tagger in models.arguments.items():
+            counts = arg_counts[variant]
+            for g, p in zip(gold, _arguments(tagger, df, gold)):
+                counts["tasks"] += 1
+                gold_spans = {((a.start, a.end), a.role) for a in g.arguments}
+                pred_spans = {((a.start, a.end), a.role) for a in p.arguments}
+                counts["exact"] += gold_spans == pred_spans
+                _score_sets(counts["span"], gold_spans, pred_spans)
+                _score_sets(counts["token"], _token_roles(df, g), _token_roles(df, p))
+        # 3. dependencies given the gold tasks
+        for system in DEPENDENCY_SYSTEMS:
+            labels = _dependencies(system, models, df, gold)
+            _score_sets(
+                dep_counts[system],
+                {(i, t.dependency) for i, t in enumerate(gold)},
+                set(enumerate(labels)),
+            )
+        # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
+        if predicted:
+            predicted = resolve_references(doc, _arguments(models.arguments["max_joint"], df, predicted))
+        for system in DEPENDENCY_SYSTEMS:
+            labels = _dependencies(system, models, df, predicted)
+            labelled = [replace(t, dependency=d) for t, d in zip(predicted, labels)]
+            for merge in (True, False):
+                graph = build_graph(labelled, merge=merge)
+                counts = graph_counts[(system, merge)]
+                counts[0] += graph_exact_match(ex.graph, graph, ex.tasks, labelled)
+                counts[1] += ordering_error_rate(ex.tasks, labelled, ex.graph, graph)
+
+    n = max(len(usable), 1)
+    per_type = {t: task_counts.get(t, PRF()).to_dict() for t in TASK_TYPES if t in task_counts}
+    arguments = {}
+    for variant, c in arg_counts.items():
+        arguments[variant] = {
+            "exact_match": round(c["exact"] / c["tasks"], 4) if c["tasks"] else 0.0,
+            "token": _micro(c["token"]),
+            "span": _micro(c["span"]),
+            "tasks": c["tasks"],
+        }
+    dependencies = {}
+    for system, counts in dep_counts.items():
+        table = {label: counts.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
+        dependencies[system] = {"per_label": table, "weighted_f1": _weighted_f1(table)}
+    graph = {
+        system: {
+            ("merge" if merge else "no_merge"): {
+                "exact_match": round(graph_counts[(system, merge)][0] / n, 4),
+                "oer": round(graph_counts[(system, merge)][1] / n, 4),
+            }
+            for merge in (True, False)
+        }
+        for system in DEPENDENCY_SYSTEMS
+    }
+    return {
+        "examples": len(usable),
+        "tasks": {"per_type": per_type, "micro": _micro(task_counts)},
+        "arguments": arguments,
+        "dependencies": dependencies,
+        "graph": graph,
+    }
+
+
+def _prf_row(name: str, d: dict[str, float]) -> list[str]:
+    return [name, f"{d['precision']:.3f}", f"{d['recall']:.3f}", f"{d['f1']:.3f}", str(d.get("support", ""))]
+
+
+def tables(results: dict[str, Any], title: str = "") -> Iterable[Table]:
+    """The evaluation results as rich tables, one per stage."""
+    t = Table(title=f"Task identification {title}".strip())
+    for col in ("type", "P", "R", "F1", "gold"):
+        t.add_column(col)
+    for name, d in results["tasks"]["per_type"].items():
+        t.add_row(*_prf_row(name, d))
+    t.add_row(*_prf_row("micro", results["tasks"]["micro"]))
+    yield t
+    t = Table(title="Argument identification (gold tasks)")
+    for col in ("association", "exact match", "token P", "token R", "token F1", "span F1"):
+        t.add_column(col)
+    for variant, d in results["arguments"].items():
+        tok = d["token"]
+        t.add_row(
+            variant, f"{d['exact_match']:.3f}", f"{tok['precision']:.3f}", f"{tok['recall']:.3f}",
+            f"{tok['f1']:.3f}", f"{d['span']['f1']:.3f}",
+        )
+    yield t
+    t = Table(title="Dependency resolution (gold tasks): F1 per label")
+    t.add_column("system")
+    for label in DEPENDENCY_LABELS:
+        t.add_column(label)
+    t.add_column("weighted F1")
+    for system, d in results["dependencies"].items():
+        t.add_row(system, *(f"{d['per_label'][lab]['f1']:.3f}" for lab in DEPENDENCY_LABELS), f"{d['weighted_f1']:.3f}")
+    yield t
+    t = Table(title="Control flow graph (end to end)")
+    for col in ("dependencies", "exact (merge)", "OER (merge)", "exact (no merge)", "OER (no merge)"):
+        t.add_column(col)
+    for system, d in results["graph"].items():
+        m, nm = d["merge"], d["no_merge"]
+        t.add_row(system, f"{m['exact_match']:.3f}", f"{m['oer']:.3f}", f"{nm['exact_match']:.3f}", f"{nm['oer']:.3f}")
+    yield t
+
+
+def render(results: dict[str, Any], console: Console | None = None, title: str = "") -> None:
+    """Print the tables of :func:`evaluate`'s results."""
+    console = console or Console()
+    console.print(f"{results['examples']} examples")
+    for table in tables(results, title):
+        console.print(table)
+
