@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import pytest
 
 from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode, TaskPlan
@@ -35,3 +37,33 @@ def pen_plan() -> ExecutionPlan:
                    ("open", "bedroom_drawer"), ("search", "pen", "bedroom_drawer"))
     return ExecutionPlan("Bring me a pen if you can find it on the desk, otherwise search the drawer",
                          "apartment", [PlanNode(find, then=[PlanNode(bring)], else_=[PlanNode(search)])])
+
+
+@pytest.fixture(scope="session")
+def apartment_moved() -> WorldModel:
+    return load_world(resolve_world_path("apartment_moved"))
+
+
+@pytest.fixture
+def robot_in():
+    """Start an EmbeddedRobot (real WorldServer, real Zenoh on a free loopback port): ``robot_in(world, ...)``."""
+    from decomplex_bt.runner import EmbeddedRobot
+
+    with contextlib.ExitStack() as stack:
+        yield lambda world, **options: stack.enter_context(EmbeddedRobot(world, **options))
+
+
+@pytest.fixture
+def run_plan():
+    """Compile and execute a plan on a robot: ``result, sink = run_plan(robot, plan, world=..., **execute_options)``."""
+    from decomplex_bt.bt import SkillContext, SnapshotPublisher, compile_plan, execute
+    from decomplex_bt.recording.sink import MemorySink
+
+    def run(robot, plan, *, world=None, skill_timeout_s=30.0, **options):
+        sink = MemorySink()
+        context = SkillContext(robot.session, robot.keys, sink, skill_timeout_s=skill_timeout_s)
+        publisher = SnapshotPublisher(robot.keys, session=robot.session, sink=sink)
+        result = execute(compile_plan(plan, world=world), context, publisher=publisher, **options)
+        return result, sink
+
+    return run
