@@ -208,3 +208,112 @@
     - "searching check dn | location=the kitchen drawer"
     - "bringing Bring s | theme=them->the pills | beneficiary=to grandma"
   note: "in case you don't find them: restated negative condition"
+- id: ha-0151
+  text: "hey can you check if the garage door is open and close it if it is, then drive back to the hallway"
+  tasks:
+    - "check_state check c | theme=the garage door | state=open"
+    - "closing close dp | theme=it->the garage door"
+    - "check_state is c | theme=it->the garage door"
+    - "motion drive s | goal=to the hallway"
+- id: ha-0152
+  text: "Mom asked for her phone. I think it's in the kitchen, on the table. Give it to her please, and if it's not there check the counter."
+  tasks:
+    - "check_state 's c | theme=it | location=on the table"
+    - "bringing Give dp | theme=it | beneficiary=to her"
+    - "check_state 's c | theme=it | location=there->on the table"
+    - "searching check dn | location=the counter"
+- id: ha-0153
+  text: "Open the wardrobe, get my jacket and bring it to me in the hallway. Don't forget to close the wardrobe."
+  tasks:
+    - "opening Open s | theme=the wardrobe"
+    - "taking get s | theme=my jacket"
+    - "bringing bring s | theme=it->my jacket | beneficiary=to me | goal=in the hallway"
+    - "closing close s | theme=the wardrobe"
+- id: ha-0154
+  text: "Could you find out whether there's any coffee left? If there is, heat it up and bring it to Anna, otherwise bring her a juice."
+  tasks:
+    - "check_state find c | theme=any coffee"
+    - "check_state is c"
+    - "bringing bring dp | theme=it->any coffee | beneficiary=to Anna"
+    - "bringing bring dn | beneficiary=her | theme=a juice"
+  note: "heating is not a task type"
+- id: ha-0155
+  text: "Put the keys on the shoe rack if they are on the kitchen table, and then switch off the radio."
+  tasks:
+    - "placing Put dp | theme=the keys | goal=on the shoe rack"
+    - "check_state are c | theme=they->the keys | location=on the kitchen table"
+    - "switching switch s | state=off | theme=the radio"
+  note: "condition after the dependent, then a sequential task"
+- id: ha-0156
+  text: "As soon as you've brought me the glasses, go and switch the lamp off in the bedroom."
+  tasks:
+    - "bringing brought s | beneficiary=me | theme=the glasses"
+    - "motion go s"
+    - "switching switch s | theme=the lamp | state=off | location=in the bedroom"
+  note: "as soon as you've: past participle lexical unit"
+- id: ha-0157
+  text: "Check the living room for Tom's book and the bedroom too. If you find it, put it on his desk. If you can't find it anywhere, never mind."
+  tasks:
+    - "searching Check c | location=the living room | theme=Tom's book"
+    - "searching find c | theme=it->Tom's book"
+    - "placing put dp | theme=it->Tom's book | goal=on his desk"
+    - "searching find c | theme=it->Tom's book"
+- id: ha-0158
+  text: "The bathroom light is on again. Switch it off and shut the bathroom door."
+  tasks:
+    - "switching Switch s | theme=it | state=off"
+    - "closing shut s | theme=the bathroom door"
+  note: "plain statement of fact: no test"
+- id: ha-0159
+  text: "the water bottle should be in the fridge, if it is, bring it to Priya in the garden; if it's not there grab the one on the counter and bring her that."
+  tasks:
+    - "check_state be c | theme=the water bottle | location=in the fridge"
+    - "check_state is c | theme=it->the water bottle"
+    - "bringing bring dp | theme=it->the water bottle | beneficiary=to Priya | goal=in the garden"
+    - "check_state 's c | theme=it->the water bottle | location=there->in the fridge"
+    - "taking grab dn | theme=the one on the counter"
+    - "bringing bring dn | beneficiary=her | theme=that->the one on the counter"
+  note: "hedge, both branches, two dependents in the else branch"
+- id: ha-0160
+  text: "Go to the kitchen, get an apple from the counter, wash it, and give it to the kids in the living room."
+  tasks:
+    - "motion Go s | goal=to the kitchen"
+    - "taking get s | theme=an apple | source=from the counter"
+    - "bringing give s | theme=it->an apple | beneficiary=to the kids | goal=in the living room"
+  note: "washing is not a task type"
+- id: ha-0161
+  text: "If there's a towel on the bathroom shelf take it to the bedroom, if there is not one, look in the wardrobe."
+  tasks:
+    - "check_state 's c | theme=a towel | location=on the bathroom shelf"
+    - "bringing take dp | theme=it->a towel | goal=to the bedroom"
+    - "check_state is c | theme=one->a towel"
+    - "searching look dn | location=in the wardrobe"
+  note: "restated existential test merges"
+- id: ha-0162
+  text: "When grandma wakes up, bring her the medicine and a glass of water."
+  tasks:
+    - "bringing bring s | beneficiary=her | theme=the medicine and a glass of water"
+  note: "waking is not a robot test"
+- id: ha-0163
+  text: "Is the front door closed? If it's not, close it, and either way switch off the hallway light and come to the bedroom."
+  tasks:
+    - "check_state Is c | theme=the front door | state=closed"
+    - "check_state 's c | theme=it->the front door"
+    - "closing close dn | theme=it->the front door"
+    - "switching switch s | state=off | theme=the hallway light"
+    - "motion come s | goal=to the bedroom"
+- id: ha-0164
+  text: "I think the phone's on the sofa. Pick it up and set it on the coffee table please."
+  tasks:
+    - "check_state 's c | theme=the phone | location=on the sofa"
+    - "taking Pick dp | theme=it->the phone"
+    - "placing set dp | theme=it->the phone | goal=on the coffee table"
+  note: "contracted copula in a hedge"
+- id: ha-0165
+  text: "Go into the lounge and look around for the remote. Once you have found it, switch off the tv with it and then put the remote on the bookshelf."
+  tasks:
+    - "motion Go s | goal=into the lounge"
+    - "searching look c | theme=the remote"
+    - "searching found c | theme=it->the remote"
+    - "switching switch dp | state=off | theme=the tv"
+    - "placing put dp | theme=the remote | goal=on the bookshelf"
