@@ -147,10 +147,10 @@
     - "switching switch dn | state=on | theme=the kettle"
   note: "'some' stands for some of the coffee"
 - id: hb-0201
-  text: "Priya left her notebook on my desk. Could you take it to her? She is in the lounge."
+  text: "Priya left her notebook on my desk. Could you take it to her in the lounge?"
   tasks:
     - "bringing take s | theme=it | beneficiary=to her | location=in the lounge"
-  note: "the first sentence is context only; the location is in a later sentence"
+  note: "the first sentence is context only, so 'it' has no antecedent argument"
 - id: hb-0202
   text: "Grab the towel from the bathroom shelf and give it to Anna, unless there is already a towel in the shower."
   tasks:

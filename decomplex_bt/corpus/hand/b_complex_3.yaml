@@ -141,7 +141,7 @@
 - id: hb-0232
   text: "When Anna gets home, switch on the hallway light and open the front door for her."
   tasks:
-    - "check_state gets c | theme=Anna | goal=home"
+    - "check_state gets c | theme=Anna | location=home"
     - "switching switch dp | state=on | theme=the hallway light"
     - "opening open dp | theme=the front door | beneficiary=for her->Anna"
   note: "'when' clause as a condition"
