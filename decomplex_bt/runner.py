@@ -355,6 +355,10 @@ def free_port() -> int:
         return int(probe.getsockname()[1])
 
 
+#: WorldServer keyword → the ``decomplex-bt world`` flag that sets it in a child process
+_WORLD_FLAGS = {"pace": "--pace", "speed": "--speed", "state_rate_hz": "--state-rate"}
+
+
 class EmbeddedRobot:
     """The robot of a stand-alone run: an executor session and the simulated world, on loopback.
 
@@ -409,6 +413,11 @@ class EmbeddedRobot:
             raise WorldError("a world child process needs a world loaded from a file")
         command = [sys.executable, "-m", "decomplex_bt", "world", "--world", str(self.world.source),
                    "--robot", self.keys.robot, "--connect", self.endpoint]
+        for option, value in self.server_options.items():
+            if option not in _WORLD_FLAGS:
+                raise WorldError(f"the world process has no option {option!r} (known: {', '.join(_WORLD_FLAGS)})")
+            if value is not None:
+                command += [_WORLD_FLAGS[option], str(value)]
         self._stderr = tempfile.TemporaryFile()
         try:
             return subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,

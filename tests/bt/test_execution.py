@@ -11,8 +11,6 @@ import math
 import threading
 import time
 
-import pytest
-
 from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.planning.plan import ExecutionPlan, PlanNode
 from decomplex_bt.recording.sink import MemorySink
@@ -151,9 +149,8 @@ def test_overall_deadline_stops_the_tree(task, apartment, robot_in):
     assert result.status == "failure" and result.timed_out and "0.4 s" in result.message
 
 
-@pytest.mark.slow
 def test_world_killed_mid_run_fails_within_the_bound_naming_the_skill(task, apartment, robot_in):
-    robot = robot_in(apartment, world_process=True)
+    robot = robot_in(apartment, world_process=True, server_options={"pace": 2.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"), ("navigate", "kitchen"))
     context = SkillContext(robot.session, robot.keys, skill_timeout_s=3.0)
     tree = compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)]))
@@ -169,4 +166,4 @@ def test_world_killed_mid_run_fails_within_the_bound_naming_the_skill(task, apar
     assert time.monotonic() - t0 < 5.0
     result = box["result"]
     assert result.status == "failure"
-    assert "no reply from the world to navigate(" in result.message
+    assert "no reply from the world to navigate(bathroom)" in result.message, result.message
