@@ -1,0 +1,129 @@
+"""Goal templates: what each grounded task type asks of the world, as PDDL goal facts.
+
+motion → the robot is at the goal (a person's place for a person);
+bringing → the beneficiary has the object, or it is on/in the goal place
+(brought to a room: the robot stands there holding it); taking → the robot
+holds it; placing → it is on/in the goal; searching → the robot has searched
+the place (the outcome comes at run time); switching → powered/unpowered;
+opening/closing → open/closed. check_state has no goal: it is one ``check``.
+"""
+
+from __future__ import annotations
+
+from decomplex_bt.errors import PlanningError
+from decomplex_bt.planning import state as st
+from decomplex_bt.planning.grounding import GroundedTask
+from decomplex_bt.planning.plan import Action
+from decomplex_bt.planning.wording import human
+from decomplex_bt.world.model import WorldModel
+
+Fact = tuple[str, ...]
+
+
+def place_of_target(world: WorldModel, name: str) -> str:
+    """Where the robot goes for a target: a person's place, else the place itself."""
+    return world.people[name].at if name in world.people else name
+
+
+def search_place(gt: GroundedTask, world: WorldModel, state: st.State) -> str:
+    """Where a searching task looks: the place it names, else where the object is believed to be.
+
+    A named place is searched even when the world model says the object is
+    elsewhere: the robot does not know that the model is right.
+    """
+    if "location" in gt.roles:
+        return place_of_target(world, gt.roles["location"])
+    theme = gt.roles["theme"]
+    believed = st.place_of(state, theme)
+    if believed:
+        return believed
+    ruled_out = state["objects"].get(theme, {}).get("not_at", [])
+    expected = world.location_of(theme)
+    if expected not in ruled_out:
+        return expected
+    raise PlanningError(
+        f"I do not know where else to look for the {human(theme)} (not at: {', '.join(map(human, ruled_out))}); "
+        "say where to search"
+    )
+
+
+def _on_or_in(world: WorldModel, obj: str, place: str) -> list[Fact]:
+    """The object on/in a place; a room means its first surface (the robot does not drop things on the floor)."""
+    if world.places[place].is_room:
+        surfaces = [p.name for p in world.places.values() if p.room == place and p.surface]
+        if not surfaces:
+            raise PlanningError(f"the {human(place)} has no surface to put the {human(obj)} on")
+        place = surfaces[0]
+    return [("obj-at", obj, place)]
+
+
+def goal_facts(gt: GroundedTask, world: WorldModel, state: st.State) -> list[Fact]:
+    """The PDDL goal of a grounded task (empty for check_state, which is not planned)."""
+    r, t = gt.roles, gt.type
+    if t == "motion":
+        return [("robot-at", place_of_target(world, r["goal"]))]
+    if t == "bringing":
+        to = r.get("beneficiary") or r["goal"]
+        if to in world.people:
+            return [("has", to, r["theme"])]
+        if world.places[to].is_room:
+            return [("robot-at", to), ("holding", r["theme"])]
+        return [("obj-at", r["theme"], to)]
+    if t == "taking":
+        return [("holding", r["theme"])]
+    if t == "placing":
+        if r["goal"] in world.people:
+            return [("has", r["goal"], r["theme"])]
+        return _on_or_in(world, r["theme"], r["goal"])
+    if t == "searching":
+        return [("searched", r["theme"], search_place(gt, world, state))]
+    if t == "switching":
+        return [("powered" if r["state"] == "on" else "unpowered", r["theme"])]
+    if t == "opening":
+        return [("is-open", r["theme"])]
+    if t == "closing":
+        return [("closed", r["theme"])]
+    return []
+
+
+def check_action(gt: GroundedTask, world: WorldModel) -> Action:
+    """The single ``check`` of a check_state task: [object, relation, value]."""
+    r = gt.roles
+    theme = r["theme"]
+    if "location" in r:
+        place = r["location"]
+        if place in world.people:
+            return Action("check", (theme, "holder", place))
+        return Action("check", (theme, "on" if world.places[place].surface else "in", place))
+    word = r.get("state", "")
+    if word in ("on", "off"):
+        return Action("check", (theme, "powered", word))
+    if word in ("open", "closed"):
+        return Action("check", (theme, "open", word))
+    return Action("check", (theme, "state", word))
+
+
+def outcome_states(gt: GroundedTask, world: WorldModel, state: st.State, condition: Action) -> tuple[st.State, st.State]:
+    """The states a conditional task leaves when its outcome is positive and when it is negative.
+
+    Found / true: the object is where it was looked for (a later "bring it"
+    picks it up there). Not found / false: it is not there, so the belief that
+    it is there is dropped and the other branch plans from that.
+    """
+    positive, negative = st.copy_state(state), st.copy_state(state)
+    if condition.name == "search" or condition.args[1] in ("on", "in"):
+        obj, place = condition.args[0], condition.args[-1]
+        if st.location(state, obj) != ("holder", "robot"):
+            st.put(positive, world, obj, place)
+            st.rule_out(negative, obj, place)
+    elif condition.args[1] == "holder":
+        st.give(positive, condition.args[0], condition.args[2])
+    elif condition.args[1] == "powered":
+        on = condition.args[2] == "on"
+        positive["objects"].setdefault(condition.args[0], {})["powered"] = on
+        negative["objects"].setdefault(condition.args[0], {})["powered"] = not on
+    elif condition.args[1] == "open" and condition.args[0] in world.places:
+        is_open = condition.args[2] == "open"
+        positive["places"].setdefault(condition.args[0], {})["open"] = is_open
+        negative["places"].setdefault(condition.args[0], {})["open"] = not is_open
+    return positive, negative

@@ -1,0 +1,387 @@
+"""Grounding: tie each task's arguments to world entities, asking when the instruction does not say.
+
+An argument's ``value`` (its text after co-reference) is stripped of
+determiners, possessives and prepositions ("to the kitchen" → "kitchen") and
+matched by name, type or synonym; modifiers pick among matches ("the red
+mug"), a place named in the phrase or in the task ("the mug on the desk",
+"take the mug from the desk") narrows which object is meant, and the object
+narrows which place is meant ("look for the pen on the table": the table in
+the pen's room). "me"/"I" is the person ``user``. What stays unknown,
+ambiguous or missing becomes a :class:`~decomplex_bt.planning.questions.Question`
+for the Answerer; no answer raises :class:`GroundingError`.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from decomplex_bt.errors import GroundingError
+from decomplex_bt.interpretation import Task
+from decomplex_bt.planning import state as st
+from decomplex_bt.planning.questions import Answerer, Question
+from decomplex_bt.planning.wording import described, human
+from decomplex_bt.world.model import WorldModel, word_forms
+
+DETERMINERS = frozenset(
+    "the a an some any this that these those my your his her our their its another other".split()
+)
+INDEFINITE = frozenset("a an some any another".split())
+PREPOSITIONS = frozenset(
+    "to on onto in into inside from at off out of near by under over towards toward for with up down top back".split()
+)
+#: prepositions that introduce a place inside a noun phrase: "the mug on the desk"
+PLACE_PREPOSITIONS = frozenset("on onto in into inside from at near by under".split())
+SELF_WORDS = frozenset("me i myself us we".split())
+HERE_WORDS = frozenset({"here"})
+PRONOUNS = frozenset("it them they one ones that this those these there something".split())
+
+ON_WORDS = frozenset("on up start started running".split())
+OFF_WORDS = frozenset("off down out stop stopped".split())
+#: switching verbs that say the state by themselves ("start the kettle")
+VERB_STATES = {"start": "on", "activate": "on", "boot": "on", "stop": "off", "deactivate": "off", "kill": "off"}
+
+#: task types that need a theme, and the verb that asks for it
+THEME_VERBS = {
+    "bringing": "bring",
+    "taking": "take",
+    "placing": "put",
+    "searching": "look for",
+    "check_state": "check",
+    "switching": "switch",
+    "opening": "open",
+    "closing": "close",
+}
+
+#: roles whose value is an entity (``state`` stays a word)
+ENTITY_ROLES = ("theme", "goal", "source", "beneficiary", "location")
+PLACE_ROLES = ("source", "location")
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """An argument's words: ``head`` names the thing, ``place`` a place named inside the phrase."""
+
+    text: str
+    head: tuple[str, ...]
+    whole: tuple[str, ...]  # head with possessives kept ("maria's office")
+    place: tuple[str, ...] = ()
+    indefinite: bool = False
+
+    @property
+    def noun(self) -> str:
+        return self.head[-1] if self.head else self.text
+
+
+def parse_phrase(text: str) -> Phrase:
+    """Split "the red mug on the desk" into head ("red", "mug") and place ("desk")."""
+    words = re.findall(r"[a-z0-9']+", text.lower())
+    indefinite = False
+    i = 0
+    while i < len(words) and (words[i] in DETERMINERS or words[i] in PREPOSITIONS or words[i].endswith("'s")):
+        indefinite = indefinite or words[i] in INDEFINITE
+        i += 1
+    whole_start = i
+    while whole_start > 0 and words[whole_start - 1].endswith("'s"):
+        whole_start -= 1
+    rest, place = words[i:], []
+    for j, w in enumerate(rest):
+        if j > 0 and w in PLACE_PREPOSITIONS:
+            rest, place = rest[:j], _strip_leading(rest[j + 1 :])
+            break
+    whole = tuple(w for w in words[whole_start : i + len(rest)] if w not in DETERMINERS)
+    return Phrase(text=text, head=tuple(rest), whole=whole, place=tuple(place), indefinite=indefinite)
+
+
+def _strip_leading(words: list[str]) -> list[str]:
+    k = 0
+    while k < len(words) and (words[k] in DETERMINERS or words[k] in PREPOSITIONS or words[k].endswith("'s")):
+        k += 1
+    return words[k:]
+
+
+@dataclass
+class GroundedTask:
+    """A task with its arguments tied to world entities (``roles``) and the words they came from."""
+
+    task: Task
+    roles: dict[str, str] = field(default_factory=dict)
+    texts: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def id(self) -> str:
+        return self.task.id
+
+    @property
+    def type(self) -> str:
+        return self.task.type
+
+
+def _describes(world: WorldModel, name: str, modifier: str) -> bool:
+    """Whether a modifier word ("red") fits an entity's name, type, synonyms or states."""
+    words: list[str] = [name]
+    if name in world.objects:
+        o = world.objects[name]
+        words += [o.type, *o.synonyms, *o.states]
+    elif name in world.places:
+        p = world.places[name]
+        words += [p.type, *p.synonyms]
+        if p.room:
+            words.append(p.room)
+    tokens = {t for w in words for t in re.split(r"[\s_\-]+", w.lower())}
+    return bool(word_forms(modifier) & tokens)
+
+
+def match_words(world: WorldModel, words: tuple[str, ...]) -> list[str]:
+    """Entities a run of words names: the whole run, else its longest matching tail filtered by the rest."""
+    if not words:
+        return []
+    found = world.entities_matching(" ".join(words))
+    if found:
+        return found
+    for k in range(1, len(words)):
+        found = world.entities_matching(" ".join(words[k:]))
+        if found:
+            fitting = [c for c in found if all(_describes(world, c, m) for m in words[:k])]
+            return fitting or found
+    return []
+
+
+def allowed_kinds(task_type: str, role: str) -> frozenset[str]:
+    """The kinds of entity (room, furniture, object, person) a role of a task type can be."""
+    if role == "beneficiary":
+        return frozenset({"person"})
+    if role == "goal":
+        return frozenset({"room", "furniture", "person"})
+    if role in PLACE_ROLES:
+        return frozenset({"room", "furniture"})
+    if task_type == "motion":
+        return frozenset({"room", "furniture", "person"})
+    if task_type in ("opening", "closing"):
+        return frozenset({"furniture"})
+    if task_type == "check_state":
+        return frozenset({"object", "furniture"})
+    return frozenset({"object"})
+
+
+class Grounder:
+    """Grounds the tasks of one instruction against one world, remembering what it resolved.
+
+    The same words ground to the same entity throughout the instruction ("the
+    mug" in "bring me the mug if you find it on the kitchen table"), so the
+    place named in the condition disambiguates the dependent task too.
+    """
+
+    def __init__(self, world: WorldModel, answerer: Answerer) -> None:
+        self.world = world
+        self.answerer = answerer
+        self.memory: dict[tuple[str, str], str] = {}
+
+    # ------------------------------------------------------------------ public
+
+    def ground(self, task: Task, state: st.State, implied_theme: str | None = None) -> GroundedTask:
+        """Resolve every argument of ``task`` in ``state``; ask for what is missing or ambiguous.
+
+        ``implied_theme`` is the theme of the conditional a branch task hangs
+        under: "if you cannot, search the drawer" searches for the same thing.
+        """
+        gt = GroundedTask(task)
+        candidates: dict[str, list[str]] = {}
+        phrases: dict[str, Phrase] = {}
+        for arg in task.arguments:
+            if arg.role in ENTITY_ROLES and arg.role not in phrases:
+                gt.texts[arg.role] = arg.value
+                phrases[arg.role] = parse_phrase(arg.value)
+                candidates[arg.role] = self._candidates(task, arg.role, phrases[arg.role], state)
+            elif arg.role == "state" and "state" not in gt.roles:
+                gt.texts["state"] = arg.value
+                gt.roles["state"] = self._state_word(task, arg.value)
+        if "theme" not in candidates and implied_theme and task.type in THEME_VERBS:
+            gt.texts["theme"] = human(implied_theme)
+            phrases["theme"] = parse_phrase(human(implied_theme))
+            candidates["theme"] = [implied_theme]
+        self._narrow(gt, candidates, phrases, state)
+        for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
+            gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
+        self._fill_missing(gt, state)
+        return gt
+
+    # ------------------------------------------------------------------ candidates
+
+    def _candidates(self, task: Task, role: str, phrase: Phrase, state: st.State) -> list[str]:
+        remembered = self.memory.get((role_class(role, task.type), " ".join(phrase.whole)))
+        if remembered:
+            return [remembered]
+        words = set(phrase.head)
+        if words and words <= SELF_WORDS:
+            return ["user"]
+        if words and words <= HERE_WORDS:
+            return ["user"] if role in ("goal", "theme") else []
+        if not phrase.head or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS):
+            held = state["robot"].get("holding")
+            return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
+        found = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        kinds = allowed_kinds(task.type, role)
+        found = [c for c in found if self.world.kind_of(c) in kinds]
+        if task.type == "switching" and role == "theme":
+            found = [c for c in found if self.world.objects[c].switchable]
+        if task.type in ("opening", "closing") and role == "theme":
+            found = [c for c in found if self.world.places[c].openable]
+        return found
+
+    def _narrow(self, gt: GroundedTask, cands: dict[str, list[str]], phrases: dict[str, Phrase], state: st.State) -> None:
+        """Let the theme and the places of a task tell each other apart (same place, else same room)."""
+        theme = cands.get("theme")
+        if theme is None or not all(c in self.world.objects for c in theme):
+            return
+        places: list[list[str]] = [cands[r] for r in PLACE_ROLES if r in cands]
+        inner = phrases["theme"].place
+        if inner:
+            inner_places = [p for p in match_words(self.world, inner) if p in self.world.places]
+            if inner_places:
+                places.append(inner_places)
+        for place_list in places:
+            for level in (self._same_place, self._same_room):
+                pairs = [(o, p) for o in theme for p in place_list if level(state, o, p)]
+                if pairs:
+                    if len(theme) > 1:
+                        theme[:] = list(dict.fromkeys(o for o, _ in pairs))
+                    if len(place_list) > 1:
+                        place_list[:] = list(dict.fromkeys(p for _, p in pairs))
+                    break
+
+    def _same_place(self, state: st.State, obj: str, place: str) -> bool:
+        return st.place_of(state, obj) == place
+
+    def _same_room(self, state: st.State, obj: str, place: str) -> bool:
+        # where it is believed to be, else where the world file puts it (it was not found, but
+        # it most likely is still in that room)
+        where = st.place_of(state, obj) or (None if st.location(state, obj) else self.world.location_of(obj))
+        return where is not None and self.world.room_of(where) == self.world.room_of(place)
+
+    # ------------------------------------------------------------------ choosing and asking
+
+    def _choose(self, gt: GroundedTask, role: str, phrase: Phrase, cands: list[str], state: st.State) -> str:
+        key = (role_class(role, gt.type), " ".join(phrase.whole))
+        if len(cands) == 1:
+            choice = cands[0]
+        elif len(cands) > 1 and phrase.indefinite:
+            choice = cands[0]  # "a mug": any of them will do
+        elif cands:
+            options = [described(self.world, c, state) for c in cands]
+            text = f"Which {phrase.noun} do you mean: {_either(options)}?"
+            choice = self._ask_which(gt, role, text, cands, options)
+        else:
+            choice = self._ask_what(gt, role, self._unknown_text(gt, role, phrase), state)
+        self.memory[key] = choice
+        return choice
+
+    def _unknown_text(self, gt: GroundedTask, role: str, phrase: Phrase) -> str:
+        words = " ".join(phrase.head)
+        if not words or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS):
+            return f'What do you mean by "{phrase.text}" in "{gt.task.lexical_unit.text} {phrase.text}"?'
+        matches = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        if matches:
+            return (
+                f'I cannot use "{phrase.text}" as the {role} of "{gt.task.lexical_unit.text}" '
+                f"(it is {_either([described(self.world, m) for m in matches])}). What do you mean?"
+            )
+        return f'I do not know "{phrase.text}" here. What do you mean?'
+
+    def _ask(self, question: Question) -> str:
+        answer = self.answerer.answer(question)
+        if answer is None or not answer.strip():
+            raise GroundingError(
+                f"{question.text} — no answer (task {question.task_id}, {question.role}); "
+                "say it more precisely or answer the question (--ask)"
+            )
+        return answer.strip()
+
+    def _ask_which(self, gt: GroundedTask, role: str, text: str, cands: list[str], options: list[str]) -> str:
+        answer = self._ask(Question(gt.id, role, "which", text, list(cands)))
+        lowered = answer.lower()
+        for c, option in zip(cands, options):
+            if lowered in (c, human(c), option.lower()):
+                return c
+        if lowered.isdigit() and 1 <= int(lowered) <= len(cands):
+            return cands[int(lowered) - 1]
+        picked = [c for c in match_words(self.world, parse_phrase(answer).whole) if c in cands]
+        if len(picked) == 1:
+            return picked[0]
+        raise GroundingError(f'"{answer}" is none of {_either(options)} (task {gt.id}, {role}: {text})')
+
+    def _ask_what(self, gt: GroundedTask, role: str, text: str, state: st.State) -> str:
+        answer = self._ask(Question(gt.id, role, "what", text, []))
+        cands = self._candidates(gt.task, role, parse_phrase(answer), state)
+        if len(cands) == 1:
+            return cands[0]
+        if len(cands) > 1:
+            options = [described(self.world, c, state) for c in cands]
+            return self._ask_which(gt, role, f'Which one do you mean by "{answer}": {_either(options)}?', cands, options)
+        raise GroundingError(f'"{answer}" is still nothing I know (task {gt.id}, {role}: {text})')
+
+    # ------------------------------------------------------------------ defaults and missing arguments
+
+    def _fill_missing(self, gt: GroundedTask, state: st.State) -> None:
+        roles, t = gt.roles, gt.type
+        held = state["robot"].get("holding")
+        if t == "motion" and "goal" not in roles:
+            for alt in ("theme", "beneficiary", "location"):
+                if alt in roles:
+                    roles["goal"] = roles.pop(alt)
+                    break
+            else:
+                if gt.task.lexical_unit.text.lower() == "come":
+                    roles["goal"] = "user"
+                else:
+                    roles["goal"] = self._ask_what(gt, "goal", "Where should I go?", state)
+        if t in THEME_VERBS and "theme" not in roles:
+            if held and t in ("placing", "bringing"):
+                roles["theme"] = held
+            else:
+                roles["theme"] = self._ask_what(gt, "theme", f"What should I {THEME_VERBS[t]}?", state)
+        if t == "bringing" and "beneficiary" not in roles and "goal" not in roles:
+            roles["beneficiary"] = "user"  # bringing with no one named means "to me"
+        if t == "placing" and "goal" not in roles:
+            roles["goal"] = self._ask_what(gt, "goal", f"Where should I put the {human(roles['theme'])}?", state)
+        if t == "switching" and roles.get("state") not in ("on", "off"):
+            verb_state = VERB_STATES.get(gt.task.lexical_unit.text.lower())
+            if verb_state:
+                roles["state"] = verb_state
+            else:
+                text = f"Should I switch the {human(roles['theme'])} on or off?"
+                answer = self._ask(Question(gt.id, "state", "which", text, ["on", "off"]))
+                roles["state"] = self._state_word(gt.task, answer)
+                if roles["state"] not in ("on", "off"):
+                    raise GroundingError(f'"{answer}" is neither on nor off (task {gt.id}: {text})')
+        if t == "check_state" and "state" not in roles and "location" not in roles:
+            text = f"What should I check about the {human(roles['theme'])}?"
+            answer = self._ask(Question(gt.id, "state", "what", text, []))
+            roles["state"] = self._state_word(gt.task, answer)
+
+    def _state_word(self, task: Task, text: str) -> str:
+        words = [w for w in re.findall(r"[a-z]+", text.lower()) if w not in DETERMINERS and w not in ("is", "be", "not")]
+        word = words[-1] if words else text.strip().lower()
+        if task.type in ("switching", "check_state"):
+            if word in ON_WORDS:
+                return "on"
+            if word in OFF_WORDS:
+                return "off"
+        if word == "shut":
+            return "closed"
+        return word
+
+
+def role_class(role: str, task_type: str) -> str:
+    """What kind of entity a role names, so the same words are remembered per kind."""
+    if role == "beneficiary":
+        return "person"
+    if role in ("goal", *PLACE_ROLES) or (role == "theme" and task_type in ("motion", "opening", "closing")):
+        return "place"
+    return "thing"
+
+
+def _either(options: list[str]) -> str:
+    if len(options) <= 1:
+        return "".join(options)
+    return ", ".join(options[:-1]) + " or " + options[-1]

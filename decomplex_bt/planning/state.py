@@ -1,0 +1,101 @@
+"""The symbolic state planning reasons over, and what each skill does to it.
+
+The state is CONTRACT.md §4 ``final_state`` form: ``robot`` (``at``,
+``holding``), ``objects`` (``on`` / ``in`` / ``holder``, ``powered``) and
+``places`` (``open``). One key is added for planning only: an object whose
+place is unknown (it was not found where it was believed to be) has no
+``on``/``in``/``holder`` and lists the places ruled out under ``not_at``.
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Any
+
+from decomplex_bt.planning.plan import Action
+from decomplex_bt.world.model import WorldModel
+
+State = dict[str, Any]
+
+_WHERE = ("on", "in", "holder")
+
+
+def copy_state(state: State) -> State:
+    """A deep copy (branches of a conditional evolve independently)."""
+    return copy.deepcopy(state)
+
+
+def location(state: State, obj: str) -> tuple[str, str] | None:
+    """``("on"|"in"|"holder", where)`` for an object in the state, None if unknown."""
+    entry = state["objects"].get(obj, {})
+    for key in _WHERE:
+        if entry.get(key):
+            return key, entry[key]
+    return None
+
+
+def place_of(state: State, obj: str) -> str | None:
+    """The place an object is on or in (None when held or unknown)."""
+    where = location(state, obj)
+    return where[1] if where and where[0] != "holder" else None
+
+
+def is_open(state: State, world: WorldModel, place: str) -> bool:
+    """Whether an openable place is open in the state (non-openable places count as open)."""
+    p = world.places[place]
+    if not p.openable:
+        return True
+    return bool(state["places"].get(place, {}).get("open", p.open))
+
+
+def put(state: State, world: WorldModel, obj: str, place: str) -> None:
+    """Set an object's place: ``on`` a surface, ``in`` a container or a room."""
+    entry = state["objects"].setdefault(obj, {})
+    for key in _WHERE:
+        entry.pop(key, None)
+    entry.pop("not_at", None)
+    p = world.places[place]
+    entry["on" if p.surface else "in"] = place
+
+
+def give(state: State, obj: str, holder: str) -> None:
+    """An object is now held by ``holder`` (``robot`` or a person)."""
+    entry = state["objects"].setdefault(obj, {})
+    for key in _WHERE:
+        entry.pop(key, None)
+    entry.pop("not_at", None)
+    entry["holder"] = holder
+
+
+def rule_out(state: State, obj: str, place: str) -> None:
+    """The object is believed not to be at ``place``: if that was its place, it is now unknown."""
+    entry = state["objects"].setdefault(obj, {})
+    if entry.get("on") == place or entry.get("in") == place:
+        entry.pop("on", None)
+        entry.pop("in", None)
+    not_at = entry.setdefault("not_at", [])
+    if place not in not_at:
+        not_at.append(place)
+
+
+def apply_action(state: State, world: WorldModel, action: Action) -> State:
+    """The state after a skill succeeds (search and check change nothing here: their outcome does)."""
+    new = copy_state(state)
+    name, args = action.name, action.args
+    robot = new["robot"]
+    if name == "navigate":
+        robot["at"] = args[0]
+    elif name == "pick":
+        give(new, args[0], "robot")
+        robot["holding"] = args[0]
+    elif name in ("place_on", "place_in"):
+        put(new, world, args[0], args[1])
+        robot["holding"] = None
+    elif name == "hand_over":
+        give(new, args[0], args[1])
+        robot["holding"] = None
+    elif name in ("open", "close"):
+        new["places"].setdefault(args[0], {})["open"] = name == "open"
+    elif name in ("switch_on", "switch_off"):
+        new["objects"].setdefault(args[0], {})["powered"] = name == "switch_on"
+    return new
