@@ -317,3 +317,76 @@
     - "searching found c | theme=it->the remote"
     - "switching switch dp | state=off | theme=the tv"
     - "placing put dp | theme=the remote | goal=on the bookshelf"
+- id: ha-0166
+  text: "Luis is coming over later. Open the front door for him when he knocks, take his coat and put it in the wardrobe."
+  tasks:
+    - "opening Open s | theme=the front door | beneficiary=for him"
+    - "taking take s | theme=his coat"
+    - "placing put s | theme=it->his coat | goal=in the wardrobe"
+- id: ha-0167
+  text: "If you see the juice in the fridge, bring it to me. And if you see the milk, bring that too."
+  tasks:
+    - "searching see c | theme=the juice | location=in the fridge"
+    - "bringing bring dp | theme=it->the juice | beneficiary=to me"
+    - "searching see c | theme=the milk"
+    - "bringing bring dp | theme=that->the milk"
+  note: "two independent searches, the themes differ so they do not merge"
+- id: ha-0168
+  text: "Switch on the kettle, and while it heats up, get the mug from the cupboard and put it next to the kettle."
+  tasks:
+    - "switching Switch s | state=on | theme=the kettle"
+    - "taking get s | theme=the mug | source=from the cupboard"
+    - "placing put s | theme=it->the mug | goal=next to the kettle"
+- id: ha-0169
+  text: "Could you see whether the light in the bathroom is off and if it is not, switch it off, thanks"
+  tasks:
+    - "check_state see c | theme=the light in the bathroom | state=off"
+    - "check_state is@2 c | theme=it->the light in the bathroom"
+    - "switching switch dn | theme=it->the light in the bathroom | state=off"
+  note: "restated negative test merges into the see test"
+- id: ha-0170
+  text: "Take the empty water bottle from the desk, throw it in the recycling, then get a full one from the fridge and leave it on the desk for me."
+  tasks:
+    - "taking Take s | theme=the empty water bottle | source=from the desk"
+    - "taking get s | theme=a full one | source=from the fridge"
+    - "placing leave s | theme=it->a full one | goal=on the desk | beneficiary=for me"
+  note: "throwing is not a task type"
+- id: ha-0171
+  text: "Go to the kitchen. If the radio is on, turn it down, no, turn it off actually. Then open the window."
+  tasks:
+    - "motion Go s | goal=to the kitchen"
+    - "check_state is c | theme=the radio | state=on"
+    - "switching turn@2 dp | theme=it->the radio | state=off"
+    - "opening open s | theme=the window"
+  note: "self-correction: only the corrected request is a task"
+- id: ha-0172
+  text: "bring Tom his notebook from the desk, and if his pen is there as well, bring that too."
+  tasks:
+    - "bringing bring s | beneficiary=Tom | theme=his notebook | source=from the desk"
+    - "check_state is c | theme=his pen | location=there->from the desk"
+    - "bringing bring dp | theme=that->his pen"
+- id: ha-0173
+  text: "Look for the fan remote in the bedroom and if you find it switch the fan off. If you can't find it, switch the fan off at the plug."
+  tasks:
+    - "searching Look c | theme=the fan remote | location=in the bedroom"
+    - "searching find c | theme=it->the fan remote"
+    - "switching switch dp | theme=the fan | state=off"
+    - "searching find c | theme=it->the fan remote"
+    - "switching switch dn | theme=the fan | state=off"
+  note: "same action in both branches"
+- id: ha-0174
+  text: "Please get the towel from the bathroom then get the glasses from the nightstand, and bring them both to grandma"
+  tasks:
+    - "taking get s | theme=the towel | source=from the bathroom"
+    - "taking get s | theme=the glasses | source=from the nightstand"
+    - "bringing bring s | theme=them | beneficiary=to grandma"
+  note: "them refers to both objects"
+- id: ha-0175
+  text: "Can you open the cupboard and see if there is a clean mug? If there is one, fill it with coffee and bring it to me; if not, take the red mug from the desk."
+  tasks:
+    - "opening open s | theme=the cupboard"
+    - "check_state see c | theme=a clean mug"
+    - "check_state is@2 c | theme=one->a clean mug"
+    - "bringing bring dp | theme=it->a clean mug | beneficiary=to me"
+    - "taking take dn | theme=the red mug | source=from the desk"
+  note: "if there is one merges; filling is not a task type"
