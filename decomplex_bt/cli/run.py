@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import ctypes
 import json
+import os
 import sys
 import threading
 from typing import Any
@@ -57,7 +59,8 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"--{name.replace('_', '-')} must be a positive number of seconds")
     world = load_world(resolve_world_path(args.world))
     with interrupt_on_sigterm(), contextlib.ExitStack() as stack:
-        session = stack.enter_context(_robot(args, world))
+        with _native_stdout_to_stderr():
+            session = stack.enter_context(_robot(args, world))
         sink, recording = _recording(args, world.name, stack)
         view = None if args.json else stack.enter_context(_LiveTree())
         report = _run_interruptibly(
@@ -83,6 +86,20 @@ def _robot(args: argparse.Namespace, world: Any):
     else:
         with EmbeddedRobot(world, robot=args.robot, world_process=args.world_process) as robot:
             yield robot.session
+
+
+@contextlib.contextmanager
+def _native_stdout_to_stderr():
+    """Send what C code prints while the world starts (PyBullet's build banner) to stderr, not into the JSON."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    os.dup2(2, 1)
+    try:
+        yield
+    finally:
+        ctypes.CDLL(None).fflush(None)  # C stdio buffers would otherwise flush to stdout at exit
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 def _recording(args: argparse.Namespace, world_name: str, stack: contextlib.ExitStack) -> tuple[EventSink, str | None]:
