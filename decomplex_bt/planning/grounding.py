@@ -308,6 +308,12 @@ class Grounder:
         picked = [c for c in match_words(self.world, parse_phrase(answer).whole) if c in cands]
         if len(picked) == 1:
             return picked[0]
+        # "the red one on the desk": the candidate the answer's words describe best
+        words = [w for w in re.findall(r"[a-z0-9]+", lowered) if w not in DETERMINERS and w not in PREPOSITIONS and w not in PRONOUNS]
+        scores = [sum(1 for w in words if w in option.lower().split() or _describes(self.world, c, w)) for c, option in zip(cands, options)]
+        best = max(scores, default=0)
+        if best > 0 and scores.count(best) == 1:
+            return cands[scores.index(best)]
         raise GroundingError(f'"{answer}" is none of {_either(options)} (task {gt.id}, {role}: {text})')
 
     def _ask_what(self, gt: GroundedTask, role: str, text: str, state: st.State) -> str:

@@ -131,6 +131,10 @@ def coffee_if_hot() -> Interpretation:
     )
 
 
+APARTMENT_SAMPLES = (pen_on_table, mug_from_kitchen_table, milk_out_of_fridge, book_on_shelf_while_holding, tv_and_remote, coffee_if_hot)
+"""Instructions that ground without questions in the apartment (and its larger variants)."""
+
+
 def apartment_samples() -> list[Interpretation]:
-    """Instructions that ground without questions in the apartment (and its larger variants)."""
-    return [pen_on_table(), mug_from_kitchen_table(), milk_out_of_fridge(), book_on_shelf_while_holding(), tv_and_remote(), coffee_if_hot()]
+    """Fresh Interpretations of every APARTMENT_SAMPLES instruction."""
+    return [make() for make in APARTMENT_SAMPLES]

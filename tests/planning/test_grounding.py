@@ -1,0 +1,127 @@
+"""Grounding: words to entities, questions for the unknown, the ambiguous and the missing."""
+
+from __future__ import annotations
+
+import pytest
+
+from decomplex_bt.errors import GroundingError
+from decomplex_bt.planning.grounding import Grounder, parse_phrase
+from decomplex_bt.planning.planner import plan_interpretation
+from decomplex_bt.planning.questions import FixedAnswerer, RefuseAnswerer
+from decomplex_bt.planning.samples import make_interpretation
+from decomplex_bt.world.model import load_world
+
+
+@pytest.fixture(scope="module")
+def apartment():
+    return load_world("apartment")
+
+
+def ground(world, text: str, task: dict, answers=None):
+    interp = make_interpretation(text, [task])
+    answerer = FixedAnswerer(answers or {})
+    return Grounder(world, answerer).ground(interp.tasks[0], world.initial_state()), answerer
+
+
+def test_phrase_strips_determiners_possessives_and_prepositions() -> None:
+    assert parse_phrase("the red mug").head == ("red", "mug")
+    assert parse_phrase("my glasses").head == ("glasses",)
+    assert parse_phrase("to the kitchen").head == ("kitchen",)
+    assert parse_phrase("out of the fridge").head == ("fridge",)
+    p = parse_phrase("the mug on the desk")
+    assert p.head == ("mug",) and p.place == ("desk",)
+    assert parse_phrase("a pen").indefinite and not parse_phrase("the pen").indefinite
+
+
+@pytest.mark.parametrize(
+    ("text", "task", "expected"),
+    [
+        ("Go to the living room", {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the living room"}}, {"goal": "living_room"}),
+        ("Bring me my glasses", {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "my glasses"}}, {"theme": "glasses", "beneficiary": "user"}),
+        ("Bring the red mug", {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"theme": "the red mug"}}, {"theme": "red_mug", "beneficiary": "user"}),
+        ("Give the pills to grandma", {"id": "t0", "type": "bringing", "lu": "Give", "args": {"theme": "the pills", "beneficiary": "to grandma"}}, {"theme": "medicine", "beneficiary": "grandma"}),
+        ("Take the mug from the desk", {"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "the mug", "source": "from the desk"}}, {"theme": "red_mug", "source": "desk"}),
+        ("Take the mug on the kitchen table", {"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "the mug on the kitchen table"}}, {"theme": "mug"}),
+        ("Put the towel on the couch", {"id": "t0", "type": "placing", "lu": "Put", "args": {"theme": "the towel", "goal": "on the couch"}}, {"theme": "towel", "goal": "sofa"}),
+        ("Turn the telly off", {"id": "t0", "type": "switching", "lu": "Turn", "args": {"theme": "the telly", "state": "off"}}, {"theme": "tv", "state": "off"}),
+        ("Start the kettle", {"id": "t0", "type": "switching", "lu": "Start", "args": {"theme": "the kettle"}}, {"theme": "kettle", "state": "on"}),
+        ("Open the refrigerator", {"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the refrigerator"}}, {"theme": "fridge"}),
+        ("Come here", {"id": "t0", "type": "motion", "lu": "Come", "args": {"goal": "here"}}, {"goal": "user"}),
+        ("Find a mug", {"id": "t0", "type": "searching", "lu": "Find", "args": {"theme": "a mug"}}, {"theme": "mug"}),
+    ],
+)
+def test_arguments_ground_by_name_type_synonym_and_context(apartment, text, task, expected) -> None:
+    gt, answerer = ground(apartment, text, task)
+    assert {k: gt.roles[k] for k in expected} == expected
+    assert answerer.asked == []
+
+
+def test_ambiguous_mug_asks_with_both_candidates_and_uses_the_answer(apartment) -> None:
+    task = {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}
+    gt, answerer = ground(apartment, "Bring me the mug", task, {("t0", "theme"): "the red one on the desk"})
+    (question,) = answerer.asked
+    assert question.kind == "which" and sorted(question.candidates) == ["mug", "red_mug"]
+    assert question.text == "Which mug do you mean: the mug on the kitchen table or the red mug on the desk?"
+    assert gt.roles["theme"] == "red_mug"
+
+
+def test_answer_is_used_in_the_plan(apartment) -> None:
+    interp = make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    plan = plan_interpretation(interp, apartment, answerer=FixedAnswerer({"theme": "mug"}))
+    assert [str(a) for a in plan.nodes[0].plan.actions][:2] == ["navigate(kitchen_table)", "pick(mug, kitchen_table)"]
+
+
+def test_ambiguity_unanswered_is_rejected_with_the_question(apartment) -> None:
+    interp = make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    with pytest.raises(GroundingError, match=r"Which mug do you mean: .* — no answer \(task t0, theme\)"):
+        plan_interpretation(interp, apartment, answerer=RefuseAnswerer())
+
+
+def test_unknown_object_asks_and_rejects_without_answer(apartment) -> None:
+    task = {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the spaceship"}}
+    with pytest.raises(GroundingError, match=r'I do not know "the spaceship" here\. What do you mean\? — no answer'):
+        ground(apartment, "Bring me the spaceship", task)
+    gt, answerer = ground(apartment, "Bring me the spaceship", task, {"theme": "the remote control"})
+    assert answerer.asked[0].kind == "what" and gt.roles["theme"] == "remote"
+
+
+def test_missing_goal_of_placing_is_asked(apartment) -> None:
+    task = {"id": "t0", "type": "placing", "lu": "Put", "args": {"theme": "the book"}}
+    with pytest.raises(GroundingError, match=r"Where should I put the book\?"):
+        ground(apartment, "Put the book down", task)
+    gt, answerer = ground(apartment, "Put the book down", task, {("t0", "goal"): "the desk"})
+    assert gt.roles["goal"] == "desk" and answerer.asked[0].role == "goal"
+
+
+def test_missing_theme_is_asked_and_bringing_defaults_to_me(apartment) -> None:
+    task = {"id": "t0", "type": "bringing", "lu": "Bring", "args": {}}
+    with pytest.raises(GroundingError, match=r"What should I bring\?"):
+        ground(apartment, "Bring it", task)
+    gt, _ = ground(apartment, "Bring it", task, {"theme": "the apple"})
+    assert gt.roles == {"theme": "apple", "beneficiary": "user"}
+
+
+def test_switching_without_a_state_asks_on_or_off(apartment) -> None:
+    task = {"id": "t0", "type": "switching", "lu": "Turn", "args": {"theme": "the fan"}}
+    gt, answerer = ground(apartment, "Turn the fan", task, {"state": "off"})
+    assert answerer.asked[0].candidates == ["on", "off"] and gt.roles["state"] == "off"
+
+
+def test_wrong_kind_is_not_grounded(apartment) -> None:
+    # a sofa cannot be switched, so "the sofa" is unknown as a switching theme
+    task = {"id": "t0", "type": "switching", "lu": "Switch", "args": {"state": "on", "theme": "the sofa"}}
+    with pytest.raises(GroundingError, match=r'cannot use "the sofa" as the theme'):
+        ground(apartment, "Switch on the sofa", task)
+
+
+def test_same_words_ground_to_the_same_entity_across_tasks(apartment) -> None:
+    text = "Take the mug from the kitchen table and put the mug on the counter."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "the mug", "source": "from the kitchen table"}},
+            {"id": "t1", "type": "placing", "lu": "put", "args": {"theme": "the mug on", "goal": "on the counter"}},
+        ],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[1].plan.grounded["theme"] == "mug"

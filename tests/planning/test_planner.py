@@ -1,0 +1,124 @@
+"""Plans over the control flow graph: valid on every path, unspoken steps, branches, beliefs."""
+
+from __future__ import annotations
+
+import pytest
+
+from decomplex_bt.errors import PlanningError
+from decomplex_bt.planning import samples
+from decomplex_bt.planning.plan import Action, ExecutionPlan
+from decomplex_bt.planning.planner import plan_interpretation
+from decomplex_bt.planning.samples import make_interpretation
+from decomplex_bt.world.model import load_world
+
+
+@pytest.fixture(scope="module")
+def apartment():
+    return load_world("apartment")
+
+
+@pytest.fixture(scope="module")
+def moved():
+    return load_world("apartment_moved")
+
+
+def actions(plan: ExecutionPlan, task_id: str) -> list[str]:
+    return [str(a) for n in plan.walk() if n.plan.task_id == task_id for a in n.plan.actions]
+
+
+@pytest.mark.parametrize("make", samples.APARTMENT_SAMPLES)
+@pytest.mark.parametrize("world_name", ["apartment", "apartment_moved"])
+def test_every_action_precondition_holds_on_every_path(make, world_name, check_plan) -> None:
+    world = load_world(world_name)
+    plan = plan_interpretation(make(), world)
+    ends = check_plan(plan, world)
+    assert ends and all(n.plan.actions for n in plan.walk())
+
+
+def test_taking_from_a_closed_fridge_opens_it_first(apartment) -> None:
+    plan = plan_interpretation(samples.milk_out_of_fridge(), apartment)
+    assert actions(plan, "t0") == ["navigate(fridge)", "open(fridge)", "pick(milk, fridge)"]
+    assert actions(plan, "t1")[-1] == "hand_over(milk, anna)"
+
+
+def test_placing_while_holding_something_else_puts_it_down_first(apartment, check_plan) -> None:
+    plan = plan_interpretation(samples.book_on_shelf_while_holding(), apartment)
+    steps = [a for n in plan.walk() if n.plan.task_id == "t1" for a in n.plan.actions]
+    names = [a.name for a in steps]
+    assert names.index("place_on") < names.index("pick")
+    assert steps[names.index("place_on")].args[0] == "apple"
+    assert steps[-1] == Action("place_on", ("book", "bedside_table"))
+    (end,) = check_plan(plan, apartment)
+    assert end.where["book"] == ("on", "bedside_table") and end.where["apple"][0] == "on"
+
+
+def test_both_branches_are_planned_from_their_outcome(apartment) -> None:
+    plan = plan_interpretation(samples.pen_on_table(), apartment)
+    first = plan.nodes[0]
+    assert first.is_conditional and first.plan.condition == Action("search", ("pen", "desk"))
+    assert first.plan.actions[-1] == first.plan.condition
+    (then,) = first.then
+    (else_,) = first.else_
+    # then: the pen is where it was found, so the bring picks it up right there
+    assert [str(a) for a in then.plan.actions] == ["pick(pen, desk)", "navigate(living_room)", "hand_over(pen, user)"]
+    # else: the search goes to the drawer in the pen's room, opening it
+    assert [str(a) for a in else_.plan.actions] == ["navigate(bedroom_drawer)", "open(bedroom_drawer)", "search(pen, bedroom_drawer)"]
+    assert else_.plan.grounded["theme"] == "pen"  # "search the drawer" looks for the pen
+    assert [str(a) for a in plan.nodes[1].plan.actions] == ["navigate(bedroom)", "switch_off(lamp)"]
+
+
+def test_search_where_told_even_when_the_world_knows_better(moved, check_plan) -> None:
+    # in the moved apartment the mug is in the cupboard, but the instruction says the kitchen table
+    plan = plan_interpretation(samples.mug_from_kitchen_table(), moved)
+    first = plan.nodes[0]
+    assert first.plan.condition == Action("check", ("mug", "on", "kitchen_table"))
+    assert actions(plan, "t0")[:2] == ["navigate(kitchen_table)", "pick(mug, kitchen_table)"]
+    assert actions(plan, "t2") == ["navigate(cupboard)", "open(cupboard)", "search(mug, cupboard)"]
+    text = "Find the remote on the coffee table and bring it to me."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "searching", "lu": "Find", "args": {"theme": "the remote", "location": "on the coffee table"}},
+            {"id": "t1", "type": "bringing", "lu": "bring", "args": {"theme": ("it", "the remote"), "beneficiary": "me"}},
+        ],
+    )
+    plan = plan_interpretation(interp, moved)  # the world model has the remote on the sofa
+    assert actions(plan, "t0") == ["navigate(coffee_table)", "search(remote, coffee_table)"]
+    assert actions(plan, "t1")[0] == "pick(remote, coffee_table)"  # found there: taken from there
+    check_plan(plan, moved)
+
+
+def test_else_branch_that_needs_the_lost_object_is_a_planning_error(apartment) -> None:
+    text = "If the mug is on the kitchen table, switch on the kettle; otherwise bring me the mug."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "check_state", "lu": "is", "dep": "conditional", "args": {"theme": "the mug", "location": "on the kitchen table"}},
+            {"id": "t1", "type": "switching", "lu": "switch", "dep": "dependent_positive", "args": {"state": "on", "theme": "the kettle"}},
+            {"id": "t2", "type": "bringing", "lu": "bring", "dep": "dependent_negative", "args": {"beneficiary": "me", "theme": "the mug"}},
+        ],
+        [{"task": "t0", "then": [{"task": "t1"}], "else": [{"task": "t2"}]}],
+    )
+    with pytest.raises(PlanningError, match=r"bring the mug to me.*not found.*kitchen table"):
+        plan_interpretation(interp, apartment)
+
+
+def test_live_state_overrides_the_world_file(apartment, check_plan) -> None:
+    state = apartment.initial_state()
+    state["robot"] = {"at": "kitchen", "holding": None}
+    state["places"]["fridge"] = {"open": True}
+    plan = plan_interpretation(samples.milk_out_of_fridge(), apartment, state=state)
+    assert actions(plan, "t0") == ["navigate(fridge)", "pick(milk, fridge)"]
+
+
+def test_unreachable_goal_names_the_task(apartment) -> None:
+    interp = make_interpretation("Bring me the tv.", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the tv"}}])
+    with pytest.raises(PlanningError, match=r"no plan for 'bring the tv to me' \(task t0\).*cannot be carried"):
+        plan_interpretation(interp, apartment)
+
+
+def test_execution_plan_json_round_trips(apartment) -> None:
+    plan = plan_interpretation(samples.pen_on_table(), apartment)
+    again = ExecutionPlan.from_dict(plan.to_dict())
+    assert again.to_dict() == plan.to_dict()
+    assert plan.to_dict()["nodes"][0]["condition"] == {"action": "search", "args": ["pen", "desk"]}
