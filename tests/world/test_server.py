@@ -1,0 +1,182 @@
+"""WorldServer over real Zenoh peer sessions on loopback (a free port per test)."""
+
+from __future__ import annotations
+
+import json
+import math
+import threading
+import time
+from contextlib import contextmanager
+
+import pytest
+
+from decomplex_bt.errors import TransportError
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.world.client import call_skill, cancel_skill, wait_for_world, world_alive, world_state
+from decomplex_bt.world.loopback import loopback_pair
+from decomplex_bt.world.model import load_world
+from decomplex_bt.world.server import WorldServer
+from decomplex_bt.world.simulation import strip_poses
+
+KEYS = RobotKeys("robot")
+
+
+@pytest.fixture(scope="module")
+def apartment():
+    return load_world("apartment")
+
+
+@pytest.fixture
+def sessions():
+    with loopback_pair() as (server, client, _):
+        yield server, client
+
+
+@contextmanager
+def served(sessions, apartment, **options):
+    """A running WorldServer whose keys the client session already sees."""
+    server_session, client = sessions
+    with WorldServer(server_session, apartment, **options) as server:
+        wait_for_world(client, robot=options.get("robot", "robot"))
+        yield server
+
+
+def get_raw(client, key, payload, timeout=5.0):
+    return [json.loads(r.ok.payload.to_bytes()) for r in client.get(key, payload=payload, timeout=timeout) if r.ok is not None]
+
+
+def test_skill_request_gets_one_reply_when_the_skill_ends(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment):
+        replies = get_raw(client, KEYS.skill("navigate"), json.dumps({"request_id": "n1", "args": ["kitchen_table"]}))
+        assert len(replies) == 1
+        reply = replies[0]
+        assert set(reply) == {"request_id", "skill", "args", "result", "outcome", "message", "sim_time", "duration_sim"}
+        assert (reply["request_id"], reply["skill"], reply["args"], reply["result"]) == ("n1", "navigate", ["kitchen_table"], "success")
+        assert reply["duration_sim"] > 5 and reply["sim_time"] == pytest.approx(reply["duration_sim"])
+        picked = call_skill(client, "pick", ["mug", "kitchen_table"], timeout_s=5)
+        assert picked["result"] == "success"
+        assert world_state(client)["robot"] == {"at": "kitchen_table", "holding": "mug", "pose": world_state(client)["robot"]["pose"]}
+
+
+def test_unknown_skill_bad_json_and_bad_args_get_failure_replies(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment):
+        unknown = call_skill(client, "fly", ["moon"], timeout_s=5)
+        assert unknown["result"] == "failure" and "unknown skill 'fly'" in unknown["message"]
+        (bad_json,) = get_raw(client, KEYS.skill("navigate"), "{not json")
+        assert bad_json["result"] == "failure" and "not JSON" in bad_json["message"]
+        (no_list,) = get_raw(client, KEYS.skill("navigate"), json.dumps({"request_id": "x", "args": "kitchen"}))
+        assert no_list["result"] == "failure" and "needs a list" in no_list["message"]
+        assert call_skill(client, "pick", ["mug"], timeout_s=5)["message"].startswith("pick needs 2 argument(s)")
+
+
+def test_cancel_stops_a_running_navigate_short_of_the_goal(sessions, apartment):
+    _, client = sessions
+    goal = None
+    with served(sessions, apartment, pace=10.0) as server:
+        goal = server.sim.scene.plan.approach("bedroom") if server.sim else None
+        replies = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": "long", "args": ["bedroom"]}), timeout=10)
+        time.sleep(0.3)
+        busy = call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=5)
+        assert busy["result"] == "failure" and busy["message"].startswith("busy")
+        t0 = time.monotonic()
+        cancel_skill(client, "long")
+        reply = json.loads(next(iter(replies)).ok.payload.to_bytes())
+        assert time.monotonic() - t0 < 1.0
+        assert reply["result"] == "failure" and reply["message"] == "cancelled"
+        assert 1.0 < reply["duration_sim"] < 7.5  # paced at 10x: about 3 s of a 7.5 s drive
+        state = world_state(client)
+        x, y, _ = state["robot"]["pose"]
+        assert math.dist((x, y), (goal.x, goal.y)) > 1.0
+        assert state["robot"]["at"] != "bedroom"
+        time.sleep(0.2)
+        assert world_state(client)["robot"]["pose"] == state["robot"]["pose"]  # stopped for good
+
+
+def test_a_request_timeout_cancels_the_skill(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment, pace=5.0):
+        reply = call_skill(client, "navigate", ["bathroom"], timeout_s=0.3)
+        assert reply["result"] == "failure" and reply["message"] == "timed out after 0.3 s"
+
+
+def test_state_is_published_at_a_steady_rate_and_after_each_skill(sessions, apartment):
+    _, client = sessions
+    received: list[dict] = []
+    lock = threading.Lock()
+
+    def on_sample(sample):
+        with lock:
+            received.append(json.loads(sample.payload.to_bytes()))
+
+    subscriber = client.declare_subscriber(KEYS.world_state, on_sample)
+    try:
+        with served(sessions, apartment, state_rate_hz=20.0):
+            time.sleep(0.6)
+            with lock:
+                idle = len(received)
+            assert 6 <= idle <= 20  # about 12 at 20 Hz
+            call_skill(client, "navigate", ["kitchen"], timeout_s=5)
+            time.sleep(0.05)
+            with lock:
+                assert any(s["robot"]["at"] == "kitchen" for s in received[idle:])
+                last = received[-1]
+    finally:
+        subscriber.undeclare()
+    assert set(last) == {"sim_time", "real_time_factor", "robot", "objects", "places"}
+    assert last["real_time_factor"] > 1
+
+
+def test_state_queryable_serves_the_current_state(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment):
+        state = world_state(client)
+        assert strip_poses(state) == apartment.initial_state()
+        assert state["sim_time"] == 0.0
+
+
+def test_liveliness_token_is_visible_while_the_world_runs(sessions, apartment):
+    _, client = sessions
+
+    with served(sessions, apartment):
+        tokens = [str(r.ok.key_expr) for r in client.liveliness().get(KEYS.world_alive, timeout=2) if r.ok is not None]
+        assert tokens == [KEYS.world_alive]
+    deadline = time.monotonic() + 3
+    while world_alive(client, timeout_s=0.5) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not world_alive(client, timeout_s=0.5)
+
+
+def test_after_shutdown_a_skill_get_times_out_quickly(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment):
+        assert call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=5)["outcome"] is True
+    t0 = time.monotonic()
+    with pytest.raises(TransportError, match="no reply"):
+        call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
+    assert time.monotonic() - t0 < 2.0
+
+
+def test_shutdown_answers_the_running_skill(sessions, apartment):
+    _, client = sessions
+    server = WorldServer(sessions[0], apartment, pace=2.0)
+    server.start()
+    try:
+        wait_for_world(client)
+        replies = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": "s", "args": ["bathroom"]}), timeout=10)
+        time.sleep(0.2)
+    finally:
+        server.close()
+    reply = json.loads(next(iter(replies)).ok.payload.to_bytes())
+    assert reply["result"] == "failure" and reply["message"] == "the world is shutting down"
+
+
+def test_two_robots_share_a_session_without_crosstalk(sessions, apartment):
+    server_session, client = sessions
+    with WorldServer(server_session, apartment, robot="r1"), WorldServer(server_session, apartment, robot="r2"):
+        wait_for_world(client, robot="r1")
+        wait_for_world(client, robot="r2")
+        call_skill(client, "navigate", ["kitchen"], robot="r1", timeout_s=5)
+        assert world_state(client, robot="r1")["robot"]["at"] == "kitchen"
+        assert world_state(client, robot="r2")["robot"]["at"] == "living_room"
