@@ -1,7 +1,7 @@
 # Hand-written corpus B, part 1: single-task instructions, one or two per phrasing,
 # covering all nine task types and the six core roles.
 - id: hb-0001
-  text: "Go to the kitchen."
+  text: "Go to the kitchen and wait for me there."
   tasks:
     - "motion Go s | goal=to the kitchen"
 - id: hb-0002
@@ -38,7 +38,7 @@
   tasks:
     - "motion drive s | goal=to the bathroom"
 - id: hb-0010
-  text: "Turn around."
+  text: "Turn all the way around."
   tasks:
     - "motion Turn s | direction=around"
 - id: hb-0011
@@ -200,9 +200,9 @@
   tasks:
     - "check_state Is s | theme=the kettle | state=hot"
 - id: hb-0050
-  text: "Can you verify that the front door is closed?"
+  text: "Can you verify that the cupboard is closed?"
   tasks:
-    - "check_state verify s | theme=the front door | state=closed"
+    - "check_state verify s | theme=the cupboard | state=closed"
 - id: hb-0051
   text: "Check if the lamp in the bedroom is still on."
   tasks:

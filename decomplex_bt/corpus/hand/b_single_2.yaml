@@ -86,9 +86,9 @@
   tasks:
     - "check_state Is s | theme=the front door | state=locked"
 - id: hb-0091
-  text: "Are the lights in the hallway still on?"
+  text: "Are the lights still on downstairs?"
   tasks:
-    - "check_state Are s | theme=the lights | location=in the hallway | state=on"
+    - "check_state Are s | theme=the lights | state=on | location=downstairs"
 - id: hb-0092
   text: "Could you go and see whether grandma is awake?"
   tasks:
@@ -148,9 +148,9 @@
   tasks:
     - "motion Go s | goal=in the hallway"
 - id: hb-0105
-  text: "Move a bit to the right."
+  text: "Scoot over to the right a little."
   tasks:
-    - "motion Move s | direction=to the right"
+    - "motion Scoot s | direction=to the right"
 - id: hb-0106
   text: "Follow me into the kitchen."
   tasks:
