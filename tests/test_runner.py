@@ -1,0 +1,130 @@
+"""run_instruction through the whole pipeline: the shipped interpreter, the planner, the real world over Zenoh."""
+
+from __future__ import annotations
+
+import threading
+
+import pytest
+
+from decomplex_bt.planning.questions import FixedAnswerer
+from decomplex_bt.recording.sink import MemorySink
+from decomplex_bt.runner import EmbeddedRobot, run_instruction
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.world.model import WorldModel, load_world, resolve_world_path
+
+MUG = "If the mug is on the table bring it to me, otherwise look for it in the kitchen"
+
+
+@pytest.fixture(scope="module")
+def interpreter():
+    from decomplex_bt import Interpreter
+
+    return Interpreter.load()
+
+
+def world(name: str) -> WorldModel:
+    return load_world(resolve_world_path(name))
+
+
+def run(text: str, world_name: str, interpreter, **options):
+    """Run ``text`` on a fresh embedded robot; returns (report, statuses, sink)."""
+    statuses: list[tuple[str, dict]] = []
+    sink = MemorySink()
+    model = world(world_name)
+    with EmbeddedRobot(model, server_options=options.pop("server_options", {})) as robot:
+        report = run_instruction(text, world=model, session=robot.session, interpreter=interpreter, sink=sink,
+                                 on_status=lambda state, payload: statuses.append((state, payload)), **options)
+    return report, statuses, sink
+
+
+def calls(report) -> list[tuple]:
+    return [(a["action"], *a["args"]) for a in report.actions]
+
+
+def test_same_instruction_takes_then_in_apartment_and_else_in_apartment_moved(interpreter):
+    picks = FixedAnswerer(lambda q: next((c for c in q.candidates if c in ("mug", "kitchen_table")), None))
+    then, _, _ = run(MUG, "apartment", interpreter)
+    else_, _, _ = run(MUG, "apartment_moved", interpreter, answerer=picks)
+    assert then.status == else_.status == "success", (then.error, else_.error)
+    assert calls(then)[0] == calls(else_)[0] == ("check", "mug", "on", "kitchen_table")
+    assert ("hand_over", "mug", "user") in calls(then)
+    assert not any(c[0] == "hand_over" for c in calls(else_)) and ("search", "mug", "kitchen") in calls(else_)
+    assert then.final_state["objects"]["mug"] == {"holder": "user"}
+    assert else_.final_state["objects"]["mug"] == {"in": "cupboard"}
+    assert then.final_state != else_.final_state
+
+
+def test_condition_stated_after_its_dependent(interpreter):
+    not_there, _, _ = run("bring me the remote if it is on the sofa", "apartment", interpreter)
+    there, _, _ = run("bring me the remote if it is on the sofa", "apartment_moved", interpreter)
+    assert not_there.status == there.status == "success"
+    assert calls(not_there) == [("check", "remote", "on", "sofa")]
+    assert calls(there)[0] == ("check", "remote", "on", "sofa") and calls(there)[-1] == ("hand_over", "remote", "user")
+    assert there.final_state["objects"]["remote"] == {"holder": "user"}
+
+
+def test_condition_in_one_sentence_governs_the_next(interpreter):
+    report, _, _ = run("Look for the keys on the shoe rack. If you find them, bring them to me.", "apartment",
+                       interpreter)
+    assert report.status == "success", report.error
+    assert calls(report)[:2] == [("navigate", "shoe_rack"), ("search", "keys", "shoe_rack")]
+    assert report.actions[1]["outcome"] is True
+    assert report.final_state["objects"]["keys"] == {"holder": "user"}
+
+
+def test_unspoken_open_before_picking_the_milk(interpreter):
+    report, _, _ = run("Bring me the milk", "apartment", interpreter)
+    assert report.status == "success", report.error
+    order = calls(report)
+    assert order.index(("open", "fridge")) < order.index(("pick", "milk", "fridge"))
+    assert report.final_state["places"]["fridge"] == {"open": True}
+
+
+def test_statuses_records_and_the_contract_json(interpreter):
+    report, statuses, sink = run("Go to the kitchen. Then switch on the radio.", "apartment", interpreter)
+    assert report.status == "success", report.error
+    states = [s for s, _ in statuses]
+    assert states[:3] == ["received", "planned", "running"] and states[-1] == "success"
+    assert "plan" in statuses[1][1] and statuses[-1][1]["final_state"] == report.final_state
+    assert any(p.get("node") == "Navigate to kitchen" for s, p in statuses if s == "running")
+    d = report.to_dict()
+    assert {"status", "actions", "final_state", "recording"} <= set(d) and "error" not in d
+    assert all({"action", "args", "result"} <= set(a) for a in d["actions"])
+    assert set(d["final_state"]) == {"robot", "objects", "places"}
+    assert "pose" not in d["final_state"]["robot"]
+    assert all("pose" not in o for o in d["final_state"]["objects"].values())
+    assert d["final_state"]["objects"]["radio"]["powered"] is True
+    keys = RobotKeys()
+    for topic in (keys.instruction, keys.interpretation, keys.graph, keys.plan, keys.bt_tree, keys.bt_snapshot,
+                  keys.skill_request("navigate"), keys.skill_reply("switch_on"), keys.world_state, keys.log,
+                  keys.status(report.id)):
+        assert sink.on(topic), topic
+    log = sink.on(keys.log)[0]
+    assert set(log) == {"timestamp", "level", "message", "name", "file", "line"}
+    assert set(log["timestamp"]) == {"sec", "nsec"} and log["level"] == 2
+    assert 'BTCPP_format="4"' in sink.on(keys.bt_tree)[0]["xml"]
+
+
+@pytest.mark.parametrize("text, why", [("Bring me the unicorn", "unicorn"), ("   ", "empty")])
+def test_rejections_are_reports_not_exceptions(interpreter, text, why):
+    report, statuses, _ = run(text, "apartment", interpreter)
+    assert report.status == "rejected" and report.exit_code == 2
+    assert why in report.error
+    assert [s for s, _ in statuses][-1] == "rejected"
+    assert report.to_dict()["error"] == report.error and report.actions == []
+
+
+def test_cancel_while_running_ends_in_failure(interpreter):
+    cancel = threading.Event()
+
+    def cancel_once_moving(state: str, payload: dict) -> None:
+        if state == "running" and payload.get("node"):
+            cancel.set()
+
+    model = world("apartment")
+    with EmbeddedRobot(model, server_options={"pace": 2.0}) as robot:
+        report = run_instruction("Go to the bathroom", world=model, session=robot.session, interpreter=interpreter,
+                                 cancel=cancel, on_status=cancel_once_moving)
+    assert report.status == "failure" and report.exit_code == 1
+    assert "cancelled" in report.error
+    assert report.final_state["robot"]["at"] != "bathroom"
