@@ -1,0 +1,82 @@
+"""``decomplex-bt world`` as a child process: ready line, a skill over Zenoh, clean SIGTERM, bounded timeouts."""
+
+from __future__ import annotations
+
+import os
+import queue
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import pytest
+
+from decomplex_bt.errors import TransportError
+from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.world.client import call_skill, wait_for_world
+from decomplex_bt.world.loopback import free_endpoint
+
+READY_TIMEOUT_S = 30.0
+
+
+@contextmanager
+def world_process(endpoint: str, *extra: str) -> Iterator[tuple[subprocess.Popen, str]]:
+    """Start ``python -m decomplex_bt world`` listening on ``endpoint``; yield it once its ready line is printed."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "decomplex_bt", "world", "--world", "apartment", "-l", endpoint, *extra],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
+    lines: queue.Queue[str] = queue.Queue()
+    reader = threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True)  # type: ignore[union-attr]
+    reader.start()
+    try:
+        deadline = time.monotonic() + READY_TIMEOUT_S
+        ready = ""
+        while not ready.startswith("world "):
+            ready = lines.get(timeout=max(0.01, deadline - time.monotonic())).strip()
+        yield proc, ready
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait(timeout=10)
+        for stream in (proc.stdout, proc.stderr):
+            stream.close()  # type: ignore[union-attr]
+
+
+def test_world_process_serves_a_skill_and_exits_cleanly_on_sigterm():
+    endpoint = free_endpoint()
+    with world_process(endpoint, "--robot", "r7") as (proc, ready):
+        assert ready == f"world apartment ready on decomplex/r7/world ({endpoint})"
+        with open_session(SessionOptions(connect=[endpoint])) as client:
+            wait_for_world(client, robot="r7")
+            reply = call_skill(client, "navigate", ["kitchen"], robot="r7", timeout_s=10)
+            assert reply["result"] == "success" and reply["duration_sim"] > 1
+            assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="r7", timeout_s=10)["outcome"] is True
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=10) == 0
+        assert "Traceback" not in proc.stderr.read()  # type: ignore[union-attr]
+
+
+def test_killing_the_world_makes_a_call_time_out_instead_of_hanging():
+    endpoint = free_endpoint()
+    with world_process(endpoint) as (proc, _):
+        with open_session(SessionOptions(connect=[endpoint])) as client:
+            wait_for_world(client)
+            assert call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=10)["result"] == "success"
+            proc.kill()
+            proc.wait(timeout=10)
+            t0 = time.monotonic()
+            with pytest.raises(TransportError, match="no reply"):
+                call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
+            assert time.monotonic() - t0 < 5.0
+
+
+def test_bad_world_is_one_line_and_exit_code_2():
+    proc = subprocess.run([sys.executable, "-m", "decomplex_bt", "world", "--world", "no_such_world", "-l", free_endpoint()],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "world 'no_such_world' not found" in proc.stderr
+    assert "Traceback" not in proc.stderr
