@@ -9,11 +9,11 @@
     - "searching check dn | location=the drawer"
   note: "'if there is not one' restates the condition and merges"
 - id: hb-0212
-  text: "Once the kettle has boiled, switch it off and bring grandma a cup of tea."
+  text: "Once the washing machine has finished, take the laundry out and hang it in the bathroom."
   tasks:
-    - "check_state boiled c | theme=the kettle"
-    - "switching switch dp | theme=it->the kettle | state=off"
-    - "bringing bring dp | beneficiary=grandma | theme=a cup of tea"
+    - "check_state finished c | theme=the washing machine"
+    - "taking take dp | theme=the laundry"
+    - "placing hang dp | theme=it->the laundry | goal=in the bathroom"
   note: "once = when"
 - id: hb-0213
   text: "As soon as you find my keys, put them on the shoe rack."
