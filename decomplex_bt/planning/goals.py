@@ -120,10 +120,10 @@ def outcome_states(gt: GroundedTask, world: WorldModel, state: st.State, conditi
         st.give(positive, condition.args[0], condition.args[2])
     elif condition.args[1] == "powered":
         on = condition.args[2] == "on"
-        positive["objects"].setdefault(condition.args[0], {})["powered"] = on
-        negative["objects"].setdefault(condition.args[0], {})["powered"] = not on
+        st.set_powered(positive, condition.args[0], on)
+        st.set_powered(negative, condition.args[0], not on)
     elif condition.args[1] == "open" and condition.args[0] in world.places:
         is_open = condition.args[2] == "open"
-        positive["places"].setdefault(condition.args[0], {})["open"] = is_open
-        negative["places"].setdefault(condition.args[0], {})["open"] = not is_open
+        st.set_open(positive, condition.args[0], is_open)
+        st.set_open(negative, condition.args[0], not is_open)
     return positive, negative

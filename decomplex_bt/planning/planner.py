@@ -131,7 +131,8 @@ class _Planner:
         try:
             operators = solve(problem, self.deadline_s)
         except SearchTimeout:
-            raise PlanningError(f"could not plan '{description}' within {self.deadline_s:.1f} s (task {gt.id})") from None
+            within = f"{self.deadline_s:.1f}" if self.deadline_s >= 0.1 else f"{self.deadline_s:.2g}"
+            raise PlanningError(f"could not plan '{description}' within {within} s (task {gt.id})") from None
         if operators is None:
             raise PlanningError(f"no plan for '{description}' (task {gt.id}): {self._why_unsolvable(gt)}")
         plan.actions = [action_of_operator(op) for op in operators]

@@ -9,7 +9,6 @@ place is unknown (it was not found where it was believed to be) has no
 
 from __future__ import annotations
 
-import copy
 from typing import Any
 
 from decomplex_bt.planning.plan import Action
@@ -21,8 +20,23 @@ _WHERE = ("on", "in", "holder")
 
 
 def copy_state(state: State) -> State:
-    """A deep copy (branches of a conditional evolve independently)."""
-    return copy.deepcopy(state)
+    """A copy that can be changed independently (branches of a conditional evolve apart).
+
+    Entries are shared until changed: every change below replaces the entry it
+    touches, so copying stays cheap in a world with hundreds of objects.
+    """
+    return {
+        "robot": dict(state["robot"]),
+        "objects": dict(state["objects"]),
+        "places": dict(state["places"]),
+    }
+
+
+def _entry(state: State, section: str, name: str) -> dict[str, Any]:
+    """A fresh copy of one entry, installed in the state, to change."""
+    entry = dict(state[section].get(name, {}))
+    state[section][name] = entry
+    return entry
 
 
 def location(state: State, obj: str) -> tuple[str, str] | None:
@@ -50,7 +64,7 @@ def is_open(state: State, world: WorldModel, place: str) -> bool:
 
 def put(state: State, world: WorldModel, obj: str, place: str) -> None:
     """Set an object's place: ``on`` a surface, ``in`` a container or a room."""
-    entry = state["objects"].setdefault(obj, {})
+    entry = _entry(state, "objects", obj)
     for key in _WHERE:
         entry.pop(key, None)
     entry.pop("not_at", None)
@@ -60,7 +74,7 @@ def put(state: State, world: WorldModel, obj: str, place: str) -> None:
 
 def give(state: State, obj: str, holder: str) -> None:
     """An object is now held by ``holder`` (``robot`` or a person)."""
-    entry = state["objects"].setdefault(obj, {})
+    entry = _entry(state, "objects", obj)
     for key in _WHERE:
         entry.pop(key, None)
     entry.pop("not_at", None)
@@ -69,13 +83,21 @@ def give(state: State, obj: str, holder: str) -> None:
 
 def rule_out(state: State, obj: str, place: str) -> None:
     """The object is believed not to be at ``place``: if that was its place, it is now unknown."""
-    entry = state["objects"].setdefault(obj, {})
+    entry = _entry(state, "objects", obj)
     if entry.get("on") == place or entry.get("in") == place:
         entry.pop("on", None)
         entry.pop("in", None)
-    not_at = entry.setdefault("not_at", [])
-    if place not in not_at:
-        not_at.append(place)
+    entry["not_at"] = [*[p for p in entry.get("not_at", []) if p != place], place]
+
+
+def set_open(state: State, place: str, value: bool) -> None:
+    """An openable place is now open (True) or closed."""
+    _entry(state, "places", place)["open"] = value
+
+
+def set_powered(state: State, obj: str, value: bool) -> None:
+    """A switchable object is now powered (True) or not."""
+    _entry(state, "objects", obj)["powered"] = value
 
 
 def apply_action(state: State, world: WorldModel, action: Action) -> State:
@@ -95,7 +117,7 @@ def apply_action(state: State, world: WorldModel, action: Action) -> State:
         give(new, args[0], args[1])
         robot["holding"] = None
     elif name in ("open", "close"):
-        new["places"].setdefault(args[0], {})["open"] = name == "open"
+        set_open(new, args[0], name == "open")
     elif name in ("switch_on", "switch_off"):
-        new["objects"].setdefault(args[0], {})["powered"] = name == "switch_on"
+        set_powered(new, args[0], name == "switch_on")
     return new

@@ -1,0 +1,94 @@
+"""Deadlines, scaling to large worlds, confirmation of unsure readings, and the checker itself."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import pytest
+
+from decomplex_bt.errors import GroundingError, PlanningError
+from decomplex_bt.planning import samples
+from decomplex_bt.planning.plan import Action
+from decomplex_bt.planning.planner import plan_interpretation
+from decomplex_bt.planning.problem import Scope, problem_text
+from decomplex_bt.planning.questions import FixedAnswerer
+from decomplex_bt.planning.search import SearchTimeout, solve
+from decomplex_bt.world.model import generate_world, load_world
+
+
+@pytest.fixture(scope="module")
+def apartment():
+    return load_world("apartment")
+
+
+def test_search_stops_at_its_deadline_on_a_large_problem() -> None:
+    world = generate_world(4, 40, seed=1)
+    everything = Scope(items=set(world.objects), places=set(world.places), people=set(world.people))
+    goal = [("has", "user", o) for o in sorted(world.objects)[:8]]  # eight deliveries: a huge search
+    text = problem_text(world, world.initial_state(), everything, goal)
+    t0 = time.perf_counter()
+    with pytest.raises(SearchTimeout):
+        solve(text, 0.2)
+    assert time.perf_counter() - t0 < 1.5  # grounding (~0.1 s) plus the deadline, not the whole search
+
+
+def test_planner_deadline_is_a_planning_error_naming_the_task(apartment) -> None:
+    big = generate_world(20, 200, seed=0, base=apartment)
+    with pytest.raises(PlanningError, match=r"could not plan 'take the milk from the fridge' within 1e-05 s \(task t0\)"):
+        plan_interpretation(samples.milk_out_of_fridge(), big, deadline_s=0.00001)
+
+
+def test_a_200_object_world_plans_about_as_fast_as_the_apartment(apartment) -> None:
+    big = generate_world(20, 200, seed=0, base=apartment)
+
+    def median_ms(world) -> float:
+        times = []
+        for _ in range(5):
+            for make in samples.APARTMENT_SAMPLES:
+                interp = make()
+                t0 = time.perf_counter()
+                plan_interpretation(interp, world)
+                times.append(time.perf_counter() - t0)
+        return statistics.median(times) * 1000
+
+    median_ms(apartment)  # warm up (domain parse, imports)
+    small, large = median_ms(apartment), median_ms(big)
+    assert large < 2.0 * small + 1.0, (small, large)
+    assert small < 50  # low milliseconds per instruction
+
+
+def _unsure_pen(confidence: float):
+    interp = samples.pen_on_table()
+    interp.task("t0").confidence = {"type": 0.97, "dependency": confidence}
+    return interp
+
+
+def test_unsure_dependency_is_confirmed_in_plain_words(apartment) -> None:
+    answerer = FixedAnswerer({"confirm": "yes"})
+    plan = plan_interpretation(_unsure_pen(0.3), apartment, answerer=answerer)
+    (question,) = answerer.asked
+    assert question.kind == "confirm" and question.task_id == "t0" and question.role == "dependency"
+    assert question.text == "Should I bring the pen to you only if I find the pen on the desk?"
+    assert plan.nodes[0].then[0].plan.task_id == "t0"
+
+
+def test_no_to_a_confirmation_rejects(apartment) -> None:
+    with pytest.raises(GroundingError, match=r'rejected: you answered no to "Should I bring the pen'):
+        plan_interpretation(_unsure_pen(0.3), apartment, answerer=FixedAnswerer({"confirm": "no"}))
+    with pytest.raises(GroundingError, match=r"not confirmed: .* no answer"):
+        plan_interpretation(_unsure_pen(0.3), apartment)
+
+
+def test_confident_readings_and_a_lower_threshold_ask_nothing(apartment) -> None:
+    answerer = FixedAnswerer({})
+    plan_interpretation(_unsure_pen(0.3), apartment, answerer=answerer, confirm_threshold=0.2)
+    plan_interpretation(_unsure_pen(0.9), apartment, answerer=answerer)
+    assert answerer.asked == []
+
+
+def test_the_checker_catches_a_missing_unspoken_step(apartment, check_plan) -> None:
+    plan = plan_interpretation(samples.milk_out_of_fridge(), apartment)
+    plan.nodes[0].plan.actions.remove(Action("open", ("fridge",)))
+    with pytest.raises(pytest.fail.Exception, match=r"pick\(milk, fridge\) fails: fridge closed"):
+        check_plan(plan, apartment)
