@@ -92,8 +92,9 @@
 - id: hb-0092
   text: "Could you go and see whether grandma is awake?"
   tasks:
+    - "motion go s"
     - "check_state see s | theme=grandma | state=awake"
-  note: "'go and see' is one check; go is not a separate motion here"
+  note: "'go and see': a motion with no stated goal, then the check"
 - id: hb-0093
   text: "Can you tell me if the fridge is empty?"
   tasks:

@@ -72,8 +72,9 @@
 - id: hb-0257
   text: "Go find grandma for me."
   tasks:
+    - "motion Go s"
     - "searching find s | theme=grandma | beneficiary=for me"
-  note: "'go find' is one search"
+  note: "'go find': a motion with no stated goal, then the search"
 - id: hb-0258
   text: "Scan the bookshelf for the book about birds."
   tasks:
