@@ -27,7 +27,7 @@ from spacy.tokens import Doc
 from decomplex_bt.errors import InputError
 from decomplex_bt.interpretation import Argument, Task
 from decomplex_bt.nlu.crf import CRFModel
-from decomplex_bt.nlu.features import DocFeatures, association_items, plain_items, token_span
+from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
 
 ASSOCIATIONS: tuple[str, ...] = ("none", "naive", "max_joint")
 OUTSIDE = "O"
@@ -109,7 +109,7 @@ def naive_splits(df: DocFeatures, lus: Sequence[int]) -> list[int]:
         left, right = lus[j], lus[j + 1]
         split = right
         for i in range(left + 1, right):
-            governor = next((a for a in df.ancestors(i) if a in lu_set), None)
+            governor = next((a for a in df.ancestors[i] if a in lu_set), None)
             if governor is None or governor not in (left, right):
                 goes_right = (right - i) < (i - left)
             else:
@@ -139,10 +139,12 @@ class ArgumentTagger:
             return []
         model, doc = self.model, df.doc
         if self.association == "none":
-            labels, _ = model.tag(model.emissions(plain_items(df)))
-            shared = arguments_from_labels(doc, labels)
+            path, _ = model.viterbi(model.emissions(df.base_items))
+            shared = arguments_from_labels(doc, [model.labels[y] for y in path])
             return [list(shared) for _ in lus]
-        emissions = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
+        # emissions are linear in the attributes: the task-independent part is scored once
+        base = model.emissions(df.base_items)
+        emissions = [base + model.emissions(association_features(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
         n = len(doc)
         splits = naive_splits(df, lus)
         if self.association == "max_joint":

@@ -14,6 +14,7 @@ transitions).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from itertools import repeat
 from pathlib import Path
 from typing import Any
 
@@ -88,14 +89,15 @@ class CRFModel:
     # -- scoring ------------------------------------------------------------
     def emissions(self, xseq: ItemSeq) -> np.ndarray:
         """State scores, one row per item and one column per label."""
-        index = self.attributes
+        get = self.attributes.get
         pad = self._pad
         flat: list[int] = []
         starts: list[int] = []
         for item in xseq:
             starts.append(len(flat))
             flat.append(pad)
-            flat.extend(index[a] for a in item if a in index)
+            # unknown attributes map to the all-zero row
+            flat.extend(map(get, item, repeat(pad, len(item))))
         if not starts:
             return np.zeros((0, len(self.labels)))
         return np.add.reduceat(self.state[flat], starts, axis=0)

@@ -100,7 +100,7 @@ class Models:
 
 
 def _arguments(tagger: ArgumentTagger, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
-    lus = lexical_unit_tokens(df.doc, tasks)
+    lus = lexical_unit_tokens(df, tasks)
     found = tagger.tag(df, lus, [t.type for t in tasks])
     return [replace(t, arguments=a) for t, a in zip(tasks, found)]
 
@@ -110,7 +110,7 @@ def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[
         return []
     if system == "baseline":
         return baseline_dependencies(df.doc, list(tasks))
-    lus = lexical_unit_tokens(df.doc, tasks)
+    lus = lexical_unit_tokens(df, tasks)
     return [label for label, _ in models.dependencies[system].label(df, lus, [t.type for t in tasks])]
 
 

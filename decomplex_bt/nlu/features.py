@@ -88,33 +88,49 @@ _NEIGHBOUR_KEYS = ("l=", "p=", "d=", "lex:", "prt=")
 
 @dataclass
 class DocFeatures:
-    """The task-independent features of one parsed instruction."""
+    """The task-independent features of one parsed instruction, computed once."""
 
     doc: Doc
     own: list[list[str]]
     """Each token's own attributes."""
     task_items: list[list[str]]
     """Items of the task CRF: own attributes plus the neighbours' (prefixed by offset)."""
-    heads: list[int]
-    """Index of each token's head (the root points at itself)."""
+    base_items: list[list[str]]
+    """Items of the argument CRF without association: own attributes, neighbours' lemma and POS."""
+    words: list[str]
+    lemmas: list[str]
+    pos: list[str]
+    tags: list[str]
+    deps: list[str]
+    children: list[list[int]]
+    ancestors: list[tuple[int, ...]]
+    """Indices of the heads above each token, nearest first."""
     sentence_of: list[int]
     """Index of each token's sentence in ``doc.sents``."""
+    sentence_starts: list[int]
+    """First token of each sentence."""
+    questions: set[int]
+    """Indices of the sentences that contain a question mark."""
+    char_to_token: dict[int, int]
+    """Token index by the character offset where the token starts."""
 
-    def ancestors(self, i: int) -> list[int]:
-        """Indices of the heads above token ``i``, nearest first."""
-        out = []
-        while self.heads[i] != i and len(out) < 32:
-            i = self.heads[i]
-            out.append(i)
-        return out
+
+def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
+    out = []
+    while heads[i] != i and len(out) < 32:
+        i = heads[i]
+        out.append(i)
+    return tuple(out)
 
 
 def doc_features(doc: Doc) -> DocFeatures:
     """Compute the task-independent features of ``doc`` once."""
-    own = [token_attributes(t) for t in doc]
+    tokens = list(doc)
+    own = [token_attributes(t) for t in tokens]
     short = [[a for a in attrs if a.startswith(_NEIGHBOUR_KEYS)] for attrs in own]
     n = len(own)
     task_items = []
+    base_items = []
     for i in range(n):
         item = list(own[i])
         for off in NEIGHBOUR_OFFSETS:
@@ -124,11 +140,41 @@ def doc_features(doc: Doc) -> DocFeatures:
             else:
                 item.append(f"{off}:pad")
         task_items.append(item)
+        base = list(own[i])
+        if i > 0:
+            base += ["-1:" + own[i - 1][1], "-1:" + own[i - 1][2]]
+        if i + 1 < n:
+            base += ["1:" + own[i + 1][1], "1:" + own[i + 1][2]]
+        base_items.append(base)
     sentence_of = [0] * n
+    sentence_starts = []
     for k, sent in enumerate(doc.sents):
+        sentence_starts.append(sent.start)
         for i in range(sent.start, sent.end):
             sentence_of[i] = k
-    return DocFeatures(doc=doc, own=own, task_items=task_items, heads=[t.head.i for t in doc], sentence_of=sentence_of)
+    heads = [t.head.i for t in tokens]
+    children: list[list[int]] = [[] for _ in range(n)]
+    for i, h in enumerate(heads):
+        if h != i:
+            children[h].append(i)
+    words = [t.lower_ for t in tokens]
+    return DocFeatures(
+        doc=doc,
+        own=own,
+        task_items=task_items,
+        base_items=base_items,
+        words=words,
+        lemmas=[t.lemma_.lower() for t in tokens],
+        pos=[t.pos_ for t in tokens],
+        tags=[t.tag_ for t in tokens],
+        deps=[t.dep_ for t in tokens],
+        children=children,
+        ancestors=[_ancestors(heads, i) for i in range(n)],
+        sentence_of=sentence_of,
+        sentence_starts=sentence_starts,
+        questions={sentence_of[i] for i, w in enumerate(words) if w == "?"},
+        char_to_token={t.idx: t.i for t in tokens},
+    )
 
 
 def token_span(doc: Doc, start: int, end: int) -> tuple[int, int] | None:
@@ -143,80 +189,58 @@ def _distance_bucket(d: int) -> str:
     return str(d) if d <= 3 else ("4-6" if d <= 6 else "7+")
 
 
-def association_items(df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int]) -> list[list[str]]:
-    """Argument-CRF items for the task whose lexical unit is token ``lu``: the seed's g feature.
+def association_features(df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int]) -> list[list[str]]:
+    """The seed's task-association feature g of every token, for the task with lexical unit ``lu``.
 
-    Each token gets its own attributes, its neighbours' lemma and POS, and
-    where it stands relative to this task: the lexical unit itself, before or
-    after it (with distance), whether another task's word lies between, whether
-    it hangs under the lexical unit in the parse, plus the task's type and
-    lexical-unit lemma in conjunction with its position and tags.
+    Where the token stands relative to this task: the lexical unit itself,
+    before or after it (with distance), whether another task's word lies
+    between, whether it hangs under the lexical unit in the parse (and under
+    which task word first), plus the task's type and lexical-unit lemma in
+    conjunction with its position and tags. The argument CRF's item of a token
+    is its base item plus these (:func:`association_items`).
     """
-    doc = df.doc
-    lu_lemma = doc[lu].lemma_.lower()
+    lu_lemma = df.lemmas[lu]
     others = [x for x in task_lus if x != lu]
-    items = []
-    for i, attrs in enumerate(df.own):
-        tok = doc[i]
-        if i == lu:
-            rel = "LU"
-        else:
-            rel = "B" if i < lu else "A"
+    lu_set = set(task_lus)
+    tt = "tt=" + task_type
+    out = []
+    for i in range(len(df.lemmas)):
+        rel = "LU" if i == lu else ("B" if i < lu else "A")
         lo, hi = (i, lu) if i < lu else (lu, i)
-        between = any(lo < o < hi for o in others)
-        anc = df.ancestors(i)
-        item = list(attrs)
-        p = "p=" + tok.pos_
-        item += [
+        anc = df.ancestors[i]
+        g = [
             "rel=" + rel,
-            "dist=" + rel + _distance_bucket(abs(i - lu)),
-            "tt=" + task_type,
-            f"tt={task_type}|rel={rel}",
-            f"tt={task_type}|rel={rel}|{p}",
-            f"tt={task_type}|l={tok.lemma_.lower()}",
+            "dist=" + rel + _distance_bucket(hi - lo),
+            tt,
+            f"{tt}|rel={rel}",
+            f"{tt}|rel={rel}|p={df.pos[i]}",
+            f"{tt}|l={df.lemmas[i]}",
             f"lul={lu_lemma}|rel={rel}",
         ]
-        if between:
-            item.append("other_task_between")
+        if any(lo < o < hi for o in others):
+            g.append("other_task_between")
         if anc and anc[0] == lu:
-            item.append("lu_child=" + tok.dep_)
-            item.append(f"tt={task_type}|lu_child={tok.dep_}")
+            g.append("lu_child=" + df.deps[i])
+            g.append(f"{tt}|lu_child={df.deps[i]}")
         if lu in anc:
-            item.append("under_lu")
-            # the nearest task word above the token: is it this task's?
-            nearest = next((a for a in anc if a in task_lus), None)
-            if nearest == lu:
-                item.append("own_clause")
+            g.append("under_lu")
+            if next((a for a in anc if a in lu_set), None) == lu:
+                g.append("own_clause")
         elif i != lu and any(o in anc for o in others):
-            item.append("other_clause")
-        if i > 0:
-            item.append("-1:" + df.own[i - 1][1])
-            item.append("-1:" + df.own[i - 1][2])
-        if i + 1 < len(df.own):
-            item.append("1:" + df.own[i + 1][1])
-            item.append("1:" + df.own[i + 1][2])
-        items.append(item)
-    return items
+            g.append("other_clause")
+        out.append(g)
+    return out
 
 
-def plain_items(df: DocFeatures) -> list[list[str]]:
-    """Argument-CRF items without any association feature (the "none" variant)."""
-    items = []
-    n = len(df.own)
-    for i, attrs in enumerate(df.own):
-        item = list(attrs)
-        if i > 0:
-            item += ["-1:" + df.own[i - 1][1], "-1:" + df.own[i - 1][2]]
-        if i + 1 < n:
-            item += ["1:" + df.own[i + 1][1], "1:" + df.own[i + 1][2]]
-        items.append(item)
-    return items
+def association_items(df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int]) -> list[list[str]]:
+    """Argument-CRF items (base + g) for the task whose lexical unit is token ``lu``."""
+    g = association_features(df, lu, task_type, task_lus)
+    return [base + extra for base, extra in zip(df.base_items, g)]
 
 
-def _clause_tokens(df: DocFeatures, lu: int, lo: int, hi: int) -> list[Token]:
-    """Tokens in [lo, hi) that hang under the lexical unit ``lu`` (its clause), plus its own children."""
-    doc = df.doc
-    return [doc[i] for i in range(lo, hi) if i == lu or lu in df.ancestors(i)]
+def _clause(df: DocFeatures, lu: int, lo: int, hi: int) -> list[int]:
+    """Tokens in [lo, hi) that are the lexical unit ``lu`` or hang under it (its clause)."""
+    return [i for i in range(lo, hi) if i == lu or lu in df.ancestors[i]]
 
 
 def dependency_items(
@@ -230,50 +254,49 @@ def dependency_items(
     and this one, hedges ("might", "I think"), and sentence position relative
     to the neighbouring tasks. ``with_type=False`` is the paper's "-TF" model.
     """
-    doc = df.doc
+    words, lemmas, deps, sent = df.words, df.lemmas, df.deps, df.sentence_of
+    heads = [a[0] if a else i for i, a in enumerate(df.ancestors)]
+    n = len(words)
     items = []
     for k, lu in enumerate(lus):
-        tok = doc[lu]
+        children = df.children[lu]
+        head = heads[lu]
         prev_lu = lus[k - 1] if k > 0 else -1
-        next_lu = lus[k + 1] if k + 1 < len(lus) else len(doc)
-        item = ["p=" + tok.pos_, "t=" + tok.tag_, "d=" + tok.dep_, "hp=" + tok.head.pos_]
-        marks = [c.lower_ for c in tok.children if c.dep_ == "mark"]
+        next_lu = lus[k + 1] if k + 1 < len(lus) else n
+        item = ["p=" + df.pos[lu], "t=" + df.tags[lu], "d=" + deps[lu], "hp=" + df.pos[head]]
+        marks = [words[c] for c in children if deps[c] == "mark"]
         # "if you can find and bring it": the mark hangs on the first conjunct
-        if not marks and tok.dep_ == "conj":
-            marks = [c.lower_ for c in tok.head.children if c.dep_ == "mark"]
+        if not marks and deps[lu] == "conj":
+            marks = [words[c] for c in df.children[head] if deps[c] == "mark"]
             if marks:
                 item.append("conj_mark")
         item += ["mark=" + m for m in marks] or ["mark=none"]
-        item += ["advmod=" + c.lower_ for c in tok.children if c.dep_ == "advmod"]
-        if any(c.dep_ == "advcl" for c in tok.children):
+        item += ["advmod=" + words[c] for c in children if deps[c] == "advmod"]
+        if any(deps[c] == "advcl" for c in children):
             item.append("has_advcl")
-        n_conj = sum(1 for c in tok.children if c.dep_ == "conj")
-        item.append("conj_len=" + str(min(n_conj, 2)))
-        if tok.dep_ == "advcl":
-            item.append("advcl_of=" + tok.head.pos_)
-        sent_start = tok.sent.start
-        lo = max(prev_lu + 1, sent_start)
-        clause = _clause_tokens(df, lu, lo, next_lu)
-        words = {t.lower_ for t in clause} | {t.lemma_.lower() for t in clause}
-        if words & NEGATIONS or any(c.dep_ == "neg" for t in clause for c in t.children):
+        item.append("conj_len=" + str(min(sum(1 for c in children if deps[c] == "conj"), 2)))
+        if deps[lu] == "advcl":
+            item.append("advcl_of=" + df.pos[head])
+        sent_start = df.sentence_starts[sent[lu]]
+        clause = _clause(df, lu, max(prev_lu + 1, sent_start), next_lu)
+        clause_words = {words[i] for i in clause} | {lemmas[i] for i in clause}
+        if clause_words & NEGATIONS or any(deps[c] == "neg" for i in clause for c in df.children[i]):
             item.append("neg")
-        gap = {doc[i].lower_ for i in range(prev_lu + 1, lu)}
-        for w in gap & (ALTERNATIVES | CONDITION_MARKS):
-            item.append("gap=" + w)
+        gap = set(words[prev_lu + 1 : lu])
+        item.extend("gap=" + w for w in sorted(gap & (ALTERNATIVES | CONDITION_MARKS)))
         if gap & NEGATIONS:
             item.append("gap_neg")
-        if (words | {t.lower_ for t in doc[sent_start:lu]}) & HEDGES:
+        if (clause_words | set(words[sent_start:lu])) & HEDGES:
             item.append("hedge")
-        governor = tok.head
-        if governor.lemma_.lower() in ("think", "guess", "believe", "suppose", "reckon"):
+        if lemmas[head] in ("think", "guess", "believe", "suppose", "reckon"):
             item.append("hedge_verb")
-        same_prev = k > 0 and doc[prev_lu].sent.start == sent_start
-        same_next = k + 1 < len(lus) and doc[next_lu].sent.start == sent_start
+        same_prev = k > 0 and sent[prev_lu] == sent[lu]
+        same_next = k + 1 < len(lus) and sent[next_lu] == sent[lu]
         item.append("sent_prev=" + ("same" if same_prev else ("new" if k else "first")))
         item.append("sent_next=" + ("same" if same_next else ("new" if k + 1 < len(lus) else "last")))
-        if any(t.lower_ == "?" for t in tok.sent):
+        if sent[lu] in df.questions:
             item.append("question")
-        if tok.tag_ in ("VBD", "VBN") and not any(c.dep_ in ("aux", "auxpass") for c in tok.children):
+        if df.tags[lu] in ("VBD", "VBN") and not any(deps[c] in ("aux", "auxpass") for c in children):
             item.append("past")
         if with_type:
             tt = task_types[k]

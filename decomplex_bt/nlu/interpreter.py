@@ -52,14 +52,17 @@ def check_text(text: object) -> str:
     return text
 
 
-def lexical_unit_tokens(doc: Doc, tasks: Sequence[Task]) -> list[int]:
+def lexical_unit_tokens(df: DocFeatures, tasks: Sequence[Task]) -> list[int]:
     """Token index of each task's lexical unit (InputError if one is not on a token)."""
     out = []
     for task in tasks:
-        span = token_span(doc, task.lexical_unit.start, task.lexical_unit.end)
-        if span is None:
-            raise InputError(f"task {task.id}: lexical unit {task.lexical_unit.text!r} is not a token of the text")
-        out.append(span[0])
+        i = df.char_to_token.get(task.lexical_unit.start)
+        if i is None:
+            span = token_span(df.doc, task.lexical_unit.start, task.lexical_unit.end)
+            if span is None:
+                raise InputError(f"task {task.id}: lexical unit {task.lexical_unit.text!r} is not a token of the text")
+            i = span[0]
+        out.append(i)
     return out
 
 
@@ -112,14 +115,14 @@ class Interpreter:
 
     def tag_arguments(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 2 (+3): ``tasks`` with their arguments tagged and pronouns resolved."""
-        lus = lexical_unit_tokens(df.doc, tasks)
+        lus = lexical_unit_tokens(df, tasks)
         found = self.argument_tagger.tag(df, lus, [t.type for t in tasks])
         with_args = [replace(t, arguments=args) for t, args in zip(tasks, found)]
         return resolve_references(df.doc, with_args)
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
-        lus = lexical_unit_tokens(df.doc, tasks)
+        lus = lexical_unit_tokens(df, tasks)
         labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
         return [
             replace(t, dependency=label, confidence={**t.confidence, "dependency": p})

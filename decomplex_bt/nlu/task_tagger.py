@@ -74,5 +74,5 @@ class TaskTagger:
         return [
             TaskMention(token=i, type=label, confidence=float(confidence[i]))
             for i, label in enumerate(labels)
-            if label != OUTSIDE and not df.doc[i].is_punct
+            if label != OUTSIDE and df.pos[i] != "PUNCT"
         ]

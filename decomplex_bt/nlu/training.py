@@ -29,7 +29,7 @@ from decomplex_bt.nlu.argument_tagger import (
 )
 from decomplex_bt.nlu.crf import train_crf
 from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, model_file as dependency_model_file
-from decomplex_bt.nlu.features import association_items, dependency_items, doc_features, plain_items, token_span
+from decomplex_bt.nlu.features import association_items, dependency_items, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE, task_labels
 
@@ -85,7 +85,6 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
         types = [t.type for t in tasks]
         spans = [argument_token_spans(doc, t) for t in tasks]
         n = len(doc)
-        plain = plain_items(df)
         natural = naive_splits(df, lus)
         regions = {
             "naive": regions_from_splits(lus, natural, n),
@@ -93,7 +92,7 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
             "max_joint": [(0, n)] * len(lus),
         }
         for k, (lu, tt) in enumerate(zip(lus, types)):
-            data.add(argument_model_file("none"), plain, bio_labels(n, spans[k]))
+            data.add(argument_model_file("none"), df.base_items, bio_labels(n, spans[k]))
             items = association_items(df, lu, tt, lus)
             for variant, bounds in regions.items():
                 lo, hi = bounds[k]
