@@ -66,7 +66,7 @@
   tasks:
     - "searching look c | location=on the sofa"
     - "searching find c | theme=it"
-    - "bringing bring dp | theme=it | beneficiary=to me"
+    - "bringing bring dp | theme=it@2 | beneficiary=to me"
   note: "the phone is named only in a context clause"
 - id: ha-0051
   text: "Could you check if the front door is open and if it is, close it? Then switch off the hallway light."
@@ -215,7 +215,7 @@
     - "motion go s | goal=to the bedroom"
     - "searching check c | location=the wardrobe | theme=my grey sweater"
     - "searching find c | theme=it->my grey sweater"
-    - "placing put dp | theme=it->my grey sweater | goal=on the bed"
+    - "placing put dp | theme=it@2->my grey sweater | goal=on the bed"
 - id: ha-0071
   text: "When the kettle is on, stop it, I do not want it to boil dry. Then go and close the window in the kitchen."
   tasks:

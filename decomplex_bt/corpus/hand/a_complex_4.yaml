@@ -41,7 +41,7 @@
   tasks:
     - "searching look c | location=there"
     - "searching find c | theme=them"
-    - "bringing give dp | theme=them | beneficiary=to him"
+    - "bringing give dp | theme=them@2 | beneficiary=to him"
 - id: ha-0127
   text: "Shut the wardrobe door and switch off the light, then go to the hallway and check that the front door is closed."
   tasks:
@@ -103,7 +103,7 @@
   text: "Unless the light in the hallway is already on, switch it on, and open the front door for Luis."
   tasks:
     - "check_state is c | theme=the light in the hallway | state=on"
-    - "switching switch dn | theme=it->the light in the hallway | state=on"
+    - "switching switch dn | theme=it->the light in the hallway | state=on@2"
     - "opening open s | theme=the front door | beneficiary=for Luis"
   note: "unless before the dependent, then an independent task"
 - id: ha-0136
