@@ -1,0 +1,58 @@
+"""``decomplex-bt run``: the JSON of CONTRACT §4 on stdout and the exit codes 0 / 1 / 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from decomplex_bt.cli import main
+from decomplex_bt.recording.reader import read_recording
+
+
+def test_run_json_success_is_clean_json_on_stdout(tmp_path):
+    record = tmp_path / "run.mcap"
+    done = subprocess.run([sys.executable, "-m", "decomplex_bt", "run", "--world", "apartment", "--json",
+                           "--record", str(record), "Bring me the milk"],
+                          capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)  # nothing but the JSON (PyBullet's banner goes to stderr)
+    assert out["status"] == "success" and "error" not in out
+    assert out["recording"] == str(record)
+    assert [a["action"] for a in out["actions"]] == ["navigate", "open", "pick", "navigate", "hand_over"]
+    assert all(set(a) >= {"action", "args", "result"} for a in out["actions"])
+    assert out["final_state"]["objects"]["milk"] == {"holder": "user"}
+    assert out["final_state"]["robot"] == {"at": "living_room", "holding": None}
+    topics = read_recording(record).counts()
+    assert topics["decomplex/robot/bt/snapshot"] >= 5 and topics["decomplex/robot/world/skill/open/request"] == 1
+
+
+def test_run_rejected_exits_2_with_an_error(capfd):
+    code = main(["run", "--world", "apartment", "--json", "--no-record", "Bring me the unicorn"])
+    out = json.loads(capfd.readouterr().out)
+    assert code == 2
+    assert out["status"] == "rejected" and "unicorn" in out["error"] and out["actions"] == []
+
+
+def test_run_failure_exits_1(capfd):
+    # An overall deadline far shorter than the first navigate: the tree is stopped and fails.
+    code = main(["run", "--world", "apartment", "--json", "--no-record", "--timeout", "0.001",
+                 "Go to the bathroom"])
+    out = json.loads(capfd.readouterr().out)
+    assert code == 1
+    assert out["status"] == "failure" and "did not finish" in out["error"]
+    assert out["actions"][0]["message"] == "cancelled" and out["failed_node"] == "navigate(bathroom)"
+
+
+def test_run_without_json_shows_the_tree_and_a_summary(capfd):
+    code = main(["run", "--world", "apartment", "--no-record", "--robot", "r2", "Switch on the fan"])
+    out = capfd.readouterr().out
+    assert code == 0
+    assert "Switch on fan" in out and "✓" in out  # the tree with its statuses
+    assert "SUCCESS: Switch on the fan" in out and "ok  switch_on(fan)" in out
+
+
+def test_run_bad_world_is_one_line_not_a_traceback(capfd):
+    code = main(["run", "--world", "no_such_world", "--json", "--no-record", "Go to the kitchen"])
+    err = capfd.readouterr().err
+    assert code == 2 and "Traceback" not in err and "no_such_world" in err
