@@ -79,6 +79,10 @@ class Scene:
         self.openings: dict[str, Opening] = {}
         self.holders: dict[str, str] = {}  # object -> who holds it ("robot" or a person)
         self._grips: dict[str, int] = {}  # object -> constraint id
+        self._furniture_by_room: dict[str, tuple[list[str], list[str]]] = {room: ([], []) for room in self.plan.rooms}
+        for place in world.places.values():
+            if place.container or place.surface:
+                self._furniture_by_room[place.room][0 if place.container else 1].append(place.name)  # type: ignore[index]
         try:
             p.setGravity(0, 0, -9.81, physicsClientId=self.client)
             p.setPhysicsEngineParameter(fixedTimeStep=time_step, numSubSteps=1, physicsClientId=self.client)
@@ -299,19 +303,19 @@ class Scene:
         if self.is_fixture(name):
             return Location("in", self.plan.footprints[name].room)
         x, y, z = self.object_position(name)
-        for place in self.world.places.values():
-            if place.container:
-                lx, ly = self._to_local(self.plan.footprints[place.name], x, y)
-                (x0, x1), (y0, y1), (z0, z1) = self._interior(place.name)
-                if x0 <= lx <= x1 and y0 <= ly <= y1 and z0 - _ON_TOLERANCE <= z <= z1:
-                    return Location("in", place.name)
+        room = self.plan.room_at(x, y)
+        containers, surfaces = self._furniture_by_room[room]
+        for place in containers:
+            lx, ly = self._to_local(self.plan.footprints[place], x, y)
+            (x0, x1), (y0, y1), (z0, z1) = self._interior(place)
+            if x0 <= lx <= x1 and y0 <= ly <= y1 and z0 - _ON_TOLERANCE <= z <= z1:
+                return Location("in", place)
         bottom = z - OBJECT_HALF[2]
-        for place in self.world.places.values():
-            if place.surface:
-                fp = self.plan.footprints[place.name]
-                if fp.covers(x, y, _ON_TOLERANCE) and fp.height - _ON_TOLERANCE <= bottom <= fp.height + 0.25:
-                    return Location("on", place.name)
-        return Location("in", self.plan.room_at(x, y))
+        for place in surfaces:
+            fp = self.plan.footprints[place]
+            if fp.covers(x, y, _ON_TOLERANCE) and fp.height - _ON_TOLERANCE <= bottom <= fp.height + 0.25:
+                return Location("on", place)
+        return Location("in", room)
 
     def free_spot(self, place: str, taken: list[tuple[float, float, float]] | None = None, *, exclude: str | None = None) -> tuple[float, float, float]:
         """A resting position for an object on a surface or in a container, away from the objects already there.

@@ -183,7 +183,8 @@ class WorldServer:
                 reply = sim.step()
                 if reply is not None:
                     self._answer(reply)
-                    self._publish(sim)
+                    if reply.duration_sim > 0:  # a check or a refused request changes nothing
+                        self._publish(sim)
             if time.monotonic() >= next_publish:
                 self._publish(sim)
                 next_publish = time.monotonic() + self.state_period

@@ -1,0 +1,85 @@
+"""World benchmarks: a skill round trip over Zenoh against a bare get/reply, and the simulation's speed.
+
+* ``check`` over Zenoh (it takes no simulated time, so it measures the
+  protocol and the server thread) vs. a bare zenoh-python queryable that
+  replies from its callback, on the same pair of loopback sessions;
+* the real-time factor of a navigate across the apartment (simulated seconds
+  per wall second), against real time (1.0);
+* the real-time factor of a place_on, which steps physics until the object
+  settles.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+import uuid
+
+from decomplex_bt.bench import BenchRow, median_time
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.world.client import call_skill, wait_for_world
+from decomplex_bt.world.loopback import loopback_pair
+from decomplex_bt.world.model import load_world
+from decomplex_bt.world.server import WorldServer
+from decomplex_bt.world.simulation import WorldSimulation
+
+
+def _round_trip(quick: bool) -> list[BenchRow]:
+    world = load_world("apartment")
+    keys = RobotKeys("bench")
+    repeats = 30 if quick else 300
+    with loopback_pair() as (server_session, client, _):
+        bare_key = f"{keys.prefix}/bench/echo"
+        bare = server_session.declare_queryable(bare_key, lambda q: q.reply(bare_key, q.payload or b"{}"))
+        try:
+            with WorldServer(server_session, world, robot="bench"):
+                wait_for_world(client, robot="bench")
+                payload = json.dumps({"request_id": uuid.uuid4().hex, "args": ["mug", "on", "kitchen_table"]})
+
+                def bare_get() -> None:
+                    assert list(client.get(bare_key, payload=payload, timeout=5))
+
+                def skill_get() -> None:
+                    assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="bench", timeout_s=5)["outcome"] is True
+
+                floor = median_time(bare_get, repeats, warmup=10)
+                median = median_time(skill_get, repeats, warmup=10)
+        finally:
+            bare.undeclare()
+    return [BenchRow("world", "skill request round trip (check) over Zenoh", median * 1e3, "ms",
+                     "bare zenoh get/reply", floor * 1e3, f"{repeats} calls, loopback peer sessions")]
+
+
+def _real_time_factor(setup: list[tuple[str, list[str]]], skill: str, args: list[str], quick: bool) -> float:
+    """Median simulated/wall ratio of one skill, run after the ``setup`` skills in a fresh world."""
+    world = load_world("apartment")
+    factors = []
+    for _ in range(3 if quick else 9):
+        with WorldSimulation(world) as sim:
+            for before, before_args in setup:
+                reply = sim.execute(before, before_args)
+                assert reply.ok, reply.message
+            t0 = time.perf_counter()
+            reply = sim.execute(skill, args)
+            wall = time.perf_counter() - t0
+            assert reply.ok, reply.message
+            factors.append(reply.duration_sim / wall)
+    factors.sort()
+    return factors[len(factors) // 2]
+
+
+def measure(quick: bool = False) -> list[BenchRow]:
+    """The world's benchmark rows."""
+    rows = _round_trip(quick)
+    navigate = _real_time_factor([], "navigate", ["bathroom_shelf"], quick)
+    rows.append(BenchRow("world", "navigate living room -> bathroom shelf, real-time factor", navigate, "x",
+                         "real time", 1.0, "kinematic drive, no physics steps"))
+    place = _real_time_factor([("navigate", ["counter"]), ("pick", ["apple", "counter"])], "place_on", ["apple", "counter"], quick)
+    rows.append(BenchRow("world", "place_on (physics settling), real-time factor", place, "x",
+                         "real time", 1.0, "60 Hz physics until the object rests"))
+    return rows
+
+
+if __name__ == "__main__":  # pragma: no cover
+    for row in measure(quick=True):
+        print(row)
