@@ -7,7 +7,7 @@ person understands when one does not hold. The :class:`Activity` it returns
 moves bodies over the skill's simulated duration (``advance``) and decides
 the outcome at the end (``finish``), which may fail too (an object that did
 not stay on a surface). Names and argument orders are those of the PDDL
-operators (see the skill table in the README).
+operators, so a planned Action is sent to the world as it is.
 """
 
 from __future__ import annotations
