@@ -80,6 +80,7 @@ def execute(
     end = started + deadline_s if deadline_s is not None else None
     ticks = 0
     cancelled = timed_out = False
+    interrupted: str | None = None
     tree.setup(context=context)
     try:
         while True:
@@ -93,6 +94,8 @@ def execute(
             elif end is not None and time.monotonic() > end:
                 timed_out = True
             if cancelled or timed_out:
+                tip = tree.root.tip()
+                interrupted = tip.name if tip is not None else None
                 tree.root.stop(Status.INVALID)
                 _observe(tree, ticks, publisher, on_tick)
                 break
@@ -104,9 +107,8 @@ def execute(
     if tree.root.status == Status.SUCCESS:
         return ExecutionResult("success", actions, ticks=ticks, wall_s=wall)
     if cancelled or timed_out:
-        running = next((r for r in reversed(context.log.records()) if r.message == "cancelled"), None)
         what = "cancelled" if cancelled else f"did not finish within {deadline_s:.1f} s"
-        return ExecutionResult("failure", actions, failed_node=_label(running), message=what, ticks=ticks,
+        return ExecutionResult("failure", actions, failed_node=interrupted, message=what, ticks=ticks,
                                wall_s=wall, cancelled=cancelled, timed_out=timed_out)
     node = watcher.node
     return ExecutionResult("failure", actions, failed_node=node.name if node else tree.root.name,
@@ -121,6 +123,3 @@ def _observe(tree: py_trees.trees.BehaviourTree, ticks: int, publisher: Snapshot
     if on_tick is not None:
         on_tick(tree, ticks)
 
-
-def _label(record: Any) -> str | None:
-    return f"{record.action}({', '.join(record.args)})" if record is not None else None

@@ -147,6 +147,7 @@ def test_overall_deadline_stops_the_tree(task, apartment, robot_in):
     result = execute(compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)])), context, deadline_s=0.4)
     assert time.monotonic() - t0 < 2.0
     assert result.status == "failure" and result.timed_out and "0.4 s" in result.message
+    assert result.failed_node == "Navigate to bathroom"
 
 
 def test_world_killed_mid_run_fails_within_the_bound_naming_the_skill(task, apartment, robot_in):

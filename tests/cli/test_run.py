@@ -41,7 +41,7 @@ def test_run_failure_exits_1(capfd):
     out = json.loads(capfd.readouterr().out)
     assert code == 1
     assert out["status"] == "failure" and "did not finish" in out["error"]
-    assert out["actions"][0]["message"] == "cancelled" and out["failed_node"] == "navigate(bathroom)"
+    assert out["actions"][0]["message"] == "cancelled" and out["failed_node"] == "Navigate to bathroom"
 
 
 def test_run_without_json_shows_the_tree_and_a_summary(capfd):
@@ -56,3 +56,25 @@ def test_run_bad_world_is_one_line_not_a_traceback(capfd):
     code = main(["run", "--world", "no_such_world", "--json", "--no-record", "Go to the kitchen"])
     err = capfd.readouterr().err
     assert code == 2 and "Traceback" not in err and "no_such_world" in err
+
+
+def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tmp_path):
+    from decomplex_bt.runner import fetch_world_state, free_port
+    from decomplex_bt.transport.keys import RobotKeys
+    from decomplex_bt.transport.session import SessionOptions, open_session
+    from decomplex_bt.world.model import load_world, resolve_world_path
+    from decomplex_bt.world.server import WorldServer
+
+    port = free_port()
+    config = tmp_path / "zenoh.json5"
+    config.write_text(json.dumps({"mode": "peer", "connect": {"endpoints": [f"tcp/127.0.0.1:{port}"]},
+                                  "scouting": {"multicast": {"enabled": False}}}))
+    world = load_world(resolve_world_path("apartment"))
+    with open_session(SessionOptions(listen=[f"tcp/127.0.0.1:{port}"])) as session, \
+            WorldServer(session, world, robot="netbot"):
+        code = main(["run", "--world", "apartment", "--json", "--no-record", "--robot", "netbot",
+                     "--zenoh-config", str(config), "Switch on the radio"])
+        # the world that was already there is the one that changed
+        assert fetch_world_state(session, RobotKeys("netbot"))["objects"]["radio"]["powered"] is True
+    out = json.loads(capfd.readouterr().out)
+    assert code == 0 and out["final_state"]["objects"]["radio"]["powered"] is True
