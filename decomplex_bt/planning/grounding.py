@@ -254,10 +254,10 @@ class Grounder:
         return st.place_of(state, obj) == place
 
     def _same_room(self, state: st.State, obj: str, place: str) -> bool:
-        # where it is believed to be, else where the world file puts it (it was not found, but
-        # it most likely is still in that room)
-        where = st.place_of(state, obj) or (None if st.location(state, obj) else self.world.location_of(obj))
-        return where is not None and self.world.room_of(where) == self.world.room_of(place)
+        # where it is believed to be, else (held, or not found where expected) where the world
+        # file puts it: most likely it is still somewhere in that room
+        where = st.place_of(state, obj) or self.world.location_of(obj)
+        return self.world.room_of(where) == self.world.room_of(place)
 
     # ------------------------------------------------------------------ choosing and asking
 

@@ -80,6 +80,15 @@ class _Planner:
         self.deadline_s = deadline_s
         self.threshold = threshold
         self.grounder = Grounder(world, answerer)
+        self.last_theme: str | None = None
+
+    def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
+        """What a task without a theme is about: its conditional's theme; a bare "search the
+        drawer" keeps looking for the last thing the instruction was about."""
+        implied = parent[0].roles.get("theme") if parent else None
+        if implied is None and task_type == "searching":
+            implied = self.last_theme
+        return implied if implied in self.world.objects else None
 
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None) -> tuple[list[PlanNode], st.State]:
         """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state."""
@@ -89,8 +98,9 @@ class _Planner:
                 task = self.interp.task(node.task)
             except KeyError:
                 raise GroundingError(f"the control flow graph names task {node.task!r}, which is not among the tasks") from None
-            implied = parent[0].roles.get("theme") if parent else None
-            gt = self.grounder.ground(task, state, implied if implied in self.world.objects else None)
+            gt = self.grounder.ground(task, state, self._implied_theme(task.type, parent))
+            if gt.roles.get("theme") in self.world.objects:
+                self.last_theme = gt.roles["theme"]
             if needs_confirmation(task, self.threshold):
                 confirm(self.answerer, self.world, gt, parent, node.is_conditional)
             plan, after = self.plan_task(gt, state, node.is_conditional)
