@@ -1,0 +1,115 @@
+# Hand-written corpus A, part 5: complex instructions in everyday wording.
+# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+- id: ha-0246
+  text: "I believe the scissors are in the kitchen drawer. Could you open the drawer, take them out and give them to Priya? And close the drawer after."
+  tasks:
+    - "check_state are c | theme=the scissors | location=in the kitchen drawer"
+    - "opening open dp | theme=the drawer"
+    - "taking take dp | theme=them->the scissors"
+    - "bringing give dp | theme=them->the scissors | beneficiary=to Priya"
+    - "closing close s | theme=the drawer"
+  note: "I believe hedge, three dependents, then a sequential task"
+- id: ha-0247
+  text: "switch the lamp off unless Anna is still reading in bed"
+  tasks:
+    - "switching switch dn | theme=the lamp | state=off"
+    - "check_state is c | theme=Anna | state=reading | location=in bed"
+  note: "unless after the dependent"
+- id: ha-0248
+  text: "Can you run to the kitchen and check if the coffee is ready? If it is, bring me a cup, and if it is not, just come back."
+  tasks:
+    - "motion run s | goal=to the kitchen"
+    - "check_state check c | theme=the coffee | state=ready"
+    - "check_state is@2 c | theme=it->the coffee"
+    - "bringing bring dp | beneficiary=me | theme=a cup"
+    - "check_state is c | theme=it->the coffee"
+    - "motion come dn"
+  note: "run as motion; both branches restated"
+- id: ha-0249
+  text: "Take the apple off the counter. If the fridge is full, leave it in the fruit bowl, otherwise put it in the fridge."
+  tasks:
+    - "taking Take s | theme=the apple | source=off the counter"
+    - "check_state is c | theme=the fridge | state=full"
+    - "placing leave dp | theme=it->the apple | goal=in the fruit bowl"
+    - "placing put dn | theme=it->the apple | goal=in the fridge"
+- id: ha-0250
+  text: "Would you go to the bedroom and look for Tom's charger, it could be under the bed. If you find it, bring it to him in the kitchen, if not dont worry."
+  tasks:
+    - "motion go s | goal=to the bedroom"
+    - "searching look c | theme=Tom's charger"
+    - "check_state be c | theme=it->Tom's charger | location=under the bed"
+    - "searching find c | theme=it->Tom's charger"
+    - "bringing bring dp | theme=it->Tom's charger | beneficiary=to him | goal=in the kitchen"
+  note: "hedge inside a search; if not dont worry carries no task"
+- id: ha-0251
+  text: "Go to the hallway, pick up the shoes lying by the door and put them on the shoe rack, then shut the front door and switch off the hallway light."
+  tasks:
+    - "motion Go s | goal=to the hallway"
+    - "taking pick s | theme=the shoes lying by the door"
+    - "placing put s | theme=them->the shoes lying by the door | goal=on the shoe rack"
+    - "closing shut s | theme=the front door"
+    - "switching switch s | state=off | theme=the hallway light"
+- id: ha-0252
+  text: "If the laptop on the desk is still on, shut it down; if it's off already, close the lid and bring it to me."
+  tasks:
+    - "check_state is c | theme=the laptop | location=on the desk | state=on"
+    - "switching shut dp | theme=it->the laptop | state=down"
+    - "check_state 's c | theme=it->the laptop | state=off"
+    - "closing close dp | theme=the lid"
+    - "bringing bring dp | theme=it->the laptop | beneficiary=to me"
+- id: ha-0253
+  text: "Provided the kids are in bed, switch off the tv and the lights in the living room, and lock the front door."
+  tasks:
+    - "check_state are c | theme=the kids | location=in bed"
+    - "switching switch dp | state=off | theme=the tv and the lights in the living room"
+  note: "locking is not a task type"
+- id: ha-0254
+  text: "Hi! I'm home. Could you bring me my slippers from the bedroom and a glass of juice from the fridge"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=my slippers | source=from the bedroom"
+  note: "the second object shares the verb"
+- id: ha-0255
+  text: "search the garden for the kids ball and if you find it bring it inside, if you can't find it check the garage and if that fails never mind"
+  tasks:
+    - "searching search c | location=the garden | theme=the kids ball"
+    - "searching find c | theme=it->the kids ball"
+    - "bringing bring dp | theme=it@2->the kids ball | goal=inside"
+    - "searching find c | theme=it->the kids ball"
+    - "searching check dn | location=the garage"
+  note: "run-on without punctuation; and if that fails"
+- id: ha-0256
+  text: "Once you've closed the windows, turn on the heating and then come and find me in the living room."
+  tasks:
+    - "closing closed s | theme=the windows"
+    - "switching turn s | state=on | theme=the heating"
+    - "motion come s"
+    - "searching find s | theme=me | location=in the living room"
+- id: ha-0257
+  text: "The pills should be in the medicine cabinet, else check the bedside table. Bring them to grandma with a glass of water."
+  tasks:
+    - "check_state be c | theme=The pills | location=in the medicine cabinet"
+    - "searching check dn | location=the bedside table"
+    - "bringing Bring s | theme=them->The pills | beneficiary=to grandma"
+  note: "else"
+- id: ha-0258
+  text: "Could you please fetch the book from the bookshelf for Tom and if he's asleep put it on his bedside table instead"
+  tasks:
+    - "bringing fetch dn | theme=the book | source=from the bookshelf | beneficiary=for Tom"
+    - "check_state 's c | theme=he | state=asleep"
+    - "placing put dp | theme=it->the book | goal=on his bedside table"
+  note: "instead: the first task is what happens when the condition fails"
+- id: ha-0259
+  text: "Is the bathroom free? If yes, take the towel there, hang it up and switch the fan on."
+  tasks:
+    - "check_state Is c | theme=the bathroom | state=free"
+    - "bringing take dp | theme=the towel | goal=there->the bathroom"
+    - "switching switch dp | theme=the fan | state=on"
+  note: "hanging is not a task type"
+- id: ha-0260
+  text: "When you have a minute, could you go check whether the fridge door is shut properly? If it is not, shut it."
+  tasks:
+    - "motion go s"
+    - "check_state check c | theme=the fridge door | state=shut"
+    - "check_state is@2 c | theme=it->the fridge door"
+    - "closing shut dn | theme=it->the fridge door"
+  note: "when you have a minute is politeness; go check"
