@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from decomplex_bt.errors import WorldError
 from decomplex_bt.world.model import WorldModel
@@ -124,13 +124,14 @@ class Wall:
 
 @dataclass(frozen=True)
 class FloorPlan:
-    """Rooms, the footprints of furniture and fixtures, people's spots, doorways and walls."""
+    """Rooms, the footprints of furniture and fixtures, people's spots, doorways, walls and things on the floor."""
 
     rooms: dict[str, Room]
     footprints: dict[str, Footprint]
     people: dict[str, Point]
     doorways: dict[frozenset[str], Point]
     walls: tuple[Wall, ...]
+    floor_items: dict[str, Point] = field(default_factory=dict)  # things lying on a room's floor
 
     def room_at(self, x: float, y: float) -> str:
         """The room containing a point (the nearest room when the point is in none)."""
@@ -233,9 +234,13 @@ def plan_floor(world: WorldModel) -> FloorPlan:
         if not place.is_room:
             size = footprint_size(place.type, surface=place.surface, container=place.container)
             standing[place.room].append((place.name, size))  # type: ignore[index]
+    floor_items: dict[str, list[str]] = {r: [] for r in room_names}
     for obj in world.objects.values():
-        if obj.on is None and obj.inside is None:  # a fixture standing in the room
-            standing[obj.room].append((obj.name, footprint_size(obj.type, fixture=True)))  # type: ignore[index]
+        if obj.on is None and obj.inside is None:
+            if obj.switchable:  # an appliance standing in the room: a fixture along a wall
+                standing[obj.room].append((obj.name, footprint_size(obj.type, fixture=True)))  # type: ignore[index]
+            else:  # a thing lying on the floor
+                floor_items[obj.room].append(obj.name)  # type: ignore[index]
 
     per_wall = max(2, math.ceil(max(len(v) for v in standing.values()) / 4))
     half = max(abs(o) for o in _slot_offsets(per_wall)) + SLOT_PITCH / 2
@@ -266,13 +271,19 @@ def plan_floor(world: WorldModel) -> FloorPlan:
     for i, person in enumerate(world.people.values()):
         if person.at in footprints:
             fp = footprints[person.at]
-            pose = FloorPlan(rooms, footprints, {}, {}, ()).approach(person.at)
+            pose = FloorPlan(rooms, footprints, {}, {}, ()).approach(person.at)  # the plan is not complete yet
             ax, ay = math.cos(fp.yaw), math.sin(fp.yaw)
             people[person.name] = (pose.x + ax * 0.7, pose.y + ay * 0.7)
         else:
             cx, cy = rooms[person.at].centre
             angle = math.pi / 4 + i * math.pi / 2.5
             people[person.name] = (cx + 1.2 * math.cos(angle), cy + 1.2 * math.sin(angle))
+
+    floor: dict[str, Point] = {}
+    for name, items in floor_items.items():
+        cx, cy = rooms[name].centre
+        for i, item in enumerate(items):  # a small grid in the room's south-west quarter, clear of the robot's paths
+            floor[item] = (cx - 0.9 - 0.2 * (i % 4), cy - 0.9 - 0.2 * (i // 4))
 
     doorways: dict[frozenset[str], Point] = {}
     by_cell = {r.cell: r for r in rooms.values()}
@@ -285,7 +296,7 @@ def plan_floor(world: WorldModel) -> FloorPlan:
             other = by_cell.get(neighbour_cell)
             if other is not None:
                 doorways[frozenset((room.name, other.name))] = point
-    return FloorPlan(rooms, footprints, people, doorways, _walls(by_cell, size))
+    return FloorPlan(rooms, footprints, people, doorways, _walls(by_cell, size), floor)
 
 
 def _walls(by_cell: dict[tuple[int, int], Room], size: float) -> tuple[Wall, ...]:

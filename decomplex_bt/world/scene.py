@@ -129,8 +129,11 @@ class Scene:
             if obj.name in self.bodies:  # a fixture, laid out as a footprint
                 continue
             where = obj.on or obj.inside
-            spot = self.free_spot(where, taken=placed.setdefault(where, []))  # type: ignore[arg-type]
-            placed[where].append(spot)  # type: ignore[index]
+            if where is None:
+                spot = (*self.plan.floor_items[obj.name], OBJECT_HALF[2] + 0.002)
+            else:
+                spot = self.free_spot(where, taken=placed.setdefault(where, []))
+                placed[where].append(spot)
             body = self._call(p.createMultiBody, OBJECT_MASS, self._box_shape(OBJECT_HALF), -1, list(spot))
             self._call(p.changeDynamics, body, -1, lateralFriction=0.9, rollingFriction=0.001)
             self.bodies[obj.name] = body

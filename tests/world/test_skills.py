@@ -247,3 +247,20 @@ def test_check_fails_honestly(sim):
 
 def test_bad_argument_types_are_refused(sim):
     fails(sim, "navigate", 3, says="navigate needs a list of 1 names")
+
+
+def test_a_thing_on_a_rooms_floor_can_be_picked_but_an_appliance_cannot():
+    from decomplex_bt.world.model import world_from_yaml
+
+    world = world_from_yaml(
+        "name: flat\nrobot: {at: hall}\n"
+        "places:\n  - {name: hall, type: room}\n  - {name: shelf, type: shelf, in: hall, surface: true}\n"
+        "objects:\n  - {name: ball, type: ball, in: hall}\n  - {name: heater, type: heater, in: hall, switchable: true, powered: false}\n"
+    )
+    with WorldSimulation(world) as sim:
+        assert sim.final_state() == world.initial_state()
+        fails(sim, "pick", "heater", "hall", says="it is fixed in the hall")
+        ok(sim, "pick", "ball", "hall")
+        ok(sim, "navigate", "shelf")
+        ok(sim, "place_on", "ball", "shelf")
+        assert sim.final_state()["objects"]["ball"] == {"on": "shelf"}
