@@ -113,3 +113,72 @@
     - "check_state is@2 c | theme=it->the fridge door"
     - "closing shut dn | theme=it->the fridge door"
   note: "when you have a minute is politeness; go check"
+- id: ha-0261
+  text: "Mom's reading glasses might be on the sofa. Can you take them to her? She's in the kitchen."
+  tasks:
+    - "check_state be c | theme=Mom's reading glasses | location=on the sofa"
+    - "bringing take dp | theme=them->Mom's reading glasses | beneficiary=to her"
+  note: "hedge, implicit dependency, trailing context"
+- id: ha-0262
+  text: "Turn left, go straight down the hallway and stop at the front door."
+  tasks:
+    - "motion Turn s | direction=left"
+    - "motion go s | direction=straight | path=down the hallway"
+    - "motion stop s | goal=at the front door"
+  note: "stop as motion, not switching"
+- id: ha-0263
+  text: "Could you check that the stove is off? If it is not, switch it off. Then see if the oven is off as well."
+  tasks:
+    - "check_state check c | theme=the stove | state=off"
+    - "check_state is@2 c | theme=it->the stove"
+    - "switching switch dn | theme=it->the stove | state=off"
+    - "check_state see s | theme=the oven | state=off"
+  note: "a final test with no dependents is sequential"
+- id: ha-0264
+  text: "Please bring the phone to Tom as long as he is awake, otherwise put it on the charger in the hallway."
+  tasks:
+    - "bringing bring dp | theme=the phone | beneficiary=to Tom"
+    - "check_state is c | theme=he | state=awake"
+    - "placing put dn | theme=it->the phone | goal=on the charger in the hallway"
+- id: ha-0265
+  text: "open the front door, the delivery guy is here. take the parcel from him and put it on the kitchen table"
+  tasks:
+    - "opening open s | theme=the front door"
+    - "taking take s | theme=the parcel | source=from him"
+    - "placing put s | theme=it->the parcel | goal=on the kitchen table"
+- id: ha-0266
+  text: "If grandma's glasses are not on her nightstand, look on the bathroom shelf. When you find them bring them over."
+  tasks:
+    - "check_state are c | theme=grandma's glasses | location=on her nightstand"
+    - "searching look dn | location=on the bathroom shelf"
+    - "searching find c | theme=them->grandma's glasses"
+    - "bringing bring dp | theme=them@2->grandma's glasses"
+- id: ha-0267
+  text: "I'd like the radio on while I cook. Switch it on and then go and close the window, it's too cold."
+  tasks:
+    - "switching Switch s | theme=it | state=on"
+    - "motion go s"
+    - "closing close s | theme=the window"
+- id: ha-0268
+  text: "As long as there are clean towels in the wardrobe, bring two to the bathroom. If there are not any, check the laundry basket."
+  tasks:
+    - "check_state are c | theme=clean towels | location=in the wardrobe"
+    - "bringing bring dp | theme=two->clean towels | goal=to the bathroom"
+    - "check_state are c | theme=any->clean towels"
+    - "searching check dn | location=the laundry basket"
+  note: "as long as; restated existential test merges"
+- id: ha-0269
+  text: "Head to the bedroom, and if the bed lamp is off, turn it on; then fetch my book from the desk and bring it to me there."
+  tasks:
+    - "motion Head s | goal=to the bedroom"
+    - "check_state is c | theme=the bed lamp | state=off"
+    - "switching turn dp | theme=it->the bed lamp | state=on"
+    - "bringing fetch s | theme=my book | source=from the desk"
+    - "bringing bring s | theme=it->my book | beneficiary=to me | goal=there->to the bedroom"
+- id: ha-0270
+  text: "The fridge may be open, Luis was just in the kitchen. If so, close it and check that the milk is inside."
+  tasks:
+    - "check_state be c | theme=The fridge | state=open"
+    - "closing close dp | theme=it->The fridge"
+    - "check_state check dp | theme=the milk | location=inside"
+  note: "a test as a dependent task"
