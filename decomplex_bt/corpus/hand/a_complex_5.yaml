@@ -182,3 +182,72 @@
     - "closing close dp | theme=it->The fridge"
     - "check_state check dp | theme=the milk | location=inside"
   note: "a test as a dependent task"
+- id: ha-0271
+  text: "Open the cupboard if it is closed and get me a mug."
+  tasks:
+    - "opening Open dp | theme=the cupboard"
+    - "check_state is c | theme=it->the cupboard | state=closed"
+    - "bringing get s | beneficiary=me | theme=a mug"
+  note: "condition after its dependent, then a sequential task"
+- id: ha-0272
+  text: "Could you take the milk to the kitchen? It should go in the fridge. If the fridge is locked, put it on the counter."
+  tasks:
+    - "bringing take s | theme=the milk | goal=to the kitchen"
+    - "check_state is c | theme=the fridge | state=locked"
+    - "placing put dp | theme=it->the milk | goal=on the counter"
+  note: "should go is an instruction, not a hedge about the world"
+- id: ha-0273
+  text: "The remote is somewhere in the living room. Look for it and switch off the tv with it, and if you can't find it, switch the tv off by hand."
+  tasks:
+    - "searching Look c | theme=it"
+    - "switching switch dp | state=off | theme=the tv"
+    - "searching find c | theme=it"
+    - "switching switch dn | theme=the tv | state=off"
+  note: "plain statement gives context; the later failure clause makes the look conditional"
+- id: ha-0274
+  text: "Bring me the towel from the bathroom, and if you can't find it there, then bring me one from the wardrobe."
+  tasks:
+    - "bringing Bring s | beneficiary=me | theme=the towel | source=from the bathroom"
+    - "searching find c | theme=it->the towel | location=there->from the bathroom"
+    - "bringing bring dn | beneficiary=me | theme=one->the towel | source=from the wardrobe"
+  note: "restated failure clause after a bringing task"
+- id: ha-0275
+  text: "Maybe the kids are playing in the garden. If they are, open the back door for them."
+  tasks:
+    - "check_state are c | theme=the kids | location=in the garden"
+    - "check_state are c | theme=they->the kids"
+    - "opening open dp | theme=the back door | beneficiary=for them->the kids"
+  note: "maybe hedge, restated positive condition"
+- id: ha-0276
+  text: "Get the keys from the shoe rack, give them to dad, and then go back to the kitchen and turn off the kettle if it is still on."
+  tasks:
+    - "taking Get s | theme=the keys | source=from the shoe rack"
+    - "bringing give s | theme=them->the keys | beneficiary=to dad"
+    - "motion go s | goal=to the kitchen"
+    - "switching turn dp | state=off | theme=the kettle"
+    - "check_state is c | theme=it->the kettle | state=on"
+- id: ha-0277
+  text: "Check if the laptop is charged. If it is, bring it to Priya, she needs it for a meeting. If it is not charged, plug it in and tell her."
+  tasks:
+    - "check_state Check c | theme=the laptop | state=charged"
+    - "check_state is@2 c | theme=it->the laptop"
+    - "bringing bring dp | theme=it->the laptop | beneficiary=to Priya"
+    - "check_state is c | theme=it->the laptop | state=charged"
+  note: "the else branch has no task type; both restated tests merge"
+- id: ha-0278
+  text: "pls shut the bedroom window and the wardrobe, then switch the fan off and go to the living room"
+  tasks:
+    - "closing shut s | theme=the bedroom window and the wardrobe"
+    - "switching switch s | theme=the fan | state=off"
+    - "motion go s | goal=to the living room"
+- id: ha-0279
+  text: "In case anyone asks, I'm in the garden. Now, could you fetch me the apple from the counter?"
+  tasks:
+    - "bringing fetch s | beneficiary=me | theme=the apple | source=from the counter"
+  note: "in case anyone asks is not a robot test"
+- id: ha-0280
+  text: "If you can, find my notebook and put it on the desk; if you can't, never mind."
+  tasks:
+    - "searching find c | theme=my notebook"
+    - "placing put dp | theme=it->my notebook | goal=on the desk"
+  note: "if you can / if you can't carry no task"
