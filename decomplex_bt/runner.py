@@ -153,6 +153,10 @@ class _Run:
         self.status("received", {"text": report.instruction})
         text = check_text(self.text)
 
+        if interpreter is None:
+            t0 = time.perf_counter()
+            interpreter = load_interpreter()
+            report.timings["load_ms"] = (time.perf_counter() - t0) * 1000
         t0 = time.perf_counter()
         interpretation = interpret(text, interpreter)
         report.timings["interpret_ms"] = (time.perf_counter() - t0) * 1000
@@ -290,13 +294,16 @@ def check_text(text: Any) -> str:
     return text
 
 
+def load_interpreter() -> Any:
+    """The shipped Interpreter (spaCy and the trained CRFs; about a second)."""
+    from decomplex_bt import Interpreter
+
+    return Interpreter.load()
+
+
 def interpret(text: str, interpreter: Any = None) -> "Interpretation":
     """The Interpretation of ``text`` (``interpreter`` defaults to the shipped models)."""
-    if interpreter is None:
-        from decomplex_bt import Interpreter
-
-        interpreter = Interpreter.load()
-    return interpreter.interpret(check_text(text))
+    return (interpreter or load_interpreter()).interpret(check_text(text))
 
 
 def plan_for(interpretation: "Interpretation", world: "WorldModel", *, answerer: Any = None,

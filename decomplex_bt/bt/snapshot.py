@@ -76,16 +76,17 @@ class SnapshotPublisher:
         self.keys = keys
         self.session = session
         self.sink = sink or NullSink()
-        self._last: str | None = None
+        self._last: tuple[tuple[Any, str], ...] | None = None
         self.published = 0
 
     def __call__(self, root: Behaviour, tick: int) -> bool:
         """Snapshot ``root``; publish and record it if it changed. True when it was published."""
-        snapshot = tree_snapshot(root, tick=tick)
-        fingerprint = json.dumps({k: v for k, v in snapshot.items() if k != "tick"}, sort_keys=True, default=str)
+        # Statuses and messages decide whether anything changed; the full JSON is built only then.
+        fingerprint = tuple((node.status, node.feedback_message) for node in preorder(root))
         if fingerprint == self._last:
             return False
         self._last = fingerprint
+        snapshot = tree_snapshot(root, tick=tick)
         snapshot["time"] = time.time()
         self.sink.record(self.keys.bt_snapshot, snapshot)
         if self.session is not None:

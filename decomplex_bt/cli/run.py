@@ -37,6 +37,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     rec.add_argument("--record", metavar="PATH", default=None,
                      help="MCAP file to record the run to (default: recordings/<time>_<world>.mcap)")
     rec.add_argument("--no-record", action="store_true", help="do not record the run")
+    p.add_argument("--ask", action="store_true",
+                   help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help="the robot's name in the key space (default: robot)")
     p.add_argument("--world-process", action="store_true",
                    help="run the embedded world as a child process (`decomplex-bt world`) instead of a thread")
@@ -57,14 +59,18 @@ def run(args: argparse.Namespace) -> int:
         value = getattr(args, name)
         if value is not None and value <= 0:
             raise InputError(f"--{name.replace('_', '-')} must be a positive number of seconds")
+    from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
+
     world = load_world(resolve_world_path(args.world))
+    answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()
     with interrupt_on_sigterm(), contextlib.ExitStack() as stack:
         with _native_stdout_to_stderr():
             session = stack.enter_context(_robot(args, world))
         sink, recording = _recording(args, world.name, stack)
         view = None if args.json else stack.enter_context(_LiveTree())
         report = _run_interruptibly(
-            args.text, world=world, session=session, robot=args.robot, sink=sink, recording=recording,
+            args.text, world=world, session=session, robot=args.robot, answerer=answerer, sink=sink,
+            recording=recording,
             skill_timeout_s=args.skill_timeout, deadline_s=args.timeout,
             on_tick=view.update if view is not None else None)
     if args.json:

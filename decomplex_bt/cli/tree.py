@@ -18,6 +18,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dot", metavar="FILE", help="also write Graphviz dot text to FILE")
     p.add_argument("--png", metavar="FILE", help="also render a PNG to FILE (needs graphviz installed)")
     p.add_argument("--xml", metavar="FILE", help="also write BehaviorTree.CPP v4 XML to FILE")
+    p.add_argument("--ask", action="store_true",
+                   help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
     p.add_argument("--ascii", action="store_true", help="plain ASCII instead of unicode")
     p.set_defaults(func=run)
 
@@ -26,11 +28,13 @@ def run(args: argparse.Namespace) -> int:
     from decomplex_bt.bt.compiler import compile_plan
     from decomplex_bt.bt.display import text_tree, write_dot, write_png
     from decomplex_bt.bt.xml import tree_to_xml
+    from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
     from decomplex_bt.runner import interpret, plan_for
     from decomplex_bt.world.model import load_world, resolve_world_path
 
     world = load_world(resolve_world_path(args.world))
-    tree = compile_plan(plan_for(interpret(args.text), world), world=world)
+    answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()
+    tree = compile_plan(plan_for(interpret(args.text), world, answerer=answerer), world=world)
     print(text_tree(tree.root, unicode=not args.ascii), end="")
     if args.dot:
         write_dot(tree.root, args.dot)
