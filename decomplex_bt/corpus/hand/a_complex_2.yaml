@@ -275,7 +275,8 @@
   tasks:
     - "check_state be c | theme=a bottle of water | location=on the counter"
     - "bringing Get dp | theme=it->a bottle of water | beneficiary=for Tom"
-  note: "existential hedge; filling is not a task type"
+    - "check_state 's c | theme=it->a bottle of water | state=empty"
+  note: "existential hedge; the emptiness test has no robot dependents (filling is not a task type)"
 - id: ha-0080
   text: "take the red mug off the desk and drop it in the dishwasher, then start the dishwasher"
   tasks:

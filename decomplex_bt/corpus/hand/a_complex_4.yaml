@@ -168,10 +168,11 @@
     - "check_state be c | theme=it->the notebook Tom was writing in this morning | location=in the living room"
     - "bringing hand dp | theme=it->the notebook Tom was writing in this morning | beneficiary=to him"
 - id: ha-0145
-  text: "Could you walk to the front door and check if it's locked. If it isn't, give me a shout. Then turn off the hallway light."
+  text: "Could you walk to the front door and check if it's locked. If it is not, give me a shout. Then turn off the hallway light."
   tasks:
     - "motion walk s | goal=to the front door"
-    - "check_state check s | theme=it | state=locked"
+    - "check_state check c | theme=it | state=locked"
+    - "check_state is c | theme=it"
     - "switching turn s | state=off | theme=the hallway light"
   note: "giving a shout is not a task; the test has no robot dependents"
 - id: ha-0146
