@@ -220,9 +220,13 @@ class Grounder:
         if not phrase.head or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS):
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
-        found = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        matches = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
         kinds = allowed_kinds(task.type, role)
-        found = [c for c in found if self.world.kind_of(c) in kinds]
+        found = [c for c in matches if self.world.kind_of(c) in kinds]
+        if not found and role in ("goal", *PLACE_ROLES):
+            # a place given by a thing in it: "put it next to the kettle" → where the kettle is
+            spots = (st.place_of(state, c) for c in matches if c in self.world.objects)
+            found = list(dict.fromkeys(p for p in spots if p is not None))
         if task.type == "switching" and role == "theme":
             found = [c for c in found if self.world.objects[c].switchable]
         if task.type in ("opening", "closing") and role == "theme":
@@ -361,9 +365,13 @@ class Grounder:
                 if roles["state"] not in ("on", "off"):
                     raise GroundingError(f'"{answer}" is neither on nor off (task {gt.id}: {text})')
         if t == "check_state" and "state" not in roles and "location" not in roles:
-            text = f"What should I check about the {human(roles['theme'])}?"
-            answer = self._ask(Question(gt.id, "state", "what", text, []))
-            roles["state"] = self._state_word(gt.task, answer)
+            believed = st.place_of(state, roles["theme"]) if roles["theme"] in self.world.objects else None
+            if believed:
+                roles["location"] = believed  # "if there is any juice": is it where it should be?
+            else:
+                text = f"What should I check about the {human(roles['theme'])}?"
+                answer = self._ask(Question(gt.id, "state", "what", text, []))
+                roles["state"] = self._state_word(gt.task, answer)
 
     def _state_word(self, task: Task, text: str) -> str:
         words = [w for w in re.findall(r"[a-z]+", text.lower()) if w not in DETERMINERS and w not in ("is", "be", "not")]

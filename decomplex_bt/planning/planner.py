@@ -134,6 +134,7 @@ class _Planner:
             plan.actions = [check]
             plan.condition = check if conditional else None
             return plan, state
+        state = self._believe_the_source(gt, state)
         self._require_known_place(gt, state, description)
         goal = goal_facts(gt, world, state)
         entities = {v for r, v in gt.roles.items() if r in ENTITY_ROLES} | {a for f in goal for a in f[1:]}
@@ -155,6 +156,21 @@ class _Planner:
 
     def describe(self, gt: GroundedTask) -> str:
         return task_phrase(self.world, gt.type, gt.roles, "user")
+
+    def _believe_the_source(self, gt: GroundedTask, state: st.State) -> st.State:
+        """"Take the mug from the cupboard": the robot goes to the cupboard even when the world
+        model has the mug elsewhere (it does not know the model is right)."""
+        theme, source = gt.roles.get("theme"), gt.roles.get("source")
+        if gt.type not in MOVING_TYPES or theme not in self.world.objects or source not in self.world.places:
+            return state
+        if st.location(state, theme) == ("holder", "robot"):
+            return state
+        believed = st.place_of(state, theme)
+        if believed == source or (believed and self.world.places[source].is_room and self.world.room_of(believed) == source):
+            return state
+        trusting = st.copy_state(state)
+        st.put(trusting, self.world, theme, source)
+        return trusting
 
     def _require_known_place(self, gt: GroundedTask, state: st.State, description: str) -> None:
         theme = gt.roles.get("theme")

@@ -66,10 +66,7 @@ def task_phrase(world: WorldModel, task_type: str, roles: dict[str, str], speake
         return f"go to {e('goal')}"
     if task_type == "bringing":
         to = roles.get("beneficiary") or roles.get("goal")
-        where = f" {preposition(world, to)} {entity(world, to, speaker)}" if to else ""
-        if to and to in world.places and world.places[to].is_room:
-            where = f" to {entity(world, to, speaker)}"
-        return f"bring {theme}{where}"
+        return f"bring {theme}" + (f" to {entity(world, to, speaker)}" if to else "")
     if task_type == "taking":
         return f"take {theme}" + (f" from {e('source')}" if "source" in roles else "")
     if task_type == "placing":

@@ -103,6 +103,17 @@ class Sim:
         else:
             pytest.fail(f"unknown skill {a}")
 
+    def take_the_speakers_word(self, node: PlanNode) -> None:
+        """"Take the mug from the cupboard": in the checked world the mug is in the cupboard."""
+        g = node.plan.grounded
+        source, theme = g.get("source"), g.get("theme")
+        if node.plan.task_type in ("taking", "bringing", "placing") and source in self.world.places and theme in self.where:
+            here = self.where[theme]
+            if here and here[0] != "holder" and (here[1] == source or self.room(here[1]) == source):
+                return
+            if here is None or here[0] != "holder":
+                self.where[theme] = ("on" if self.world.places[source].surface else "in", source)
+
     def outcome(self, condition: Action, positive: bool) -> None:
         """Make the world agree with the branch: found / true, or not found / false."""
         o = condition.args[0]
@@ -124,6 +135,7 @@ def run_paths(nodes: list[PlanNode], sims: list[Sim]) -> list[Sim]:
     for node in nodes:
         after: list[Sim] = []
         for sim in sims:
+            sim.take_the_speakers_word(node)
             for action in node.plan.actions:
                 sim.do(action)
             if node.is_conditional:

@@ -1,0 +1,35 @@
+"""Every gold test-split instruction that grounds in the apartment has a plan valid on every path.
+
+Gold Interpretations (``example.interpretation()``) keep this independent of
+the models' quality. Instructions naming things the apartment does not have
+are rejected by grounding (that is correct, and counted); planning errors and
+precondition failures are not allowed.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from decomplex_bt.corpus import load_examples
+from decomplex_bt.errors import GroundingError
+from decomplex_bt.planning.planner import plan_interpretation
+from decomplex_bt.world.model import load_world
+
+
+@pytest.mark.parametrize("world_name", ["apartment", "apartment_moved"])
+def test_gold_test_split_plans_are_valid_on_every_path(world_name, check_plan) -> None:
+    world = load_world(world_name)
+    planned, rejected = 0, 0
+    for example in load_examples("test"):
+        try:
+            plan = plan_interpretation(example.interpretation(), world)
+        except GroundingError:
+            rejected += 1
+            continue
+        try:
+            check_plan(plan, world)
+        except pytest.fail.Exception as exc:
+            pytest.fail(f"{example.id} {example.text!r}: {exc}")
+        assert len(plan.walk()) == sum(1 for _ in example.interpretation().graph.walk())
+        planned += 1
+    assert planned >= 50, (planned, rejected)
