@@ -27,7 +27,7 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.errors import WorldError
+from decomplex_bt.errors import DecomplexError, WorldError
 from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.world.model import WorldModel
 from decomplex_bt.world.simulation import SkillReply, WorldSimulation
@@ -225,8 +225,12 @@ class WorldServer:
                 request.timeout_s, request.deadline = float(timeout_s), time.monotonic() + float(timeout_s)
             self._pending[request.request_id] = request
             self._anchor = (time.monotonic(), sim.sim_time)
-            sim.start_skill(request.request_id, request.skill, request.args)
-            return
+            try:
+                sim.start_skill(request.request_id, request.skill, request.args)
+                return
+            except DecomplexError as exc:  # e.g. a world too odd to lay out a route in
+                self._pending.pop(request.request_id, None)
+                message = f"{request.skill} could not start: {exc}"
         self._send(request, request.failure(message, sim.sim_time))
 
     def _expire(self, sim: WorldSimulation) -> None:
@@ -242,12 +246,18 @@ class WorldServer:
 
     @staticmethod
     def _send(pending: _Pending, reply: SkillReply) -> None:
-        with pending.query as query:  # finalizes the query once answered
-            query.reply(pending.reply_key, json.dumps(reply.to_dict()))
+        try:
+            with pending.query as query:  # finalizes the query once answered
+                query.reply(pending.reply_key, json.dumps(reply.to_dict()))
+        except zenoh.ZError:  # the caller or the session is gone: nobody is left to tell
+            pass
 
     def _publish(self, sim: WorldSimulation) -> None:
         if self._publisher is not None:
-            self._publisher.put(json.dumps(sim.state()))
+            try:
+                self._publisher.put(json.dumps(sim.state()))
+            except zenoh.ZError:  # the session was closed under us; the loop ends with the next "stop"
+                pass
 
     def _shutdown(self, sim: WorldSimulation) -> None:
         """Answer everything still waiting, so no caller waits for its timeout."""

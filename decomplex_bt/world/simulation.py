@@ -15,7 +15,7 @@ import uuid
 from dataclasses import dataclass
 from typing import Any
 
-from decomplex_bt.errors import WorldError
+from decomplex_bt.errors import DecomplexError, WorldError
 from decomplex_bt.world.model import WorldModel
 from decomplex_bt.world.scene import Scene
 from decomplex_bt.world.skills import SKILLS, Activity, SkillFailure
@@ -137,7 +137,7 @@ class WorldSimulation:
             return
         try:
             activity = spec.begin(self, args)
-        except SkillFailure as exc:
+        except (SkillFailure, DecomplexError) as exc:
             self._finished = self._reply(request_id, skill, args, False, None, str(exc), 0.0)
             return
         self._running = _Running(request_id, skill, list(args), activity)

@@ -46,7 +46,8 @@ def world_process(endpoint: str, *extra: str) -> Iterator[tuple[subprocess.Popen
             stream.close()  # type: ignore[union-attr]
 
 
-def test_world_process_serves_a_skill_and_exits_cleanly_on_sigterm():
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT])
+def test_world_process_serves_a_skill_and_exits_cleanly_on_a_signal(stop):
     endpoint = free_endpoint()
     with world_process(endpoint, "--robot", "r7") as (proc, ready):
         assert ready == f"world apartment ready on decomplex/r7/world ({endpoint})"
@@ -55,7 +56,7 @@ def test_world_process_serves_a_skill_and_exits_cleanly_on_sigterm():
             reply = call_skill(client, "navigate", ["kitchen"], robot="r7", timeout_s=10)
             assert reply["result"] == "success" and reply["duration_sim"] > 1
             assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="r7", timeout_s=10)["outcome"] is True
-        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(stop)
         assert proc.wait(timeout=10) == 0
         assert "Traceback" not in proc.stderr.read()  # type: ignore[union-attr]
 
