@@ -99,7 +99,11 @@ def test_pronoun_inside_a_larger_span_is_replaced_in_place(nlp: Language) -> Non
     tasks = [task(text, "t0", "opening", "Open", ("theme", "the drawer")),
              task(text, "t1", "placing", "put", ("theme", "the pen"), ("goal", "in it"))]
     # The pen is the placing task's own theme: a task's argument never refers to its sibling.
-    assert resolve_references(nlp(text), tasks)[1].argument("goal").resolved == "in the drawer"
+    assert resolve_references(nlp(text), tasks)[1].argument("goal").resolved == "the drawer"
+    text = "Take the red cup and bring me the blue one"
+    tasks = [task(text, "t0", "taking", "Take", ("theme", "the red cup")),
+             task(text, "t1", "bringing", "bring", ("beneficiary", "me"), ("theme", "the blue one"))]
+    assert resolve_references(nlp(text), tasks)[1].argument("theme").resolved is None  # a description
 
 
 def test_her_refers_to_an_earlier_person(nlp: Language) -> None:
@@ -107,6 +111,35 @@ def test_her_refers_to_an_earlier_person(nlp: Language) -> None:
     tasks = [task(text, "t0", "searching", "Find", ("theme", "Anna")),
              task(text, "t1", "bringing", "give", ("beneficiary", "her"), ("theme", "the keys"))]
     assert resolve_references(nlp(text), tasks)[1].argument("beneficiary").resolved == "Anna"
+    text = "Bring the phone to Tom as long as he is awake"
+    tasks = [task(text, "t0", "bringing", "Bring", ("theme", "the phone"), ("beneficiary", "to Tom")),
+             task(text, "t1", "check_state", "is", ("theme", "he"), ("state", "awake"))]
+    assert resolve_references(nlp(text), tasks)[1].argument("theme").resolved == "Tom"  # not "to Tom"
+
+
+def test_people_are_no_antecedent_of_it_and_she_chains(nlp: Language) -> None:
+    text = "Check if grandma is asleep. If she is, turn off the lamp, else bring her the book and leave it"
+    tasks = [task(text, "t0", "check_state", "Check", ("theme", "grandma"), ("state", "asleep")),
+             task(text, "t1", "check_state", "is,", ("theme", "she")),
+             task(text, "t2", "switching", "turn", ("state", "off"), ("theme", "the lamp")),
+             task(text, "t3", "bringing", "bring", ("beneficiary", "her"), ("theme", "the book")),
+             task(text, "t4", "placing", "leave", ("theme", "it"))]
+    out = resolved(resolve_references(nlp(text), tasks))
+    assert out[("t1", "she")] == "grandma"
+    assert out[("t3", "her")] == "grandma"
+    assert out[("t4", "it")] == "the book"
+    text = "Put the book back unless Anna is reading it"
+    tasks = [task(text, "t0", "placing", "Put", ("theme", "the book")),
+             task(text, "t1", "check_state", "is", ("theme", "Anna")),
+             task(text, "t2", "check_state", "reading", ("theme", "it"))]
+    assert resolve_references(nlp(text), tasks)[2].argument("theme").resolved == "the book"
+
+
+def test_here_is_the_speakers_place(nlp: Language) -> None:
+    text = "Get my keys off the shoe rack, then come back here"
+    tasks = [task(text, "t0", "taking", "Get", ("theme", "my keys"), ("source", "off the shoe rack")),
+             task(text, "t1", "motion", "come", ("goal", "here"))]
+    assert resolve_references(nlp(text), tasks)[1].argument("goal").resolved is None
 
 
 def test_context_sentence_noun_chunk_serves_when_no_argument_precedes(nlp: Language) -> None:
@@ -116,6 +149,10 @@ def test_context_sentence_noun_chunk_serves_when_no_argument_precedes(nlp: Langu
     text = "I left the remote on the couch. Go there."
     tasks = [task(text, "t0", "motion", "Go", ("goal", "there"))]
     assert resolve_references(nlp(text), tasks)[0].argument("goal").resolved == "on the couch"
+    assert resolve_references(nlp(text), tasks, context=False)[0].argument("goal").resolved is None
+    text = "I am looking for my scarf. Go there."  # "for" names no place
+    tasks = [task(text, "t0", "motion", "Go", ("goal", "there"))]
+    assert resolve_references(nlp(text), tasks)[0].argument("goal").resolved is None
 
 
 def test_nothing_earlier_stays_unresolved(nlp: Language) -> None:
