@@ -42,6 +42,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--robot", default=DEFAULT_ROBOT, help="the robot's name in the key space (default: robot)")
     p.add_argument("--world-process", action="store_true",
                    help="run the embedded world as a child process (`decomplex-bt world`) instead of a thread")
+    p.add_argument("--pace", type=float, default=None, metavar="X",
+                   help="run the embedded world at most X times real time, to watch it (default: as fast as it can)")
     p.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="give up on the tree after S wall seconds (default: no limit beyond each skill's)")
     p.add_argument("--skill-timeout", type=float, default=30.0, metavar="S",
@@ -55,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
 
     if not valid_robot_name(args.robot):
         raise InputError(f"robot name {args.robot!r} must be 1-64 letters, digits, '_' or '-'")
-    for name in ("timeout", "skill_timeout"):
+    for name in ("timeout", "skill_timeout", "pace"):
         value = getattr(args, name)
         if value is not None and value <= 0:
             raise InputError(f"--{name.replace('_', '-')} must be a positive number of seconds")
@@ -72,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
             args.text, world=world, session=session, robot=args.robot, answerer=answerer, sink=sink,
             recording=recording,
             skill_timeout_s=args.skill_timeout, deadline_s=args.timeout,
-            on_tick=view.update if view is not None else None)
+            on_tick=view.update if view is not None else None, on_status=view.status if view is not None else None)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:
@@ -90,7 +92,9 @@ def _robot(args: argparse.Namespace, world: Any):
             wait_for_world(session, RobotKeys(args.robot))
             yield session
     else:
-        with EmbeddedRobot(world, robot=args.robot, world_process=args.world_process) as robot:
+        options = {"pace": args.pace} if args.pace is not None else {}
+        with EmbeddedRobot(world, robot=args.robot, world_process=args.world_process,
+                           server_options=options) as robot:
             yield robot.session
 
 
@@ -143,14 +147,15 @@ def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:
 
 
 class _LiveTree:
-    """The tree with node statuses, redrawn in place (rich.live) while it runs."""
+    """The stage of the run and the tree with node statuses, redrawn in place (rich.live) while it runs."""
 
     def __init__(self) -> None:
         from rich.console import Console
 
         self.console = Console(file=sys.stdout)
         self.live: Any = None
-        self.last = ""
+        self.stage = "interpreting and planning the instruction ..."
+        self.tree = ""
 
     def __enter__(self) -> "_LiveTree":
         from rich.live import Live
@@ -158,17 +163,34 @@ class _LiveTree:
         self.live = Live(console=self.console, refresh_per_second=8, auto_refresh=self.console.is_terminal,
                          transient=False)
         self.live.__enter__()
+        if self.console.is_terminal:
+            self._draw()
         return self
 
-    def update(self, tree: Any, ticks: int) -> None:
-        from rich.text import Text
+    def status(self, state: str, payload: dict[str, Any]) -> None:
+        if state == "running":
+            self.stage = f"running: {payload['node']}" if payload.get("node") else "running"
+            self._draw()
+        elif state == "planned":
+            self.stage = "planned"
+        elif state in ("success", "failure", "rejected"):
+            self.stage = state
+            self._draw()
 
+    def update(self, tree: Any, ticks: int) -> None:
         from decomplex_bt.bt.display import text_tree
 
         text = text_tree(tree.root, show_status=True)
-        if text != self.last:
-            self.last = text
-            self.live.update(Text(text), refresh=not self.console.is_terminal)
+        if text != self.tree:
+            self.tree = text
+            self._draw()
+
+    def _draw(self) -> None:
+        from rich.console import Group
+        from rich.text import Text
+
+        parts = [Text(self.stage, style="bold")] if self.console.is_terminal else []
+        self.live.update(Group(*parts, Text(self.tree)), refresh=not self.console.is_terminal)
 
     def __exit__(self, *exc: object) -> None:
         self.live.__exit__(None, None, None)
