@@ -14,6 +14,7 @@ from contextlib import contextmanager
 
 import pytest
 
+from decomplex_bt.cli import main
 from decomplex_bt.errors import TransportError
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import call_skill, wait_for_world
@@ -75,9 +76,14 @@ def test_killing_the_world_makes_a_call_time_out_instead_of_hanging():
             assert time.monotonic() - t0 < 5.0
 
 
-def test_bad_world_is_one_line_and_exit_code_2():
-    proc = subprocess.run([sys.executable, "-m", "decomplex_bt", "world", "--world", "no_such_world", "-l", free_endpoint()],
-                          capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 2
-    assert "world 'no_such_world' not found" in proc.stderr
-    assert "Traceback" not in proc.stderr
+def test_bad_world_is_one_line_and_exit_code_2(capsys):
+    assert main(["world", "--world", "no_such_world", "-l", free_endpoint()]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("decomplex-bt world: world 'no_such_world' not found") and err.count("\n") == 1
+
+
+def test_bad_option_values_are_refused(capsys):
+    assert main(["world", "--world", "apartment", "--speed", "0"]) == 2
+    assert "--speed, --pace and --state-rate must be positive" in capsys.readouterr().err
+    assert main(["world", "--world", "apartment", "--robot", "a/b"]) == 2
+    assert "cannot be part of a Zenoh key" in capsys.readouterr().err
