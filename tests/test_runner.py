@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+import time
 
 import pytest
 
@@ -128,3 +129,20 @@ def test_cancel_while_running_ends_in_failure(interpreter):
     assert report.status == "failure" and report.exit_code == 1
     assert "cancelled" in report.error
     assert report.final_state["robot"]["at"] != "bathroom"
+
+
+def test_world_killed_mid_run_ends_in_failure_not_a_hang(interpreter):
+    model = world("apartment")
+    with EmbeddedRobot(model, world_process=True, server_options={"pace": 2.0}) as robot:
+        def kill_once_moving(state: str, payload: dict) -> None:
+            if state == "running" and payload.get("node"):
+                robot.kill_world()
+
+        started = time.monotonic()
+        report = run_instruction("Go to the bathroom", world=model, session=robot.session, interpreter=interpreter,
+                                 skill_timeout_s=3.0, state_timeout_s=1.0, on_status=kill_once_moving)
+        elapsed = time.monotonic() - started
+    assert report.status == "failure" and report.exit_code == 1
+    assert "navigate(bathroom)" in report.error and report.failed_node == "Navigate to bathroom"
+    assert report.final_state is None  # nobody left to ask
+    assert elapsed < 3.0 + 1.0 + 2.0
