@@ -12,10 +12,12 @@
 from __future__ import annotations
 
 import json
+import statistics
 import time
 import uuid
+from collections.abc import Callable
 
-from decomplex_bt.bench import BenchRow, median_time
+from decomplex_bt.bench import BenchRow
 from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.world.client import call_skill, wait_for_world
 from decomplex_bt.world.loopback import loopback_pair
@@ -42,12 +44,24 @@ def _round_trip(quick: bool) -> list[BenchRow]:
                 def skill_get() -> None:
                     assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="bench", timeout_s=5)["outcome"] is True
 
-                floor = median_time(bare_get, repeats, warmup=10)
-                median = median_time(skill_get, repeats, warmup=10)
+                floor, median = _interleaved(bare_get, skill_get, repeats)
         finally:
             bare.undeclare()
     return [BenchRow("world", "skill request round trip (check) over Zenoh", median * 1e3, "ms",
-                     "bare zenoh get/reply", floor * 1e3, f"{repeats} calls, loopback peer sessions")]
+                     "bare zenoh get/reply", floor * 1e3, f"{repeats} calls each, interleaved; loopback peer sessions")]
+
+
+def _interleaved(first: Callable[[], None], second: Callable[[], None], repeats: int) -> tuple[float, float]:
+    """Median wall seconds of two calls timed turn about, so both see the same machine load."""
+    for _ in range(10):
+        first(), second()
+    a, b = [], []
+    for _ in range(repeats):
+        for fn, samples in ((first, a), (second, b)):
+            t0 = time.perf_counter()
+            fn()
+            samples.append(time.perf_counter() - t0)
+    return statistics.median(a), statistics.median(b)
 
 
 def _real_time_factor(setup: list[tuple[str, list[str]]], skill: str, args: list[str], quick: bool) -> float:
