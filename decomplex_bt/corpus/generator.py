@@ -19,7 +19,10 @@ import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from spacy.tokens import Doc
+
 from decomplex_bt.corpus import Example
+from decomplex_bt.corpus.language import parse, sentence_index
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 
@@ -164,7 +167,8 @@ class Composer:
     def place_phrase(self, place: V.Thing, prep: str | None = None) -> str:
         """'on the desk', 'in the top drawer', "in Tom's bedroom"."""
         adjective = self.pick(place.adjectives) + " " if place.adjectives and self.chance(0.25) else ""
-        det = self.pick(("my", "Anna's", "Tom's", "the", "our")) if self.chance(0.1) else "the"
+        personal = place.noun.endswith(("bedroom", "desk", "room", "office", "study", "wardrobe", "bed", "drawer"))
+        det = self.pick(("my", "Anna's", "Tom's", "our")) if personal and self.chance(0.15) else "the"
         return f"{prep or place.prep} {det} {adjective}{place.noun}"
 
     def any_place(self) -> V.Thing:
@@ -211,10 +215,11 @@ class Composer:
     # --------------------------------------------------------------- clauses
     def motion(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
         spec.type = "motion"
+        if self.chance(0.08):
+            turn = self.lu(spec, self.verb_word(self.pick((V.verb("turn"), V.verb("go", "going"))), form))
+            return Clause([turn, Piece(self.pick(V.DIRECTIONS), spec, "direction")])
         v = self.pick(V.MOTION_VERBS)
         word = self.lu(spec, self.verb_word(v, form))
-        if self.chance(0.1):
-            return Clause([word, Piece(self.pick(V.DIRECTIONS), spec, "direction")])
         if ref is not None and ref.piece.role in ("location", "goal"):
             return Clause([word, *(["back"] if self.chance(0.3) else []), self.there(ref, spec, "goal")])
         if self.chance(0.08):
@@ -290,9 +295,9 @@ class Composer:
             items.append(self.there(goal_ref, spec, "goal"))
             return Clause(items, theme=m)
         place = self.pick(V.SURFACES + V.CONTAINERS)
-        prep = place.prep if not (place.prep == "in" and self.chance(0.2)) else "into"
-        if place.prep == "on" and self.chance(0.15):
-            prep = "onto"
+        prep = place.prep
+        if v.base in ("put", "place", "drop") and self.chance(0.2):
+            prep = "into" if place.prep == "in" else "onto"
         goal = Piece(self.place_phrase(place, prep), spec, "goal")
         items.append(goal)
         return Clause(items, theme=m, place=Mention(place, goal))
@@ -406,8 +411,20 @@ def _subject(c: Composer, spec: TaskSpec, thing: V.Thing, ref: Mention | None, i
     return m.piece, m
 
 
-def condition_clause(c: Composer, spec: TaskSpec, kind: str, negated: bool, ref: Mention | None = None, lead: tuple[str, ...] | None = None) -> tuple[list[Item], Condition]:
-    """'if you find the keys in the hall', 'if the tv is not on', 'in case there is milk in the fridge'."""
+def condition_clause(
+    c: Composer,
+    spec: TaskSpec,
+    kind: str,
+    negated: bool,
+    ref: Mention | None = None,
+    lead: tuple[str, ...] | None = None,
+    state: str | None = None,
+) -> tuple[list[Item], Condition]:
+    """'if you find the keys in the hall', 'if the tv is not on', 'in case there is milk in the fridge'.
+
+    ``state`` asks for a particular state word where the thing has it (so that
+    "turn off the tv if it is on" reads sensibly).
+    """
     if lead is None:
         lead = c.weighted(((("if",), 12), (("when",), 2), (("in", "case"), 2), (("as", "long", "as"), 1), (("provided",), 1), (("once",), 1)))
         if negated:
@@ -435,7 +452,7 @@ def condition_clause(c: Composer, spec: TaskSpec, kind: str, negated: bool, ref:
     if kind == "device":
         thing = ref.thing if ref else c.pick(V.APPLIANCES)
         theme, m = _subject(c, spec, thing, ref, indefinite=False)
-        state = c.pick(thing.states)
+        state = state if state in thing.states else c.pick(thing.states)
         neg = ["not"] if negated and c.chance(0.5) else (["n't"] if negated else [])
         still = ["still"] if not negated and state == "on" and c.chance(0.2) else []
         items = [*lead_items, theme, c.lu(spec, thing.copula), *neg, *still, Piece(state, spec, "state")]
@@ -444,7 +461,7 @@ def condition_clause(c: Composer, spec: TaskSpec, kind: str, negated: bool, ref:
         pool = [t for t in (V.OBJECTS if kind == "object_state" else V.OPENABLES) if t.states]
         thing = ref.thing if ref and ref.thing.states else c.pick(pool)
         theme, m = _subject(c, spec, thing, ref if ref and ref.thing is thing else None, indefinite=False)
-        state = c.pick(thing.states)
+        state = state if state in thing.states else c.pick(thing.states)
         neg = ["not"] if negated and c.chance(0.5) else (["n't"] if negated else [])
         items = [*lead_items, theme, c.lu(spec, thing.copula), *neg, Piece(state, spec, "state")]
         return items, Condition(spec, kind, m, state=state)
@@ -685,9 +702,25 @@ def arrange_dep_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     ref = clause.theme if clause.theme is not None and kind != "exists" and _fits(kind, clause.theme) else None
     stub = Condition(spec, kind, clause.theme or Mention(V.OBJECTS[0], Piece("", spec)))
     extra = [c.pick(("and", "and then")), *dependents(c, stub, True, n_pos - 1, start=1)] if n_pos > 1 else []
-    cond_items, cond = condition_clause(c, spec, kind, negated=False, ref=ref)
+    cond_items, cond = condition_clause(c, spec, kind, negated=False, ref=ref, state=_state_for(clause, when_done=True))
     sep = [","] if c.chance(0.2) else []
     return Block([*first, *extra, *sep, *cond_items, *_negative_tail(c, cond, n_neg)])
+
+
+def _state_for(clause: Clause, when_done: bool) -> str | None:
+    """The state a condition should test so that ``clause`` makes sense.
+
+    ``when_done`` True: the state in which the action is wanted ("turn off the
+    tv if it is *on*"); False: the state that makes it unnecessary ("turn on the
+    lamp unless it is already *on*").
+    """
+    task = clause.task
+    state = next((p.text for p in clause.items if isinstance(p, Piece) and p.role == "state"), None)
+    if task.type == "switching" and state in ("on", "off"):
+        return ({"on": "off", "off": "on"}[state]) if when_done else state
+    if task.type in ("opening", "closing"):
+        return {("opening", True): "closed", ("opening", False): "open", ("closing", True): "open", ("closing", False): "closed"}[(task.type, when_done)]
+    return None
 
 
 def _fits(kind: str, m: Mention) -> bool:
@@ -788,7 +821,7 @@ def arrange_unless(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     ref = clause.theme if clause.theme is not None and _fits(kind, clause.theme) else None
     if ref is None and kind == "device":
         kind = "openable"
-    cond_items, _ = condition_clause(c, spec, kind, negated=False, ref=ref, lead=("unless",))
+    cond_items, _ = condition_clause(c, spec, kind, negated=False, ref=ref, lead=("unless",), state=_state_for(clause, when_done=False))
     if ref is not None and kind == "device" and c.chance(0.5):
         at = next(k for k, i in enumerate(cond_items) if isinstance(i, Piece) and i.role is None)
         cond_items.insert(at + 1, "already")
@@ -899,12 +932,13 @@ def expected_graph(specs: list[TaskSpec], ids: dict[int, str]) -> ControlFlowGra
     return ControlFlowGraph(top)
 
 
-def assemble(items: list[Item], nlp) -> Example:
-    """Turn composed items into an Example: offsets, resolved co-reference, ids in textual order."""
-    from decomplex_bt.corpus.language import sentence_index
+def assemble(items: list[Item], doc_of: Callable[[str], Doc]) -> Example:
+    """Turn composed items into an Example: offsets, resolved co-reference, ids in textual order.
 
+    ``doc_of`` parses the text (for sentence indices).
+    """
     text, spans = render(items)
-    doc = nlp(text)
+    doc = doc_of(text)
     pieces = [i for i in items if isinstance(i, Piece)]
     by_spec: dict[int, list[Piece]] = {}
     for p in pieces:
@@ -998,12 +1032,16 @@ def generate(nlp, n_single: int = 250, n_complex: int = 450, n_context: int = 15
             if attempts > 20 * n:
                 raise RuntimeError(f"generator: only {made} of {n} {build.__name__} examples came out valid")
             items = _style(c, _finish(build(c)))
-            example = assemble(items, nlp)
-            if example.text in seen or not ok(len(example.tasks)):
+            text, _ = render(items)
+            if text in seen:
+                continue
+            doc = parse(nlp, text)
+            example = assemble(items, lambda _: doc)
+            if not ok(len(example.tasks)):
                 continue
             if gold_graph(example.tasks).to_list() != example.graph.to_list():
                 continue  # the graph rules read it differently from how it was composed
-            if validate_example(example, nlp):
+            if validate_example(example, nlp, doc=doc):
                 continue
             seen.add(example.text)
             examples.append(example)

@@ -23,6 +23,7 @@ from ruamel.yaml import YAML
 from ruamel.yaml.error import YAMLError
 
 from decomplex_bt.corpus import Example
+from decomplex_bt.corpus.language import parse, sentence_index
 from decomplex_bt.errors import CorpusError
 from decomplex_bt.interpretation import Argument, Span, Task
 
@@ -129,8 +130,6 @@ def _locate_argument(text: str, arg: ArgumentLine, lu: Span) -> int:
 
 def tasks_from_lines(text: str, lines: list[str], doc) -> list[Task]:
     """Locate every task line in ``text`` (``doc`` is its spaCy parse, for sentence indices)."""
-    from decomplex_bt.corpus.language import sentence_index
-
     tasks: list[Task] = []
     after = 0
     for i, raw in enumerate(lines):
@@ -174,7 +173,7 @@ def example_from_entry(entry: Any, nlp) -> Example:
         raise CorpusError("'text' is missing or empty")
     if not isinstance(lines, list):
         raise CorpusError("'tasks' must be a list (write 'tasks: []' for an instruction with no task)")
-    tasks = tasks_from_lines(text, lines, nlp(text))
+    tasks = tasks_from_lines(text, lines, parse(nlp, text))
     return Example(id=str(entry["id"]), text=text, tasks=tasks, source="hand", note=str(entry.get("note") or ""))
 
 

@@ -10,7 +10,10 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterable
 
+from spacy.tokens import Doc
+
 from decomplex_bt.corpus import Example
+from decomplex_bt.corpus.language import parse, parse_all
 from decomplex_bt.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, Argument, Span
 
 EXTRA_ROLES: tuple[str, ...] = ("direction", "path", "manner")
@@ -35,11 +38,14 @@ def _graph_ids(example: Example) -> Counter[str]:
     return ids
 
 
-def validate_example(example: Example, nlp, check_graph: bool = True) -> list[str]:
-    """Every problem of ``example``: offsets, labels, token boundaries, co-reference, order, graph."""
+def validate_example(example: Example, nlp, check_graph: bool = True, doc: Doc | None = None) -> list[str]:
+    """Every problem of ``example``: offsets, labels, token boundaries, co-reference, order, graph.
+
+    ``doc`` is the text's parse if the caller has it already.
+    """
     text = example.text
     problems: list[str] = []
-    doc = nlp(text)
+    doc = doc if doc is not None else parse(nlp, text)
     token_starts = {t.idx for t in doc}
     token_ends = {t.idx + len(t.text) for t in doc}
     token_spans = {(t.idx, t.idx + len(t.text)) for t in doc}
@@ -122,8 +128,8 @@ def validate_corpus(examples: Iterable[Example], nlp, check_graph: bool = True) 
     for ident, n in Counter(e.id for e in examples).items():
         if n > 1:
             problems.append(f"{ident}: example id is used {n} times")
-    for ex in examples:
+    for ex, doc in zip(examples, parse_all(nlp, (e.text for e in examples))):
         if not ex.id:
             problems.append(f"example with text {ex.text!r} has no id")
-        problems.extend(f"{ex.id}: {p}" for p in validate_example(ex, nlp, check_graph=check_graph))
+        problems.extend(f"{ex.id}: {p}" for p in validate_example(ex, nlp, check_graph=check_graph, doc=doc))
     return problems

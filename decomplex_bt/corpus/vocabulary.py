@@ -204,7 +204,7 @@ PEOPLE: tuple[str, ...] = ("Anna", "Tom", "grandma", "Maria", "David", "dad", "m
 POSSESSORS: tuple[str, ...] = ("my", "my", "your", "Anna's", "Tom's", "grandma's", "his", "her", "our")
 """Possessive determiners and names for themes ("my keys", "Anna's phone")."""
 
-DIRECTIONS: tuple[str, ...] = ("left", "right", "around")
+DIRECTIONS: tuple[str, ...] = ("left", "right", "around", "back")
 
 CONTEXT_SENTENCES: tuple[str, ...] = (
     "I left my keys in the car this morning.",

@@ -1,0 +1,85 @@
+"""The generator: valid, deterministic, varied, and the graph it composed is the one the rules give."""
+
+from __future__ import annotations
+
+import random
+import re
+
+import pytest
+
+from decomplex_bt.corpus import generator as G
+from decomplex_bt.corpus.gold import gold_graph
+from decomplex_bt.corpus.language import load_nlp
+from decomplex_bt.corpus.validate import validate_corpus
+
+
+@pytest.fixture(scope="module")
+def nlp():
+    return load_nlp()
+
+
+@pytest.fixture(scope="module")
+def sample(nlp):
+    return G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
+
+
+def test_generated_examples_validate_and_have_the_asked_sizes(sample, nlp):
+    assert validate_corpus(sample, nlp) == []
+    sizes = [len(e.tasks) for e in sample]
+    assert sizes.count(1) == 30 and sizes.count(0) == 4
+    assert sum(2 <= n <= 7 for n in sizes) == 60
+    assert [e.id for e in sample] == [f"g-{k:05d}" for k in range(1, 95)]
+    assert all(e.source == "generated" for e in sample)
+
+
+def test_the_same_seed_gives_the_same_corpus_and_another_seed_does_not(sample, nlp):
+    again = G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
+    assert [e.to_dict() for e in again] == [e.to_dict() for e in sample]
+    other = G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=8)
+    assert [e.text for e in other] != [e.text for e in sample]
+
+
+def test_language_is_varied(sample):
+    texts = [e.text for e in sample]
+    assert len(set(texts)) == len(texts)
+    openings = {" ".join(t.lower().split()[:2]) for t in texts}
+    assert len(openings) > 40
+    lexical_units = {t.lexical_unit.text.lower() for e in sample for t in e.tasks}
+    assert len(lexical_units) > 25
+    assert len({e.text.rstrip(".?").split()[-1] for e in sample}) > 40
+
+
+def test_structures_the_brief_asks_for_appear(nlp):
+    examples = G.generate(nlp, n_single=0, n_complex=150, n_context=0, seed=3)
+    text = " ".join(e.text.lower() for e in examples)
+    for cue in ("otherwise", "if not", "unless", "in case", "could you", "please", "i think", "might", "then"):
+        assert cue in text, cue
+    assert any(n.merged for e in examples for n in e.graph.walk())
+    assert any(a.resolved for e in examples for t in e.tasks for a in t.arguments)
+
+
+def test_composed_offsets_are_exact_without_searching(nlp):
+    c = G.Composer(random.Random(1))
+    spec = G.TaskSpec("bringing")
+    items = G._finish(["please", *c.bringing(spec).items, ",", "then", *c.switching(G.TaskSpec("switching")).items, "."])
+    ex = G.assemble(items, nlp)
+    assert ex.text.startswith("Please ")
+    for t in ex.tasks:
+        assert ex.text[t.lexical_unit.start : t.lexical_unit.end] == t.lexical_unit.text
+        for a in t.arguments:
+            assert ex.text[a.start : a.end] == a.text
+    assert gold_graph(ex.tasks).to_list() == ex.graph.to_list() == [{"task": "t0"}, {"task": "t1"}]
+
+
+def test_restated_condition_merges_and_pronouns_resolve(nlp):
+    c = G.Composer(random.Random(2))
+    cond_items, cond = G.condition_clause(c, G.TaskSpec("searching", "conditional"), "search", negated=False)
+    again = G.TaskSpec("searching", "conditional")
+    items = G._finish([*cond_items, ",", *G.dependents(c, cond, True, 1), ".", *G.restatement(c, again, cond, negated=True), ",", *G.dependents(c, cond, False, 1), "."])
+    ex = G.assemble(items, nlp)
+    (node,) = ex.graph.nodes
+    assert node.merged == [ex.tasks[2].id]
+    assert gold_graph(ex.tasks).to_list() == ex.graph.to_list()
+    restated = ex.tasks[2]
+    assert restated.argument("theme").resolved == ex.tasks[0].argument("theme").text
+    assert re.match(r"(if|in case) you (can.t|cannot|don.t|do not) find", ex.text.split(". ")[1], re.IGNORECASE)
