@@ -86,7 +86,7 @@ class ZenohAnswerer:
         inbox = self.router.open(self.instruction_id)
         while not inbox.empty():  # stale answers to nothing
             inbox.get_nowait()
-        fields = dataclasses.asdict(question) if dataclasses.is_dataclass(question) else dict(vars(question))
+        fields = question.to_dict() if hasattr(question, "to_dict") else dataclasses.asdict(question)
         msg = {"id": self.instruction_id, "question": self._asked, **fields}
         topic = self.keys.question(self.instruction_id)
         self.sink.record(topic, msg)

@@ -283,12 +283,13 @@ class ExecutorService:
                                      timeout_s=self.options.question_timeout_s, sink=recorder)
 
             def on_status(state: str, payload: dict[str, Any]) -> None:
-                extra = dict(payload)
+                # The runner records its own statuses; "received" went out on arrival.
+                if state == "received":
+                    return
+                extra = {k: v for k, v in payload.items() if k not in ("id", "state")}
                 if state in TERMINAL_STATES and path is not None:
                     extra["recording"] = str(path)
-                extra.pop("id", None)
-                extra.pop("state", None)
-                self._publish(rid, state, job=job, sink=recorder, **extra)
+                self._publish(rid, state, job=job, **extra)
 
             report = self._run(
                 job.request.text,
@@ -301,6 +302,7 @@ class ExecutorService:
                 on_status=on_status,
                 cancel=job.cancel,
                 instruction_id=rid,
+                recording=str(path) if path else None,
             )
             if not job.finished:  # the runner ended without saying how
                 result = report.to_dict() if hasattr(report, "to_dict") else {}

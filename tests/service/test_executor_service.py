@@ -1,0 +1,195 @@
+"""The instruction service over real Zenoh sessions on loopback, with the real PyBullet world.
+
+Three sessions per test module, as three processes would have them: the
+service (listening), the world (connected to it) and a client (connected).
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+import zenoh
+
+from decomplex_bt.nlu.interpreter import Interpreter
+from decomplex_bt.recording.reader import read_recording
+from decomplex_bt.runner import free_port
+from decomplex_bt.service.client import InstructionClient
+from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.world.model import load_world
+from decomplex_bt.world.server import WorldServer
+
+REPO = Path(__file__).resolve().parents[2]
+KEYS = RobotKeys("robot")
+
+
+@pytest.fixture(scope="module")
+def interpreter() -> Interpreter:
+    return Interpreter.load()
+
+
+@pytest.fixture(scope="module")
+def stack(interpreter: Interpreter, tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict]:
+    """A running service with its world, and a client session, for the whole module."""
+    world = load_world(REPO / "worlds" / "apartment.yaml")
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    recordings = tmp_path_factory.mktemp("recordings")
+    options = ServiceOptions(recordings_dir=recordings, question_timeout_s=3.0, world_wait_s=2.0)
+    with open_session(SessionOptions(listen=[endpoint])) as service_session, \
+            open_session(SessionOptions(connect=[endpoint])) as world_session, \
+            open_session(SessionOptions(connect=[endpoint])) as client_session, \
+            WorldServer(world_session, world), \
+            ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
+        client = InstructionClient(client_session)
+        assert client.robot_present(10.0)
+        yield {"service": service, "client": client, "session": client_session, "recordings": recordings}
+
+
+
+
+class StatusLog:
+    """Collects every status message on ``status/*`` from a client session."""
+
+    def __init__(self, session: zenoh.Session) -> None:
+        self.inbox: queue.Queue[dict] = queue.Queue()
+        self.by_id: dict[str, list[dict]] = {}
+        self.order: list[str] = []
+        self._sub = session.declare_subscriber(KEYS.status("*"), lambda s: self.inbox.put(json.loads(s.payload.to_bytes())))
+
+    def wait_terminal(self, ids: list[str], timeout_s: float) -> None:
+        end = time.monotonic() + timeout_s
+        while time.monotonic() < end and not all(self.terminal(i) for i in ids):
+            try:
+                msg = self.inbox.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            self.by_id.setdefault(msg["id"], []).append(msg)
+            if msg["state"] in ("success", "failure", "rejected"):
+                self.order.append(msg["id"])
+
+    def terminal(self, instruction_id: str) -> dict | None:
+        ends = [m for m in self.by_id.get(instruction_id, []) if m["state"] in ("success", "failure", "rejected")]
+        return ends[0] if ends else None
+
+    def close(self) -> None:
+        self._sub.undeclare()
+
+
+def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack: dict) -> None:
+    seen: list[dict] = []
+    final = stack["client"].run("turn on the tv", on_status=seen.append, timeout_s=60)
+    assert final["state"] == "success", final
+    states = [m["state"] for m in seen]
+    assert states[0] == "received"
+    assert states.index("planned") < states.index("running") < states.index("success")
+    assert final["final_state"]["objects"]["tv"]["powered"] is True
+    recording = read_recording(final["recording"])
+    assert recording.complete
+    assert recording.on("instruction")[0].data["text"] == "turn on the tv"
+    assert recording.on("world/skill/switch_on/reply")[0].data["result"] == "success"
+
+
+def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack: dict) -> None:
+    session: zenoh.Session = stack["session"]
+    log = StatusLog(session)
+    try:
+        bad = {
+            "not-json": b'{"id": "not-json", "text": ',
+            "wrong-type": json.dumps({"id": "wrong-type", "text": 42}).encode(),
+            "no-text": json.dumps({"id": "no-text"}).encode(),
+            "too-big": json.dumps({"id": "too-big", "text": "a" * (MAX_PAYLOAD_BYTES + 10)}).encode(),
+        }
+        for payload in bad.values():
+            session.put(KEYS.instruction, payload)
+        session.put(KEYS.instruction, json.dumps([1, 2, 3]))
+        session.put(KEYS.instruction, b"\xff\xfe\x00 binary")
+        # Addressed to another robot: nobody here answers it.
+        session.put("decomplex/someone_else/instruction", json.dumps({"id": "elsewhere", "text": "open the fridge"}))
+        session.put(KEYS.instruction, json.dumps({"id": "after-junk", "text": "turn off the lamp"}))
+        log.wait_terminal(["wrong-type", "no-text", "after-junk"], timeout_s=60)
+        assert "'text' must be a string" in log.terminal("wrong-type")["error"]
+        assert "no 'text'" in log.terminal("no-text")["error"]
+        assert log.terminal("after-junk")["state"] == "success"
+        errors = [m["error"] for msgs in log.by_id.values() for m in msgs if m["state"] == "rejected"]
+        assert any("not valid JSON" in e for e in errors)
+        assert any("exceeds the limit" in e for e in errors)
+        assert any("JSON list" in e for e in errors)
+        assert any("not UTF-8" in e for e in errors)
+        assert "elsewhere" not in log.by_id
+    finally:
+        log.close()
+
+
+def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(stack: dict) -> None:
+    session: zenoh.Session = stack["session"]
+    client: InstructionClient = stack["client"]
+    log = StatusLog(session)
+    try:
+        ids = [f"q{i}" for i in range(6)]
+        texts = ["go to the kitchen", "go to the bedroom", "go to the bathroom",
+                 "go to the hallway", "go to the kitchen", "go to the living room"]
+        for i, text in zip(ids, texts):
+            client.submit(text, i)
+        client.cancel("q4")
+        log.wait_terminal(ids, timeout_s=120)
+        assert all(log.terminal(i) for i in ids)
+        assert log.terminal("q4")["state"] == "failure" and log.terminal("q4")["cancelled"] is True
+        finished = [i for i in log.order if i in ids and i != "q4"]
+        assert finished == ["q0", "q1", "q2", "q3", "q5"]
+        assert all(log.terminal(i)["state"] == "success" for i in finished)
+        assert all(len([m for m in log.by_id[i] if m["state"] in ("success", "failure", "rejected")]) == 1 for i in ids)
+    finally:
+        log.close()
+
+
+def test_a_running_instruction_can_be_cancelled(stack: dict) -> None:
+    client: InstructionClient = stack["client"]
+    seen: list[dict] = []
+
+    def cancel_when_running(msg: dict) -> None:
+        seen.append(msg)
+        if msg["state"] == "running" and len([m for m in seen if m["state"] == "running"]) == 1:
+            client.cancel("long-run")
+
+    # Paced slowly enough by the world's navigation to be caught while running.
+    final = client.run("go to the bathroom and then go to the kitchen and then go to the bedroom",
+                       instruction_id="long-run", on_status=cancel_when_running, timeout_s=60)
+    assert final["state"] == "failure"
+
+
+def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack: dict) -> None:
+    asked: list[dict] = []
+
+    def answer(question: dict) -> str:
+        asked.append(question)
+        return "the red mug"
+
+    final = stack["client"].run("bring me the mug", on_question=answer, timeout_s=60)
+    assert asked and "mug" in asked[0]["text"]
+    assert set(asked[0]["candidates"]) >= {"mug", "red_mug"}
+    assert final["state"] == "success", final
+    assert final["final_state"]["objects"]["red_mug"] == {"holder": "user"}
+
+
+def test_an_unanswered_question_rejects_the_instruction_after_the_timeout(stack: dict) -> None:
+    t0 = time.monotonic()
+    final = stack["client"].run("bring me the mug", on_question=lambda q: None, timeout_s=60)
+    assert final["state"] == "rejected"
+    assert "mug" in final["error"]
+    assert time.monotonic() - t0 < 30
+
+
+def test_the_interpret_queryable_answers_with_the_interpretation(stack: dict) -> None:
+    session: zenoh.Session = stack["session"]
+    replies = list(session.get(KEYS.interpret, payload="Bring me some coffee if it is hot", timeout=10))
+    assert replies and replies[0].ok is not None
+    body = json.loads(replies[0].ok.payload.to_bytes())
+    assert body["instruction"] == "Bring me some coffee if it is hot"
+    assert {t["type"] for t in body["tasks"]} == {"bringing", "check_state"}
