@@ -97,14 +97,14 @@
     - "switching switch s | theme=the radio | state=off"
   note: "politeness clause and context clause carry no task"
 - id: ha-0016
-  text: "Open the wardrobe and look for my blue scarf. If it's not in there, check the bedroom drawer, and if that fails just come back and tell me."
+  text: "Open the wardrobe and look for my blue scarf. If you can't find it in there, check the bedroom drawer, and if that fails just come back and tell me."
   tasks:
     - "opening Open s | theme=the wardrobe"
     - "searching look c | theme=my blue scarf"
-    - "check_state 's c | theme=it->my blue scarf | location=in there"
+    - "searching find c | theme=it->my blue scarf | location=in there"
     - "searching check dn | location=the bedroom drawer"
     - "motion come dn"
-  note: "and if that fails; restated location check"
+  note: "and if that fails; restated find merges into the look"
 - id: ha-0017
   text: "Turn on the fan unless the window is already open."
   tasks:
@@ -176,10 +176,10 @@
 - id: ha-0027
   text: "I need you to look for my keys on the shoe rack, and if they are not there, search the kitchen table."
   tasks:
-    - "searching look c | theme=my keys | location=on the shoe rack"
+    - "searching look s | theme=my keys | location=on the shoe rack"
     - "check_state are c | theme=they->my keys | location=there->on the shoe rack"
     - "searching search dn | location=the kitchen table"
-  note: "negative branch on a restated location check"
+  note: "the location test carries the branch; the search itself has no dependents"
 - id: ha-0028
   text: "Assuming the laptop is on the desk, bring it to me. After that switch on the lamp."
   tasks:

@@ -91,7 +91,7 @@
 - id: ha-0054
   text: "Look in the kitchen drawer for the scissors and if they're there, give them to Tom, if not try the desk."
   tasks:
-    - "searching Look c | location=in the kitchen drawer | theme=the scissors"
+    - "searching Look s | location=in the kitchen drawer | theme=the scissors"
     - "check_state 're c | theme=they->the scissors | location=there->in the kitchen drawer"
     - "bringing give dp | theme=them->the scissors | beneficiary=to Tom"
     - "searching try dn | location=the desk"

@@ -3,11 +3,11 @@
 - id: ha-0081
   text: "Could you verify that the oven is switched off? If it is still on, turn it off right away and open the kitchen window."
   tasks:
-    - "check_state verify c | theme=the oven | state=off"
+    - "check_state verify s | theme=the oven | state=off"
     - "check_state is@2 c | theme=it->the oven | state=on"
     - "switching turn dp | theme=it->the oven | state=off"
     - "opening open dp | theme=the kitchen window"
-  note: "verify; the restated test has the opposite state so it is a new condition"
+  note: "verify; the restated test has the opposite state, so it is a new condition and carries the branch"
 - id: ha-0082
   text: "I guess the pen is somewhere on my desk. Get it for me, and if it's not there, bring me a pencil from the kitchen drawer."
   tasks:
