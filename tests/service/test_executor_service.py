@@ -193,3 +193,24 @@ def test_the_interpret_queryable_answers_with_the_interpretation(stack: dict) ->
     body = json.loads(replies[0].ok.payload.to_bytes())
     assert body["instruction"] == "Bring me some coffee if it is hot"
     assert {t["type"] for t in body["tasks"]} == {"bringing", "check_state"}
+
+
+def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack: dict) -> None:
+    session: zenoh.Session = stack["session"]
+    log = StatusLog(session)
+    try:
+        before = set(Path(stack["recordings"]).glob("*.mcap"))
+        ids = [f"burst{i:03d}" for i in range(100)]
+        for n, i in enumerate(ids):
+            text = "turn on the tv" if n % 2 == 0 else "turn off the tv"
+            session.put(KEYS.instruction, json.dumps({"id": i, "text": text}))
+        log.wait_terminal(ids, timeout_s=300)
+        assert [i for i in log.order if i in ids] == ids
+        for i in ids:
+            ends = [m for m in log.by_id[i] if m["state"] in ("success", "failure", "rejected")]
+            assert len(ends) == 1 and ends[0]["state"] == "success", ends
+        new = set(Path(stack["recordings"]).glob("*.mcap")) - before
+        assert len(new) == 100
+        assert {log.terminal(i)["recording"] for i in ids} == {str(p) for p in new}
+    finally:
+        log.close()
