@@ -124,31 +124,38 @@ def run_instruction(
     ``deadline_s`` bounds the whole execution (None: no bound beyond each
     skill's ``skill_timeout_s``).
     """
+    limits = _Limits(skill_timeout_s, deadline_s, state_timeout_s)
     run = _Run(text, world, session, RobotKeys(robot), sink or NullSink(), on_status,
-               instruction_id or uuid.uuid4().hex[:12], recording)
+               instruction_id or uuid.uuid4().hex[:12], recording, limits)
     try:
-        return run.carry_out(interpreter, answerer, cancel, skill_timeout_s, deadline_s, state_timeout_s, on_tick)
+        return run.carry_out(interpreter, answerer, cancel or threading.Event(), on_tick)
     except _REJECTIONS as exc:
         return run.end("rejected", error=str(exc))
     except DecomplexError as exc:
         return run.end("failure", error=str(exc))
 
 
+@dataclass(frozen=True)
+class _Limits:
+    skill_timeout_s: float
+    deadline_s: float | None
+    state_timeout_s: float
+
+
 class _Run:
     """The bookkeeping of one run: status messages, sink records, timings."""
 
-    def __init__(self, text: str, world: "WorldModel", session: zenoh.Session, keys: RobotKeys,
-                 sink: EventSink, on_status: StatusHook | None, instruction_id: str, recording: str | None) -> None:
+    def __init__(self, text: str, world: "WorldModel", session: zenoh.Session, keys: RobotKeys, sink: EventSink,
+                 on_status: StatusHook | None, instruction_id: str, recording: str | None, limits: _Limits) -> None:
         self.report = RunReport(status="received", instruction=text if isinstance(text, str) else repr(text),
                                 id=instruction_id, recording=recording)
         self.text, self.world, self.session, self.keys, self.sink = text, world, session, keys, sink
         self.on_status = on_status
-        self.state_timeout_s = 5.0
+        self.limits = limits
 
-    def carry_out(self, interpreter: Any, answerer: Any, cancel: threading.Event | None, skill_timeout_s: float,
-                  deadline_s: float | None, state_timeout_s: float, on_tick: TickHook | None) -> RunReport:
-        keys, sink, report = self.keys, self.sink, self.report
-        self.state_timeout_s = state_timeout_s
+    def carry_out(self, interpreter: Any, answerer: Any, cancel: threading.Event,
+                  on_tick: TickHook | None) -> RunReport:
+        keys, sink, report, limits = self.keys, self.sink, self.report, self.limits
         sink.record(keys.instruction, {"id": report.id, "text": report.instruction})
         self.status("received", {"text": report.instruction})
         text = check_text(self.text)
@@ -165,7 +172,7 @@ class _Run:
         sink.record(keys.graph, {"instruction": text, "graph": interpretation.graph.to_list()})
         self.log(f"interpreted {len(interpretation.tasks)} task(s)")
 
-        state = fetch_world_state(self.session, keys, timeout_s=state_timeout_s)
+        state = fetch_world_state(self.session, keys, timeout_s=limits.state_timeout_s)
         sink.record(keys.world_state, state)
         t0 = time.perf_counter()
         plan = plan_for(interpretation, self.world, answerer=answerer, state=without_poses(state))
@@ -180,7 +187,9 @@ class _Run:
         report.timings["compile_ms"] = (time.perf_counter() - t0) * 1000
         sink.record(keys.bt_tree, {"nodes": tree_snapshot(tree.root)["nodes"], "xml": tree_to_xml(tree.root)})
 
-        context = SkillContext(self.session, keys, sink, skill_timeout_s=skill_timeout_s)
+        if cancel.is_set():
+            return self.end("failure", error="cancelled before it started")
+        context = SkillContext(self.session, keys, sink, skill_timeout_s=limits.skill_timeout_s)
         tracker = _NodeTracker(self, on_tick)
         self.status("running", {"node": None, "plan": report.plan})
         with _StateSamples(self.session, keys, sink) as samples:
@@ -189,14 +198,14 @@ class _Run:
                 tracker(tree_, ticks)
 
             result = execute(tree, context, publisher=SnapshotPublisher(keys, session=self.session, sink=sink),
-                             deadline_s=deadline_s, cancel=cancel, on_tick=tick)
+                             deadline_s=limits.deadline_s, cancel=cancel, on_tick=tick)
         report.timings["execute_s"] = result.wall_s
         report.actions = result.actions
         return self.finish(result)
 
     def finish(self, result: ExecutionResult) -> RunReport:
         try:
-            state = fetch_world_state(self.session, self.keys, timeout_s=self.state_timeout_s)
+            state = fetch_world_state(self.session, self.keys, timeout_s=self.limits.state_timeout_s)
             self.sink.record(self.keys.world_state, state)
             self.report.final_state = without_poses(state)
         except TransportError as exc:
