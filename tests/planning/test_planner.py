@@ -122,3 +122,72 @@ def test_execution_plan_json_round_trips(apartment) -> None:
     again = ExecutionPlan.from_dict(plan.to_dict())
     assert again.to_dict() == plan.to_dict()
     assert plan.to_dict()["nodes"][0]["condition"] == {"action": "search", "args": ["pen", "desk"]}
+
+
+def test_a_named_source_is_where_the_robot_takes_from(apartment, check_plan) -> None:
+    interp = make_interpretation(
+        "Take a mug from the cupboard.",
+        [{"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "a mug", "source": "from the cupboard"}}],
+    )
+    plan = plan_interpretation(interp, apartment)  # the world file has the mug on the kitchen table
+    assert actions(plan, "t0") == ["navigate(cupboard)", "open(cupboard)", "pick(mug, cupboard)"]
+    check_plan(plan, apartment)
+
+
+def test_a_place_given_by_a_thing_in_it(apartment) -> None:
+    interp = make_interpretation(
+        "Put the towel next to the kettle.",
+        [{"id": "t0", "type": "placing", "lu": "Put", "args": {"theme": "the towel", "goal": "next to the kettle"}}],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[0].plan.grounded["goal"] == "counter"
+    assert actions(plan, "t0")[-1] == "place_on(towel, counter)"
+
+
+def test_a_bare_existence_check_looks_where_the_thing_should_be(apartment) -> None:
+    text = "If there is any juice, bring it to me."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "check_state", "lu": "is", "dep": "conditional", "args": {"theme": "any juice"}},
+            {"id": "t1", "type": "bringing", "lu": "bring", "dep": "dependent_positive", "args": {"theme": ("it", "any juice"), "beneficiary": "to me"}},
+        ],
+        [{"task": "t0", "then": [{"task": "t1"}], "else": []}],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[0].plan.condition == Action("check", ("juice", "in", "fridge"))
+
+
+def test_merged_restatements_are_kept_on_the_node(apartment) -> None:
+    text = "Find my glasses. If you cannot find them, look in the wardrobe."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "searching", "lu": "Find", "dep": "conditional", "args": {"theme": "my glasses"}},
+            {"id": "t1", "type": "searching", "lu": "find them", "dep": "conditional", "args": {"theme": ("them", "my glasses")}},
+            {"id": "t2", "type": "searching", "lu": "look", "dep": "dependent_negative", "args": {"location": "in the wardrobe"}},
+        ],
+        [{"task": "t0", "then": [], "else": [{"task": "t2"}], "merged": ["t1"]}],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[0].merged == ["t1"] and plan.to_dict()["nodes"][0]["merged"] == ["t1"]
+    assert actions(plan, "t0") == ["navigate(bedside_table)", "search(glasses, bedside_table)"]
+    assert actions(plan, "t2") == ["navigate(wardrobe)", "open(wardrobe)", "search(glasses, wardrobe)"]
+
+
+def test_office_world_plans(check_plan) -> None:
+    office = load_world("office")
+    text = "Turn on the coffee machine, then take the milk out of the fridge and give it to Maria."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "switching", "lu": "Turn", "args": {"state": "on", "theme": "the coffee machine"}},
+            {"id": "t1", "type": "taking", "lu": "take", "args": {"theme": "the milk", "source": "out of the fridge"}},
+            {"id": "t2", "type": "bringing", "lu": "give", "args": {"theme": ("it", "the milk"), "beneficiary": "to Maria"}},
+        ],
+    )
+    plan = plan_interpretation(interp, office)
+    assert actions(plan, "t0") == ["navigate(kitchen_counter)", "switch_on(coffee_machine)"]
+    assert actions(plan, "t1") == ["navigate(office_fridge)", "open(office_fridge)", "pick(milk, office_fridge)"]
+    assert actions(plan, "t2") == ["navigate(office_a)", "hand_over(milk, maria)"]
+    check_plan(plan, office)
