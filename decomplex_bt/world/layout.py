@@ -23,7 +23,7 @@ WALL_HEIGHT = 1.0
 DOOR_WIDTH = 1.0
 SLOT_PITCH = 1.5  # distance between slot centres along a wall
 MIN_ROOM_SIZE = 6.0
-APPROACH_GAP = 0.45  # how far in front of a piece of furniture the robot stops
+APPROACH_GAP = 0.65  # how far in front of furniture the robot stops: clear of an open drawer front
 
 Point = tuple[float, float]
 

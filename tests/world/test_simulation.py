@@ -86,12 +86,18 @@ def test_open_and_close_drive_the_joint_and_the_symbolic_state(sim):
     assert sim.state()["places"]["fridge"] == {"open": False}
 
 
-def test_drawer_slides_on_a_prismatic_joint(sim):
+def test_drawer_slides_on_a_prismatic_joint_and_stays_open_while_physics_runs(sim):
+    assert sim.execute("navigate", ["kitchen_table"]).ok
+    assert sim.execute("pick", ["mug", "kitchen_table"]).ok
     assert sim.execute("navigate", ["kitchen_drawer"]).ok
     assert sim.execute("open", ["kitchen_drawer"]).ok
-    info = p.getJointInfo(sim.scene.openings["kitchen_drawer"].body, 0, physicsClientId=sim.scene.client)
+    drawer = sim.scene.openings["kitchen_drawer"]
+    info = p.getJointInfo(drawer.body, drawer.joint, physicsClientId=sim.scene.client)
     assert info[2] == p.JOINT_PRISMATIC
-    assert sim.state()["places"]["kitchen_drawer"]["open"] is True
+    assert sim.execute("place_in", ["mug", "kitchen_drawer"]).ok  # steps physics with the robot in front
+    assert sim.scene.opening_position("kitchen_drawer") == pytest.approx(drawer.open_position, abs=0.01)
+    assert sim.final_state()["objects"]["mug"] == {"in": "kitchen_drawer"}
+    assert sim.final_state()["places"]["kitchen_drawer"] == {"open": True}
 
 
 def test_skills_take_simulated_time_faster_than_real_time(sim):
