@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from decomplex_bt.world.model import load_world
+from decomplex_bt.world.model import load_world, world_from_yaml
 from decomplex_bt.world.simulation import WorldSimulation
 
 
@@ -250,8 +252,6 @@ def test_bad_argument_types_are_refused(sim):
 
 
 def test_a_thing_on_a_rooms_floor_can_be_picked_but_an_appliance_cannot():
-    from decomplex_bt.world.model import world_from_yaml
-
     world = world_from_yaml(
         "name: flat\nrobot: {at: hall}\n"
         "places:\n  - {name: hall, type: room}\n  - {name: shelf, type: shelf, in: hall, surface: true}\n"
@@ -264,3 +264,39 @@ def test_a_thing_on_a_rooms_floor_can_be_picked_but_an_appliance_cannot():
         ok(sim, "navigate", "shelf")
         ok(sim, "place_on", "ball", "shelf")
         assert sim.final_state()["objects"]["ball"] == {"on": "shelf"}
+
+
+def _skill_calls(world):
+    places = sorted(world.places)
+    objects = sorted(world.objects)
+    people = sorted(world.people)
+    one = st.sampled_from
+    return st.one_of(
+        st.tuples(st.just("navigate"), st.tuples(one(places + people))),
+        st.tuples(one(["pick", "search"]), st.tuples(one(objects), one(places))),
+        st.tuples(one(["place_on", "place_in"]), st.tuples(one(objects), one(places))),
+        st.tuples(one(["open", "close"]), st.tuples(one(places))),
+        st.tuples(one(["switch_on", "switch_off"]), st.tuples(one(objects))),
+        st.tuples(st.just("hand_over"), st.tuples(one(objects), one(people))),
+        st.tuples(st.just("check"), st.tuples(one(objects), one(["on", "in", "holder", "state"]), one(places + people + ["hot"]))),
+    )
+
+
+def test_any_sequence_of_skills_keeps_the_world_consistent(apartment):
+    @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(st.lists(_skill_calls(apartment), min_size=1, max_size=20))
+    def check_sequence(calls):
+        with WorldSimulation(apartment) as sim:
+            for skill, args in calls:
+                reply = sim.execute(skill, list(args))
+                assert reply.result in ("success", "failure")
+                assert (reply.result == "failure") == bool(reply.message)
+                state = sim.final_state()
+                held = [o for o, e in state["objects"].items() if e.get("holder") == "robot"]
+                assert held == ([state["robot"]["holding"]] if state["robot"]["holding"] else [])
+                for name, entry in state["objects"].items():
+                    where = [k for k in ("on", "in", "holder") if k in entry]
+                    assert len(where) == 1, (name, entry)
+                assert state["robot"]["at"] in apartment.places
+
+    check_sequence()
