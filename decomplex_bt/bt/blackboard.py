@@ -12,6 +12,10 @@ import uuid
 import py_trees
 
 
+DEFAULT_NAMESPACE = "/decomplex/shared"
+"""The namespace of behaviours built outside a compiled tree (one tree at a time)."""
+
+
 def new_namespace() -> str:
     """A fresh blackboard namespace for one compiled tree."""
     return f"/decomplex/tree_{uuid.uuid4().hex[:12]}"

@@ -70,8 +70,8 @@ class _Compiler:
         steps.append(SkillAction(condition, outcome_key=key))
         positive, negative = outcome_labels(condition)
         branches = py_trees.composites.Selector(name="then or else", memory=True, children=[
-            self.branch("then", OutcomeIs(plan.task_id, True, key, name=positive), node.then or []),
-            self.branch("else", OutcomeIs(plan.task_id, False, key, name=negative), node.else_ or []),
+            self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or []),
+            self.branch("else", OutcomeIs(plan.task_id, False, key=key, name=negative), node.else_ or []),
         ])
         return py_trees.composites.Sequence(name=condition_question(condition, self.preposition),
                                             memory=True, children=[*steps, branches])

@@ -4,20 +4,24 @@ from __future__ import annotations
 
 import py_trees
 
-from decomplex_bt.bt.blackboard import attach_outcome_client
+from decomplex_bt.bt.blackboard import DEFAULT_NAMESPACE, attach_outcome_client, outcome_key
 
 Status = py_trees.common.Status
 
 
 class OutcomeIs(py_trees.behaviour.Behaviour):
-    """SUCCESS when conditional task ``task_id``'s outcome equals ``expected``, else FAILURE (never RUNNING)."""
+    """SUCCESS when conditional task ``task_id``'s outcome equals ``expected``, else FAILURE (never RUNNING).
 
-    def __init__(self, task_id: str, expected: bool, key: str, *, name: str | None = None) -> None:
+    ``key`` is the blackboard key the task's search/check wrote (the compiler
+    passes its tree's own); by default the key in the shared namespace.
+    """
+
+    def __init__(self, task_id: str, expected: bool, *, key: str | None = None, name: str | None = None) -> None:
         super().__init__(name=name or f"{task_id} is {'positive' if expected else 'negative'}")
         self.task_id = task_id
         self.expected = expected
-        self.key = key
-        self._board = attach_outcome_client(self, key, py_trees.common.Access.READ)
+        self.key = key or outcome_key(DEFAULT_NAMESPACE, task_id)
+        self._board = attach_outcome_client(self, self.key, py_trees.common.Access.READ)
 
     def shutdown(self) -> None:
         """Drop this behaviour's blackboard registration (a tree is run once)."""
