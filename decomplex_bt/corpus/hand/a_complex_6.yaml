@@ -135,3 +135,78 @@
     - "switching switch s | theme=it->the kettle | state=on"
     - "taking get s | theme=two mugs | source=from the cupboard"
   note: "filling is not a task type"
+- id: ha-0301
+  text: "ok so first turn off the tv then go to the kitchen and put the milk back in the fridge and close it properly this time"
+  tasks:
+    - "switching turn s | state=off | theme=the tv"
+    - "motion go s | goal=to the kitchen"
+    - "placing put s | theme=the milk | goal=in the fridge"
+    - "closing close s | theme=it"
+  note: "run-on with no punctuation"
+- id: ha-0302
+  text: "Priya's looking for her notebook, could you find it for her? It's probably on the bookshelf or the coffee table."
+  tasks:
+    - "searching find dp | theme=it | beneficiary=for her"
+    - "check_state 's c | theme=It | location=on the bookshelf or the coffee table"
+  note: "hedge after the request"
+- id: ha-0303
+  text: "If the lights in the bedroom are on, switch them off, if the lights in the hallway are off, switch them on."
+  tasks:
+    - "check_state are c | theme=the lights in the bedroom | state=on"
+    - "switching switch dp | theme=them->the lights in the bedroom | state=off"
+    - "check_state are c | theme=the lights in the hallway | state=off"
+    - "switching switch dp | theme=them->the lights in the hallway | state=on"
+  note: "two independent conditionals in one sentence"
+- id: ha-0304
+  text: "Could you bring grandma her glasses and her book, and if she wants tea, switch the kettle on?"
+  tasks:
+    - "bringing bring s | beneficiary=grandma | theme=her glasses and her book"
+    - "switching switch s | theme=the kettle | state=on"
+  note: "wanting is not a robot test"
+- id: ha-0305
+  text: "Look in the fridge. Is there any juice? If there is, pour a glass and bring it to Tom. If not, bring him milk."
+  tasks:
+    - "searching Look s | location=in the fridge"
+    - "check_state Is c | theme=any juice"
+    - "check_state is c"
+    - "bringing bring dp | theme=it | beneficiary=to Tom"
+    - "bringing bring dn | beneficiary=him | theme=milk"
+- id: ha-0306
+  text: "i think i left my glasses in the bathroom, can u check there and bring them if they're there"
+  tasks:
+    - "searching check s | location=there"
+    - "bringing bring dp | theme=them"
+    - "check_state 're c | theme=they | location=there@2"
+  note: "I left X is context; the condition follows its dependent"
+- id: ha-0307
+  text: "Please go to the hallway and see whether the front door is locked. If it is not locked, close it properly and then come back."
+  tasks:
+    - "motion go s | goal=to the hallway"
+    - "check_state see c | theme=the front door | state=locked"
+    - "check_state is@2 c | theme=it->the front door | state=locked"
+    - "closing close dn | theme=it->the front door"
+    - "motion come dn"
+  note: "restated negative test merges into the see test"
+- id: ha-0308
+  text: "Anna needs the scissors, they should be in the kitchen drawer. Would you bring them to her, and put them back afterwards?"
+  tasks:
+    - "check_state be c | theme=they | location=in the kitchen drawer"
+    - "bringing bring dp | theme=them | beneficiary=to her"
+    - "placing put dp | theme=them@2"
+- id: ha-0309
+  text: "Close the fridge if it is open. Turn off the kettle if it is on. Then check if the cupboard is closed."
+  tasks:
+    - "closing Close dp | theme=the fridge"
+    - "check_state is c | theme=it->the fridge | state=open"
+    - "switching Turn dp | state=off | theme=the kettle"
+    - "check_state is c | theme=it->the kettle | state=on"
+    - "check_state check s | theme=the cupboard | state=closed"
+  note: "two conditions each after its dependent, then a test with no dependents"
+- id: ha-0310
+  text: "When you find the red mug, take it to the kitchen and put it in the sink. If you can't find it, bring me any clean cup."
+  tasks:
+    - "searching find c | theme=the red mug"
+    - "bringing take dp | theme=it->the red mug | goal=to the kitchen"
+    - "placing put dp | theme=it->the red mug | goal=in the sink"
+    - "searching find c | theme=it->the red mug"
+    - "bringing bring dn | beneficiary=me | theme=any clean cup"
