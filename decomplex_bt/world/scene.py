@@ -11,12 +11,40 @@ positions: :meth:`Scene.locate` is the robot's perception.
 
 from __future__ import annotations
 
+import importlib
 import math
+import os
+import sys
 from dataclasses import dataclass
-
-import pybullet as p
+from types import ModuleType
 
 from decomplex_bt.errors import WorldError
+
+
+def _import_pybullet() -> ModuleType:
+    """Import pybullet without the "pybullet build time" banner its C extension writes to stderr.
+
+    The banner would be a second line after a command's one-line error, and
+    noise in every run; fd 2 points at /dev/null for the import only.
+    """
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
+    sys.stderr.flush()
+    try:
+        saved = os.dup(2)
+    except OSError:  # no stderr to protect
+        return importlib.import_module("pybullet")
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        return importlib.import_module("pybullet")
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)
+
+
+p = _import_pybullet()
 from decomplex_bt.world.layout import WALL_HEIGHT, WALL_THICKNESS, FloorPlan, Footprint, Pose2D, plan_floor
 from decomplex_bt.world.model import WorldModel
 
