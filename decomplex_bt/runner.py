@@ -340,13 +340,19 @@ def fetch_world_state(session: zenoh.Session, keys: RobotKeys, *, timeout_s: flo
                          "is `decomplex-bt world` running for this robot?")
 
 
-def wait_for_world(session: zenoh.Session, keys: RobotKeys, *, timeout_s: float = 15.0) -> dict[str, Any]:
-    """Ask for the world's state until it answers; TransportError after ``timeout_s``."""
+def wait_for_world(session: zenoh.Session, keys: RobotKeys, *, timeout_s: float = 15.0,
+                   alive: Callable[[], bool] | None = None) -> dict[str, Any]:
+    """Ask for the world's state until it answers; TransportError after ``timeout_s``.
+
+    ``alive`` (e.g. "the world process has not exited") ends the wait early when it turns False.
+    """
     end = time.monotonic() + timeout_s
     while True:
         try:
             return fetch_world_state(session, keys, timeout_s=min(1.0, max(0.1, end - time.monotonic())))
         except TransportError:
+            if alive is not None and not alive():
+                raise TransportError("the world stopped before it answered") from None
             if time.monotonic() >= end:
                 raise TransportError(f"no world answered on {keys.world_state} within {timeout_s:.1f} s; "
                                      "start one with `decomplex-bt world --world WORLD.yaml`") from None
@@ -409,7 +415,9 @@ class EmbeddedRobot:
 
                 world_session = self._enter(open_session(SessionOptions(connect=[self.endpoint])))
                 self._enter(WorldServer(world_session, self.world, robot=self.keys.robot, **self.server_options))
-            wait_for_world(self.session, self.keys, timeout_s=self.ready_timeout_s)
+            process = self.process
+            wait_for_world(self.session, self.keys, timeout_s=self.ready_timeout_s,
+                           alive=(lambda: process.poll() is None) if process is not None else None)
         except TransportError as exc:
             detail = self._world_stderr()
             self.__exit__(None, None, None)
