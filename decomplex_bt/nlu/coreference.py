@@ -7,10 +7,12 @@ phone. The rules are deliberately small and deterministic:
 - it / them / one / that / this / those / they / both / some: the nearest
   earlier theme argument of another task, preferring one whose number agrees
   (spaCy's morphology; "them" and "those" want a plural, "it" anything not
-  plural); only plural pronouns may refer to people; in a searching or
-  check_state task, the theme of the task its clause modifies comes first
-  ("close the door if it is open"), else a theme of an earlier task of the
-  same type (a restated condition: "if it is hot ... if it is cold");
+  plural); only plural pronouns may refer to people. Some themes come first:
+  the theme of the task the pronoun's clause modifies ("close the door if it
+  is open"), then, in a task that opens a branch ("otherwise", "if you do",
+  "if not"), a theme of an earlier searching / check_state task, then, in a
+  searching / check_state task (a restated condition: "if it is hot ... if it
+  is cold"), a theme of an earlier task of the same type;
 - there: the nearest earlier location, goal or source argument of another task,
   with its preposition ("on the table");
 - here is the speaker's place ("come back here"), never an earlier argument:
@@ -29,6 +31,8 @@ phone. The rules are deliberately small and deterministic:
 
 from __future__ import annotations
 
+import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from spacy.tokens import Doc, Span as DocSpan, Token
@@ -154,6 +158,7 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
     type_of = {task.id: task.type for task in tasks}
     host_of = _condition_hosts(doc, tasks)
+    branches = _branch_tasks(doc, tasks)
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
 
     seen: list[_Mention] = []
@@ -165,7 +170,8 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
         pronoun = _pronoun(doc, arg)
         if pronoun is not None and arg.resolved is None and pronoun.lower_ not in _SPEAKER_PLACE:
             earlier = [m for m in seen if m.task_id != task_id]
-            value = _antecedent(pronoun.lower_, type_of[task_id], host_of.get(task_id), earlier)
+            value = _antecedent(pronoun.lower_, earlier, _preferences(type_of[task_id], host_of.get(task_id),
+                                                                     task_id in branches))
             if value is None and context:
                 value = _chunk_antecedent(doc, arg.start, pronoun.lower_)
             if value is not None:
@@ -199,12 +205,47 @@ def _condition_hosts(doc: Doc, tasks: list[Task]) -> dict[str, str]:
     return hosts
 
 
-def _antecedent(word: str, task_type: str, host: str | None, earlier: list[_Mention]) -> str | None:
-    """The value of the earlier mention ``word`` refers to, or None.
+_BRANCH_OPENER = re.compile(
+    r"\b(otherwise|else|if not|if so|if (you|it|they|he|she) (do|does|did|is|are|can|could)(n't| not)?)\b",
+    re.I,
+)
 
-    ``task_type`` is the type of the pronoun's task and ``host`` the task its
-    clause modifies, if any.
+
+def _branch_tasks(doc: Doc, tasks: list[Task]) -> set[str]:
+    """Ids of tasks that open a branch ("otherwise switch it off", "if you do, bring it")."""
+    ordered = sorted(tasks, key=lambda t: t.lexical_unit.start)
+    found = set()
+    for before, task in zip([None, *ordered], ordered):
+        start = before.lexical_unit.end if before is not None else 0
+        if _BRANCH_OPENER.search(doc.text[start:task.lexical_unit.start]):
+            found.add(task.id)
+    return found
+
+
+Preference = Callable[[_Mention], bool]
+
+
+def _preferences(task_type: str, host: str | None, branch: bool) -> list[Preference]:
+    """Which earlier themes a thing pronoun of this task should look at first, in order.
+
+    A condition on an earlier task is about that task's theme ("close the door
+    if it is open"); a branch is about what its condition was about ("if you
+    find the tea, ...; otherwise bring it"); a restated condition ("if you
+    can't find it", "if it is cold") about what the earlier condition of its
+    type was about.
     """
+    preferences: list[Preference] = []
+    if host is not None:
+        preferences.append(lambda m: m.task_id == host)
+    if branch:
+        preferences.append(lambda m: m.task_type in CONDITIONAL_TYPES)
+    if task_type in CONDITIONAL_TYPES:
+        preferences.append(lambda m: m.task_type == task_type)
+    return preferences
+
+
+def _antecedent(word: str, earlier: list[_Mention], preferences: list[Preference]) -> str | None:
+    """The value of the earlier mention ``word`` refers to, or None."""
     if word in _PLACE:
         found = _pick([m for m in earlier if m.role in _PLACE_ROLES], None)
     elif word in _PERSON:
@@ -212,12 +253,9 @@ def _antecedent(word: str, task_type: str, host: str | None, earlier: list[_Ment
     else:
         number = _THING[word]
         themes = [m for m in earlier if m.role == "theme" and (number == "Plur" or not m.person)]
-        # A condition on an earlier task is about that task's theme ("close the
-        # door if it is open"); a restated condition ("if you can't find it",
-        # "if it is cold") about what the earlier condition of its type was.
-        if host is not None and any(m.task_id == host for m in themes):
-            themes = [m for m in themes if m.task_id == host]
-        elif task_type in CONDITIONAL_TYPES:
-            themes = [m for m in themes if m.task_type == task_type] or themes
+        for preferred in preferences:
+            if any(preferred(m) for m in themes):
+                themes = [m for m in themes if preferred(m)]
+                break
         found = _pick(themes, number)
     return found.value if found is not None else None

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 import spacy
 from spacy.language import Language
@@ -16,21 +18,20 @@ def nlp() -> Language:
 
 
 def find(text: str, words: str, occurrence: int = 1) -> tuple[int, int]:
-    start = -1
-    for _ in range(occurrence):
-        start = text.index(words, start + 1)
-    return start, start + len(words)
+    """Offsets of the ``occurrence``-th whole-word match of ``words``."""
+    found = list(re.finditer(rf"(?<!\w){re.escape(words)}(?!\w)", text))[occurrence - 1]
+    return found.start(), found.end()
 
 
-def task(text: str, tid: str, type_: str, verb: str, *args: tuple[str, str]) -> Task:
-    """A task on ``verb`` with arguments given as (role, words); words are found left to right."""
-    start, end = find(text, verb)
+def task(text: str, tid: str, type_: str, verb: str, *args: tuple[str, str], nth: int = 1) -> Task:
+    """A task on the ``nth`` ``verb`` with arguments given as (role, words), found after the verb."""
+    start, end = find(text, verb, nth)
     arguments = []
     for role, words in args:
         occurrence = 1
         while True:  # the first occurrence after the verb, else the first at all
             a, b = find(text, words, occurrence)
-            if a > start or text.count(words) == occurrence:
+            if a > start or len(re.findall(rf"(?<!\w){re.escape(words)}(?!\w)", text)) == occurrence:
                 break
             occurrence += 1
         arguments.append(Argument(role, words, a, b))
@@ -76,7 +77,7 @@ def test_chain_takes_the_first_antecedent_and_one_resolves(nlp: Language) -> Non
     text = "If you can find a pen bring it to me, if you cannot find one search the drawer"
     tasks = [task(text, "t0", "searching", "find", ("theme", "a pen")),
              task(text, "t1", "bringing", "bring", ("theme", "it"), ("beneficiary", "me")),
-             task(text, "t2", "searching", "find one", ("theme", "one")),
+             task(text, "t2", "searching", "find", ("theme", "one"), nth=2),
              task(text, "t3", "searching", "search", ("location", "the drawer"))]
     out = resolved(resolve_references(nlp(text), tasks))
     assert out[("t1", "it")] == "a pen"
@@ -120,7 +121,7 @@ def test_her_refers_to_an_earlier_person(nlp: Language) -> None:
 def test_people_are_no_antecedent_of_it_and_she_chains(nlp: Language) -> None:
     text = "Check if grandma is asleep. If she is, turn off the lamp, else bring her the book and leave it"
     tasks = [task(text, "t0", "check_state", "Check", ("theme", "grandma"), ("state", "asleep")),
-             task(text, "t1", "check_state", "is,", ("theme", "she")),
+             task(text, "t1", "check_state", "is", ("theme", "she"), nth=2),
              task(text, "t2", "switching", "turn", ("state", "off"), ("theme", "the lamp")),
              task(text, "t3", "bringing", "bring", ("beneficiary", "her"), ("theme", "the book")),
              task(text, "t4", "placing", "leave", ("theme", "it"))]
@@ -175,3 +176,26 @@ def test_existing_resolution_and_non_pronouns_are_kept(nlp: Language) -> None:
     assert out[1].argument("theme").resolved == "the tea"
     assert out[0].argument("theme").resolved is None
     assert resolve_references(nlp(text), []) == []
+
+
+def test_condition_host_branch_and_restated_condition_come_first(nlp: Language) -> None:
+    # Without the host rule the restated-condition rule would pick "the light".
+    text = "If the light is on, switch it off. Close the fridge door if it is open"
+    tasks = [task(text, "t0", "check_state", "is", ("theme", "the light"), ("state", "on")),
+             task(text, "t1", "switching", "switch", ("theme", "it"), ("state", "off")),
+             task(text, "t2", "closing", "Close", ("theme", "the fridge door")),
+             task(text, "t3", "check_state", "is", ("theme", "it"), ("state", "open"), nth=2)]
+    out = resolve_references(nlp(text), tasks)
+    assert out[1].argument("theme").resolved == "the light"
+    assert out[3].argument("theme").resolved == "the fridge door"
+    text = "If you find the tea, heat the milk; otherwise bring it to me"
+    tasks = [task(text, "t0", "searching", "find", ("theme", "the tea")),
+             task(text, "t1", "switching", "heat", ("theme", "the milk")),
+             task(text, "t2", "bringing", "bring", ("theme", "it"), ("beneficiary", "me"))]
+    assert resolve_references(nlp(text), tasks)[2].argument("theme").resolved == "the tea"
+    text = "If the coffee is hot, take a cup. If it is cold, turn on the kettle."
+    tasks = [task(text, "t0", "check_state", "is", ("theme", "the coffee"), ("state", "hot")),
+             task(text, "t1", "taking", "take", ("theme", "a cup")),
+             task(text, "t2", "check_state", "is", ("theme", "it"), ("state", "cold"), nth=2),
+             task(text, "t3", "switching", "turn", ("state", "on"), ("theme", "the kettle"))]
+    assert resolve_references(nlp(text), tasks)[2].argument("theme").resolved == "the coffee"
