@@ -209,18 +209,20 @@ class Grounder:
     # ------------------------------------------------------------------ candidates
 
     def _candidates(self, task: Task, role: str, phrase: Phrase, state: st.State) -> list[str]:
-        remembered = self.memory.get((role_class(role, task.type), " ".join(phrase.whole)))
-        if remembered:
-            return [remembered]
         words = set(phrase.head)
         if words and words <= SELF_WORDS:
             return ["user"]
         if words and words <= HERE_WORDS:
             return ["user"] if role in ("goal", "theme") else []
-        if not phrase.head or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS):
+        if _is_pronoun(phrase):
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
-        matches = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        remembered = self.memory.get((role_class(role, task.type), " ".join(phrase.whole)))
+        matches = [remembered] if remembered else match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        return self._fitting(task, role, matches, state) or self._fitting(task, role, match_words(self.world, phrase.head), state)
+
+    def _fitting(self, task: Task, role: str, matches: list[str], state: st.State) -> list[str]:
+        """The matches that can play ``role`` in ``task`` (a switching theme must be switchable...)."""
         kinds = allowed_kinds(task.type, role)
         found = [c for c in matches if self.world.kind_of(c) in kinds]
         if not found and role in ("goal", *PLACE_ROLES):
@@ -277,12 +279,12 @@ class Grounder:
             choice = self._ask_which(gt, role, text, cands, options)
         else:
             choice = self._ask_what(gt, role, self._unknown_text(gt, role, phrase), state)
-        self.memory[key] = choice
+        if not _is_pronoun(phrase):  # "it" means something else in the next task
+            self.memory[key] = choice
         return choice
 
     def _unknown_text(self, gt: GroundedTask, role: str, phrase: Phrase) -> str:
-        words = " ".join(phrase.head)
-        if not words or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS):
+        if _is_pronoun(phrase):
             return f'What do you mean by "{phrase.text}" in "{gt.task.lexical_unit.text} {phrase.text}"?'
         matches = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
         if matches:
@@ -393,6 +395,11 @@ def role_class(role: str, task_type: str) -> str:
     if role in ("goal", *PLACE_ROLES) or (role == "theme" and task_type in ("motion", "opening", "closing")):
         return "place"
     return "thing"
+
+
+def _is_pronoun(phrase: Phrase) -> bool:
+    """An argument that is only a pronoun (co-reference left it unresolved) or nothing at all."""
+    return not phrase.head or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS)
 
 
 def _either(options: list[str]) -> str:

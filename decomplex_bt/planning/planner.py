@@ -7,11 +7,12 @@ object is where it was looked for), ``else`` from the negative one (it is
 not: the belief is dropped, so a search elsewhere is what gets planned).
 
 After a conditional, planning continues from the end state of the ``then``
-branch: the outcome the speaker expects (people ask the robot to look where
-they believe things are). The plan of a later task only depends on that
-state through where the robot stands and what it holds; navigate has no
-precondition on where the robot comes from, so the same actions run after
-either branch. Re-planning at run time is out of scope.
+branch (the outcome the speaker expects: people ask the robot to look where
+they believe things are), except that when the branches leave the robot in
+different places the next plan starts with a navigate, so it runs after
+either branch. What else differs (an object handed over on one branch and
+not found on the other) is taken from the then-branch; on the other path the
+robot fails honestly at run time. Re-planning at run time is out of scope.
 """
 
 from __future__ import annotations
@@ -109,8 +110,9 @@ class _Planner:
                     positive, negative = outcome_states(gt, self.world, after, plan.condition)
                 else:  # a conditional without an outcome skill: success or failure of the task
                     positive, negative = after, st.copy_state(state)
-                then, state = self.walk(node.then or [], positive, (gt, True))
-                else_, _ = self.walk(node.else_ or [], negative, (gt, False))
+                then, then_end = self.walk(node.then or [], positive, (gt, True))
+                else_, else_end = self.walk(node.else_ or [], negative, (gt, False))
+                state = st.after_either(then_end, else_end)
                 out.append(PlanNode(plan, then=then, else_=else_, merged=list(node.merged)))
             else:
                 if plan.actions and plan.actions[-1].name == "search":

@@ -31,9 +31,10 @@ def scope_of(world: WorldModel, state: st.State, entities: set[str]) -> Scope:
     """The entities named plus what planning with them needs (places, rooms, put-down surfaces)."""
     scope = Scope()
     robot_at = state["robot"]["at"]
-    if robot_at not in world.places:
+    if robot_at not in world.places and robot_at != st.SOMEWHERE:
         raise PlanningError(f"the robot is at {robot_at!r}, which is not a place of world {world.name!r}")
-    scope.places.add(robot_at)
+    if robot_at in world.places:
+        scope.places.add(robot_at)
     held = state["robot"].get("holding")
     if held:
         scope.items.add(held)
@@ -57,8 +58,8 @@ def scope_of(world: WorldModel, state: st.State, entities: set[str]) -> Scope:
     if held and held not in entities:
         # the gripper may have to be emptied first: offer the surfaces where the robot is
         # (its room), else those of the other rooms involved
-        here = world.room_of(robot_at)
-        near = [p.name for p in world.places.values() if p.surface and p.room == here]
+        here = world.room_of(robot_at) if robot_at in world.places else None
+        near = [p.name for p in world.places.values() if p.surface and here and p.room == here]
         rooms = {world.room_of(p) for p in scope.places}
         farther = [p.name for p in world.places.values() if p.surface and p.room in rooms]
         scope.places |= set(near or farther or [next(p.name for p in world.places.values() if p.surface)])
@@ -115,6 +116,8 @@ def problem_text(world: WorldModel, state: st.State, scope: Scope, goal: list[Fa
             init.append(("powered", o) if powered else ("unpowered", o))
             init += [("reach", p, o) for p in _reaches(world, state, o, scope.places)]
     rooms = sorted(p for p in scope.places if world.places[p].is_room)
+    if state["robot"]["at"] == st.SOMEWHERE:
+        rooms.append(st.SOMEWHERE)
     furniture = sorted(p for p in scope.places if not world.places[p].is_room)
     objects = []
     for names, typ in ((rooms, "room"), (furniture, "furniture"), (sorted(scope.items), "item"), (sorted(scope.people), "person")):

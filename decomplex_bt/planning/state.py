@@ -18,6 +18,10 @@ State = dict[str, Any]
 
 _WHERE = ("on", "in", "holder")
 
+#: where the robot is when it depends on the branch taken: no world name can be this (world
+#: names have no hyphens), and the next task's plan starts with a navigate
+SOMEWHERE = "robot-somewhere"
+
 
 def copy_state(state: State) -> State:
     """A copy that can be changed independently (branches of a conditional evolve apart).
@@ -30,6 +34,19 @@ def copy_state(state: State) -> State:
         "objects": dict(state["objects"]),
         "places": dict(state["places"]),
     }
+
+
+def after_either(then_end: State, else_end: State) -> State:
+    """The state the tasks after a conditional are planned from.
+
+    The then-branch's end state (the outcome the speaker expects), except
+    that the robot's place is :data:`SOMEWHERE` when the branches end in
+    different places, so the next plan begins by moving and runs after either.
+    """
+    merged = copy_state(then_end)
+    if then_end["robot"]["at"] != else_end["robot"]["at"]:
+        merged["robot"]["at"] = SOMEWHERE
+    return merged
 
 
 def _entry(state: State, section: str, name: str) -> dict[str, Any]:

@@ -46,8 +46,9 @@ def described(world: WorldModel, name: str, state: dict | None = None) -> str:
                 return f"the {human(name)} {entity(world, holder, 'robot')} {'have' if holder == 'user' else 'has'}"
         where = where or world.location_of(name)
         return f"the {human(name)} {preposition(world, where)} the {human(where)}"
-    if name in world.places and world.places[name].room:
-        return f"the {human(name)} in the {human(world.places[name].room)}"
+    room = world.places[name].room if name in world.places else None
+    if room and room not in name:
+        return f"the {human(name)} in the {human(room)}"
     return entity(world, name)
 
 

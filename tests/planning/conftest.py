@@ -4,6 +4,11 @@ It does not use the planner's PDDL or its state bookkeeping: it re-implements
 what each skill needs (CONTRACT skill table) and what it changes, walks every
 path through the conditionals (then: the object is where it was looked for;
 else: it is not) and reports the first action whose precondition fails.
+
+One failure is expected, not an error: after a conditional the plan goes on
+from the then-branch (planner.py's rule), so on an else path a later task may
+reach for the very object that was not found; the robot fails there honestly
+at run time and that path ends.
 """
 
 from __future__ import annotations
@@ -17,6 +22,10 @@ from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode
 from decomplex_bt.world.model import WorldModel
 
 
+class ObjectLost(Exception):
+    """An action needs an object this path has established is not where anyone knows."""
+
+
 @dataclass
 class Sim:
     world: WorldModel
@@ -26,6 +35,7 @@ class Sim:
     opened: dict[str, bool] = field(default_factory=dict)
     powered: dict[str, bool] = field(default_factory=dict)
     trace: list[str] = field(default_factory=list)
+    lost: set[str] = field(default_factory=set)
 
     @classmethod
     def of(cls, world: WorldModel) -> "Sim":
@@ -41,7 +51,10 @@ class Sim:
         )
 
     def copy(self) -> "Sim":
-        return Sim(self.world, self.at, self.holding, dict(self.where), dict(self.opened), dict(self.powered), list(self.trace))
+        return Sim(
+            self.world, self.at, self.holding, dict(self.where), dict(self.opened), dict(self.powered),
+            list(self.trace), set(self.lost),
+        )
 
     def room(self, place: str) -> str:
         return self.world.room_of(place)
@@ -61,6 +74,8 @@ class Sim:
         elif a.name == "pick":
             o, p = args
             need(self.at == p, f"robot at {self.at}")
+            if self.where.get(o) is None and o in self.lost:
+                raise ObjectLost(o)
             need(self.where.get(o) in (("on", p), ("in", p)), f"{o} is {self.where.get(o)}")
             need(self.holding is None, f"holding {self.holding}")
             need(self.accessible(p), f"{p} closed")
@@ -124,6 +139,7 @@ class Sim:
                 self.where[o] = (kind, place)
             elif self.where.get(o) in (("on", place), ("in", place)):
                 self.where[o] = None  # it is not there, and nobody knows where it is
+                self.lost.add(o)
         elif condition.args[1] == "powered":
             self.powered[o] = (condition.args[2] == "on") == positive
         elif condition.args[1] == "open":
@@ -136,8 +152,11 @@ def run_paths(nodes: list[PlanNode], sims: list[Sim]) -> list[Sim]:
         after: list[Sim] = []
         for sim in sims:
             sim.take_the_speakers_word(node)
-            for action in node.plan.actions:
-                sim.do(action)
+            try:
+                for action in node.plan.actions:
+                    sim.do(action)
+            except ObjectLost:
+                continue  # an honest run-time failure on this path: it ends here
             if node.is_conditional:
                 assert node.plan.condition is not None and node.plan.condition == node.plan.actions[-1]
                 yes, no = sim.copy(), sim.copy()
@@ -157,6 +176,8 @@ def check_plan() -> Callable[[ExecutionPlan, WorldModel], list[Sim]]:
     """Check every action's preconditions on every path of a plan; return the end worlds."""
 
     def check(plan: ExecutionPlan, world: WorldModel) -> list[Sim]:
-        return run_paths(plan.nodes, [Sim.of(world)])
+        ends = run_paths(plan.nodes, [Sim.of(world)])
+        assert ends, "no path through the plan runs to its end"
+        return ends
 
     return check

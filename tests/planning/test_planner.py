@@ -191,3 +191,20 @@ def test_office_world_plans(check_plan) -> None:
     assert actions(plan, "t1") == ["navigate(office_fridge)", "open(office_fridge)", "pick(milk, office_fridge)"]
     assert actions(plan, "t2") == ["navigate(office_a)", "hand_over(milk, maria)"]
     check_plan(plan, office)
+
+
+def test_after_a_conditional_the_next_plan_runs_after_either_branch(moved, check_plan) -> None:
+    text = "Open the cupboard if it is closed and get me a mug."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "opening", "lu": "Open", "dep": "dependent_positive", "args": {"theme": "the cupboard"}},
+            {"id": "t1", "type": "check_state", "lu": "is", "dep": "conditional", "args": {"theme": ("it", "the cupboard"), "state": "closed"}},
+            {"id": "t2", "type": "bringing", "lu": "get", "args": {"beneficiary": "me", "theme": "a mug"}},
+        ],
+        [{"task": "t1", "then": [{"task": "t0"}], "else": []}, {"task": "t2"}],
+    )
+    plan = plan_interpretation(interp, moved)
+    # the then-branch leaves the robot at the cupboard, the else-branch where it was: move first
+    assert actions(plan, "t2")[:2] == ["navigate(cupboard)", "pick(mug, cupboard)"]
+    assert len(check_plan(plan, moved)) == 2
