@@ -97,3 +97,19 @@ def test_conditional_without_a_search_or_check_is_refused(task):
     bring = task("t0", "bringing", "bring mug to user", ("navigate", "kitchen_table"))
     with pytest.raises(ExecutionError, match="t0"):
         compile_plan(ExecutionPlan("x", "apartment", [PlanNode(bring, then=[], else_=[])]))
+
+
+def test_nested_conditionals_get_their_own_outcome_keys(task, apartment):
+    outer = task("t0", "searching", "find pen on desk", ("navigate", "desk"), ("search", "pen", "desk"))
+    inner = task("t1", "check_state", "check lamp on", ("check", "lamp", "powered", "on"))
+    off = task("t2", "switching", "switch off lamp", ("navigate", "bedroom"), ("switch_off", "lamp"))
+    plan = ExecutionPlan("x", "apartment", [PlanNode(outer, then=[PlanNode(inner, then=[PlanNode(off)], else_=[])],
+                                                      else_=[])])
+    root = compile_plan(plan, world=apartment).root
+    then = root.children[0].children[-1].children[0]
+    nested = then.children[1]
+    assert nested.name == "Is lamp on?"
+    outer_key = root.children[0].children[1].outcome_key
+    inner_key = nested.children[0].outcome_key
+    assert outer_key.endswith("/t0") and inner_key.endswith("/t1") and outer_key != inner_key
+    assert nested.children[-1].children[0].children[0].key == inner_key
