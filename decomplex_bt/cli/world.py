@@ -5,8 +5,8 @@ from __future__ import annotations
 import signal
 import threading
 
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
 from decomplex_bt.errors import InputError
+from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 DEFAULT_WORLD_ENDPOINT = "tcp/127.0.0.1:7448"
@@ -38,6 +38,8 @@ def run(args) -> int:
         raise InputError("--speed, --pace and --state-rate must be positive")
     world = load_world(args.world)
     options = options_from_args(args)
+    if args.connect and args.listen is None:
+        options.listen = []  # a world that connects somewhere does not also take the default port
     stop = threading.Event()
     previous = {sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:

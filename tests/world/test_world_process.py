@@ -24,10 +24,10 @@ READY_TIMEOUT_S = 30.0
 
 
 @contextmanager
-def world_process(endpoint: str, *extra: str) -> Iterator[tuple[subprocess.Popen, str]]:
-    """Start ``python -m decomplex_bt world`` listening on ``endpoint``; yield it once its ready line is printed."""
+def world_process(*flags: str) -> Iterator[tuple[subprocess.Popen, str]]:
+    """Start ``python -m decomplex_bt world`` with ``flags``; yield it once its ready line is printed."""
     proc = subprocess.Popen(
-        [sys.executable, "-m", "decomplex_bt", "world", "--world", "apartment", "-l", endpoint, *extra],
+        [sys.executable, "-m", "decomplex_bt", "world", "--world", "apartment", *flags],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"},
     )
     lines: queue.Queue[str] = queue.Queue()
@@ -50,7 +50,7 @@ def world_process(endpoint: str, *extra: str) -> Iterator[tuple[subprocess.Popen
 @pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT])
 def test_world_process_serves_a_skill_and_exits_cleanly_on_a_signal(stop):
     endpoint = free_endpoint()
-    with world_process(endpoint, "--robot", "r7") as (proc, ready):
+    with world_process("-l", endpoint, "--robot", "r7") as (proc, ready):
         assert ready == f"world apartment ready on decomplex/r7/world ({endpoint})"
         with open_session(SessionOptions(connect=[endpoint])) as client:
             wait_for_world(client, robot="r7")
@@ -64,7 +64,7 @@ def test_world_process_serves_a_skill_and_exits_cleanly_on_a_signal(stop):
 
 def test_killing_the_world_makes_a_call_time_out_instead_of_hanging():
     endpoint = free_endpoint()
-    with world_process(endpoint) as (proc, _):
+    with world_process("-l", endpoint) as (proc, _):
         with open_session(SessionOptions(connect=[endpoint])) as client:
             wait_for_world(client)
             assert call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=10)["result"] == "success"
@@ -74,6 +74,20 @@ def test_killing_the_world_makes_a_call_time_out_instead_of_hanging():
             with pytest.raises(TransportError, match="no reply"):
                 call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
             assert time.monotonic() - t0 < 5.0
+
+
+def test_a_world_that_connects_to_a_listening_executor_takes_no_port_of_its_own():
+    endpoint = free_endpoint()
+    with open_session(SessionOptions(listen=[endpoint])) as executor:
+        # two worlds at once: neither tries to listen on the default tcp/127.0.0.1:7448
+        with world_process("-e", endpoint, "--robot", "a") as (first, ready), world_process("-e", endpoint, "--robot", "b") as (second, _):
+            assert ready == f"world apartment ready on decomplex/a/world ({endpoint})"
+            for robot in ("a", "b"):
+                wait_for_world(executor, robot=robot)
+                assert call_skill(executor, "navigate", ["kitchen"], robot=robot, timeout_s=10)["result"] == "success"
+            for proc in (first, second):
+                proc.send_signal(signal.SIGTERM)
+                assert proc.wait(timeout=10) == 0
 
 
 def test_bad_world_is_one_line_and_exit_code_2(capsys):
