@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from decomplex_bt.graph import (
     build_graph,
     graph_exact_match,
@@ -18,11 +20,9 @@ CONTRACT_TEXT = (
 
 
 def span_of(text: str, word: str, occurrence: int = 1) -> Span:
-    """The ``occurrence``-th ``word`` in ``text``."""
-    start = -1
-    for _ in range(occurrence):
-        start = text.index(word, start + 1)
-    return Span(word, start, start + len(word))
+    """The ``occurrence``-th whole-word ``word`` in ``text``."""
+    found = list(re.finditer(rf"(?<!\w){re.escape(word)}(?!\w)", text))[occurrence - 1]
+    return Span(word, found.start(), found.end())
 
 
 def arg_of(text: str, role: str, words: str, resolved: str | None = None, occurrence: int = 1) -> Argument:

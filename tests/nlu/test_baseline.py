@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 import spacy
 from spacy.language import Language
@@ -20,7 +22,7 @@ def tasks_of(text: str, words: list[tuple[str, str]]) -> list[Task]:
     """Tasks on the given (word, type) pairs, each word searched after the previous one."""
     tasks, pos = [], 0
     for k, (word, type_) in enumerate(words):
-        start = text.index(word, pos)
+        start = re.compile(rf"(?<!\w){re.escape(word)}(?!\w)").search(text, pos).start()
         pos = start + 1
         tasks.append(Task(f"t{k}", type_, Span(word, start, start + len(word))))
     return tasks
