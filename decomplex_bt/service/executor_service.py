@@ -278,6 +278,9 @@ class ExecutorService:
             path = default_recording_path(f"{self.world.name}_{rid}", directory=self.options.recordings_dir)
             recorder = McapRecorder(path, metadata={"instruction_id": rid, "world": self.world.name,
                                                      "robot": self.options.robot})
+        # The terminal status goes out only once the recording is closed, so a
+        # client told "done" can open a complete file.
+        final: dict[str, Any] = {}
         try:
             answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
                                      timeout_s=self.options.question_timeout_s, sink=recorder)
@@ -287,8 +290,10 @@ class ExecutorService:
                 if state == "received":
                     return
                 extra = {k: v for k, v in payload.items() if k not in ("id", "state")}
-                if state in TERMINAL_STATES and path is not None:
-                    extra["recording"] = str(path)
+                if state in TERMINAL_STATES:
+                    final.setdefault("state", state)
+                    final.setdefault("fields", extra)
+                    return
                 self._publish(rid, state, job=job, **extra)
 
             report = self._run(
@@ -304,14 +309,20 @@ class ExecutorService:
                 instruction_id=rid,
                 recording=str(path) if path else None,
             )
-            if not job.finished:  # the runner ended without saying how
+            if not final:  # the runner ended without saying how
                 result = report.to_dict() if hasattr(report, "to_dict") else {}
-                state = result.get("status", "failure")
-                result.pop("status", None)
-                self._publish(rid, state if state in TERMINAL_STATES else "failure", job=job, sink=recorder,
-                              **result, recording=str(path) if path else None)
+                state = result.pop("status", "failure")
+                final.update(state=state if state in TERMINAL_STATES else "failure", fields=result)
+        except Exception as exc:
+            log.exception("instruction %s failed inside the service", rid)
+            final.setdefault("state", "failure")
+            final.setdefault("fields", {"error": f"internal error: {exc}"})
         finally:
             self._router.close(rid)
             recorder_close = getattr(recorder, "close", None)
             if recorder_close:
                 recorder_close()
+        fields = dict(final["fields"])
+        if path is not None:
+            fields["recording"] = str(path)
+        self._publish(rid, final["state"], job=job, **fields)
