@@ -22,33 +22,35 @@ Choices made here:
   extension attribute, see below) and the graph is a plain sequence:
   evaluation on HuRIC data measures tasks and arguments mainly.
 - Frames and frame elements with no counterpart below are dropped and
-  counted in :class:`HrcStats`.
+  counted in :class:`HrcStats` (e.g. the frames Attaching, Being_in_category,
+  Following, Manipulation, Perception_active; the frame elements Agent,
+  Manner, Cotheme, Time).
 
 Frames (FrameNet name → task type):
 
-==========================================  ===========================
-Motion, Arriving, Change_direction, Cotheme  motion
-Bringing, Giving                             bringing
-Taking                                       taking
-Placing, Releasing                           placing
-Locating, Inspecting                         searching
-Being_located                                check_state
-Change_operational_state                     switching
-Closure                                      opening (lemma "open"), closing (lemma "close"/"shut")
-==========================================  ===========================
+| HuRIC frame | task type |
+|---|---|
+| Motion, Arriving, Entering, Change_direction, Cotheme | motion |
+| Bringing, Giving | bringing |
+| Taking | taking |
+| Placing, Releasing | placing |
+| Locating, Inspecting | searching |
+| Being_located | check_state |
+| Change_operational_state | switching |
+| Closure | opening (lemma "open"), closing (lemma "close" / "shut") |
 
 Frame elements (FrameNet role → argument role):
 
-=============================================  ===========
-Theme, Sought_entity, Device, Phenomenon        theme
-Goal                                            goal
-Source                                          source
-Beneficiary, Recipient                          beneficiary
-Ground, Location, Containing_object             location
-Operational_state, State                        state
-Direction                                       direction
-Path                                            path
-=============================================  ===========
+| HuRIC frame element | role |
+|---|---|
+| Theme, Sought_entity, Device, Phenomenon | theme |
+| Goal | goal |
+| Source | source |
+| Beneficiary, Recipient | beneficiary |
+| Ground, Location, Containing_object | location |
+| Operational_state, State | state |
+| Direction | direction |
+| Path | path |
 
 In a Closure frame, Containing_object and Container_portal (the thing opened
 or closed) are the ``theme``.
@@ -72,13 +74,14 @@ from pathlib import Path
 from decomplex_bt.corpus import Example
 from decomplex_bt.errors import CorpusError
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import Argument, Span, Task
+from decomplex_bt.interpretation import DEPENDENCY_LABELS, Argument, Span, Task
 
 log = logging.getLogger(__name__)
 
 FRAME_TYPES: dict[str, str] = {
     "Motion": "motion",
     "Arriving": "motion",
+    "Entering": "motion",
     "Change_direction": "motion",
     "Cotheme": "motion",
     "Bringing": "bringing",
@@ -302,12 +305,16 @@ def _read_frame(frame: ET.Element, tokens: dict[int, _Token], text: str, where: 
         if particle is not None:
             arguments.append(Argument("state", particle.surface, particle.start, particle.end))
     arguments.sort(key=lambda a: (a.start, a.end))
+    dependency = frame.get("dependency", "sequential")
+    if dependency not in DEPENDENCY_LABELS:
+        raise CorpusError(f"{where}: frame {name} has dependency {dependency!r}; "
+                          f"use one of {', '.join(DEPENDENCY_LABELS)}")
     return Task(
         id="",
         type=type_,
         lexical_unit=Span(head.surface, head.start, head.end),
         arguments=arguments,
-        dependency=frame.get("dependency", "sequential"),
+        dependency=dependency,
         sentence=_int(frame.get("sentence", "0"), f"{where}: sentence of frame {name}"),
     )
 
@@ -334,7 +341,9 @@ def write_hrc_file(example: Example, path: str | Path) -> None:
     ET.SubElement(command, "dependencies")
     frames = ET.SubElement(ET.SubElement(command, "semantics"), "frames")
     for task in example.tasks:
-        name = _WRITE_FRAME[task.type]
+        name = _WRITE_FRAME.get(task.type)
+        if name is None:
+            raise CorpusError(f"example {example.id}: task {task.id} has type {task.type!r}, which has no HuRIC frame")
         frame = ET.SubElement(frames, "frame", name=name, dependency=task.dependency, sentence=str(task.sentence))
         unit = ET.SubElement(frame, "lexicalUnit")
         for i in token_ids(task.lexical_unit.start, task.lexical_unit.end):

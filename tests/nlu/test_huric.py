@@ -133,6 +133,10 @@ HEADER = '<huricExample id="x"><commands><command><sentence>go</sentence>'
     (HEADER + '<tokens><token id="1" surface="go"/></tokens><semantics><frames><frame name="Motion">'
      '<lexicalUnit/></frame></frames></semantics></command></commands></huricExample>',
      "lexical unit of frame Motion has no <token id=...> elements"),
+    (HEADER + '<tokens><token id="1" surface="go"/></tokens><semantics><frames><frame name="Motion" '
+     'dependency="maybe"><lexicalUnit><token id="1"/></lexicalUnit></frame></frames></semantics></command>'
+     '</commands></huricExample>',
+     "frame Motion has dependency 'maybe'; use one of conditional"),
     ('<example id="x"/>', r"root element must be <huricExample"),
     ('<huricExample id="x"><commands/></huricExample>', "no <commands><command> element"),
 ])
