@@ -227,6 +227,8 @@ class WorldServer:
             self._anchor = (time.monotonic(), sim.sim_time)
             try:
                 sim.start_skill(request.request_id, request.skill, request.args)
+                if sim.running_request is None:  # refused or answered at once (check): reply before the next request
+                    self._answer(sim.step())  # type: ignore[arg-type]
                 return
             except DecomplexError as exc:  # e.g. a world too odd to lay out a route in
                 self._pending.pop(request.request_id, None)

@@ -71,6 +71,16 @@ def test_unknown_skill_bad_json_and_bad_args_get_failure_replies(sessions, apart
         assert call_skill(client, "pick", ["mug"], timeout_s=5)["message"].startswith("pick needs 2 argument(s)")
 
 
+def test_checks_sent_together_are_all_answered(sessions, apartment):
+    _, client = sessions
+    with served(sessions, apartment):
+        payloads = [json.dumps({"request_id": f"c{i}", "args": ["mug", "on", "kitchen_table"]}) for i in range(5)]
+        pending = [client.get(KEYS.skill("check"), payload=p, timeout=5) for p in payloads]  # all in flight at once
+        replies = [json.loads(next(iter(handler)).ok.payload.to_bytes()) for handler in pending]
+    assert [r["request_id"] for r in replies] == [f"c{i}" for i in range(5)]
+    assert all(r["result"] == "success" and r["outcome"] is True for r in replies)
+
+
 def test_cancel_stops_a_running_navigate_short_of_the_goal(sessions, apartment):
     _, client = sessions
     goal = None
