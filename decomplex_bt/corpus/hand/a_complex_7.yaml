@@ -109,3 +109,75 @@
     - "taking take@2 s | theme=two towels"
     - "placing put s | theme=them->two towels | goal=on the bed in the bedroom"
   note: "self-correction: only the corrected taking is a task"
+- id: ha-0326
+  text: "Luis left his wallet somewhere in the lounge. Look under the sofa cushions first; if it's not there, check the bookshelf, and bring it to him once you have it."
+  tasks:
+    - "searching Look s | location=under the sofa cushions"
+    - "check_state 's c | theme=it | location=there->under the sofa cushions"
+    - "searching check dn | location=the bookshelf"
+    - "bringing bring s | theme=it | beneficiary=to him"
+  note: "the first clause is context; the bringing follows both branches"
+- id: ha-0327
+  text: "Go to the kitchen and get the juice out of the fridge. If it's nearly empty, bring me the whole bottle, otherwise pour me a glass."
+  tasks:
+    - "motion Go s | goal=to the kitchen"
+    - "taking get s | theme=the juice | source=out of the fridge"
+    - "check_state 's c | theme=it->the juice | state=nearly empty"
+    - "bringing bring dp | beneficiary=me | theme=the whole bottle"
+  note: "pouring is not a task type"
+- id: ha-0328
+  text: "Hey, can you switch off the fan? And the lamp as well. Then shut the bedroom window please."
+  tasks:
+    - "switching switch s | state=off | theme=the fan"
+    - "closing shut s | theme=the bedroom window"
+  note: "the elided second switching has no verb"
+- id: ha-0329
+  text: "When the coffee is ready, bring a cup to dad and one to grandma."
+  tasks:
+    - "check_state is c | theme=the coffee | state=ready"
+    - "bringing bring dp | theme=a cup | beneficiary=to dad"
+  note: "the second bringing is elided"
+- id: ha-0330
+  text: "Check if the light in the hallway is on and the front door is closed. If the door is open, close it."
+  tasks:
+    - "check_state Check s | theme=the light in the hallway | state=on"
+    - "check_state is@3 c | theme=the door | state=open"
+    - "closing close dp | theme=it->the door"
+  note: "the check has no dependents; the second test carries the branch"
+- id: ha-0331
+  text: "Could you please take the apple and the water bottle from the counter and give them to Anna? If she's not in the living room, leave them on the coffee table."
+  tasks:
+    - "taking take s | theme=the apple and the water bottle | source=from the counter"
+    - "bringing give s | theme=them->the apple and the water bottle | beneficiary=to Anna"
+    - "check_state 's c | theme=she | location=in the living room"
+    - "placing leave dn | theme=them->the apple and the water bottle | goal=on the coffee table"
+- id: ha-0332
+  text: "Assuming the radio is off, turn it on and tune it to the news; if it's already on, just turn it up."
+  tasks:
+    - "check_state is c | theme=the radio | state=off"
+    - "switching turn dp | theme=it->the radio | state=on"
+    - "check_state 's c | theme=it->the radio | state=on@2"
+    - "switching turn dp | theme=it->the radio | state=up"
+  note: "tuning is not a task type"
+- id: ha-0333
+  text: "Bring the red mug from my desk to the kitchen. If there's still coffee in it, empty it first. Then put it in the dishwasher."
+  tasks:
+    - "bringing Bring s | theme=the red mug | source=from my desk | goal=to the kitchen"
+    - "check_state 's c | theme=coffee | location=in it"
+    - "placing put s | theme=it->the red mug | goal=in the dishwasher"
+  note: "emptying is not a task type"
+- id: ha-0334
+  text: "Open the front door and check whether the parcel is outside. If it is, bring it in and put it on the shoe rack."
+  tasks:
+    - "opening Open s | theme=the front door"
+    - "check_state check c | theme=the parcel | location=outside"
+    - "check_state is@2 c | theme=it->the parcel"
+    - "bringing bring dp | theme=it->the parcel | direction=in"
+    - "placing put dp | theme=it->the parcel | goal=on the shoe rack"
+- id: ha-0335
+  text: "Could you move the laptop from the sofa to the desk, and if the charger is on the floor, put that on the desk too?"
+  tasks:
+    - "bringing move s | theme=the laptop | source=from the sofa | goal=to the desk"
+    - "check_state is c | theme=the charger | location=on the floor"
+    - "placing put dp | theme=that->the charger | goal=on the desk"
+  note: "move an object is bringing"
