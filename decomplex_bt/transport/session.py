@@ -22,6 +22,8 @@ import zenoh
 from decomplex_bt.errors import TransportError
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
+#: where a session listens when no endpoint is given: loopback, a port the kernel picks
+LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 
 
 @dataclass
@@ -48,6 +50,10 @@ class SessionOptions:
                 conf.insert_json5("scouting/multicast/enabled", json.dumps(self.multicast_scouting))
             if self.listen:
                 conf.insert_json5("listen/endpoints", json.dumps(list(self.listen)))
+            elif self.config_file is None:
+                # Zenoh's own default makes a peer listen on tcp/[::]:0, every interface:
+                # a session that was only told where to connect listens on loopback only.
+                conf.insert_json5("listen/endpoints", json.dumps([LOOPBACK_ANY_PORT]))
             if self.connect:
                 conf.insert_json5("connect/endpoints", json.dumps(list(self.connect)))
         except TransportError:
