@@ -109,6 +109,8 @@ class DocFeatures:
     """Index of each token's sentence in ``doc.sents``."""
     sentence_starts: list[int]
     """First token of each sentence."""
+    sentence_ends: list[int]
+    """One past the last token of each sentence."""
     questions: set[int]
     """Indices of the sentences that contain a question mark."""
     char_to_token: dict[int, int]
@@ -148,8 +150,10 @@ def doc_features(doc: Doc) -> DocFeatures:
         base_items.append(base)
     sentence_of = [0] * n
     sentence_starts = []
+    sentence_ends = []
     for k, sent in enumerate(doc.sents):
         sentence_starts.append(sent.start)
+        sentence_ends.append(sent.end)
         for i in range(sent.start, sent.end):
             sentence_of[i] = k
     heads = [t.head.i for t in tokens]
@@ -172,9 +176,27 @@ def doc_features(doc: Doc) -> DocFeatures:
         ancestors=[_ancestors(heads, i) for i in range(n)],
         sentence_of=sentence_of,
         sentence_starts=sentence_starts,
+        sentence_ends=sentence_ends,
         questions={sentence_of[i] for i, w in enumerate(words) if w == "?"},
         char_to_token={t.idx: t.i for t in tokens},
     )
+
+
+_IDENTITY_KEYS = ("w=", "l=", "suf=")
+
+
+def without_word_identity(df: DocFeatures, items: list[list[str]]) -> list[list[str]]:
+    """``items`` with the word, lemma and suffix of every verb and auxiliary removed.
+
+    A training copy of this kind makes the CRF learn task words from their
+    lexicon class and syntax too, not only from their identity (with L1
+    regularisation a class feature that always co-occurs with a known word
+    gets no weight), so verbs the corpus lacks ("unlock", "snatch") are found.
+    """
+    return [
+        [a for a in item if not a.startswith(_IDENTITY_KEYS)] if df.pos[i] in ("VERB", "AUX") else item
+        for i, item in enumerate(items)
+    ]
 
 
 def token_span(doc: Doc, start: int, end: int) -> tuple[int, int] | None:
@@ -224,10 +246,9 @@ def association_features(df: DocFeatures, lu: int, task_type: str, task_lus: Seq
             g.append(f"{tt}|lu_child={df.deps[i]}")
         if lu in anc:
             g.append("under_lu")
-            if next((a for a in anc if a in lu_set), None) == lu:
-                g.append("own_clause")
-        elif i != lu and any(o in anc for o in others):
-            g.append("other_clause")
+        nearest = next((a for a in anc if a in lu_set), None)  # the first task word above the token
+        if nearest is not None and i != lu:
+            g.append("own_clause" if nearest == lu else "other_clause")
         out.append(g)
     return out
 
@@ -255,6 +276,7 @@ def dependency_items(
     to the neighbouring tasks. ``with_type=False`` is the paper's "-TF" model.
     """
     words, lemmas, deps, sent = df.words, df.lemmas, df.deps, df.sentence_of
+    lu_set = set(lus)
     heads = [a[0] if a else i for i, a in enumerate(df.ancestors)]
     n = len(words)
     items = []
@@ -271,6 +293,16 @@ def dependency_items(
             if marks:
                 item.append("conj_mark")
         item += ["mark=" + m for m in marks] or ["mark=none"]
+        # "if you are able to find it": the mark sits on a verb above the lexical unit
+        for a in df.ancestors[lu][:3]:
+            if a in lu_set:
+                break
+            item.extend("anc_mark=" + words[c] for c in df.children[a] if deps[c] == "mark")
+        sentence = range(df.sentence_starts[sent[lu]], df.sentence_ends[sent[lu]])
+        if any(words[i] in CONDITION_MARKS for i in sentence if i > lu):
+            item.append("cond_after")
+        if any(words[i] in CONDITION_MARKS for i in sentence if i < lu):
+            item.append("cond_before")
         item += ["advmod=" + words[c] for c in children if deps[c] == "advmod"]
         if any(deps[c] == "advcl" for c in children):
             item.append("has_advcl")
@@ -280,6 +312,8 @@ def dependency_items(
         sent_start = df.sentence_starts[sent[lu]]
         clause = _clause(df, lu, max(prev_lu + 1, sent_start), next_lu)
         clause_words = {words[i] for i in clause} | {lemmas[i] for i in clause}
+        if clause_words & ALTERNATIVES:
+            item.append("alt_in_clause")
         if clause_words & NEGATIONS or any(deps[c] == "neg" for i in clause for c in df.children[i]):
             item.append("neg")
         gap = set(words[prev_lu + 1 : lu])

@@ -29,7 +29,13 @@ from decomplex_bt.nlu.argument_tagger import (
 )
 from decomplex_bt.nlu.crf import train_crf
 from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, model_file as dependency_model_file
-from decomplex_bt.nlu.features import association_items, dependency_items, doc_features, token_span
+from decomplex_bt.nlu.features import (
+    association_items,
+    dependency_items,
+    doc_features,
+    token_span,
+    without_word_identity,
+)
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE, task_labels
 
@@ -74,7 +80,9 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
         if len(doc) == 0:
             continue
         df = doc_features(doc)
-        data.add(TASK_MODEL_FILE, df.task_items, task_labels(doc, ex.tasks))
+        gold_types = task_labels(doc, ex.tasks)
+        data.add(TASK_MODEL_FILE, df.task_items, gold_types)
+        data.add(TASK_MODEL_FILE, without_word_identity(df, df.task_items), gold_types)
         tasks = [t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)]
         tasks.sort(key=lambda t: t.lexical_unit.start)
         if not tasks:

@@ -1,0 +1,123 @@
+"""Argument identification: BIO conversion, association variants, the max-joint split search."""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import pytest
+
+from decomplex_bt.errors import InputError
+from decomplex_bt.nlu.argument_tagger import (
+    ASSOCIATIONS,
+    ArgumentTagger,
+    arguments_from_labels,
+    bio_labels,
+    naive_splits,
+    regions_from_splits,
+)
+from decomplex_bt.nlu.crf import CRFModel
+from decomplex_bt.nlu.features import doc_features
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+
+
+@pytest.fixture(scope="module")
+def nlp():
+    return load_language()
+
+
+@pytest.fixture(scope="module")
+def taggers() -> dict[str, ArgumentTagger]:
+    return {a: ArgumentTagger.load(DEFAULT_MODELS_DIR, a) for a in ASSOCIATIONS}
+
+
+def _args(tagger: ArgumentTagger, nlp, text: str, lus: list[int], types: list[str]) -> list[set[tuple[str, str]]]:
+    df = doc_features(nlp(text))
+    return [{(a.role, a.text) for a in args} for args in tagger.tag(df, lus, types)]
+
+
+def test_bio_round_trip(nlp) -> None:
+    doc = nlp("Put the red mug on the table")
+    labels = bio_labels(len(doc), [("theme", 1, 4), ("goal", 4, 7)])
+    assert labels == ["O", "B-theme", "I-theme", "I-theme", "B-goal", "I-goal", "I-goal"]
+    args = arguments_from_labels(doc, labels)
+    assert [(a.role, a.text, a.start, a.end) for a in args] == [
+        ("theme", "the red mug", 4, 15),
+        ("goal", "on the table", 16, 28),
+    ]
+    # a slice of the labels, and an I- that opens a span
+    assert bio_labels(len(doc), [("theme", 1, 4)], lo=2, hi=5) == ["B-theme", "I-theme", "O"]  # cut: starts anew
+    assert [a.text for a in arguments_from_labels(doc, ["I-theme", "I-theme"], lo=2)] == ["red mug"]
+
+
+def test_naive_split_follows_the_clauses(nlp) -> None:
+    df = doc_features(nlp("Bring me a pen if you can find it on the table"))
+    (split,) = naive_splits(df, [0, 7])
+    assert split == 4  # "if you can" belongs to find's clause
+    assert regions_from_splits([0, 7], [split], 12) == [(0, 4), (4, 12)]
+
+
+def test_contract_example_every_variant(taggers, nlp) -> None:
+    text = "Bring me some coffee if it is hot"
+    bring = {("beneficiary", "me"), ("theme", "some coffee")}
+    is_hot = {("theme", "it"), ("state", "hot")}
+    assert _args(taggers["max_joint"], nlp, text, [0, 6], ["bringing", "check_state"]) == [bring, is_hot]
+    assert _args(taggers["naive"], nlp, text, [0, 6], ["bringing", "check_state"]) == [bring, is_hot]
+    # without association both tasks get the one labelling of the whole text
+    none = _args(taggers["none"], nlp, text, [0, 6], ["bringing", "check_state"])
+    assert none[0] == none[1]
+
+
+def test_max_joint_gives_the_gap_to_the_right_task(taggers, nlp) -> None:
+    text = "Take the book from the shelf if you can find it in the study"
+    found = _args(taggers["max_joint"], nlp, text, [0, 9], ["taking", "searching"])
+    assert found == [{("theme", "the book"), ("source", "from the shelf")}, {("theme", "it"), ("location", "in the study")}]
+
+
+def test_no_tasks_no_arguments(taggers, nlp) -> None:
+    assert taggers["max_joint"].tag(doc_features(nlp("Hello there")), [], []) == []
+
+
+def test_unknown_association_is_an_input_error() -> None:
+    with pytest.raises(InputError, match="max_joint"):
+        ArgumentTagger.load(DEFAULT_MODELS_DIR, "greedy")
+
+
+def _masked_best(model: CRFModel, e: np.ndarray, lo: int, hi: int, fixed: int) -> float:
+    """Brute force: Viterbi with every item outside [lo, hi) forced to ``fixed``."""
+    masked = np.full_like(e, -1e9)
+    masked[lo:hi] = e[lo:hi]
+    outside = np.r_[0:lo, hi : len(e)].astype(int)
+    masked[outside, fixed] = e[outside, fixed]
+    return model.viterbi(masked)[1]
+
+
+def test_constrained_scores_match_brute_force(taggers) -> None:
+    model = taggers["max_joint"].model
+    rng = np.random.default_rng(3)
+    outside = model.label_index["O"]
+    for n in (1, 2, 5, 9):
+        e = rng.normal(size=(n, len(model.labels))) * 3
+        left = model.free_then_fixed(e, outside)
+        right = model.fixed_then_free(e, outside)
+        for s in range(1, n + 1):
+            assert left[s - 1] == pytest.approx(_masked_best(model, e, 0, s, outside))
+        for s in range(n):
+            assert right[s] == pytest.approx(_masked_best(model, e, s, n, outside))
+        if n > 2:
+            # a slice entered from and left to O scores like the masked whole
+            _, inner = model.viterbi(e[1 : n - 1], outside, outside)
+            assert inner + e[0, outside] + e[n - 1, outside] == pytest.approx(_masked_best(model, e, 1, n - 1, outside))
+
+
+def test_random_task_positions_never_break_tagging(taggers, nlp) -> None:
+    df = doc_features(nlp("Go to the kitchen, open the fridge, take the milk and bring it to me."))
+    rng = random.Random(5)
+    for _ in range(20):
+        lus = sorted(rng.sample(range(len(df.doc)), rng.randint(1, 5)))
+        types = [rng.choice(["motion", "opening", "taking", "bringing"]) for _ in lus]
+        for tagger in taggers.values():
+            out = tagger.tag(df, lus, types)
+            assert len(out) == len(lus)
+            assert all(a.text == df.doc.text[a.start : a.end] for args in out for a in args)

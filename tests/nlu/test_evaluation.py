@@ -1,0 +1,109 @@
+"""Training on a tiny corpus and the seed paper's evaluation tables on it."""
+
+from __future__ import annotations
+
+import io
+import json
+
+import pytest
+from rich.console import Console
+
+from decomplex_bt.corpus import Example
+from decomplex_bt.errors import CorpusError
+from decomplex_bt.graph import build_graph
+from decomplex_bt.interpretation import Argument, Span, Task
+from decomplex_bt.nlu.evaluation import PRF, evaluate, render
+from decomplex_bt.nlu.training import MANIFEST_FILE, model_files, train_models
+
+
+def _task(text: str, tid: str, type_: str, lu: str, dep: str, args: list[tuple[str, str]], after: int = 0) -> Task:
+    start = text.index(lu, after)
+    arguments = []
+    for role, span in args:
+        s = text.index(span)
+        arguments.append(Argument(role=role, text=span, start=s, end=s + len(span)))
+    return Task(id=tid, type=type_, lexical_unit=Span(lu, start, start + len(lu)), arguments=arguments, dependency=dep)
+
+
+def tiny_corpus() -> list[Example]:
+    """A handful of hand-made examples, enough for every model to train."""
+    rows = [
+        ("Go to the kitchen.", [("motion", "Go", "sequential", [("goal", "to the kitchen")])]),
+        ("Bring me the cup.", [("bringing", "Bring", "sequential", [("beneficiary", "me"), ("theme", "the cup")])]),
+        ("Open the door and close the window.", [
+            ("opening", "Open", "sequential", [("theme", "the door")]),
+            ("closing", "close", "sequential", [("theme", "the window")])]),
+        ("Bring me the tea if it is hot.", [
+            ("bringing", "Bring", "dependent_positive", [("beneficiary", "me"), ("theme", "the tea")]),
+            ("check_state", "is", "conditional", [("theme", "it"), ("state", "hot")])]),
+        ("If the tv is on, turn it off.", [
+            ("check_state", "is", "conditional", [("theme", "the tv"), ("state", "on")]),
+            ("switching", "turn", "dependent_positive", [("theme", "it"), ("state", "off")])]),
+        ("Find the keys and take them.", [
+            ("searching", "Find", "sequential", [("theme", "the keys")]),
+            ("taking", "take", "sequential", [("theme", "them")])]),
+        ("Put the mug on the table.", [("placing", "Put", "sequential", [("theme", "the mug"), ("goal", "on the table")])]),
+        ("If the door is closed, open it; otherwise go to the kitchen.", [
+            ("check_state", "is", "conditional", [("theme", "the door"), ("state", "closed")]),
+            ("opening", "open", "dependent_positive", [("theme", "it")]),
+            ("motion", "go", "dependent_negative", [("goal", "to the kitchen")])]),
+    ]
+    examples = []
+    for n, (text, specs) in enumerate(rows):
+        tasks = [_task(text, f"t{k}", *spec) for k, spec in enumerate(specs)]
+        examples.append(Example(id=f"tiny-{n}", text=text, tasks=tasks, graph=build_graph(tasks)))
+    return examples
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    out = tmp_path_factory.mktemp("models")
+    return out, train_models(tiny_corpus(), out)
+
+
+def test_training_writes_every_model_and_a_manifest(trained) -> None:
+    out, manifest = trained
+    for name in model_files():
+        assert (out / name).stat().st_size > 0
+    on_disk = json.loads((out / MANIFEST_FILE).read_text())
+    assert on_disk == manifest
+    assert manifest["examples"] == len(tiny_corpus())
+    assert len(manifest["corpus_hash"]) == 16 and manifest["params"]["c1"] > 0
+    assert manifest["models"]["task.crfsuite"]["sequences"] == 2 * len(tiny_corpus())  # plus the identity-free copy
+
+
+def test_training_is_deterministic(trained, tmp_path) -> None:
+    out, _ = trained
+    train_models(tiny_corpus(), tmp_path)
+    for name in model_files():
+        assert (tmp_path / name).read_bytes() == (out / name).read_bytes()
+
+
+def test_no_examples_is_a_corpus_error(tmp_path) -> None:
+    with pytest.raises(CorpusError):
+        train_models([], tmp_path)
+
+
+def test_evaluation_tables_on_the_training_data(trained) -> None:
+    out, _ = trained
+    results = evaluate(tiny_corpus(), models_dir=out)
+    assert results["examples"] == len(tiny_corpus())
+    assert set(results) == {"examples", "tasks", "arguments", "dependencies", "graph"}
+    assert results["tasks"]["micro"]["f1"] > 0.8  # it has seen these sentences
+    assert set(results["arguments"]) == {"none", "naive", "max_joint"}
+    assert results["arguments"]["max_joint"]["tasks"] == 14
+    assert results["arguments"]["max_joint"]["span"]["f1"] >= results["arguments"]["none"]["span"]["f1"]
+    assert set(results["dependencies"]) == {"baseline", "tf", "full"}
+    for system in results["graph"].values():
+        for mode in ("merge", "no_merge"):
+            assert 0.0 <= system[mode]["exact_match"] <= 1.0 and 0.0 <= system[mode]["oer"] <= 1.0
+    buf = io.StringIO()
+    render(results, Console(file=buf, width=120))
+    text = buf.getvalue()
+    for title in ("Task identification", "Argument identification", "Dependency resolution", "Control flow graph"):
+        assert title in text
+
+
+def test_prf_counts() -> None:
+    assert PRF(tp=3, pred=4, gold=6).to_dict() == {"precision": 0.75, "recall": 0.5, "f1": 0.6, "support": 6}
+    assert PRF().to_dict()["f1"] == 0.0

@@ -1,0 +1,94 @@
+"""Features over one spaCy parse: token attributes, lexicon, association feature g, dependency items."""
+
+from __future__ import annotations
+
+import pytest
+
+from decomplex_bt.nlu.features import (
+    association_features,
+    association_items,
+    dependency_items,
+    doc_features,
+    token_span,
+)
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.lexicon import lexicon_features
+
+
+@pytest.fixture(scope="module")
+def nlp():
+    return load_language()
+
+
+def test_pipeline_has_no_ner_and_parses(nlp) -> None:
+    assert "ner" not in nlp.pipe_names
+    doc = nlp("Bring me a pen.")
+    assert [t.dep_ for t in doc][0] == "ROOT"
+
+
+def test_unknown_spacy_model_is_a_model_error() -> None:
+    from decomplex_bt.errors import ModelError
+
+    with pytest.raises(ModelError, match="pip install"):
+        load_language("no_such_spacy_model_xyz")
+
+
+def test_token_attributes_carry_the_seed_features(nlp) -> None:
+    df = doc_features(nlp("Switch off the lamp in the kitchen"))
+    switch = df.own[0]
+    assert {"w=switch", "l=switch", "p=VERB", "t=VB", "d=ROOT", "root", "prt=off", "has_dobj"} <= set(switch)
+    assert "lex:verb=switching" in switch
+    kitchen = df.own[6]
+    assert "pp=in" in kitchen and "lex:place" in kitchen
+    # neighbours ±2 in the task CRF's items, and padding at the edges
+    assert "1:l=off" in df.task_items[0] and "2:l=the" in df.task_items[0]
+    assert "-1:pad" in df.task_items[0] and "-2:pad" in df.task_items[0]
+
+
+def test_lexicon_reaches_words_by_class() -> None:
+    assert "lex:verb=taking" in lexicon_features("snatch")
+    assert "lex:verb=bringing" in lexicon_features("Fetch")
+    assert "lex:appliance" in lexicon_features("heater")
+    assert "lex:mark" in lexicon_features("unless")
+    assert lexicon_features("zyzzyva") == ()
+
+
+def test_association_feature_marks_position_relative_to_the_task(nlp) -> None:
+    doc = nlp("Bring me a pen if you can find it on the table")
+    df = doc_features(doc)
+    lus = [0, 7]  # Bring, find
+    g_bring = association_features(df, 0, "bringing", lus)
+    assert "rel=LU" in g_bring[0]
+    assert "rel=A" in g_bring[3] and "lu_child=dobj" in g_bring[3]  # pen
+    assert "other_task_between" in g_bring[8]  # "it" lies past find
+    assert "other_clause" in g_bring[8] and "own_clause" not in g_bring[8]
+    g_find = association_features(df, 7, "searching", lus)
+    assert "rel=B" in g_find[5] and "own_clause" in g_find[5]  # "you" is in find's clause
+    assert all("tt=searching" in g for g in g_find)
+    items = association_items(df, 7, "searching", lus)
+    assert items[3] == df.base_items[3] + g_find[3]
+
+
+def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
+    doc = nlp("If the door is not open, open it. Otherwise go to the kitchen.")
+    df = doc_features(doc)
+    lus = [3, 7, 11]  # is, open, go
+    items = dependency_items(df, lus, ["check_state", "opening", "motion"])
+    assert "mark=if" in items[0] and "neg" in items[0]
+    assert "gap=otherwise" in items[2] and "sent_prev=new" in items[2]
+    assert "tt=check_state" in items[0] and "-1:mark=if" in items[1]
+    tf = dependency_items(df, lus, ["check_state", "opening", "motion"], with_type=False)
+    assert not any(a.startswith(("tt=", "prev_tt=", "next_tt=")) for item in tf for a in item)
+
+
+def test_hedge_is_a_feature(nlp) -> None:
+    df = doc_features(nlp("I think the iron might still be on."))
+    (item,) = dependency_items(df, [6], ["check_state"])
+    assert "hedge" in item and "hedge_verb" in item
+
+
+def test_token_span_maps_characters_to_tokens(nlp) -> None:
+    doc = nlp("Put the red mug on the table")
+    assert token_span(doc, 4, 15) == (1, 4)  # "the red mug"
+    assert token_span(doc, 5, 9) == (1, 3)  # partial words expand to whole tokens
+    assert token_span(doc, 3, 3) is None
