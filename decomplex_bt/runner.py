@@ -197,7 +197,8 @@ class _Run:
                 samples.drain()
                 tracker(tree_, ticks)
 
-            result = execute(tree, context, publisher=SnapshotPublisher(keys, session=self.session, sink=sink),
+            publisher = SnapshotPublisher(keys, session=self.session, sink=sink, extra={"id": report.id})
+            result = execute(tree, context, publisher=publisher,
                              deadline_s=limits.deadline_s, cancel=cancel, on_tick=tick)
         report.timings["execute_s"] = result.wall_s
         report.actions = result.actions

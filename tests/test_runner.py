@@ -100,6 +100,7 @@ def test_statuses_records_and_the_contract_json(interpreter):
                   keys.skill_request("navigate"), keys.skill_reply("switch_on"), keys.world_state, keys.log,
                   keys.status(report.id)):
         assert sink.on(topic), topic
+    assert all(snap["id"] == report.id for snap in sink.on(keys.bt_snapshot))
     log = sink.on(keys.log)[0]
     assert set(log) == {"timestamp", "level", "message", "name", "file", "line"}
     assert set(log["timestamp"]) == {"sec", "nsec"} and log["level"] == 2

@@ -72,8 +72,9 @@ class SnapshotPublisher:
     """Publishes a tree's snapshot on ``keys.bt_snapshot`` and the sink whenever it changed."""
 
     def __init__(self, keys: RobotKeys, *, session: zenoh.Session | None = None,
-                 sink: EventSink | None = None) -> None:
+                 sink: EventSink | None = None, extra: dict[str, Any] | None = None) -> None:
         self.keys = keys
+        self.extra = dict(extra or {})  # e.g. the instruction id, so viewers tell runs apart
         self.session = session
         self.sink = sink or NullSink()
         self._last: tuple[tuple[Any, str], ...] | None = None
@@ -86,8 +87,7 @@ class SnapshotPublisher:
         if fingerprint == self._last:
             return False
         self._last = fingerprint
-        snapshot = tree_snapshot(root, tick=tick)
-        snapshot["time"] = time.time()
+        snapshot = {**self.extra, **tree_snapshot(root, tick=tick), "time": time.time()}
         self.sink.record(self.keys.bt_snapshot, snapshot)
         if self.session is not None:
             try:
