@@ -16,6 +16,10 @@ from collections import Counter
 from pathlib import Path
 
 from decomplex_bt.corpus import CORPUS_FILE, HAND_DIR, Example
+from decomplex_bt.corpus.generator import generate
+from decomplex_bt.corpus.language import load_nlp
+from decomplex_bt.corpus.markup import check_files
+from decomplex_bt.corpus.validate import validate_corpus
 from decomplex_bt.errors import CorpusError
 
 
@@ -26,11 +30,6 @@ def hand_files(hand_dir: Path = HAND_DIR) -> list[Path]:
 
 def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
     """Every hand and generated example with its gold graph, sorted by id (CorpusError listing all problems)."""
-    from decomplex_bt.corpus.generator import generate
-    from decomplex_bt.corpus.language import load_nlp
-    from decomplex_bt.corpus.markup import check_files
-    from decomplex_bt.corpus.validate import validate_corpus
-
     nlp = load_nlp()
     examples, problems = check_files(hand_files(hand_dir), nlp)
     if problems:

@@ -17,13 +17,15 @@ from __future__ import annotations
 import random
 import sys
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from spacy.tokens import Doc
 
 from decomplex_bt.corpus import Example
-from decomplex_bt.corpus.language import parse, sentence_index
 from decomplex_bt.corpus import vocabulary as V
+from decomplex_bt.corpus.gold import gold_graph
+from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
+from decomplex_bt.corpus.validate import validate_example
 from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 
 SEED = 20261213
@@ -135,6 +137,8 @@ class Composer:
 
     def __init__(self, rng: random.Random) -> None:
         self.rng = rng
+        #: whether a politeness frame may open the next clause (not after "..., and then")
+        self.frames_allowed = True
 
     # ------------------------------------------------------------------ choices
     def chance(self, p: float) -> bool:
@@ -226,7 +230,7 @@ class Composer:
             come = self.lu(spec, self.verb_word(V.verb("come", "coming"), form))
             return Clause([come, "back", Piece("to me", spec, "goal")])
         room = self.pick(V.ROOMS)
-        prep = "to" if room.prep == "in" else "out to"
+        prep = "out to" if room.prep == "on" and v.base in ("go", "head", "walk") else "to"
         if prep == "to" and self.chance(0.2) and v.base in ("go", "walk", "come", "head", "move"):
             prep = "into"
         goal = Piece(self.place_phrase(room, prep), spec, "goal")
@@ -236,7 +240,8 @@ class Composer:
     def bringing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
         spec.type = "bringing"
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
-        style = self.pick(("me", "me", "to_person", "for_me", "to_place", "from"))
+        # A thing referred back to was found or seen somewhere: no new source for it.
+        style = self.pick(("me", "me", "to_person", "for_me", "to_place") + (("from",) if ref is None else ()))
         if style == "me" and ref is None:
             v = self.pick(V.BRINGING_VERBS + (V.verb("hand"), V.verb("pass"), V.verb("give", "giving")))
             ben = Piece(self.pick(("me", "me", "me", self.person())), spec, "beneficiary")
@@ -259,7 +264,7 @@ class Composer:
                 items.append(Piece("for me", spec, "beneficiary"))
             return Clause(items, theme=m, place=Mention(place, src))
         v = self.pick(V.CARRYING_VERBS)
-        place = self.pick(V.ROOMS + V.SURFACES)
+        place = self.pick(V.ROOMS + V.DESTINATIONS)
         goal = Piece(self.place_phrase(place, "to"), spec, "goal")
         return Clause([self.lu(spec, self.verb_word(v, form)), theme, goal], theme=m, place=Mention(place, goal))
 
@@ -274,7 +279,7 @@ class Composer:
         else:
             items = [word, theme]
         place = None
-        if self.chance(0.45):
+        if self.chance(0.45 if ref is None else 0.05):
             place_thing = self.pick(V.SURFACES + V.CONTAINERS)
             prep = "from" if place_thing.prep == "in" or self.chance(0.6) else "off"
             if place_thing.prep == "in" and self.chance(0.3):
@@ -302,8 +307,20 @@ class Composer:
         items.append(goal)
         return Clause(items, theme=m, place=Mention(place, goal))
 
-    def searching(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None, area: bool | None = None, place_ref: Mention | None = None) -> Clause:
-        """'find the keys', 'look for them in the bedroom', 'search the drawer'."""
+    def searching(
+        self,
+        spec: TaskSpec,
+        form: str = "base",
+        ref: Mention | None = None,
+        area: bool | None = None,
+        place_ref: Mention | None = None,
+        elsewhere: bool = False,
+    ) -> Clause:
+        """'find the keys', 'look for them in the bedroom', 'search the drawer'.
+
+        ``elsewhere``: the search always names a place (a negative branch that
+        searches again must say where).
+        """
         spec.type = "searching"
         if area is None:
             area = ref is not None and self.chance(0.35)
@@ -325,7 +342,7 @@ class Composer:
         place = None
         if place_ref is not None:
             items.append(self.there(place_ref, spec))
-        elif self.chance(0.55):
+        elif elsewhere or self.chance(0.55):
             place_thing = self.any_place()
             loc = Piece(self.place_phrase(place_thing), spec, "location")
             items.append(loc)
@@ -435,7 +452,10 @@ def condition_clause(
     if kind == "search":
         spec.type = "searching"
         thing = ref.thing if ref else c.pick(V.OBJECTS)
-        theme, m = _subject(c, spec, thing, ref, subject=False)
+        if ref is not None:
+            theme, m = c.pronoun(ref, spec, one=True), ref
+        else:
+            theme, m = _subject(c, spec, thing, None, subject=False)
         if negated:
             modal = c.pick((("can't",), ("cannot",), ("don't",), ("can", "not"), ("are", "unable", "to"), ("do", "not")))
         else:
@@ -517,18 +537,25 @@ QUESTION = "\x00?"
 
 @dataclass
 class Block:
-    """A stretch of instruction (one or more sentences, no final punctuation)."""
+    """A stretch of instruction (one or more sentences, no final punctuation).
+
+    ``lead_ok`` is False where no connective may come before it ("Then, the
+    keys might be ..." reads wrong): the block then starts a sentence.
+    """
 
     items: list[Item]
+    lead_ok: bool = True
 
 
 def count_tasks(items: list[Item]) -> int:
     return sum(1 for i in items if isinstance(i, Piece) and i.role is None)
 
 
-def wrap(c: Composer, clause_fn: Callable[[str], Clause], wrappers: Sequence[tuple[Wrapper, int]] = WRAPPERS) -> tuple[list[Item], Clause]:
-    """Build a clause inside a politeness frame (the frame fixes the verb form)."""
-    w = c.weighted(wrappers)
+def wrap(
+    c: Composer, clause_fn: Callable[[str], Clause], wrappers: Sequence[tuple[Wrapper, int]] = WRAPPERS, allowed: bool | None = None
+) -> tuple[list[Item], Clause]:
+    """Build a clause inside a politeness frame (the frame fixes the verb form), if frames are allowed here."""
+    w = c.weighted(wrappers) if (c.frames_allowed if allowed is None else allowed) else Wrapper(())
     clause = clause_fn(w.form)
     return [*((QUESTION,) if w.end == "?" else ()), *w.before, *clause.items, *w.after], clause
 
@@ -544,10 +571,13 @@ def _follow_up(c: Composer, spec: TaskSpec, previous: Clause | None) -> Callable
     return lambda form: c.action(spec, form)
 
 
-def sequence(c: Composer, n: int, polite: bool = True) -> Block:
-    """n sequential tasks joined by connectives, chaining references where it reads naturally."""
+def sequence(c: Composer, n: int, opening: bool = True) -> Block:
+    """n sequential tasks joined by connectives, chaining references where it reads naturally.
+
+    ``opening``: the sequence starts the instruction (only then may it say "first").
+    """
     items: list[Item] = []
-    first = n > 1 and c.chance(0.12)
+    first = opening and n > 1 and c.chance(0.12)
     previous: Clause | None = None
     for i in range(n):
         spec = TaskSpec("motion")
@@ -563,8 +593,8 @@ def sequence(c: Composer, n: int, polite: bool = True) -> Block:
         if first and i == 0:
             clause = build("base")
             items += ["first", *clause.items]
-        elif polite and (i == 0 or join == (".",)):
-            part, clause = wrap(c, build)
+        elif i == 0 or join == (".",):
+            part, clause = wrap(c, build, allowed=None if i == 0 else True)
             items.extend(part)
         else:
             clause = build("base")
@@ -594,7 +624,7 @@ def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool,
             return c.action_on(spec, m)
         if c.chance(0.25):
             return c.bringing(spec)
-        return c.searching(spec, ref=m if c.chance(0.7) else None, area=c.chance(0.4))
+        return c.searching(spec, ref=m if c.chance(0.7) else None, area=c.chance(0.4), elsewhere=True)
     if cond.kind == "device" and c.chance(0.75):
         opposite = {"on": "off", "off": "on"}[cond.state or "on"]
         return c.switching(spec, ref=m, state=opposite if positive else cond.state)
@@ -605,7 +635,7 @@ def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool,
     if cond.kind in ("located", "exists", "object_state") and positive:
         return c.action_on(spec, m)
     if cond.kind == "located":
-        return c.searching(spec, ref=m, area=c.chance(0.4))
+        return c.searching(spec, ref=m, area=c.chance(0.4), elsewhere=True)
     return c.action(spec)
 
 
@@ -620,7 +650,6 @@ NEG_INTROS: tuple[tuple[tuple[str, ...], int], ...] = (
     ((".", "else"), 1),
     ((",", "else"), 1),
     ((".", "if", "that", "does", "not", "work", ","), 1),
-    ((".", "if", "you", "can't", ","), 1),
     ((".", "failing", "that", ","), 1),
 )
 """Bare ways into the negative branch; they carry no task (CONTRACT §1b)."""
@@ -670,7 +699,8 @@ def _negative_tail(c: Composer, cond: Condition, n_neg: int, restate: float = 0.
         join = c.pick(((".",), (";",), (",",), (",", "but")))
         items = [*join, *restatement(c, TaskSpec(cond.spec.type, "conditional"), cond, negated=True), ","]
     else:
-        items = list(c.weighted(NEG_INTROS))
+        intros = NEG_INTROS + (((".", "if", "you", "can't", ","), 1),) if cond.kind == "search" else NEG_INTROS
+        items = list(c.weighted(intros))
     return items + dependents(c, cond, positive=False, n=n_neg)
 
 
@@ -699,7 +729,8 @@ def arrange_dep_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     first, clause = wrap(c, _dependent_first_clause(c, kind, dep))
     if kind in ("device", "openable", "object_state") and not (clause.theme and _fits(kind, clause.theme)):
         kind = "located"
-    ref = clause.theme if clause.theme is not None and kind != "exists" and _fits(kind, clause.theme) else None
+    # With a second dependent in between, "it" would read as that one's theme: name the thing again.
+    ref = clause.theme if clause.theme is not None and kind != "exists" and _fits(kind, clause.theme) and n_pos == 1 else None
     stub = Condition(spec, kind, clause.theme or Mention(V.OBJECTS[0], Piece("", spec)))
     extra = [c.pick(("and", "and then")), *dependents(c, stub, True, n_pos - 1, start=1)] if n_pos > 1 else []
     cond_items, cond = condition_clause(c, spec, kind, negated=False, ref=ref, state=_state_for(clause, when_done=True))
@@ -795,7 +826,7 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     join = c.pick(((".",), (";",), (",", "so"), (".", "if", "so", ","), (",", "could", "you"), (".", "please")))
     if join[-1] == "you":
         join = (",", QUESTION, "could", "you")
-    return Block([*body, *join, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, n_neg, restate=0.5)])
+    return Block([*body, *join, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, n_neg, restate=0.5)], lead_ok=False)
 
 
 def arrange_negated_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
@@ -842,11 +873,12 @@ BLOCK_JOINS: tuple[tuple[tuple[str, ...], int], ...] = (
 )
 
 
-def _join_blocks(c: Composer, blocks: list[Block]) -> list[Item]:
+def _join_blocks(blocks: list[Block], joins: list[tuple[str, ...]]) -> list[Item]:
+    """The blocks joined (``joins[k]`` goes before block k; ``joins[0]`` is unused)."""
     items: list[Item] = []
     for k, block in enumerate(blocks):
         if k > 0:
-            items.extend(c.weighted(BLOCK_JOINS))
+            items.extend(joins[k])
         items.extend(block.items)
     return [*items, "."]
 
@@ -993,17 +1025,22 @@ def complex_(c: Composer) -> list[Item]:
         )
     )
     blocks = []
+    joins = [c.weighted(BLOCK_JOINS) for _ in shape]
     budget = 7
     for k, kind in enumerate(shape):
+        c.frames_allowed = k == 0 or joins[k] == (".",)
         left = len(shape) - k - 1
         if kind == "seq":
             n = c.weighted(((1, 4), (2, 3), (3, 1))) if len(shape) > 1 else c.weighted(((2, 5), (3, 3), (4, 1)))
             n = max(1, min(n, budget - left * 2 - 0))
-            blocks.append(sequence(c, n, polite=k == 0))
+            blocks.append(sequence(c, n, opening=k == 0))
         else:
             blocks.append(conditional_block(c, max(2, budget - left * 2)))
         budget -= count_tasks(blocks[-1].items)
-    items = _join_blocks(c, blocks)
+        if not blocks[-1].lead_ok:
+            joins[k] = (".",)
+    c.frames_allowed = True
+    items = _join_blocks(blocks, joins)
     if c.chance(0.1):
         items = [*_context(c), *items]
     return items
@@ -1017,9 +1054,6 @@ def no_task(c: Composer) -> list[Item]:
 
 def generate(nlp, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
     """The generated corpus: deterministic for a seed; every example passes the validator."""
-    from decomplex_bt.corpus.gold import gold_graph
-    from decomplex_bt.corpus.validate import validate_example
-
     c = Composer(random.Random(seed))
     wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]
     examples: list[Example] = []
@@ -1074,8 +1108,6 @@ def _tidy(items: list[Item]) -> list[Item]:
 
 def main(argv: list[str] | None = None) -> int:
     """Print sample generated instructions (for reading, not for the build)."""
-    from decomplex_bt.corpus.language import load_nlp
-
     args = list(sys.argv[1:] if argv is None else argv)
     n = int(args[0]) if args else 20
     for ex in generate(load_nlp(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]:

@@ -7,22 +7,10 @@ the corpus tools call it from.
 
 from __future__ import annotations
 
+from decomplex_bt.graph import build_graph
 from decomplex_bt.interpretation import ControlFlowGraph, Task
 
 
 def gold_graph(tasks: list[Task]) -> ControlFlowGraph:
     """The control flow graph of ``tasks`` by the CONTRACT §1b rules (with merging)."""
-    from decomplex_bt.graph import build_graph
-
     return build_graph(tasks, merge=True)
-
-
-def graph_available() -> bool:
-    """Whether :mod:`decomplex_bt.graph` exists yet (it is written by another engineer)."""
-    try:
-        import decomplex_bt.graph  # noqa: F401
-    except ModuleNotFoundError as exc:
-        if exc.name == "decomplex_bt.graph":
-            return False
-        raise
-    return True

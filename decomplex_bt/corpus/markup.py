@@ -23,7 +23,9 @@ from ruamel.yaml import YAML
 from ruamel.yaml.error import YAMLError
 
 from decomplex_bt.corpus import Example
-from decomplex_bt.corpus.language import parse, sentence_index
+from decomplex_bt.corpus.gold import gold_graph
+from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
+from decomplex_bt.corpus.validate import validate_example
 from decomplex_bt.errors import CorpusError
 from decomplex_bt.interpretation import Argument, Span, Task
 
@@ -211,30 +213,19 @@ def load_hand_file(path: str | Path, nlp) -> tuple[list[Example], list[str]]:
 
 def check_files(paths: list[str | Path], nlp) -> tuple[list[Example], list[str]]:
     """Convert and validate hand files: the examples (with gold graphs) and all problems found."""
-    from decomplex_bt.corpus.gold import gold_graph, graph_available
-    from decomplex_bt.corpus.validate import validate_example
-
-    with_graph = graph_available()
     examples, problems = [], []
     for path in paths:
         found, file_problems = load_hand_file(path, nlp)
         problems.extend(file_problems)
         for ex in found:
-            if with_graph:
-                try:
-                    ex.graph = gold_graph(ex.tasks)
-                except Exception as exc:  # a graph-builder failure is a problem of this example
-                    problems.append(f"{path}: {ex.id}: graph cannot be built ({type(exc).__name__}: {exc})")
-                    continue
-            problems.extend(f"{path}: {ex.id}: {p}" for p in validate_example(ex, nlp, check_graph=with_graph))
+            ex.graph = gold_graph(ex.tasks)
+            problems.extend(f"{path}: {ex.id}: {p}" for p in validate_example(ex, nlp))
         examples.extend(found)
     return examples, problems
 
 
 def main(argv: list[str] | None = None) -> int:
     """Report every problem of the given hand files; exit 1 if there is any."""
-    from decomplex_bt.corpus.language import load_nlp
-
     paths = list(sys.argv[1:] if argv is None else argv)
     if not paths:
         print("usage: python -m decomplex_bt.corpus.markup FILE.yaml...", file=sys.stderr)

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 from spacy.tokens import Doc
 
 from decomplex_bt.corpus import Example
+from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import parse, parse_all
 from decomplex_bt.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, Argument, Span
 
@@ -106,8 +107,6 @@ def validate_example(example: Example, nlp, check_graph: bool = True, doc: Doc |
 
 
 def _graph_problems(example: Example) -> list[str]:
-    from decomplex_bt.corpus.gold import gold_graph
-
     problems = []
     expected = gold_graph(example.tasks).to_list()
     if example.graph.to_list() != expected:

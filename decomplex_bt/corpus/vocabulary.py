@@ -38,7 +38,6 @@ class Thing:
 
 
 _COLOURS = ("red", "blue", "green", "black", "white", "yellow", "grey")
-_SIZES = ("small", "big", "little", "large", "old", "new")
 
 OBJECTS: tuple[Thing, ...] = (
     Thing("mug", adjectives=_COLOURS + ("empty", "clean", "dirty"), states=("empty", "full", "clean", "dirty")),
@@ -118,6 +117,11 @@ SURFACES: tuple[Thing, ...] = (
     Thing("tray", prep="on"),
 )
 """Places things stand on ("on the desk")."""
+
+DESTINATIONS: tuple[Thing, ...] = tuple(
+    s for s in SURFACES if s.noun in ("table", "kitchen table", "counter", "coffee table", "desk", "bedside table", "sofa", "bed")
+)
+"""Surfaces one carries things to ("bring it to the desk")."""
 
 CONTAINERS: tuple[Thing, ...] = (
     Thing("fridge", openable=True, states=("open", "closed")),

@@ -10,6 +10,7 @@ import pytest
 from decomplex_bt.corpus import generator as G
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp
+from decomplex_bt.corpus.stats import PHENOMENA
 from decomplex_bt.corpus.validate import validate_corpus
 
 
@@ -49,13 +50,15 @@ def test_language_is_varied(sample):
     assert len({e.text.rstrip(".?").split()[-1] for e in sample}) > 40
 
 
-def test_structures_the_brief_asks_for_appear(nlp):
-    examples = G.generate(nlp, n_single=0, n_complex=150, n_context=0, seed=3)
+def test_every_phenomenon_and_cue_appears(nlp):
+    examples = G.generate(nlp, n_single=10, n_complex=150, n_context=3, seed=3)
+    missing = [name for name, present in PHENOMENA.items() if not any(present(e) for e in examples)]
+    assert missing == []
     text = " ".join(e.text.lower() for e in examples)
-    for cue in ("otherwise", "if not", "unless", "in case", "could you", "please", "i think", "might", "then"):
+    for cue in ("otherwise", "if not", "unless", "in case", "could you", "please", "might", "then", "first"):
         assert cue in text, cue
-    assert any(n.merged for e in examples for n in e.graph.walk())
-    assert any(a.resolved for e in examples for t in e.tasks for a in t.arguments)
+    assert any(e.text == e.text.lower() for e in examples)
+    assert any(not e.text.endswith((".", "?")) for e in examples)
 
 
 def test_composed_offsets_are_exact_without_searching(nlp):
