@@ -90,7 +90,8 @@ def check_action(gt: GroundedTask, world: WorldModel) -> Action:
     """The single ``check`` of a check_state task: [object, relation, value]."""
     r = gt.roles
     theme = r["theme"]
-    if "location" in r:
+    # with a state the location only says which one ("if the fan in the bedroom is running")
+    if "location" in r and "state" not in r:
         place = r["location"]
         if place in world.people:
             return Action("check", (theme, "holder", place))
@@ -101,6 +102,24 @@ def check_action(gt: GroundedTask, world: WorldModel) -> Action:
     if word in ("open", "closed"):
         return Action("check", (theme, "open", word))
     return Action("check", (theme, "state", word))
+
+
+def effect_check(world: WorldModel, goal: list[Fact]) -> Action | None:
+    """A ``check`` that tells whether a task's goal was reached, for a conditional task with no
+    outcome skill of its own ("turn on the lamp, and if it does not work, ..."): done = positive."""
+    for fact in goal:
+        name, args = fact[0], fact[1:]
+        if name == "has":
+            return Action("check", (args[1], "holder", args[0]))
+        if name == "holding":
+            return Action("check", (args[0], "holder", "robot"))
+        if name == "obj-at":
+            return Action("check", (args[0], "on" if world.places[args[1]].surface else "in", args[1]))
+        if name in ("powered", "unpowered"):
+            return Action("check", (args[0], "powered", "on" if name == "powered" else "off"))
+        if name in ("is-open", "closed"):
+            return Action("check", (args[0], "open", "open" if name == "is-open" else "closed"))
+    return None
 
 
 def outcome_states(gt: GroundedTask, world: WorldModel, state: st.State, condition: Action) -> tuple[st.State, st.State]:
@@ -117,7 +136,8 @@ def outcome_states(gt: GroundedTask, world: WorldModel, state: st.State, conditi
             st.put(positive, world, obj, place)
             st.rule_out(negative, obj, place)
     elif condition.args[1] == "holder":
-        st.give(positive, condition.args[0], condition.args[2])
+        if st.location(state, condition.args[0]) != ("holder", condition.args[2]):
+            st.give(positive, condition.args[0], condition.args[2])
     elif condition.args[1] == "powered":
         on = condition.args[2] == "on"
         st.set_powered(positive, condition.args[0], on)

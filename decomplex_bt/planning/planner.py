@@ -6,13 +6,13 @@ planned separately: ``then`` from the state of the positive outcome (the
 object is where it was looked for), ``else`` from the negative one (it is
 not: the belief is dropped, so a search elsewhere is what gets planned).
 
-After a conditional, planning continues from the end state of the ``then``
-branch (the outcome the speaker expects: people ask the robot to look where
-they believe things are), except that when the branches leave the robot in
-different places the next plan starts with a navigate, so it runs after
-either branch. What else differs (an object handed over on one branch and
-not found on the other) is taken from the then-branch; on the other path the
-robot fails honestly at run time. Re-planning at run time is out of scope.
+After a conditional, the tasks that follow must run after either branch.
+When both branches leave the same beliefs (where the robot stands aside:
+the next plan then starts with a navigate) they share one continuation.
+When they do not (the pills were found in the cabinet on one branch, in the
+drawer on the other) the rest is planned once per branch and appended to
+each branch (see ``_Planner._continue``). Re-planning at run time is out of
+scope.
 """
 
 from __future__ import annotations
@@ -24,11 +24,11 @@ from decomplex_bt.interpretation import GraphNode, Interpretation
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
-from decomplex_bt.planning.goals import check_action, goal_facts, outcome_states, search_place
+from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place
 from decomplex_bt.planning.grounding import ENTITY_ROLES, Grounder, GroundedTask
 from decomplex_bt.planning.plan import ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.planning.problem import problem_text, scope_of
-from decomplex_bt.planning.questions import Answerer, RefuseAnswerer
+from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
 from decomplex_bt.planning.wording import human, task_phrase
 from decomplex_bt.world.model import WorldModel
@@ -71,6 +71,24 @@ def plan_interpretation(
     )
 
 
+class _Remembering:
+    """An Answerer that asks each distinct question once and repeats the answer after that."""
+
+    def __init__(self, inner: Answerer) -> None:
+        self.inner = inner
+        self.answers: dict[tuple[str, str, str, str], str | None] = {}
+
+    def answer(self, question: Question) -> str | None:
+        key = (question.task_id, question.role, question.kind, question.text)
+        if key not in self.answers:
+            self.answers[key] = self.inner.answer(question)
+        return self.answers[key]
+
+
+def _same_plans(a: list[PlanNode], b: list[PlanNode]) -> bool:
+    return [n.to_dict() for n in a] == [n.to_dict() for n in b]
+
+
 class _Planner:
     """One planning run: the grounder's memory and the options, shared by every task."""
 
@@ -80,7 +98,8 @@ class _Planner:
         self.answerer = answerer
         self.deadline_s = deadline_s
         self.threshold = threshold
-        self.grounder = Grounder(world, answerer)
+        self.answerer = _Remembering(answerer)  # the rest after a conditional may be planned twice
+        self.grounder = Grounder(world, self.answerer)
         self.last_theme: str | None = None
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
@@ -94,7 +113,7 @@ class _Planner:
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None) -> tuple[list[PlanNode], st.State]:
         """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state."""
         out: list[PlanNode] = []
-        for node in nodes:
+        for i, node in enumerate(nodes):
             try:
                 task = self.interp.task(node.task)
             except KeyError:
@@ -105,21 +124,62 @@ class _Planner:
             if needs_confirmation(task, self.threshold):
                 confirm(self.answerer, self.world, gt, parent, node.is_conditional)
             plan, after = self.plan_task(gt, state, node.is_conditional)
-            if node.is_conditional:
-                if plan.condition is not None:
-                    positive, negative = outcome_states(gt, self.world, after, plan.condition)
-                else:  # a conditional without an outcome skill: success or failure of the task
-                    positive, negative = after, st.copy_state(state)
-                then, then_end = self.walk(node.then or [], positive, (gt, True))
-                else_, else_end = self.walk(node.else_ or [], negative, (gt, False))
-                state = st.after_either(then_end, else_end)
-                out.append(PlanNode(plan, then=then, else_=else_, merged=list(node.merged)))
-            else:
+            if not node.is_conditional:
                 if plan.actions and plan.actions[-1].name == "search":
                     after, _ = outcome_states(gt, self.world, after, plan.actions[-1])  # assume found
                 out.append(PlanNode(plan, merged=list(node.merged)))
                 state = after
+                continue
+            if plan.condition is not None:
+                positive, negative = outcome_states(gt, self.world, after, plan.condition)
+            else:  # a conditional without an outcome skill: success or failure of the task
+                positive, negative = after, st.copy_state(state)
+            then, then_end = self.walk(node.then or [], positive, (gt, True))
+            else_, else_end = self.walk(node.else_ or [], negative, (gt, False))
+            conditional = PlanNode(plan, then=then, else_=else_, merged=list(node.merged))
+            out.append(conditional)
+            rest = nodes[i + 1 :]
+            if not rest:
+                return out, st.after_either(then_end, else_end)
+            shared, end = self._continue(rest, then_end, else_end, parent, conditional)
+            out += shared
+            return out, end
         return out, state
+
+    def _continue(
+        self, rest: list[GraphNode], then_end: st.State, else_end: st.State, parent: Parent | None, conditional: PlanNode
+    ) -> tuple[list[PlanNode], st.State]:
+        """Plan the nodes after a conditional so that they run after either branch.
+
+        When the branches leave the world alike (the robot's place aside: the
+        next plan then starts with a navigate) one continuation serves both.
+        When they do not ("look in the cabinet, else in the drawer; bring them
+        to grandma": the pills are in one place or the other) the rest is
+        planned for each branch and appended to it, so ``then``/``else`` then
+        hold task ids that also follow in the other branch. A branch on which
+        the rest cannot be planned (the object was never found) shares the
+        other's continuation and fails honestly at run time.
+        """
+        from_then, from_else = st.after_either(then_end, else_end), st.after_either(else_end, then_end)
+        if st.same_beliefs(from_then, from_else):
+            return self.walk(rest, from_then, parent)
+        then_rest, then_rest_end = self._try_walk(rest, from_then, parent)
+        else_rest, else_rest_end = self._try_walk(rest, from_else, parent)
+        if isinstance(then_rest, Exception):
+            if isinstance(else_rest, Exception):
+                raise then_rest
+            return else_rest, else_rest_end
+        if isinstance(else_rest, Exception) or _same_plans(then_rest, else_rest):
+            return then_rest, then_rest_end
+        conditional.then = (conditional.then or []) + then_rest
+        conditional.else_ = (conditional.else_ or []) + else_rest
+        return [], st.after_either(then_rest_end, else_rest_end)
+
+    def _try_walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None):
+        try:
+            return self.walk(nodes, state, parent)
+        except (GroundingError, PlanningError) as exc:
+            return exc, state
 
     def plan_task(self, gt: GroundedTask, state: st.State, conditional: bool) -> tuple[TaskPlan, st.State]:
         """The actions of one grounded task from ``state``, and the state they leave."""
@@ -154,6 +214,10 @@ class _Planner:
             after = st.apply_action(after, world, action)
         if conditional and plan.actions and plan.actions[-1].name == "search":
             plan.condition = plan.actions[-1]
+        elif conditional and gt.type != "searching":
+            plan.condition = effect_check(world, goal)
+            if plan.condition is not None:
+                plan.actions.append(plan.condition)
         return plan, after
 
     def describe(self, gt: GroundedTask) -> str:
@@ -165,8 +229,8 @@ class _Planner:
         theme, source = gt.roles.get("theme"), gt.roles.get("source")
         if gt.type not in MOVING_TYPES or theme not in self.world.objects or source not in self.world.places:
             return state
-        if st.location(state, theme) == ("holder", "robot"):
-            return state
+        if st.location(state, theme) is not None and st.location(state, theme)[0] == "holder":
+            return state  # it is in someone's hands, not at the source
         believed = st.place_of(state, theme)
         if believed == source or (believed and self.world.places[source].is_room and self.world.room_of(believed) == source):
             return state

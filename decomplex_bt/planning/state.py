@@ -49,6 +49,15 @@ def after_either(then_end: State, else_end: State) -> State:
     return merged
 
 
+def same_beliefs(a: State, b: State) -> bool:
+    """Whether two states agree on everything planning uses (ruled-out places aside)."""
+    def core(s: State) -> tuple:
+        objects = {k: {f: v for f, v in e.items() if f != "not_at"} for k, e in s["objects"].items()}
+        return s["robot"], objects, s["places"]
+
+    return core(a) == core(b)
+
+
 def _entry(state: State, section: str, name: str) -> dict[str, Any]:
     """A fresh copy of one entry, installed in the state, to change."""
     entry = dict(state[section].get(name, {}))

@@ -89,7 +89,7 @@ def condition_phrase(world: WorldModel, roles: dict[str, str], positive: bool, s
     """The fact a check_state task tests: "the coffee is hot" / "the coffee is not hot"."""
     theme = entity(world, roles["theme"], speaker) if "theme" in roles else "it"
     verb = "is" if positive else "is not"
-    if "location" in roles:
+    if "location" in roles and "state" not in roles:
         return f"{theme} {verb} {preposition(world, roles['location'])} {entity(world, roles['location'], speaker)}"
     return f"{theme} {verb} {roles.get('state', 'as expected')}"
 

@@ -30,6 +30,6 @@ def test_gold_test_split_plans_are_valid_on_every_path(world_name, check_plan) -
             check_plan(plan, world)
         except pytest.fail.Exception as exc:
             pytest.fail(f"{example.id} {example.text!r}: {exc}")
-        assert len(plan.walk()) == sum(1 for _ in example.interpretation().graph.walk())
+        assert {n.plan.task_id for n in plan.walk()} == {n.task for n in example.interpretation().graph.walk()}
         planned += 1
     assert planned >= 50, (planned, rejected)
