@@ -21,7 +21,14 @@ def text_tree(root: Behaviour, *, show_status: bool = False, unicode: bool = Tru
 
 def dot_source(root: Behaviour) -> str:
     """Graphviz dot text of the tree (py_trees' node shapes: boxes for sequences, octagons for selectors...)."""
-    return str(py_trees.display.dot_tree(root).to_string())
+    graph = py_trees.display.dot_tree(root)
+    memory = py_trees.display.unicode_symbols["memory"]
+    for node in graph.get_nodes():
+        # Every composite here has memory; the circled M has no glyph in Graphviz's default fonts.
+        label = node.get_label()
+        if label and memory in label:
+            node.set_label(label.replace(memory + " ", "").replace(memory, ""))
+    return str(graph.to_string())
 
 
 def write_dot(root: Behaviour, path: str | Path) -> Path:

@@ -25,6 +25,7 @@ def test_dot_names_every_node(pen_plan, tmp_path):
     dot = dot_source(root)
     assert dot.startswith("digraph")
     assert '"Search desk for pen"' in dot and "then or else" in dot
+    assert "\u24c2" not in dot  # no glyph for py_trees' memory mark in Graphviz fonts
     assert write_dot(root, tmp_path / "t.dot").read_text() == dot
 
 
