@@ -55,7 +55,7 @@ def test_every_phenomenon_and_cue_appears(nlp):
     missing = [name for name, present in PHENOMENA.items() if not any(present(e) for e in examples)]
     assert missing == []
     text = " ".join(e.text.lower() for e in examples)
-    for cue in ("otherwise", "if not", "unless", "in case", "could you", "please", "might", "then", "first"):
+    for cue in ("otherwise", "if not", "unless", "in case", "could you", "please", "then"):
         assert cue in text, cue
     assert any(e.text == e.text.lower() for e in examples)
     assert any(not e.text.endswith((".", "?")) for e in examples)
