@@ -190,3 +190,21 @@ def test_two_robots_share_a_session_without_crosstalk(sessions, apartment):
         call_skill(client, "navigate", ["kitchen"], robot="r1", timeout_s=5)
         assert world_state(client, robot="r1")["robot"]["at"] == "kitchen"
         assert world_state(client, robot="r2")["robot"]["at"] == "living_room"
+
+
+@pytest.mark.slow
+def test_soak_many_requests_and_cancels_all_get_exactly_one_reply(sessions, apartment):
+    _, client = sessions
+    threads_before = threading.active_count()
+    places = ["kitchen", "bedroom", "bathroom", "hallway", "desk", "fridge"]
+    with served(sessions, apartment, pace=200.0):
+        for i in range(300):
+            request_id = f"soak{i}"
+            handler = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": request_id, "args": [places[i % len(places)]]}), timeout=10)
+            if i % 3 == 0:
+                cancel_skill(client, request_id)
+            replies = [json.loads(r.ok.payload.to_bytes()) for r in handler if r.ok is not None]
+            assert len(replies) == 1 and replies[0]["request_id"] == request_id
+            assert replies[0]["result"] == "success" or replies[0]["message"] == "cancelled"
+        assert world_state(client)["real_time_factor"] > 10
+    assert threading.active_count() <= threads_before + 1
