@@ -163,14 +163,20 @@ class _Planner:
         from_then, from_else = st.after_either(then_end, else_end), st.after_either(else_end, then_end)
         if st.same_beliefs(from_then, from_else):
             return self.walk(rest, from_then, parent)
-        then_rest, then_rest_end = self._try_walk(rest, from_then, parent)
-        else_rest, else_rest_end = self._try_walk(rest, from_else, parent)
+        then_rest, then_rest_end = self._try_walk(rest, then_end, parent)
+        else_rest, else_rest_end = self._try_walk(rest, else_end, parent)
         if isinstance(then_rest, Exception):
             if isinstance(else_rest, Exception):
                 raise then_rest
             return else_rest, else_rest_end
         if isinstance(else_rest, Exception) or _same_plans(then_rest, else_rest):
             return then_rest, then_rest_end
+        # the plans differ; maybe only because the robot stands elsewhere: then one that starts
+        # by moving serves both
+        shared, shared_end = self._try_walk(rest, from_then, parent)
+        other, _ = self._try_walk(rest, from_else, parent)
+        if not isinstance(shared, Exception) and not isinstance(other, Exception) and _same_plans(shared, other):
+            return shared, shared_end
         conditional.then = (conditional.then or []) + then_rest
         conditional.else_ = (conditional.else_ or []) + else_rest
         return [], st.after_either(then_rest_end, else_rest_end)

@@ -208,3 +208,45 @@ def test_after_a_conditional_the_next_plan_runs_after_either_branch(moved, check
     # the then-branch leaves the robot at the cupboard, the else-branch where it was: move first
     assert actions(plan, "t2")[:2] == ["navigate(cupboard)", "pick(mug, cupboard)"]
     assert len(check_plan(plan, moved)) == 2
+
+
+def test_rest_is_planned_per_branch_when_the_branches_leave_different_beliefs(apartment, check_plan) -> None:
+    text = "Look in the cabinet for the pills. If you don't find them there, check the kitchen drawer. Bring them to grandma."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "searching", "lu": "Look", "dep": "conditional", "args": {"location": "in the cabinet", "theme": "the pills"}},
+            {"id": "t1", "type": "searching", "lu": "check", "dep": "dependent_negative", "args": {"location": "the kitchen drawer"}},
+            {"id": "t2", "type": "bringing", "lu": "Bring", "args": {"theme": ("them", "the pills"), "beneficiary": "to grandma"}},
+        ],
+        [{"task": "t0", "then": [], "else": [{"task": "t1"}]}, {"task": "t2"}],
+    )
+    plan = plan_interpretation(interp, apartment)
+    (node,) = plan.nodes  # the bring now ends each branch
+    assert [n.plan.task_id for n in node.then] == ["t2"] and [n.plan.task_id for n in node.else_] == ["t1", "t2"]
+    assert [str(a) for a in node.then[0].plan.actions][0] == "pick(medicine, cabinet)"
+    assert "pick(medicine, kitchen_drawer)" in [str(a) for a in node.else_[1].plan.actions]
+    assert len(check_plan(plan, apartment)) == 2
+
+
+def test_rest_is_shared_when_only_the_robots_place_differs(apartment) -> None:
+    plan = plan_interpretation(samples.pen_on_table(), apartment)
+    assert [n.plan.task_id for n in plan.nodes] == ["t1", "t3"]
+    assert [str(a) for a in plan.nodes[1].plan.actions] == ["navigate(bedroom)", "switch_off(lamp)"]
+
+
+def test_a_conditional_without_an_outcome_skill_checks_its_effect(apartment, check_plan) -> None:
+    text = "Turn on the fan, and if it does not work, open the front door."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "switching", "lu": "Turn", "dep": "conditional", "args": {"state": "on", "theme": "the fan"}},
+            {"id": "t1", "type": "opening", "lu": "open", "dep": "dependent_negative", "args": {"theme": "the front door"}},
+        ],
+        [{"task": "t0", "then": [], "else": [{"task": "t1"}]}],
+    )
+    plan = plan_interpretation(interp, apartment)
+    node = plan.nodes[0]
+    assert node.plan.condition == Action("check", ("fan", "powered", "on")) == node.plan.actions[-1]
+    assert [str(a) for a in node.else_[0].plan.actions] == ["navigate(front_door)", "open(front_door)"]
+    check_plan(plan, apartment)
