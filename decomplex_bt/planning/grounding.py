@@ -182,8 +182,9 @@ class Grounder:
     def ground(self, task: Task, state: st.State, implied_theme: str | None = None) -> GroundedTask:
         """Resolve every argument of ``task`` in ``state``; ask for what is missing or ambiguous.
 
-        ``implied_theme`` is the theme of the conditional a branch task hangs
-        under: "if you cannot, search the drawer" searches for the same thing.
+        ``implied_theme`` is what a task without a theme (or with an unresolved
+        "it") is about: the theme of the conditional a branch task hangs under
+        ("if you cannot, search the drawer" searches for the same thing).
         """
         gt = GroundedTask(task)
         candidates: dict[str, list[str]] = {}
@@ -196,10 +197,13 @@ class Grounder:
             elif arg.role == "state" and "state" not in gt.roles:
                 gt.texts["state"] = arg.value
                 gt.roles["state"] = self._state_word(task, arg.value)
-        if "theme" not in candidates and implied_theme and task.type in THEME_VERBS:
-            gt.texts["theme"] = human(implied_theme)
-            phrases["theme"] = parse_phrase(human(implied_theme))
-            candidates["theme"] = [implied_theme]
+        unresolved = "theme" in candidates and not candidates["theme"] and _is_pronoun(phrases["theme"])
+        if ("theme" not in candidates or unresolved) and implied_theme and task.type in THEME_VERBS:
+            fitting = self._fitting(task, "theme", [implied_theme], state)
+            if fitting:
+                gt.texts["theme"] = human(implied_theme)
+                phrases["theme"] = parse_phrase(human(implied_theme))
+                candidates["theme"] = fitting
         self._narrow(gt, candidates, phrases, state)
         for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)

@@ -103,12 +103,13 @@ class _Planner:
         self.last_theme: str | None = None
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
-        """What a task without a theme is about: its conditional's theme; a bare "search the
-        drawer" keeps looking for the last thing the instruction was about."""
-        implied = parent[0].roles.get("theme") if parent else None
-        if implied is None and task_type == "searching":
-            implied = self.last_theme
-        return implied if implied in self.world.objects else None
+        """What a task without a theme is about: for a branch task its conditional's theme ("if
+        you cannot, search the drawer"), or for opening/closing its place ("I reckon the pen is in
+        the drawer. Open it"); a bare "search the drawer" keeps looking for the last thing."""
+        if parent is not None:
+            key = "location" if task_type in ("opening", "closing") else "theme"
+            return parent[0].roles.get(key)
+        return self.last_theme if task_type == "searching" else None
 
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None) -> tuple[list[PlanNode], st.State]:
         """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state."""
