@@ -62,6 +62,11 @@ _CONTENT = frozenset({"NOUN", "PROPN", "ADJ", "NUM"})
 _LOCATIVE = frozenset(
     "in on at under near next beside behind inside into onto by from to off over above below".split()
 )
+# Words that open the branch of an earlier condition ("otherwise ...", "if you do, ...").
+_BRANCH_OPENER = re.compile(
+    r"\b(otherwise|else|if not|if so|if (you|it|they|he|she) (do|does|did|is|are|can|could)(n't| not)?)\b",
+    re.I,
+)
 
 
 @dataclass(frozen=True)
@@ -203,12 +208,6 @@ def _condition_hosts(doc: Doc, tasks: list[Task]) -> dict[str, str]:
         if token.dep_ == "advcl" and token.head.i in task_at:
             hosts[task_id] = task_at[token.head.i]
     return hosts
-
-
-_BRANCH_OPENER = re.compile(
-    r"\b(otherwise|else|if not|if so|if (you|it|they|he|she) (do|does|did|is|are|can|could)(n't| not)?)\b",
-    re.I,
-)
 
 
 def _branch_tasks(doc: Doc, tasks: list[Task]) -> set[str]:
