@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import re
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from decomplex_bt.graph import (
     build_graph,
     graph_exact_match,
@@ -227,3 +230,28 @@ def test_oer_position_error_and_missed_and_spurious_tasks() -> None:
     assert ordering_error_rate(seq, extra, gold, build_graph(extra)) == 1 / 4
     assert ordering_error_rate([], [], ControlFlowGraph(), ControlFlowGraph()) == 0.0
     assert ordering_error_rate(seq, [], gold, ControlFlowGraph()) == 1.0
+
+
+LABELS = ["sequential", "conditional", "dependent_positive", "dependent_negative"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(LABELS), st.sampled_from(["searching", "check_state"]),
+                          st.integers(0, 2), st.sampled_from(["pen", "cup", "it"])), max_size=8),
+       st.booleans())
+def test_every_task_appears_exactly_once(specs: list[tuple[str, str, int, str]], merge: bool) -> None:
+    tasks = [tk(i, label, type_, sentence, [theme(value)])
+             for i, (label, type_, sentence, value) in enumerate(sorted(specs, key=lambda s: s[2]))]
+    graph = build_graph(tasks, merge=merge)
+    placed = ordering(graph) + [m for n in graph.walk() for m in n.merged]
+    assert sorted(placed) == sorted(t.id for t in tasks)
+    has_conditional = any(t.dependency == "conditional" for t in tasks)
+    for node in graph.nodes:
+        assert node.is_conditional == (node.task in {t.id for t in tasks if t.dependency == "conditional"})
+        for child in (node.then or []) + (node.else_ or []):
+            assert not child.is_conditional and not child.merged
+    if not merge:
+        assert all(not n.merged for n in graph.walk())
+    if not has_conditional:
+        assert ordering(graph) == [t.id for t in tasks]
+    assert ordering_error_rate(tasks, tasks, graph, graph) == 0.0
