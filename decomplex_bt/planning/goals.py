@@ -61,7 +61,7 @@ def goal_facts(gt: GroundedTask, world: WorldModel, state: st.State) -> list[Fac
     """The PDDL goal of a grounded task (empty for check_state, which is not planned)."""
     r, t = gt.roles, gt.type
     if t == "motion":
-        return [("robot-at", place_of_target(world, r["goal"]))]
+        return [("robot-at", place_of_target(world, r["goal"]))] if "goal" in r else []
     if t == "bringing":
         to = r.get("beneficiary") or r["goal"]
         if to in world.people:

@@ -35,6 +35,7 @@ PLACE_PREPOSITIONS = frozenset("on onto in into inside from at near by under".sp
 SELF_WORDS = frozenset("me i myself us we".split())
 HERE_WORDS = frozenset({"here"})
 PRONOUNS = frozenset("it them they one ones that this those these there something".split())
+PERSON_PRONOUNS = frozenset("her him she he them".split())
 
 ON_WORDS = frozenset("on up start started running".split())
 OFF_WORDS = frozenset("off down out stop stopped".split())
@@ -172,10 +173,17 @@ class Grounder:
     place named in the condition disambiguates the dependent task too.
     """
 
-    def __init__(self, world: WorldModel, answerer: Answerer) -> None:
+    def __init__(self, world: WorldModel, answerer: Answerer, instruction: str = "", among_others: bool = False) -> None:
         self.world = world
+        self.among_others = among_others  # the instruction has more than one task
         self.answerer = answerer
         self.memory: dict[tuple[str, str], str] = {}
+        words = set(re.findall(r"[a-z]+", instruction.lower()))
+        #: people the instruction names, for "her"/"him" that co-reference left unresolved
+        self.named_people = [
+            h.name for h in world.people.values()
+            if h.name != "user" and any(word_forms(w) & words for w in (h.name, *h.synonyms))
+        ]
 
     # ------------------------------------------------------------------ public
 
@@ -218,6 +226,9 @@ class Grounder:
             return ["user"]
         if words and words <= HERE_WORDS:
             return ["user"] if role in ("goal", "theme") else []
+        spoken = re.findall(r"[a-z]+", phrase.text.lower())
+        if role in ("beneficiary", "goal") and spoken and spoken[-1] in PERSON_PRONOUNS:
+            return self.named_people if len(self.named_people) == 1 else []
         if _is_pronoun(phrase):
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
@@ -349,8 +360,9 @@ class Grounder:
             else:
                 if gt.task.lexical_unit.text.lower() == "come":
                     roles["goal"] = "user"
-                else:
+                elif not self.among_others:
                     roles["goal"] = self._ask_what(gt, "goal", "Where should I go?", state)
+                # else "go and see whether...", "go find grandma": the next task's plan moves
         if t in THEME_VERBS and "theme" not in roles:
             if held and t in ("placing", "bringing"):
                 roles["theme"] = held

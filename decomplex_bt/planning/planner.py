@@ -99,7 +99,7 @@ class _Planner:
         self.deadline_s = deadline_s
         self.threshold = threshold
         self.answerer = _Remembering(answerer)  # the rest after a conditional may be planned twice
-        self.grounder = Grounder(world, self.answerer)
+        self.grounder = Grounder(world, self.answerer, interp.instruction, among_others=len(interp.tasks) > 1)
         self.last_theme: str | None = None
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
@@ -206,6 +206,8 @@ class _Planner:
         state = self._believe_the_source(gt, state)
         self._require_known_place(gt, state, description)
         goal = goal_facts(gt, world, state)
+        if not goal:  # a motion with no destination among other tasks: theirs move the robot
+            return plan, state
         entities = {v for r, v in gt.roles.items() if r in ENTITY_ROLES} | {a for f in goal for a in f[1:]}
         problem = problem_text(world, state, scope_of(world, state, entities), goal, name=gt.id)
         try:

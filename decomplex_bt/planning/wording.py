@@ -64,7 +64,7 @@ def task_phrase(world: WorldModel, task_type: str, roles: dict[str, str], speake
 
     theme = e("theme")
     if task_type == "motion":
-        return f"go to {e('goal')}"
+        return f"go to {e('goal')}" if "goal" in roles else "move on (the next task says where)"
     if task_type == "bringing":
         to = roles.get("beneficiary") or roles.get("goal")
         return f"bring {theme}" + (f" to {entity(world, to, speaker)}" if to else "")

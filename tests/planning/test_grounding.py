@@ -125,3 +125,32 @@ def test_same_words_ground_to_the_same_entity_across_tasks(apartment) -> None:
     )
     plan = plan_interpretation(interp, apartment)
     assert plan.nodes[1].plan.grounded["theme"] == "mug"
+
+
+def test_unresolved_her_is_the_one_person_the_instruction_names(apartment) -> None:
+    text = "Take grandma's pills out of the cabinet and bring them to her."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "grandma's pills", "source": "out of the cabinet"}},
+            {"id": "t1", "type": "bringing", "lu": "bring", "args": {"theme": ("them", "grandma's pills"), "beneficiary": "to her"}},
+        ],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[1].plan.grounded == {"theme": "medicine", "beneficiary": "grandma"}
+
+
+def test_a_motion_without_destination_among_other_tasks_does_nothing_itself(apartment) -> None:
+    text = "Go and see whether the tv is on."
+    interp = make_interpretation(
+        text,
+        [
+            {"id": "t0", "type": "motion", "lu": "Go", "args": {}},
+            {"id": "t1", "type": "check_state", "lu": "see", "args": {"theme": "the tv", "state": "on"}},
+        ],
+    )
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[0].plan.actions == [] and plan.nodes[1].plan.actions[0].name == "check"
+    alone = make_interpretation("Go over there.", [{"id": "t0", "type": "motion", "lu": "Go", "args": {}}])
+    with pytest.raises(GroundingError, match=r"Where should I go\?"):
+        plan_interpretation(alone, apartment)
