@@ -7,7 +7,10 @@ import re
 
 import pytest
 
-from decomplex_bt.corpus import generator as G
+from decomplex_bt.corpus.blocks import condition_clause, dependents, restatement
+from decomplex_bt.corpus.clauses import Composer
+from decomplex_bt.corpus.composition import TaskSpec, assemble, finish
+from decomplex_bt.corpus.generator import generate
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.stats import PHENOMENA
@@ -21,7 +24,7 @@ def nlp():
 
 @pytest.fixture(scope="module")
 def sample(nlp):
-    return G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
+    return generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
 
 
 def test_generated_examples_validate_and_have_the_asked_sizes(sample, nlp):
@@ -34,9 +37,9 @@ def test_generated_examples_validate_and_have_the_asked_sizes(sample, nlp):
 
 
 def test_the_same_seed_gives_the_same_corpus_and_another_seed_does_not(sample, nlp):
-    again = G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
+    again = generate(nlp, n_single=30, n_complex=60, n_context=4, seed=7)
     assert [e.to_dict() for e in again] == [e.to_dict() for e in sample]
-    other = G.generate(nlp, n_single=30, n_complex=60, n_context=4, seed=8)
+    other = generate(nlp, n_single=30, n_complex=60, n_context=4, seed=8)
     assert [e.text for e in other] != [e.text for e in sample]
 
 
@@ -51,7 +54,7 @@ def test_language_is_varied(sample):
 
 
 def test_every_phenomenon_and_cue_appears(nlp):
-    examples = G.generate(nlp, n_single=10, n_complex=150, n_context=3, seed=3)
+    examples = generate(nlp, n_single=10, n_complex=150, n_context=3, seed=3)
     missing = [name for name, present in PHENOMENA.items() if not any(present(e) for e in examples)]
     assert missing == []
     text = " ".join(e.text.lower() for e in examples)
@@ -62,10 +65,10 @@ def test_every_phenomenon_and_cue_appears(nlp):
 
 
 def test_composed_offsets_are_exact_without_searching(nlp):
-    c = G.Composer(random.Random(1))
-    spec = G.TaskSpec("bringing")
-    items = G._finish(["please", *c.bringing(spec).items, ",", "then", *c.switching(G.TaskSpec("switching")).items, "."])
-    ex = G.assemble(items, nlp)
+    c = Composer(random.Random(1))
+    spec = TaskSpec("bringing")
+    items = finish(["please", *c.bringing(spec).items, ",", "then", *c.switching(TaskSpec("switching")).items, "."])
+    ex = assemble(items, nlp)
     assert ex.text.startswith("Please ")
     for t in ex.tasks:
         assert ex.text[t.lexical_unit.start : t.lexical_unit.end] == t.lexical_unit.text
@@ -75,11 +78,11 @@ def test_composed_offsets_are_exact_without_searching(nlp):
 
 
 def test_restated_condition_merges_and_pronouns_resolve(nlp):
-    c = G.Composer(random.Random(2))
-    cond_items, cond = G.condition_clause(c, G.TaskSpec("searching", "conditional"), "search", negated=False)
-    again = G.TaskSpec("searching", "conditional")
-    items = G._finish([*cond_items, ",", *G.dependents(c, cond, True, 1), ".", *G.restatement(c, again, cond, negated=True), ",", *G.dependents(c, cond, False, 1), "."])
-    ex = G.assemble(items, nlp)
+    c = Composer(random.Random(2))
+    cond_items, cond = condition_clause(c, TaskSpec("searching", "conditional"), "search", negated=False)
+    again = TaskSpec("searching", "conditional")
+    items = finish([*cond_items, ",", *dependents(c, cond, True, 1), ".", *restatement(c, again, cond, negated=True), ",", *dependents(c, cond, False, 1), "."])
+    ex = assemble(items, nlp)
     (node,) = ex.graph.nodes
     assert node.merged == [ex.tasks[2].id]
     assert gold_graph(ex.tasks).to_list() == ex.graph.to_list()
