@@ -24,6 +24,7 @@ from decomplex_bt.errors import ExecutionError
 from decomplex_bt.planning.plan import Action
 
 Status = py_trees.common.Status
+_GRACE_S = 1.0
 
 
 class _ReplySlot:
@@ -103,15 +104,17 @@ class SkillAction(py_trees.behaviour.Behaviour):
         self._record = ActionRecord(action=self.action.name, args=list(self.action.args),
                                     started=time.time(), request_id=request_id)
         ctx.log.append(self._record)
-        request = {"request_id": request_id, "args": list(self.action.args), "timeout_s": ctx.skill_timeout_s}
+        # The world's own guard (timeout_s) and Zenoh's query timeout come a second after ours, so
+        # the message a person reads is ours, naming the skill; our cancel then stops the world.
+        request = {"request_id": request_id, "args": list(self.action.args),
+                   "timeout_s": ctx.skill_timeout_s + _GRACE_S}
         ctx.sink.record(ctx.keys.skill_request(self.action.name), {"skill": self.action.name, **request})
         self._deadline = time.monotonic() + ctx.skill_timeout_s
         self.feedback_message = f"waiting for {self.action}"
         try:
-            # Zenoh's own timeout is a little longer so our message (naming the skill) wins.
             ctx.session.get(ctx.keys.skill(self.action.name),
                             zenoh.handlers.Callback(self._slot.on_reply, self._slot.on_close),
-                            payload=json.dumps(request), timeout=ctx.skill_timeout_s + 1.0)
+                            payload=json.dumps(request), timeout=ctx.skill_timeout_s + _GRACE_S)
         except Exception as exc:  # zenoh raises ZError when the session is closed
             self._slot.store(error=f"could not send {self.action} to the world: {exc}")
 
@@ -126,6 +129,7 @@ class SkillAction(py_trees.behaviour.Behaviour):
             return self._fail(f"no reply from the world to {self.action}: the request ended unanswered "
                               "(is the world running?)")
         if time.monotonic() > self._deadline:
+            self._send_cancel()  # a world that is only slow must not keep driving after we gave up
             return self._fail(f"no reply from the world to {self.action} within "
                               f"{self._context.skill_timeout_s:.1f} s")
         return Status.RUNNING
@@ -136,7 +140,12 @@ class SkillAction(py_trees.behaviour.Behaviour):
             return
         record.result, record.message, record.ended = "failure", "cancelled", time.time()
         self.feedback_message = "cancelled"
-        cancel = {"request_id": record.request_id}
+        self._send_cancel()
+
+    def _send_cancel(self) -> None:
+        assert self._record is not None and self._context is not None
+        ctx = self._context
+        cancel = {"request_id": self._record.request_id}
         ctx.sink.record(ctx.keys.skill_cancel, {"skill": self.action.name, **cancel})
         try:
             ctx.session.put(ctx.keys.skill_cancel, json.dumps(cancel))

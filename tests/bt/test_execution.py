@@ -168,3 +168,21 @@ def test_world_killed_mid_run_fails_within_the_bound_naming_the_skill(task, apar
     result = box["result"]
     assert result.status == "failure"
     assert "no reply from the world to navigate(bathroom)" in result.message, result.message
+
+
+def test_a_skill_that_outlasts_its_timeout_fails_naming_it_and_is_cancelled(task, apartment, robot_in):
+    robot = robot_in(apartment, server_options={"pace": 1.0})
+    far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
+    sink = MemorySink()
+    context = SkillContext(robot.session, robot.keys, sink, skill_timeout_s=0.5)
+    t0 = time.monotonic()
+    result = execute(compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)])), context)
+    assert 0.5 <= time.monotonic() - t0 < 1.5
+    assert result.status == "failure" and result.failed_node == "Navigate to bathroom"
+    assert result.message == "no reply from the world to navigate(bathroom) within 0.5 s"
+    assert [c["request_id"] for c in sink.on(robot.keys.skill_cancel)] == [context.log.records()[0].request_id]
+    time.sleep(0.3)
+    first = fetch_world_state(robot.session, robot.keys)["robot"]
+    time.sleep(0.4)
+    assert fetch_world_state(robot.session, robot.keys)["robot"]["pose"] == first["pose"]
+    assert first["at"] != "bathroom"
