@@ -19,23 +19,22 @@ from dataclasses import dataclass, field
 from decomplex_bt.errors import GroundingError
 from decomplex_bt.interpretation import Task
 from decomplex_bt.planning import state as st
+from decomplex_bt.planning.phrases import (
+    DETERMINERS,
+    HERE_WORDS,
+    PERSON_PRONOUNS,
+    PREPOSITIONS,
+    PRONOUNS,
+    SELF_WORDS,
+    Phrase,
+    describes,
+    is_pronoun,
+    match_words,
+    parse_phrase,
+)
 from decomplex_bt.planning.questions import Answerer, Question
 from decomplex_bt.planning.wording import described, human
 from decomplex_bt.world.model import WorldModel, word_forms
-
-DETERMINERS = frozenset(
-    "the a an some any this that these those my your his her our their its another other".split()
-)
-INDEFINITE = frozenset("a an some any another".split())
-PREPOSITIONS = frozenset(
-    "to on onto in into inside from at off out of near by under over towards toward for with up down top back".split()
-)
-#: prepositions that introduce a place inside a noun phrase: "the mug on the desk"
-PLACE_PREPOSITIONS = frozenset("on onto in into inside from at near by under".split())
-SELF_WORDS = frozenset("me i myself us we".split())
-HERE_WORDS = frozenset({"here"})
-PRONOUNS = frozenset("it them they one ones that this those these there something".split())
-PERSON_PRONOUNS = frozenset("her him she he them".split())
 
 ON_WORDS = frozenset("on up start started running".split())
 OFF_WORDS = frozenset("off down out stop stopped".split())
@@ -59,48 +58,6 @@ ENTITY_ROLES = ("theme", "goal", "source", "beneficiary", "location")
 PLACE_ROLES = ("source", "location")
 
 
-@dataclass(frozen=True)
-class Phrase:
-    """An argument's words: ``head`` names the thing, ``place`` a place named inside the phrase."""
-
-    text: str
-    head: tuple[str, ...]
-    whole: tuple[str, ...]  # head with possessives kept ("maria's office")
-    place: tuple[str, ...] = ()
-    indefinite: bool = False
-
-    @property
-    def noun(self) -> str:
-        return self.head[-1] if self.head else self.text
-
-
-def parse_phrase(text: str) -> Phrase:
-    """Split "the red mug on the desk" into head ("red", "mug") and place ("desk")."""
-    words = re.findall(r"[a-z0-9']+", text.lower())
-    indefinite = False
-    i = 0
-    while i < len(words) and (words[i] in DETERMINERS or words[i] in PREPOSITIONS or words[i].endswith("'s")):
-        indefinite = indefinite or words[i] in INDEFINITE
-        i += 1
-    whole_start = i
-    while whole_start > 0 and words[whole_start - 1].endswith("'s"):
-        whole_start -= 1
-    rest, place = words[i:], []
-    for j, w in enumerate(rest):
-        if j > 0 and w in PLACE_PREPOSITIONS:
-            rest, place = rest[:j], _strip_leading(rest[j + 1 :])
-            break
-    whole = tuple(w for w in words[whole_start : i + len(rest)] if w not in DETERMINERS)
-    return Phrase(text=text, head=tuple(rest), whole=whole, place=tuple(place), indefinite=indefinite)
-
-
-def _strip_leading(words: list[str]) -> list[str]:
-    k = 0
-    while k < len(words) and (words[k] in DETERMINERS or words[k] in PREPOSITIONS or words[k].endswith("'s")):
-        k += 1
-    return words[k:]
-
-
 @dataclass
 class GroundedTask:
     """A task with its arguments tied to world entities (``roles``) and the words they came from."""
@@ -116,36 +73,6 @@ class GroundedTask:
     @property
     def type(self) -> str:
         return self.task.type
-
-
-def _describes(world: WorldModel, name: str, modifier: str) -> bool:
-    """Whether a modifier word ("red") fits an entity's name, type, synonyms or states."""
-    words: list[str] = [name]
-    if name in world.objects:
-        o = world.objects[name]
-        words += [o.type, *o.synonyms, *o.states]
-    elif name in world.places:
-        p = world.places[name]
-        words += [p.type, *p.synonyms]
-        if p.room:
-            words.append(p.room)
-    tokens = {t for w in words for t in re.split(r"[\s_\-]+", w.lower())}
-    return bool(word_forms(modifier) & tokens)
-
-
-def match_words(world: WorldModel, words: tuple[str, ...]) -> list[str]:
-    """Entities a run of words names: the whole run, else its longest matching tail filtered by the rest."""
-    if not words:
-        return []
-    found = world.entities_matching(" ".join(words))
-    if found:
-        return found
-    for k in range(1, len(words)):
-        found = world.entities_matching(" ".join(words[k:]))
-        if found:
-            fitting = [c for c in found if all(_describes(world, c, m) for m in words[:k])]
-            return fitting or found
-    return []
 
 
 def allowed_kinds(task_type: str, role: str) -> frozenset[str]:
@@ -205,7 +132,7 @@ class Grounder:
             elif arg.role == "state" and "state" not in gt.roles:
                 gt.texts["state"] = arg.value
                 gt.roles["state"] = self._state_word(task, arg.value)
-        unresolved = "theme" in candidates and not candidates["theme"] and _is_pronoun(phrases["theme"])
+        unresolved = "theme" in candidates and not candidates["theme"] and is_pronoun(phrases["theme"])
         if ("theme" not in candidates or unresolved) and implied_theme and task.type in THEME_VERBS:
             fitting = self._fitting(task, "theme", [implied_theme], state)
             if fitting:
@@ -229,7 +156,7 @@ class Grounder:
         spoken = re.findall(r"[a-z]+", phrase.text.lower())
         if role in ("beneficiary", "goal") and spoken and spoken[-1] in PERSON_PRONOUNS:
             return self.named_people if len(self.named_people) == 1 else []
-        if _is_pronoun(phrase):
+        if is_pronoun(phrase):
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
         remembered = self.memory.get((role_class(role, task.type), " ".join(phrase.whole)))
@@ -294,12 +221,12 @@ class Grounder:
             choice = self._ask_which(gt, role, text, cands, options)
         else:
             choice = self._ask_what(gt, role, self._unknown_text(gt, role, phrase), state)
-        if not _is_pronoun(phrase):  # "it" means something else in the next task
+        if not is_pronoun(phrase):  # "it" means something else in the next task
             self.memory[key] = choice
         return choice
 
     def _unknown_text(self, gt: GroundedTask, role: str, phrase: Phrase) -> str:
-        if _is_pronoun(phrase):
+        if is_pronoun(phrase):
             return f'What do you mean by "{phrase.text}" in "{gt.task.lexical_unit.text} {phrase.text}"?'
         matches = match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
         if matches:
@@ -331,7 +258,7 @@ class Grounder:
             return picked[0]
         # "the red one on the desk": the candidate the answer's words describe best
         words = [w for w in re.findall(r"[a-z0-9]+", lowered) if w not in DETERMINERS and w not in PREPOSITIONS and w not in PRONOUNS]
-        scores = [sum(1 for w in words if w in option.lower().split() or _describes(self.world, c, w)) for c, option in zip(cands, options)]
+        scores = [sum(1 for w in words if w in option.lower().split() or describes(self.world, c, w)) for c, option in zip(cands, options)]
         best = max(scores, default=0)
         if best > 0 and scores.count(best) == 1:
             return cands[scores.index(best)]
@@ -411,11 +338,6 @@ def role_class(role: str, task_type: str) -> str:
     if role in ("goal", *PLACE_ROLES) or (role == "theme" and task_type in ("motion", "opening", "closing")):
         return "place"
     return "thing"
-
-
-def _is_pronoun(phrase: Phrase) -> bool:
-    """An argument that is only a pronoun (co-reference left it unresolved) or nothing at all."""
-    return not phrase.head or (len(phrase.head) == 1 and phrase.head[0] in PRONOUNS)
 
 
 def _either(options: list[str]) -> str:

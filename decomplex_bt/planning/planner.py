@@ -20,7 +20,7 @@ from __future__ import annotations
 import time
 
 from decomplex_bt.errors import GroundingError, PlanningError
-from decomplex_bt.interpretation import GraphNode, Interpretation
+from decomplex_bt.interpretation import TASK_TYPES, GraphNode, Interpretation
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
@@ -95,7 +95,6 @@ class _Planner:
     def __init__(self, interp: Interpretation, world: WorldModel, answerer: Answerer, deadline_s: float, threshold: float) -> None:
         self.interp = interp
         self.world = world
-        self.answerer = answerer
         self.deadline_s = deadline_s
         self.threshold = threshold
         self.answerer = _Remembering(answerer)  # the rest after a conditional may be planned twice
@@ -197,6 +196,8 @@ class _Planner:
             except PlanningError as exc:
                 raise PlanningError(f"cannot plan '{self.describe(gt)}' (task {gt.id}): {exc}") from None
         description = self.describe(gt)
+        if gt.type not in TASK_TYPES:
+            raise PlanningError(f"task {gt.id} has type {gt.type!r}, which is none of {', '.join(TASK_TYPES)}")
         plan = TaskPlan(task_id=gt.id, task_type=gt.type, description=description, grounded=dict(gt.roles))
         if gt.type == "check_state":
             check = check_action(gt, world)

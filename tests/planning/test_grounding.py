@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from decomplex_bt.errors import GroundingError
-from decomplex_bt.planning.grounding import Grounder, parse_phrase
+from decomplex_bt.planning.grounding import Grounder
+from decomplex_bt.planning.phrases import parse_phrase
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.questions import FixedAnswerer, RefuseAnswerer
 from decomplex_bt.planning.samples import make_interpretation
