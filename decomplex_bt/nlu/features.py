@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 from spacy.tokens import Doc, Token
 
@@ -86,6 +87,13 @@ def token_attributes(token: Token) -> list[str]:
 _NEIGHBOUR_KEYS = ("l=", "p=", "d=", "lex:", "prt=")
 
 
+@lru_cache(maxsize=16384)
+def _neighbour_view(attrs: tuple[str, ...]) -> dict[int, tuple[str, ...]]:
+    """What a token shows its neighbours, prefixed by their offset (cached: tokens repeat)."""
+    short = [a for a in attrs if a.startswith(_NEIGHBOUR_KEYS)]
+    return {off: tuple(f"{off}:{a}" for a in short) for off in NEIGHBOUR_OFFSETS}
+
+
 @dataclass
 class DocFeatures:
     """The task-independent features of one parsed instruction, computed once."""
@@ -129,7 +137,7 @@ def doc_features(doc: Doc) -> DocFeatures:
     """Compute the task-independent features of ``doc`` once."""
     tokens = list(doc)
     own = [token_attributes(t) for t in tokens]
-    short = [[a for a in attrs if a.startswith(_NEIGHBOUR_KEYS)] for attrs in own]
+    short = [_neighbour_view(tuple(attrs)) for attrs in own]
     n = len(own)
     task_items = []
     base_items = []
@@ -138,7 +146,7 @@ def doc_features(doc: Doc) -> DocFeatures:
         for off in NEIGHBOUR_OFFSETS:
             j = i + off
             if 0 <= j < n:
-                item.extend(f"{off}:{a}" for a in short[j])
+                item.extend(short[j][off])
             else:
                 item.append(f"{off}:pad")
         task_items.append(item)
@@ -328,6 +336,16 @@ def dependency_items(
         same_next = k + 1 < len(lus) and sent[next_lu] == sent[lu]
         item.append("sent_prev=" + ("same" if same_prev else ("new" if k else "first")))
         item.append("sent_next=" + ("same" if same_next else ("new" if k + 1 < len(lus) else "last")))
+        # the next / previous sentence opens with a condition or is a guess ("It's probably
+        # on the shelf"): this task may be the one it depends on
+        k_sent = sent[lu]
+        for rel, other in (("next", k_sent + 1), ("prev", k_sent - 1)):
+            if 0 <= other < len(df.sentence_starts):
+                span = words[df.sentence_starts[other] : df.sentence_ends[other]]
+                if set(span[:3]) & CONDITION_MARKS:
+                    item.append(rel + "_sent=cond")
+                if set(span) & HEDGES:
+                    item.append(rel + "_sent=hedge")
         if sent[lu] in df.questions:
             item.append("question")
         if df.tags[lu] in ("VBD", "VBN") and not any(deps[c] in ("aux", "auxpass") for c in children):
@@ -340,6 +358,17 @@ def dependency_items(
             if k + 1 < len(lus):
                 item.append("next_tt=" + task_types[k + 1])
         items.append(item)
+    # The polarity of the last condition before a task: "if X is not on, A;
+    # otherwise B" makes B positive, "if X is on, A; otherwise B" negative.
+    condition_negated: bool | None = None
+    for item in items:
+        if condition_negated is not None:
+            polarity = "neg" if condition_negated else "pos"
+            item.append("last_cond=" + polarity)
+            if any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item):
+                item.append("last_cond=" + polarity + "|alt")
+        if any(a.startswith(("mark=", "anc_mark=")) and a.split("=", 1)[1] in CONDITION_MARKS for a in item):
+            condition_negated = "neg" in item
     # neighbours' marks: whether a condition is next to this task
     marks_of = [[a for a in it if a.startswith(("mark=", "gap=", "neg"))] for it in items]
     for k, item in enumerate(items):

@@ -119,7 +119,7 @@ CONDITION_MARKS: frozenset[str] = frozenset(
 )
 """Subordinators that can open a condition."""
 
-NEGATIONS: frozenset[str] = frozenset("not n't no never nothing nowhere none cannot neither nor".split())
+NEGATIONS: frozenset[str] = frozenset("not n't no never nothing nowhere none cannot neither nor unable fail".split())
 
 ALTERNATIVES: frozenset[str] = frozenset("otherwise else instead alternatively failing".split())
 
