@@ -39,6 +39,20 @@ def _subject(c: Composer, spec: TaskSpec, thing: V.Thing, ref: Mention | None, i
     return m.piece, m
 
 
+def _copula(c: Composer, spec: TaskSpec, thing: V.Thing, after_pronoun: bool) -> Piece:
+    """The copula as the lexical unit; after a pronoun often contracted ("it's", "they're": LU "'s" / "'re")."""
+    if after_pronoun and c.chance(0.3):
+        return c.lu(spec, "'re" if thing.plural else "'s")
+    return c.lu(spec, thing.copula)
+
+
+def _negation(c: Composer, negated: bool) -> list[str]:
+    """'not' or "n't" after the copula of a negated condition (nothing otherwise)."""
+    if not negated:
+        return []
+    return ["not"] if c.chance(0.5) else ["n't"]
+
+
 def condition_clause(
     c: Composer,
     spec: TaskSpec,
@@ -84,17 +98,20 @@ def condition_clause(
         thing = ref.thing if ref else c.pick(V.APPLIANCES)
         theme, m = _subject(c, spec, thing, ref, indefinite=False)
         state = state if state in thing.states else c.pick(thing.states)
-        neg = ["not"] if negated and c.chance(0.5) else (["n't"] if negated else [])
+        copula = _copula(c, spec, thing, ref is not None)
+        neg = ["not"] if negated and copula.text.startswith("'") else _negation(c, negated)
         still = ["still"] if not negated and state == "on" and c.chance(0.2) else []
-        items = [*lead_items, theme, c.lu(spec, thing.copula), *neg, *still, Piece(state, spec, "state")]
+        items = [*lead_items, theme, copula, *neg, *still, Piece(state, spec, "state")]
         return items, Condition(spec, kind, m, state=state)
     if kind in ("object_state", "openable"):
         pool = [t for t in (V.OBJECTS if kind == "object_state" else V.OPENABLES) if t.states]
         thing = ref.thing if ref and ref.thing.states else c.pick(pool)
-        theme, m = _subject(c, spec, thing, ref if ref and ref.thing is thing else None, indefinite=False)
+        own = ref if ref and ref.thing is thing else None
+        theme, m = _subject(c, spec, thing, own, indefinite=False)
         state = state if state in thing.states else c.pick(thing.states)
-        neg = ["not"] if negated and c.chance(0.5) else (["n't"] if negated else [])
-        items = [*lead_items, theme, c.lu(spec, thing.copula), *neg, Piece(state, spec, "state")]
+        copula = _copula(c, spec, thing, own is not None)
+        neg = ["not"] if negated and copula.text.startswith("'") else _negation(c, negated)
+        items = [*lead_items, theme, copula, *neg, Piece(state, spec, "state")]
         return items, Condition(spec, kind, m, state=state)
     if kind == "exists":
         thing = c.pick([t for t in V.OBJECTS])
@@ -104,18 +121,18 @@ def condition_clause(
         m = Mention(thing, Piece(text, spec, "theme"), True)
         pt = c.pick(V.CONTAINERS + V.SURFACES)
         loc = Piece(c.place_phrase(pt), spec, "location")
-        copula = thing.copula
         neg = ["n't"] if negated else []
-        items = [*lead_items, "there", c.lu(spec, copula), *neg, m.piece, loc]
+        items = [*lead_items, "there", c.lu(spec, thing.copula), *neg, m.piece, loc]
         return items, Condition(spec, kind, m, Mention(pt, loc))
     # located: the thing is on / in a place
     thing = ref.thing if ref else c.pick(V.OBJECTS)
     theme, m = _subject(c, spec, thing, ref, indefinite=False)
     pt = c.any_place()
     loc = Piece(c.place_phrase(pt), spec, "location")
-    neg = ["not"] if negated and c.chance(0.5) else (["n't"] if negated else [])
+    copula = _copula(c, spec, thing, ref is not None)
+    neg = ["not"] if negated and copula.text.startswith("'") else _negation(c, negated)
     still = ["still"] if not negated and c.chance(0.1) else []
-    items = [*lead_items, theme, c.lu(spec, thing.copula), *neg, *still, loc]
+    items = [*lead_items, theme, copula, *neg, *still, loc]
     return items, Condition(spec, kind, m, Mention(pt, loc))
 
 
@@ -131,11 +148,10 @@ def restatement(c: Composer, spec: TaskSpec, cond: Condition, negated: bool) -> 
         if cond.place is not None and c.chance(0.6):
             items.append(c.there(cond.place, spec))
         return items
-    copula = cond.theme.thing.copula
-    pron = c.pronoun(cond.theme, spec, subject=True)
-    items = ["if", pron, c.lu(spec, copula)]
+    copula = _copula(c, spec, cond.theme.thing, after_pronoun=negated)  # "if it's" cannot end a clause
+    items = ["if", c.pronoun(cond.theme, spec, subject=True), copula]
     if negated:
-        items += c.pick((["not"], ["n't"]))
+        items += ["not"] if copula.text.startswith("'") else c.pick((["not"], ["n't"]))
     if cond.place is not None and c.chance(0.5):
         items.append(c.there(cond.place, spec))
     return items
@@ -447,8 +463,6 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
         body = [subj, frame, *(["still"] if c.chance(0.3) else []), c.lu(spec, "be"), pred]
     elif frame == "probably":
         body = [subj, c.lu(spec, thing.copula), "probably", pred]
-    elif frame == "maybe":
-        body = ["maybe", subj, c.lu(spec, thing.copula), pred]
     else:
         body = ["I", frame, subj, c.lu(spec, thing.copula), pred]
     cond = Condition(spec, kind, m, place, state)
