@@ -28,6 +28,7 @@ from typing import Any
 
 import zenoh
 
+from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
 from decomplex_bt.errors import DecomplexError
 from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
 from decomplex_bt.recording.sink import EventSink, NullSink
@@ -56,7 +57,9 @@ class ServiceOptions:
     record: bool = True
     question_timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S
     world_wait_s: float = 10.0
-    run_timeout_s: float = 600.0
+    run_timeout_s: float = 600.0  # wall seconds one instruction may execute before it fails
+    skill_timeout_s: float = DEFAULT_SKILL_TIMEOUT_S  # wall seconds one skill may go unanswered
+    state_timeout_s: float = 5.0  # wall seconds to wait for the world's state (before planning, after the run)
 
 
 @dataclass
@@ -308,6 +311,9 @@ class ExecutorService:
                 cancel=job.cancel,
                 instruction_id=rid,
                 recording=str(path) if path else None,
+                skill_timeout_s=self.options.skill_timeout_s,
+                deadline_s=self.options.run_timeout_s,
+                state_timeout_s=self.options.state_timeout_s,
             )
             if not final:  # the runner ended without saying how
                 result = report.to_dict() if hasattr(report, "to_dict") else {}

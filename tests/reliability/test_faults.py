@@ -1,0 +1,200 @@
+"""Faults: a world killed or frozen mid-run, a service SIGKILLed mid-run, a client gone while its question is open.
+
+Every fault here is real: processes are killed (SIGKILL) or frozen (SIGSTOP)
+by the test, never simulated. The world runs as a ``decomplex-bt world``
+child process paced at 2x real time, so a navigate is still running when the
+fault strikes.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+from decomplex_bt.recording.reader import read_recording
+from decomplex_bt.runner import free_port
+from decomplex_bt.service.client import InstructionClient
+from decomplex_bt.service.executor_service import ServiceOptions
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.world.client import cancel_skill
+
+REPO = Path(__file__).resolve().parents[2]
+APARTMENT = str(REPO / "worlds" / "apartment.yaml")
+KEYS = RobotKeys()
+LONG_WALK = "go to the bathroom and then go to the kitchen and then go to the bedroom"
+
+
+def world_args(*, connect: str | None = None, listen: str | None = None) -> list[str]:
+    args = ["world", "--world", APARTMENT, "--pace", "2"]
+    if connect:
+        args += ["--connect", connect]
+    if listen:
+        args += ["--listen", listen]
+    return args
+
+
+def wait_running(log, instruction_id: str, timeout_s: float = 60.0) -> None:
+    """Until ``instruction_id`` reports a running node (a skill is under way)."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if any(m["state"] == "running" and m.get("node") for m in log.by_id.get(instruction_id, [])):
+            return
+        assert not log.terminal(instruction_id), log.terminal(instruction_id)
+        log.pump()
+    raise AssertionError(f"{instruction_id} never started a skill")
+
+
+def terminal_within(log, instruction_id: str, timeout_s: float) -> tuple[dict, float]:
+    """(terminal status, seconds it took to come); fails the test after ``timeout_s``."""
+    t0 = time.monotonic()
+    assert log.wait_terminal([instruction_id], timeout_s), f"no terminal status for {instruction_id} in {timeout_s} s"
+    return log.terminal(instruction_id), time.monotonic() - t0
+
+
+def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_waits_for_a_world(
+        tmp_path: Path, make_stack, spawn, status_log) -> None:
+    options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0, skill_timeout_s=5.0)
+    with make_stack(options=options, with_world=False) as stack:
+        world = spawn(world_args(connect=stack.endpoint), "ready")
+        log = status_log(stack.session)
+        try:
+            stack.client.submit(LONG_WALK, "lost-1")
+            wait_running(log, "lost-1")
+            world.send_signal(signal.SIGKILL)
+            world.wait(timeout=10)
+            final, took = terminal_within(log, "lost-1", options.skill_timeout_s + 5)
+            assert final["state"] == "failure", final
+            assert "navigate(bathroom)" in final["error"], final["error"]
+            assert took < options.skill_timeout_s + 3
+
+            # With no world at all the next instruction is rejected, saying so, after the wait.
+            stack.client.submit("turn on the tv", "no-world")
+            final, took = terminal_within(log, "no-world", options.world_wait_s + 10)
+            assert final["state"] == "rejected" and "no world is serving" in final["error"], final
+            assert options.world_wait_s - 0.5 < took < options.world_wait_s + 5
+
+            # A world that comes back while an instruction waits for it is used.
+            stack.service.options.world_wait_s = 30.0  # the service reads its options per instruction
+            stack.client.submit("turn on the tv", "world-back")
+            spawn(world_args(connect=stack.endpoint), "ready")
+            final, _ = terminal_within(log, "world-back", 60)
+            assert final["state"] == "success", final
+            assert final["final_state"]["objects"]["tv"]["powered"] is True
+        finally:
+            log.close()
+
+
+def test_a_skill_that_never_answers_fails_after_the_skill_timeout(tmp_path: Path, make_stack, spawn,
+                                                                  status_log) -> None:
+    options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0, skill_timeout_s=2.0,
+                             state_timeout_s=1.0)
+    with make_stack(options=options, with_world=False) as stack:
+        world = spawn(world_args(connect=stack.endpoint), "ready")
+        log = status_log(stack.session)
+        try:
+            stack.client.submit(LONG_WALK, "frozen")
+            wait_running(log, "frozen")
+            # A frozen world keeps its link (well inside Zenoh's 10 s lease) and answers nothing.
+            world.send_signal(signal.SIGSTOP)
+            try:
+                final, took = terminal_within(log, "frozen", 10)
+            finally:
+                world.send_signal(signal.SIGCONT)
+            assert final["state"] == "failure", final
+            assert "navigate(bathroom)" in final["error"] and "2.0 s" in final["error"], final["error"]
+            assert final.get("final_state") is None  # the frozen world could not be asked for it either
+            assert took < options.skill_timeout_s + options.state_timeout_s + 2
+        finally:
+            log.close()
+
+
+def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_restart(
+        tmp_path: Path, spawn, status_log) -> None:
+    recordings = tmp_path / "recordings"
+    world_ep, service_ep = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
+    serve = ["serve", "--world", APARTMENT, "--no-world", "-e", world_ep, "-l", service_ep,
+             "--recordings", str(recordings)]
+    spawn(world_args(listen=world_ep), "ready")
+    service = spawn(serve, "serving")
+    with open_session(SessionOptions(connect=[service_ep, world_ep])) as session:
+        log = status_log(session)
+        try:
+            assert InstructionClient(session).robot_present(10.0)
+            InstructionClient(session).submit(LONG_WALK, "doomed")
+            wait_running(log, "doomed")
+            time.sleep(0.5)  # a few world-state samples into the walk
+            service.send_signal(signal.SIGKILL)
+            service.wait(timeout=10)
+            killed_ns = time.time_ns()
+        finally:
+            log.close()
+
+        (path,) = recordings.glob("*.mcap")
+        recording = read_recording(path)
+        assert not recording.complete  # no summary: it was cut short
+        assert recording.on("instruction")[0].data == {"id": "doomed", "text": LONG_WALK}
+        assert recording.on("interpretation") and recording.on("plan") and recording.on("bt/tree")
+        assert [m.data["state"] for m in recording.on("status/doomed")][:3] == ["received", "planned", "running"]
+        (request,) = recording.on("world/skill/navigate/request")
+        assert request.data["args"] == ["bathroom"]
+        assert recording.on("world/state")[-1].log_time_ns > request.log_time_ns  # samples kept coming
+        assert killed_ns - recording.end_ns < 1.5e9  # it reads back up to the kill
+
+        # The world is still walking for the dead service: stop it, by the request id on record.
+        cancel_skill(session, request.data["request_id"])
+
+    spawn(serve, "serving")  # same ports, same recordings folder
+    with open_session(SessionOptions(connect=[service_ep])) as session:
+        client = InstructionClient(session)
+        assert client.robot_present(10.0)
+        final = client.run("turn on the tv", instruction_id="after-restart", timeout_s=60)
+    assert final["state"] == "success", final
+    assert read_recording(final["recording"]).complete
+
+
+ASKER = textwrap.dedent("""
+    import json, queue, sys, zenoh
+    from decomplex_bt.transport.keys import RobotKeys
+    from decomplex_bt.transport.session import SessionOptions, open_session
+    keys = RobotKeys()
+    with open_session(SessionOptions(connect=[sys.argv[1]])) as session:
+        inbox = queue.SimpleQueue()
+        sub = session.declare_subscriber(keys.question("gone-1"), lambda s: inbox.put(s.payload.to_bytes()))
+        session.put(keys.instruction, json.dumps({"id": "gone-1", "text": "bring me the mug"}))
+        inbox.get(timeout=60)
+        print("asked", flush=True)
+        sys.stdin.readline()  # killed here, question open
+""")
+
+
+def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_timeout(
+        tmp_path: Path, make_stack, status_log) -> None:
+    options = ServiceOptions(recordings_dir=tmp_path / "recordings", question_timeout_s=2.0, world_wait_s=2.0)
+    with make_stack(options=options) as stack:
+        log = status_log(stack.session)
+        asker = subprocess.Popen([sys.executable, "-c", ASKER, stack.endpoint], cwd=REPO, stdin=subprocess.PIPE,
+                                 stdout=subprocess.PIPE, text=True)
+        try:
+            assert asker.stdout.readline().strip() == "asked"
+            asked_at = time.monotonic()
+            os.kill(asker.pid, signal.SIGKILL)
+            asker.wait(timeout=10)
+            final, _ = terminal_within(log, "gone-1", options.question_timeout_s + 10)
+            took = time.monotonic() - asked_at
+        finally:
+            if asker.poll() is None:
+                asker.kill()
+                asker.wait(timeout=10)
+            asker.stdin.close()
+            asker.stdout.close()
+            log.close()
+        assert final["state"] == "rejected" and "mug" in final["error"], final
+        assert options.question_timeout_s - 0.5 < took < options.question_timeout_s + 5
+        after = stack.client.run("turn on the tv", instruction_id="next-one", timeout_s=60)
+        assert after["state"] == "success", after
