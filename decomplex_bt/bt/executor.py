@@ -107,7 +107,7 @@ def execute(
     if tree.root.status == Status.SUCCESS:
         return ExecutionResult("success", actions, ticks=ticks, wall_s=wall)
     if cancelled or timed_out:
-        what = "cancelled" if cancelled else f"did not finish within {deadline_s:.1f} s"
+        what = "cancelled" if cancelled else f"did not finish within {deadline_s:g} s"
         return ExecutionResult("failure", actions, failed_node=interrupted, message=what, ticks=ticks,
                                wall_s=wall, cancelled=cancelled, timed_out=timed_out)
     node = watcher.node
