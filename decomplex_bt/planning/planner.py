@@ -163,20 +163,24 @@ class _Planner:
         from_then, from_else = st.after_either(then_end, else_end), st.after_either(else_end, then_end)
         if st.same_beliefs(from_then, from_else):
             return self.walk(rest, from_then, parent)
-        then_rest, then_rest_end = self._try_walk(rest, then_end, parent)
-        else_rest, else_rest_end = self._try_walk(rest, else_end, parent)
-        if isinstance(then_rest, Exception):
-            if isinstance(else_rest, Exception):
-                raise then_rest
-            return else_rest, else_rest_end
-        if isinstance(else_rest, Exception) or _same_plans(then_rest, else_rest):
-            return then_rest, then_rest_end
-        # the plans differ; maybe only because the robot stands elsewhere: then one that starts
-        # by moving serves both
+        # first as if the robot could stand anywhere: often the plans agree then
         shared, shared_end = self._try_walk(rest, from_then, parent)
-        other, _ = self._try_walk(rest, from_else, parent)
-        if not isinstance(shared, Exception) and not isinstance(other, Exception) and _same_plans(shared, other):
+        other, other_end = self._try_walk(rest, from_else, parent)
+        if isinstance(shared, Exception) and isinstance(other, Exception):
+            raise shared
+        if isinstance(other, Exception):
             return shared, shared_end
+        if isinstance(shared, Exception):
+            return other, other_end
+        if _same_plans(shared, other):
+            return shared, shared_end
+        # they differ: plan the rest at the end of each branch, from exactly where it leaves the robot
+        then_rest, then_rest_end = self._try_walk(rest, then_end, parent)
+        if isinstance(then_rest, Exception):
+            then_rest, then_rest_end = shared, shared_end
+        else_rest, else_rest_end = self._try_walk(rest, else_end, parent)
+        if isinstance(else_rest, Exception):
+            else_rest, else_rest_end = other, other_end
         conditional.then = (conditional.then or []) + then_rest
         conditional.else_ = (conditional.else_ or []) + else_rest
         return [], st.after_either(then_rest_end, else_rest_end)
