@@ -88,7 +88,7 @@ class Composer:
     def place_phrase(self, place: V.Thing, prep: str | None = None) -> str:
         """'on the desk', 'in the top drawer', "in Tom's bedroom"."""
         adjective = self.pick(place.adjectives) + " " if place.adjectives and self.chance(0.25) else ""
-        personal = place.noun.endswith(("bedroom", "desk", "room", "office", "study", "wardrobe", "bed", "drawer"))
+        personal = place.noun.endswith(("bedroom", "desk", "office", "study", "wardrobe", "bed", "drawer", "guest room"))
         det = self.pick(("my", "Anna's", "Tom's", "our")) if personal and self.chance(0.15) else "the"
         return f"{prep or place.prep} {det} {adjective}{place.noun}"
 
