@@ -1,0 +1,129 @@
+"""Load: many instructions to one ``decomplex-bt serve`` process from several client processes at once.
+
+Every instruction must reach exactly one terminal status, each client's in
+the order it sent them, each with its recording; the service's memory is
+sampled throughout and must level off rather than grow with the number of
+instructions. The default run sends 100 from 3 clients; the slow one 1,000
+from 5.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import psutil
+import pytest
+
+from decomplex_bt.runner import free_port
+
+REPO = Path(__file__).resolve().parents[2]
+LOAD_CLIENT = Path(__file__).parent / "data" / "load_client.py"
+APARTMENT = str(REPO / "worlds" / "apartment.yaml")
+MiB = 1024 * 1024
+
+
+@dataclass
+class MemorySampler:
+    """Samples a process's resident memory every ``period_s`` on a thread of its own."""
+
+    process: psutil.Process
+    period_s: float = 0.1
+    samples: list[tuple[float, int]] = field(default_factory=list)
+    _stop: threading.Event = field(default_factory=threading.Event)
+
+    def __enter__(self) -> "MemorySampler":
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+        return self
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.period_s):
+            try:
+                self.samples.append((time.monotonic(), self.process.memory_info().rss))
+            except psutil.Error:
+                return
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5)
+
+    @property
+    def peak(self) -> int:
+        return max(rss for _, rss in self.samples)
+
+    def peak_in(self, first: float, last: float) -> int:
+        """Peak RSS over the fraction [first, last) of the sampled time."""
+        t0, t1 = self.samples[0][0], self.samples[-1][0]
+        lo, hi = t0 + first * (t1 - t0), t0 + last * (t1 - t0)
+        return max(rss for t, rss in self.samples if lo <= t < hi or (last == 1.0 and t == t1))
+
+
+def run_load(tmp_path: Path, spawn, total: int, clients: int) -> tuple[list[dict], MemorySampler, float, Path]:
+    """Serve, start ``clients`` client processes, let them send ``total`` instructions between them."""
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    recordings = tmp_path / "recordings"
+    service = spawn(["serve", "--world", APARTMENT, "-l", endpoint, "--recordings", str(recordings)], "serving")
+    counts = [total // clients + (1 if k < total % clients else 0) for k in range(clients)]
+    procs = [subprocess.Popen([sys.executable, str(LOAD_CLIENT), endpoint, f"c{k}", str(n), str(60 + total)],
+                              cwd=REPO, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+             for k, n in enumerate(counts)]
+    try:
+        for proc in procs:
+            assert proc.stdout.readline().strip() == "ready"
+        with MemorySampler(psutil.Process(service.pid)) as memory:
+            t0 = time.monotonic()
+            for proc in procs:  # go, all at once
+                proc.stdin.write("\n")
+                proc.stdin.flush()
+            summaries = [json.loads(proc.stdout.readline()) for proc in procs]
+            wall = time.monotonic() - t0
+        for proc in procs:
+            assert proc.wait(timeout=30) == 0
+    finally:
+        for proc in procs:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait(timeout=10)
+            proc.stdin.close()
+            proc.stdout.close()
+    return summaries, memory, wall, recordings
+
+
+def check_load(summaries: list[dict], recordings: Path, total: int) -> None:
+    for s in summaries:
+        assert "error" not in s, s
+        assert set(s["terminals"]) == set(s["ids"]), f"{s['name']}: {len(set(s['ids']) - set(s['terminals']))} never ended"
+        assert all(n == 1 for n in s["terminals"].values()), f"{s['name']}: an instruction ended twice"
+        assert s["order"] == s["ids"], f"{s['name']}: order not kept"
+        for i, instruction_id in enumerate(s["ids"]):
+            assert s["states"][instruction_id] == ("rejected" if i % 10 == 9 else "success"), instruction_id
+    assert sum(len(s["ids"]) for s in summaries) == total
+    assert len(list(recordings.glob("*.mcap"))) == total  # one per instruction, rejected ones too
+
+
+def report(label: str, memory: MemorySampler, wall: float, total: int) -> None:
+    print(f"\n{label}: {total} instructions in {wall:.1f} s ({total / wall:.1f}/s); service RSS "
+          f"peak {memory.peak / MiB:.0f} MiB, first quarter {memory.peak_in(0, 0.25) / MiB:.0f} MiB, "
+          f"last quarter {memory.peak_in(0.75, 1.0) / MiB:.0f} MiB")
+
+
+def test_100_instructions_from_3_client_processes(tmp_path: Path, spawn) -> None:
+    summaries, memory, wall, recordings = run_load(tmp_path, spawn, total=100, clients=3)
+    report("load", memory, wall, 100)
+    check_load(summaries, recordings, 100)
+    assert memory.peak_in(0.75, 1.0) < memory.peak_in(0, 0.25) + 64 * MiB
+
+
+@pytest.mark.slow
+def test_1000_instructions_from_5_client_processes(tmp_path: Path, spawn) -> None:
+    summaries, memory, wall, recordings = run_load(tmp_path, spawn, total=1000, clients=5)
+    report("load", memory, wall, 1000)
+    check_load(summaries, recordings, 1000)
+    # Levels off: the last quarter's peak is within 64 MiB of the first quarter's.
+    assert memory.peak_in(0.75, 1.0) < memory.peak_in(0, 0.25) + 64 * MiB
