@@ -84,6 +84,7 @@ class RunReport:
         return EXIT_CODES[self.status]
 
     def to_dict(self) -> dict[str, Any]:
+        """CONTRACT §4's run JSON; ``error`` and ``failed_node`` only when not a success."""
         d: dict[str, Any] = {
             "status": self.status,
             "actions": self.actions,
@@ -281,6 +282,7 @@ class _StateSamples:
         return self
 
     def drain(self) -> None:
+        """Record the samples received since the last call (on the caller's thread)."""
         while self.queue:
             try:
                 self.sink.record(self.keys.world_state, json.loads(self.queue.popleft()))

@@ -38,6 +38,7 @@ class _ReplySlot:
         self._closed = False
 
     def on_reply(self, reply: zenoh.Reply) -> None:
+        """Zenoh's reply callback."""
         # Runs on a Zenoh thread: decode and store, nothing else.
         if reply.ok is not None:
             try:
@@ -55,10 +56,12 @@ class _ReplySlot:
             self.store(error=f"the world answered with an error: {reply.err.payload.to_string()}")
 
     def on_close(self) -> None:
+        """Zenoh's end-of-query callback (after the last reply, or on timeout)."""
         with self._lock:
             self._closed = True
 
     def store(self, *, reply: dict[str, Any] | None = None, error: str | None = None) -> None:
+        """Keep the first reply or error; later ones are ignored."""
         with self._lock:
             if self._reply is None and self._error is None:
                 self._reply, self._error = reply, error
@@ -96,6 +99,7 @@ class SkillAction(py_trees.behaviour.Behaviour):
             self._context = context
 
     def initialise(self) -> None:
+        """Send the skill request (never waits)."""
         ctx = self._context
         if ctx is None:
             raise ExecutionError(f"behaviour '{self.name}' was ticked before the tree was set up with a session")
@@ -119,6 +123,7 @@ class SkillAction(py_trees.behaviour.Behaviour):
             self._slot.store(error=f"could not send {self.action} to the world: {exc}")
 
     def update(self) -> Status:
+        """RUNNING until the reply, an error, the end of the query or the timeout."""
         assert self._slot is not None and self._context is not None
         reply, error, closed = self._slot.read()
         if reply is not None:
@@ -135,6 +140,7 @@ class SkillAction(py_trees.behaviour.Behaviour):
         return Status.RUNNING
 
     def terminate(self, new_status: Status) -> None:
+        """When preempted (INVALID) while waiting, tell the world to stop the skill."""
         record, ctx = self._record, self._context
         if new_status != Status.INVALID or record is None or ctx is None or record.result != "running":
             return

@@ -28,6 +28,7 @@ class OutcomeIs(py_trees.behaviour.Behaviour):
         self._board.unregister(clear=True)
 
     def update(self) -> Status:
+        """Compare the stored outcome with the expected one (a missing outcome is FAILURE)."""
         if not self._board.exists(self.key):
             self.feedback_message = f"no outcome for {self.task_id} yet"
             return Status.FAILURE

@@ -52,6 +52,7 @@ class ActionLog:
         self._lock = threading.Lock()
 
     def append(self, record: ActionRecord) -> None:
+        """Add the record of a request just sent."""
         with self._lock:
             self._records.append(record)
 

@@ -43,6 +43,7 @@ class ExecutionResult:
 
     @property
     def ok(self) -> bool:
+        """True when the tree succeeded."""
         return self.status == "success"
 
 
@@ -54,6 +55,7 @@ class _FailureWatcher(py_trees.visitors.VisitorBase):
         self.node: py_trees.behaviour.Behaviour | None = None
 
     def run(self, behaviour: py_trees.behaviour.Behaviour) -> None:
+        """Called by py_trees for every node visited in a tick."""
         if behaviour.status != Status.FAILURE or behaviour.children:
             return
         # An outcome test failing is how the other branch is chosen; it only

@@ -25,6 +25,7 @@ from decomplex_bt.transport.session import add_session_arguments, open_session, 
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``run`` command."""
     p = sub.add_parser(
         "run", help="interpret, plan and execute one instruction in a simulated world",
         description="Interpret TEXT, plan it in WORLD, compile the behaviour tree and run it against a "
@@ -53,6 +54,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Run one instruction; the exit code is the run's status."""
     from decomplex_bt.world.model import load_world, resolve_world_path
 
     if not valid_robot_name(args.robot):

@@ -9,6 +9,7 @@ from decomplex_bt.errors import ExecutionError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``tree`` command."""
     p = sub.add_parser(
         "tree", help="show the behaviour tree of an instruction (text, dot, PNG, BehaviorTree.CPP XML)",
         description="Interpret TEXT, plan it in WORLD's initial state and print the compiled behaviour tree. "
@@ -25,6 +26,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Print (and optionally write out) the tree of one instruction."""
     from decomplex_bt.bt.compiler import compile_plan
     from decomplex_bt.bt.display import text_tree, write_dot, write_png
     from decomplex_bt.bt.xml import tree_to_xml
