@@ -170,6 +170,7 @@ class Block:
 
 
 def count_tasks(items: list[Item]) -> int:
+    """How many tasks (lexical units) the items hold."""
     return sum(1 for i in items if isinstance(i, Piece) and i.role is None)
 
 
@@ -358,6 +359,7 @@ def arrange_cond_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
 
 
 def _dependent_first_clause(c: Composer, kind: str, spec: TaskSpec) -> Callable[[str], Clause]:
+    """The first dependent of a dependent-first arrangement, of a type that suits the condition."""
     if kind == "device":
         return lambda form: c.switching(spec, form)
     if kind == "openable":

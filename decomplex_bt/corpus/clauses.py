@@ -11,9 +11,12 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.composition import Clause, Item, Mention, Piece, TaskSpec
+
+T = TypeVar("T")
 
 
 @dataclass
@@ -59,12 +62,15 @@ class Composer:
 
     # ------------------------------------------------------------------ choices
     def chance(self, p: float) -> bool:
+        """True with probability ``p``."""
         return self.rng.random() < p
 
-    def pick(self, options: Sequence):
+    def pick(self, options: Sequence[T]) -> T:
+        """One of ``options``, uniformly."""
         return self.rng.choice(list(options))
 
-    def weighted(self, options: Sequence[tuple[object, int]]):
+    def weighted(self, options: Sequence[tuple[T, int]]) -> T:
+        """One of ``(option, weight)`` pairs, by weight."""
         return self.rng.choices([o for o, _ in options], weights=[w for _, w in options])[0]
 
     # ---------------------------------------------------------------- phrases
@@ -93,12 +99,15 @@ class Composer:
         return f"{prep or place.prep} {det} {adjective}{place.noun}"
 
     def any_place(self) -> V.Thing:
+        """A surface, container or room to find or test something in."""
         return self.pick(self.weighted(((V.SURFACES, 5), (V.CONTAINERS, 3), (V.ROOMS, 3))))
 
     def person(self) -> str:
+        """Someone other than the user."""
         return self.pick(V.PEOPLE)
 
     def new_theme(self, spec: TaskSpec, things: Sequence[V.Thing], indefinite: bool | None = None) -> Mention:
+        """A fresh noun phrase for one of ``things`` as the theme of ``spec``."""
         thing = self.pick(things)
         text, indef = self.noun_phrase(thing, indefinite)
         return Mention(thing, Piece(text, spec, "theme"), indef)
@@ -117,6 +126,7 @@ class Composer:
 
     @staticmethod
     def there(m: Mention, spec: TaskSpec, role: str = "location") -> Piece:
+        """"there" for a place named before, resolved to that place phrase."""
         return Piece("there", spec, role, antecedent=m.piece)
 
     def theme_of(self, spec: TaskSpec, ref: Mention | None, things: Sequence[V.Thing]) -> tuple[Piece, Mention]:
@@ -128,13 +138,16 @@ class Composer:
 
     @staticmethod
     def lu(spec: TaskSpec, word: str) -> Piece:
+        """The lexical unit of ``spec``."""
         return Piece(word, spec)
 
     def verb_word(self, v: V.Verb, form: str) -> str:
+        """The verb in the form a frame asks for ("bring" or "bringing")."""
         return v.ing if form == "ing" else v.base
 
     # --------------------------------------------------------------- clauses
     def motion(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
+        """"go to the kitchen", "turn left", "come back to me", "head there"."""
         spec.type = "motion"
         if self.chance(0.08):
             turn = self.lu(spec, self.verb_word(self.pick((V.verb("turn"), V.verb("go", "going"))), form))
@@ -155,6 +168,7 @@ class Composer:
         return Clause([word, *extra, goal], place=Mention(room, goal))
 
     def bringing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
+        """"bring me the mug", "give it to Anna", "fetch the pen from the desk for me", "carry it to the kitchen"."""
         spec.type = "bringing"
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
         # A thing referred back to was found or seen somewhere: no new source for it.
@@ -186,6 +200,7 @@ class Composer:
         return Clause([self.lu(spec, self.verb_word(v, form)), theme, goal], theme=m, place=Mention(place, goal))
 
     def taking(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
+        """"take the book", "pick it up", "grab the keys off the shelf"."""
         spec.type = "taking"
         v = self.pick(V.TAKING_VERBS)
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
@@ -207,6 +222,7 @@ class Composer:
         return Clause(items, theme=m, place=place)
 
     def placing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None, goal_ref: Mention | None = None) -> Clause:
+        """"put the mug on the table", "leave it there", "drop the keys into the bowl"."""
         spec.type = "placing"
         v = self.pick(V.PLACING_VERBS)
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
@@ -267,6 +283,7 @@ class Composer:
         return Clause(items, theme=m, place=place)
 
     def switching(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None, state: str | None = None) -> Clause:
+        """"turn on the tv", "switch it off", "start the dishwasher" (the particle is the state)."""
         spec.type = "switching"
         if state is None and ref is None and self.chance(0.12):
             theme, m = self.theme_of(spec, None, [a for a in V.APPLIANCES if a.noun in V.STARTABLE])
@@ -283,6 +300,7 @@ class Composer:
         return Clause(items, theme=m)
 
     def opening(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
+        """"open the window", "open the door for Anna"."""
         spec.type = "opening"
         theme, m = self.theme_of(spec, ref, V.OPENABLES)
         items: list[Item] = [self.lu(spec, self.verb_word(V.OPENING_VERBS[0], form)), theme]
@@ -291,6 +309,7 @@ class Composer:
         return Clause(items, theme=m)
 
     def closing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
+        """"close the fridge", "shut it again"."""
         spec.type = "closing"
         theme, m = self.theme_of(spec, ref, V.OPENABLES)
         items: list[Item] = [self.lu(spec, self.verb_word(self.pick(V.CLOSING_VERBS), form)), theme]

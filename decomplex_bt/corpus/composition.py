@@ -53,9 +53,8 @@ class Mention:
 
 Item = str | Piece
 
-
 ATTACHED = (",", ".", ";", "?", "!", "'s", "n't", "'ve", "'d", "'m", "'re", "'ll")
-
+"""Items written without a space before them (punctuation, clitics: "it's", "isn't")."""
 
 SENTENCE_END = (".", "?", "!")
 
@@ -93,6 +92,7 @@ def _questions(items: list[Item]) -> list[Item]:
 
 
 def _capitalise(items: list[Item]) -> None:
+    """Upper-case the first letter of every sentence, in place (pieces keep their identity)."""
     start = True
     for k, item in enumerate(items):
         text = item.text if isinstance(item, Piece) else item
@@ -126,6 +126,7 @@ def _tidy(items: list[Item]) -> list[Item]:
 
 
 def finish(items: list[Item]) -> list[Item]:
+    """Question marks where a question frame opened the sentence, tidy punctuation, capitals."""
     items = _tidy(_questions(items))
     _capitalise(items)
     return items

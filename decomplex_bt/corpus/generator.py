@@ -15,6 +15,8 @@ from __future__ import annotations
 import random
 import sys
 
+from spacy.language import Language
+
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tasks, join_blocks, sequence
@@ -39,6 +41,7 @@ def single(c: Composer) -> list[Item]:
 
 
 def _context(c: Composer) -> list[Item]:
+    """A context-only sentence, split into items."""
     sentence = c.pick(V.CONTEXT_SENTENCES)
     return [*sentence[:-1].split(" "), sentence[-1]]
 
@@ -98,7 +101,7 @@ def _style(c: Composer, items: list[Item]) -> list[Item]:
     return items
 
 
-def generate(nlp, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
+def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
     """The generated corpus: deterministic for a seed; every example passes the validator."""
     c = Composer(random.Random(seed))
     wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]

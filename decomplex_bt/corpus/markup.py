@@ -21,6 +21,8 @@ from typing import Any
 
 from ruamel.yaml import YAML
 from ruamel.yaml.error import YAMLError
+from spacy.language import Language
+from spacy.tokens import Doc
 
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
@@ -130,7 +132,7 @@ def _locate_argument(text: str, arg: ArgumentLine, lu: Span) -> int:
     return min(starts, key=lambda s: (distance(s), s))
 
 
-def tasks_from_lines(text: str, lines: list[str], doc) -> list[Task]:
+def tasks_from_lines(text: str, lines: list[str], doc: Doc) -> list[Task]:
     """Locate every task line in ``text`` (``doc`` is its spaCy parse, for sentence indices)."""
     tasks: list[Task] = []
     after = 0
@@ -163,7 +165,7 @@ def tasks_from_lines(text: str, lines: list[str], doc) -> list[Task]:
     return tasks
 
 
-def example_from_entry(entry: Any, nlp) -> Example:
+def example_from_entry(entry: Any, nlp: Language) -> Example:
     """One YAML entry as an Example with an empty graph (CorpusError if it cannot be read)."""
     if not isinstance(entry, dict):
         raise CorpusError("entry is not a mapping with id, text and tasks")
@@ -194,7 +196,7 @@ def read_entries(path: Path) -> list[Any]:
     return data
 
 
-def load_hand_file(path: str | Path, nlp) -> tuple[list[Example], list[str]]:
+def load_hand_file(path: str | Path, nlp: Language) -> tuple[list[Example], list[str]]:
     """Every readable example of a hand file, and its problems as ``FILE: ID: message``."""
     path = Path(path)
     try:
@@ -211,7 +213,7 @@ def load_hand_file(path: str | Path, nlp) -> tuple[list[Example], list[str]]:
     return examples, problems
 
 
-def check_files(paths: list[str | Path], nlp) -> tuple[list[Example], list[str]]:
+def check_files(paths: list[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
     """Convert and validate hand files: the examples (with gold graphs) and all problems found."""
     examples, problems = [], []
     for path in paths:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterable
 
+from spacy.language import Language
 from spacy.tokens import Doc
 
 from decomplex_bt.corpus import Example
@@ -39,7 +40,7 @@ def _graph_ids(example: Example) -> Counter[str]:
     return ids
 
 
-def validate_example(example: Example, nlp, check_graph: bool = True, doc: Doc | None = None) -> list[str]:
+def validate_example(example: Example, nlp: Language, check_graph: bool = True, doc: Doc | None = None) -> list[str]:
     """Every problem of ``example``: offsets, labels, token boundaries, co-reference, order, graph.
 
     ``doc`` is the text's parse if the caller has it already.
@@ -120,7 +121,7 @@ def _graph_problems(example: Example) -> list[str]:
     return problems
 
 
-def validate_corpus(examples: Iterable[Example], nlp, check_graph: bool = True) -> list[str]:
+def validate_corpus(examples: Iterable[Example], nlp: Language, check_graph: bool = True) -> list[str]:
     """Every problem of every example (as ``ID: message``) plus duplicate ids across the corpus."""
     examples = list(examples)
     problems = []
