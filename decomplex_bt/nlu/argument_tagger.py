@@ -142,21 +142,29 @@ class ArgumentTagger:
             path, _ = model.viterbi(model.emissions(df.base_items))
             shared = arguments_from_labels(doc, [model.labels[y] for y in path])
             return [list(shared) for _ in lus]
-        # emissions are linear in the attributes: the task-independent part is scored once
-        base = model.emissions(df.base_items)
-        emissions = [base + model.emissions(association_features(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
         n = len(doc)
+        # Task k's arguments can only come from between its neighbours' lexical
+        # units: its window. Emissions are linear in the attributes, so the
+        # task-independent part is scored once for the whole text.
+        windows = [
+            (lus[k - 1] + 1 if k else 0, lus[k + 1] if k + 1 < len(lus) else n) for k in range(len(lus))
+        ]
+        base = model.emissions(df.base_items)
+        emissions = [
+            base[lo:hi] + model.emissions(association_features(df, lu, tt, lus, lo, hi))
+            for (lo, hi), lu, tt in zip(windows, lus, types)
+        ]
         splits = naive_splits(df, lus)
         if self.association == "max_joint":
             splits = self._max_joint_splits(emissions, lus, splits, n)
         outside = model.label_index[OUTSIDE]
         out = []
-        for (lo, hi), e in zip(regions_from_splits(lus, splits, n), emissions):
+        for (lo, hi), (wlo, _), e in zip(regions_from_splits(lus, splits, n), windows, emissions):
             if self.association == "max_joint":
                 # labelled over the whole text: the tokens of other tasks' regions are fixed to O
-                path, _ = model.viterbi(e[lo:hi], outside if lo > 0 else None, outside if hi < n else None)
+                path, _ = model.viterbi(e[lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None)
             else:
-                path, _ = model.viterbi(e[lo:hi])
+                path, _ = model.viterbi(e[lo - wlo : hi - wlo])
             out.append(arguments_from_labels(doc, [model.labels[y] for y in path], lo))
         return out
 
@@ -173,6 +181,9 @@ class ArgumentTagger:
         sum of the two constrained best-path scores. Gaps are decided left to
         right: task j's tokens before the previous split are fixed to O, task
         j+1's after the provisional (parse-based) split of the next gap too.
+        ``emissions[k]`` covers task k's window, from just after the previous
+        lexical unit to just before the next one; the O labels beyond it add
+        the same score to every hypothesis and are left out.
         """
         model = self.model
         outside = model.label_index[OUTSIDE]
@@ -180,13 +191,21 @@ class ArgumentTagger:
         lo = 0
         for j in range(len(lus) - 1):
             left, right = lus[j], lus[j + 1]
+            left_window = lus[j - 1] + 1 if j else 0
             hi = splits[j + 1] if j + 1 < len(splits) else n
-            # left task: items [lo, n); free up to s, O from s on; index s - lo - 1
-            free_left = model.free_then_fixed(emissions[j][lo:], outside, outside if lo > 0 else None)
-            # right task: items [0, hi); O before s, free from s on; index s
-            free_right = model.fixed_then_free(emissions[j + 1][:hi], outside, outside if hi < n else None)
+            # left task: items [lo, right), free up to s, O from s on; index s - lo - 1
+            free_left = model.free_then_fixed(
+                emissions[j][lo - left_window : right - left_window], outside,
+                outside if lo > 0 else None, fixed_after=True,
+            )
+            # right task: items [left + 1, hi), O before s, free from s on; index s - left - 1
+            free_right = model.fixed_then_free(
+                emissions[j + 1][: hi - left - 1], outside, outside if hi < n else None, fixed_before=True
+            )
             candidates = np.arange(left + 1, right + 1)
-            joint = free_left[candidates - lo - 1] + free_right[candidates]
-            splits[j] = int(candidates[int(np.argmax(joint))])
-            lo = splits[j]
+            joint = free_left[candidates - lo - 1] + free_right[candidates - left - 1]
+            # Splits that only move O-labelled tokens from one task to the other tie;
+            # of those, keep the one nearest the parse-based split.
+            best = candidates[joint >= joint.max() - 1e-6]
+            splits[j] = lo = int(best[np.argmin(np.abs(best - provisional[j]))])
         return splits

@@ -127,8 +127,13 @@ class CRFModel:
         path.reverse()
         return path, float(delta.max())
 
-    def free_then_fixed(self, emissions: np.ndarray, fixed: int, enter_from: int | None = None) -> np.ndarray:
-        """out[s-1], s = 1..n: best score when items [0, s) are free and items [s, n) get label ``fixed``."""
+    def free_then_fixed(
+        self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
+    ) -> np.ndarray:
+        """out[s-1], s = 1..n: best score when items [0, s) are free and items [s, n) get label ``fixed``.
+
+        ``fixed_after``: the sequence goes on past the slice with ``fixed`` labels.
+        """
         n = len(emissions)
         deltas = np.empty_like(emissions)
         delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
@@ -139,13 +144,23 @@ class CRFModel:
         stay = self.transition[fixed, fixed]
         # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded)
         tail = np.append(np.cumsum(emissions[::-1, fixed])[::-1] + stay * np.arange(n - 1, -1, -1), 0.0)
+        into = self.transition[:, fixed]
         out = np.empty(n)
-        out[: n - 1] = (deltas[:-1] + self.transition[:, fixed][None, :]).max(axis=1) + tail[1:n]
-        out[n - 1] = deltas[-1].max()
+        out[: n - 1] = (deltas[:-1] + into[None, :]).max(axis=1) + tail[1:n]
+        if fixed_after:
+            out[: n - 1] += stay
+            out[n - 1] = (deltas[-1] + into).max()
+        else:
+            out[n - 1] = deltas[-1].max()
         return out
 
-    def fixed_then_free(self, emissions: np.ndarray, fixed: int, exit_to: int | None = None) -> np.ndarray:
-        """out[s], s = 0..n-1: best score when items [0, s) get label ``fixed`` and items [s, n) are free."""
+    def fixed_then_free(
+        self, emissions: np.ndarray, fixed: int, exit_to: int | None = None, fixed_before: bool = False
+    ) -> np.ndarray:
+        """out[s], s = 0..n-1: best score when items [0, s) get label ``fixed`` and items [s, n) are free.
+
+        ``fixed_before``: the slice is preceded by items labelled ``fixed``.
+        """
         n = len(emissions)
         phis = np.empty_like(emissions)
         phi = emissions[-1] if exit_to is None else emissions[-1] + self.transition[:, exit_to]
@@ -155,9 +170,14 @@ class CRFModel:
             phis[t] = phi
         stay = self.transition[fixed, fixed]
         head = np.cumsum(emissions[:, fixed]) + stay * np.arange(n)  # score of [0, s) all fixed, index s-1
+        leave = self.transition[fixed]
         out = np.empty(n)
-        out[0] = phis[0].max()
-        out[1:] = head[: n - 1] + (self.transition[fixed][None, :] + phis[1:]).max(axis=1)
+        out[1:] = head[: n - 1] + (leave[None, :] + phis[1:]).max(axis=1)
+        if fixed_before:
+            out[1:] += stay
+            out[0] = (leave + phis[0]).max()
+        else:
+            out[0] = phis[0].max()
         return out
 
     # Forward/backward run in the probability domain, rescaled at every item

@@ -219,8 +219,10 @@ def _distance_bucket(d: int) -> str:
     return str(d) if d <= 3 else ("4-6" if d <= 6 else "7+")
 
 
-def association_features(df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int]) -> list[list[str]]:
-    """The seed's task-association feature g of every token, for the task with lexical unit ``lu``.
+def association_features(
+    df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int], lo: int = 0, hi: int | None = None
+) -> list[list[str]]:
+    """The seed's task-association feature g of tokens [lo, hi), for the task with lexical unit ``lu``.
 
     Where the token stands relative to this task: the lexical unit itself,
     before or after it (with distance), whether another task's word lies
@@ -234,20 +236,20 @@ def association_features(df: DocFeatures, lu: int, task_type: str, task_lus: Seq
     lu_set = set(task_lus)
     tt = "tt=" + task_type
     out = []
-    for i in range(len(df.lemmas)):
+    for i in range(lo, len(df.lemmas) if hi is None else hi):
         rel = "LU" if i == lu else ("B" if i < lu else "A")
-        lo, hi = (i, lu) if i < lu else (lu, i)
+        first, last = (i, lu) if i < lu else (lu, i)
         anc = df.ancestors[i]
         g = [
             "rel=" + rel,
-            "dist=" + rel + _distance_bucket(hi - lo),
+            "dist=" + rel + _distance_bucket(last - first),
             tt,
             f"{tt}|rel={rel}",
             f"{tt}|rel={rel}|p={df.pos[i]}",
             f"{tt}|l={df.lemmas[i]}",
             f"lul={lu_lemma}|rel={rel}",
         ]
-        if any(lo < o < hi for o in others):
+        if any(first < o < last for o in others):
             g.append("other_task_between")
         if anc and anc[0] == lu:
             g.append("lu_child=" + df.deps[i])

@@ -96,19 +96,56 @@ def _masked_best(model: CRFModel, e: np.ndarray, lo: int, hi: int, fixed: int) -
 def test_constrained_scores_match_brute_force(taggers) -> None:
     model = taggers["max_joint"].model
     rng = np.random.default_rng(3)
-    outside = model.label_index["O"]
+    o = model.label_index["O"]
     for n in (1, 2, 5, 9):
         e = rng.normal(size=(n, len(model.labels))) * 3
-        left = model.free_then_fixed(e, outside)
-        right = model.fixed_then_free(e, outside)
+        left = model.free_then_fixed(e, o)
+        right = model.fixed_then_free(e, o)
         for s in range(1, n + 1):
-            assert left[s - 1] == pytest.approx(_masked_best(model, e, 0, s, outside))
+            assert left[s - 1] == pytest.approx(_masked_best(model, e, 0, s, o))
         for s in range(n):
-            assert right[s] == pytest.approx(_masked_best(model, e, s, n, outside))
+            assert right[s] == pytest.approx(_masked_best(model, e, s, n, o))
         if n > 2:
             # a slice entered from and left to O scores like the masked whole
-            _, inner = model.viterbi(e[1 : n - 1], outside, outside)
-            assert inner + e[0, outside] + e[n - 1, outside] == pytest.approx(_masked_best(model, e, 1, n - 1, outside))
+            _, inner = model.viterbi(e[1 : n - 1], o, o)
+            assert inner + e[0, o] + e[n - 1, o] == pytest.approx(_masked_best(model, e, 1, n - 1, o))
+            # slices with O labels before / after them: scores differ from the whole by a constant
+            before = model.fixed_then_free(e[1:], o, fixed_before=True) + e[0, o]
+            after = model.free_then_fixed(e[:-1], o, fixed_after=True) + e[-1, o]
+            for s in range(1, n):
+                assert before[s - 1] == pytest.approx(_masked_best(model, e, s, n, o))
+                assert after[s - 1] == pytest.approx(_masked_best(model, e, 0, s, o))
+
+
+def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
+    """Every split the fast search picks is one of the best by masked Viterbi over the whole text."""
+    from decomplex_bt.nlu.features import association_features, association_items
+
+    tagger = taggers["max_joint"]
+    model = tagger.model
+    o = model.label_index["O"]
+    text = "Bring me a pen if you can find it on the table; if you cannot, search the drawer. Then switch off the lamp."
+    df = doc_features(nlp(text))
+    n = len(df.doc)
+    lus, types = [0, 7, 18, 23], ["bringing", "searching", "searching", "switching"]
+    base = model.emissions(df.base_items)
+    windows = [(0, 7), (1, 18), (8, 23), (19, n)]
+    emissions = [
+        base[lo:hi] + model.emissions(association_features(df, lu, tt, lus, lo, hi))
+        for (lo, hi), lu, tt in zip(windows, lus, types)
+    ]
+    naive = naive_splits(df, lus)
+    fast = tagger._max_joint_splits(emissions, lus, naive, n)
+    whole = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
+    lo = 0
+    for j in range(len(lus) - 1):
+        hi = naive[j + 1] if j + 1 < len(naive) else n
+        joint = {
+            s: _masked_best(model, whole[j], lo, s, o) + _masked_best(model, whole[j + 1], s, hi, o)
+            for s in range(lus[j] + 1, lus[j + 1] + 1)
+        }
+        assert joint[fast[j]] == pytest.approx(max(joint.values()), abs=1e-4)
+        lo = fast[j]
 
 
 def test_random_task_positions_never_break_tagging(taggers, nlp) -> None:
