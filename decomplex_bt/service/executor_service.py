@@ -29,11 +29,12 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
-from decomplex_bt.errors import DecomplexError
+from decomplex_bt.errors import DecomplexError, InputError
 from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
 from decomplex_bt.recording.sink import EventSink, NullSink
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
 from decomplex_bt.service.messages import (
+    MAX_PAYLOAD_BYTES,
     TERMINAL_STATES,
     BadRequest,
     CancelRequest,
@@ -165,9 +166,9 @@ class ExecutorService:
                 return  # exactly one terminal status per instruction
             if state in TERMINAL_STATES:
                 job.finished = True
-                with self._jobs_ready:
+                with self._jobs_ready:  # statuses are published from the dispatch and worker threads
                     self._active.pop(instruction_id, None)
-                self.completed += 1
+                    self.completed += 1
         msg = status_message(instruction_id, state, **fields)
         topic = self.keys.status(instruction_id)
         if sink is not None:
@@ -231,14 +232,19 @@ class ExecutorService:
             self._publish(instruction_id, "failure", job=job, cancelled=True, error="cancelled before it started")
 
     def _on_interpret(self, query: zenoh.Query) -> None:
+        """Reply to one interpret query: the Interpretation JSON, or ``{"error": ...}``; always exactly one reply."""
         payload = query.payload.to_bytes() if query.payload is not None else b""
         try:
-            text = payload[: 64 * 1024].decode("utf-8")
-            reply = self.interpreter.interpret(text).to_dict()
+            if len(payload) > MAX_PAYLOAD_BYTES:
+                raise InputError(f"query payload of {len(payload)} bytes exceeds the limit of {MAX_PAYLOAD_BYTES} bytes")
+            reply = self.interpreter.interpret(payload.decode("utf-8")).to_dict()
         except UnicodeDecodeError:
             reply = {"error": "query payload is not UTF-8 text"}
         except DecomplexError as exc:
             reply = {"error": str(exc)}
+        except Exception as exc:  # a bug in the pipeline: the asker still gets an answer
+            log.exception("interpret failed")
+            reply = {"error": f"internal error: {exc}"}
         query.reply(self.keys.interpret, json.dumps(reply))
 
     def _worker_loop(self) -> None:

@@ -297,3 +297,23 @@ def test_the_service_answers_every_text_with_one_terminal_status_and_stays_up(li
     assert time.monotonic() - t0 < 120
     # still serving
     assert client.robot_present(2.0)
+
+
+@settings(max_examples=EXAMPLES, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(payload=PAYLOADS)
+@example(payload=b"")
+@example(payload=b"\xff\xfe\x00")
+@example(payload=("go to the kitchen " * 4000).encode())  # 72 KB: over every limit
+@example(payload=b"a" + "é".encode() * (MAX_PAYLOAD_BYTES // 2 + 1))  # a multi-byte character across the cap
+def test_the_interpret_queryable_answers_every_payload_with_an_interpretation_or_an_error(live_stack,
+                                                                                          payload: bytes) -> None:
+    replies = list(live_stack["session"].get(KEYS.interpret, payload=payload, timeout=10))
+    assert len(replies) == 1 and replies[0].ok is not None, [r.err for r in replies]
+    body = json.loads(replies[0].ok.payload.to_bytes())
+    if "error" in body:
+        assert body["error"]
+        if len(payload) > MAX_PAYLOAD_BYTES:
+            assert "limit" in body["error"], body["error"]
+    else:
+        assert_valid(Interpretation.from_dict(body))

@@ -101,6 +101,7 @@ def check_load(summaries: list[dict], recordings: Path, total: int) -> None:
         assert set(s["terminals"]) == set(s["ids"]), f"{s['name']}: {len(set(s['ids']) - set(s['terminals']))} never ended"
         assert all(n == 1 for n in s["terminals"].values()), f"{s['name']}: an instruction ended twice"
         assert s["order"] == s["ids"], f"{s['name']}: order not kept"
+        assert s["unfinished_recordings"] == [], "a terminal status came before its recording was closed"
         for i, instruction_id in enumerate(s["ids"]):
             assert s["states"][instruction_id] == ("rejected" if i % 10 == 9 else "success"), instruction_id
     assert sum(len(s["ids"]) for s in summaries) == total

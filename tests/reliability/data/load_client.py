@@ -13,6 +13,7 @@ import queue
 import sys
 import time
 
+from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.transport.session import SessionOptions, open_session
 
@@ -31,6 +32,7 @@ def main(endpoint: str, name: str, count: int) -> None:
     order: list[str] = []
     terminals: dict[str, int] = {}
     states: dict[str, str] = {}
+    unfinished: list[str] = []  # recordings not yet closed when their terminal status arrived
     with open_session(SessionOptions(connect=[endpoint])) as session:
         client = InstructionClient(session)
         sub = session.declare_subscriber(client.keys.status(f"{name}-$*"), lambda s: inbox.put(s.payload.to_bytes()))
@@ -56,13 +58,15 @@ def main(endpoint: str, name: str, count: int) -> None:
                     order.append(msg["id"])
                     terminals[msg["id"]] = terminals.get(msg["id"], 0) + 1
                     states[msg["id"]] = msg["state"]
+                    if msg.get("recording") and not read_recording(msg["recording"]).complete:
+                        unfinished.append(msg["id"])
                     if len(terminals) == count and quiet_until is None:
                         quiet_until = time.monotonic() + 1.0  # stay a moment to catch any duplicate
             wall = time.monotonic() - t0
         finally:
             sub.undeclare()
     print(json.dumps({"name": name, "ids": ids, "order": order, "terminals": terminals, "states": states,
-                      "wall_s": wall}), flush=True)
+                      "unfinished_recordings": unfinished, "wall_s": wall}), flush=True)
 
 
 if __name__ == "__main__":
