@@ -88,7 +88,7 @@ def condition_clause(
         items: list[Item] = [*lead_items, "you", *modal, c.lu(spec, "find"), theme]
         place = None
         if c.chance(0.4):
-            pt = c.any_place()
+            pt = c.place_for(thing)
             loc = Piece(c.place_phrase(pt), spec, "location")
             items.append(loc)
             place = Mention(pt, loc)
@@ -119,7 +119,7 @@ def condition_clause(
         if negated:
             text = text.replace("some ", "any ", 1) if text.startswith("some ") else text
         m = Mention(thing, Piece(text, spec, "theme"), True)
-        pt = c.pick(V.CONTAINERS + V.SURFACES)
+        pt = c.place_for(thing, V.CONTAINERS + V.SURFACES)
         loc = Piece(c.place_phrase(pt), spec, "location")
         neg = ["n't"] if negated else []
         items = [*lead_items, "there", c.lu(spec, thing.copula), *neg, m.piece, loc]
@@ -127,7 +127,7 @@ def condition_clause(
     # located: the thing is on / in a place
     thing = ref.thing if ref else c.pick(V.OBJECTS)
     theme, m = _subject(c, spec, thing, ref, indefinite=False)
-    pt = c.any_place()
+    pt = c.place_for(thing)
     loc = Piece(c.place_phrase(pt), spec, "location")
     copula = _copula(c, spec, thing, ref is not None)
     neg = ["not"] if negated and copula.text.startswith("'") else _negation(c, negated)
@@ -454,7 +454,7 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     subj, m = _subject(c, spec, thing, None, indefinite=False)
     place, state = None, None
     if kind == "located":
-        pt = c.any_place()
+        pt = c.place_for(thing)
         pred = Piece(c.place_phrase(pt), spec, "location")
         place = Mention(pt, pred)
     else:

@@ -82,7 +82,7 @@ class Composer:
             indefinite = thing in V.OBJECTS and self.chance(0.25)
         if indefinite:
             if thing.mass or thing.plural:
-                det = "some" if not thing.plural or self.chance(0.8) else "two"
+                det = "some"
             else:
                 det = "an" if (adjective or thing.noun)[0] in "aeiou" else "a"
         elif self.chance(0.18):
@@ -101,6 +101,14 @@ class Composer:
     def any_place(self) -> V.Thing:
         """A surface, container or room to find or test something in."""
         return self.pick(self.weighted(((V.SURFACES, 5), (V.CONTAINERS, 3), (V.ROOMS, 3))))
+
+    def place_for(self, thing: V.Thing | None, pool: Sequence[V.Thing] | None = None) -> V.Thing:
+        """A place for ``thing``: mostly one where such a thing is kept (milk: the fridge), else any of ``pool``."""
+        candidates = pool if pool is not None else V.SURFACES + V.CONTAINERS + V.ROOMS
+        homes = [p for p in candidates if thing is not None and p.noun in V.HOMES.get(thing.noun, ())]
+        if homes and self.chance(0.75):
+            return self.pick(homes)
+        return self.pick(pool) if pool is not None else self.any_place()
 
     def person(self) -> str:
         """Someone other than the user."""
@@ -188,7 +196,7 @@ class Composer:
             return Clause([self.lu(spec, self.verb_word(v, form)), theme, ben], theme=m)
         if style == "from":
             v = self.pick(V.BRINGING_VERBS)
-            place = self.pick(V.SURFACES + V.CONTAINERS + V.ROOMS)
+            place = self.place_for(m.thing, V.SURFACES + V.CONTAINERS + V.ROOMS)
             src = Piece(self.place_phrase(place, "from"), spec, "source")
             items: list[Item] = [self.lu(spec, self.verb_word(v, form)), theme, src]
             if self.chance(0.4):
@@ -212,7 +220,7 @@ class Composer:
             items = [word, theme]
         place = None
         if self.chance(0.45 if ref is None else 0.05):
-            place_thing = self.pick(V.SURFACES + V.CONTAINERS)
+            place_thing = self.place_for(m.thing, V.SURFACES + V.CONTAINERS)
             prep = "from" if place_thing.prep == "in" or self.chance(0.6) else "off"
             if place_thing.prep == "in" and self.chance(0.3):
                 prep = "out of"
@@ -232,7 +240,7 @@ class Composer:
         if goal_ref is not None:
             items.append(self.there(goal_ref, spec, "goal"))
             return Clause(items, theme=m)
-        place = self.pick(V.SURFACES + V.CONTAINERS)
+        place = self.place_for(m.thing, V.SURFACES + V.CONTAINERS)
         prep = place.prep
         if v.base in ("put", "place", "drop") and self.chance(0.2):
             prep = "into" if place.prep == "in" else "onto"
@@ -276,7 +284,7 @@ class Composer:
         if place_ref is not None:
             items.append(self.there(place_ref, spec))
         elif elsewhere or self.chance(0.55):
-            place_thing = self.any_place()
+            place_thing = self.place_for(m.thing)
             loc = Piece(self.place_phrase(place_thing), spec, "location")
             items.append(loc)
             place = Mention(place_thing, loc)

@@ -115,6 +115,7 @@ SURFACES: tuple[Thing, ...] = (
     Thing("floor", prep="on"),
     Thing("chair", prep="on"),
     Thing("tray", prep="on"),
+    Thing("coat rack", prep="on"),
 )
 """Places things stand on ("on the desk")."""
 
@@ -266,3 +267,33 @@ STARTABLE: frozenset[str] = frozenset({"dishwasher", "washing machine", "music",
 OPENING_VERBS = (verb("open"),)
 CLOSING_VERBS = (verb("close", "closing"), verb("shut", "shutting"))
 CHECK_VERBS = (verb("check"), verb("see", "seeing"), verb("verify", "verifying"))
+
+
+def _homes(groups: dict[tuple[str, ...], tuple[str, ...]]) -> dict[str, tuple[str, ...]]:
+    return {thing: places for things, places in groups.items() for thing in things}
+
+
+HOMES: dict[str, tuple[str, ...]] = _homes(
+    {
+        ("mug", "cup", "plate", "bowl", "spoon"): (
+            "kitchen table", "counter", "cupboard", "sink", "dishwasher", "table", "kitchen drawer", "kitchen", "coffee table",
+        ),
+        ("milk", "juice", "sandwich", "orange", "apple", "banana"): ("fridge", "counter", "kitchen table", "pantry", "kitchen", "bag"),
+        ("water bottle", "bottle"): ("counter", "fridge", "desk", "kitchen table", "bag", "bedside table"),
+        ("coffee", "tea"): ("counter", "kitchen table", "microwave", "desk", "coffee table", "kitchen"),
+        ("glasses", "spectacles", "phone", "tablet", "headphones"): (
+            "bedside table", "nightstand", "desk", "sofa", "couch", "coffee table", "armchair", "bed", "bag", "bedroom",
+        ),
+        ("keys", "wallet", "umbrella"): ("shoe rack", "hallway", "hall", "bag", "counter", "drawer", "coat rack", "dresser"),
+        ("pen", "notebook", "book", "letter", "newspaper", "magazine", "laptop", "charger"): (
+            "desk", "bookshelf", "shelf", "coffee table", "drawer", "office", "study", "sofa", "bedside table", "kitchen table",
+        ),
+        ("remote", "remote control"): ("coffee table", "sofa", "couch", "armchair", "living room", "lounge", "shelf"),
+        ("towel", "soap", "toothbrush", "hairbrush"): ("shelf", "bathroom", "cabinet", "sink", "laundry basket", "dresser"),
+        ("medicine", "pills"): ("cabinet", "medicine cabinet", "bedside table", "nightstand", "kitchen drawer", "bathroom"),
+        ("socks", "slippers", "scarf", "jacket"): ("wardrobe", "closet", "dresser", "laundry basket", "shoe rack", "hallway", "bed", "chair"),
+        ("blanket", "pillow"): ("sofa", "couch", "bed", "wardrobe", "closet", "armchair", "bedroom"),
+        ("scissors", "candle", "box", "basket", "ball", "backpack"): ("drawer", "shelf", "garage", "cupboard", "hallway", "floor", "closet", "garden"),
+    }
+)
+"""Where each kind of object is usually kept, so that most generated places are plausible."""
