@@ -16,6 +16,7 @@ from collections import Counter
 from pathlib import Path
 
 from decomplex_bt.corpus import CORPUS_FILE, HAND_DIR, Example
+from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.generator import generate
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files
@@ -34,7 +35,9 @@ def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
     examples, problems = check_files(hand_files(hand_dir), nlp)
     if problems:
         raise CorpusError(f"{len(problems)} problems in the hand files:\n" + "\n".join(problems))
-    examples += generate(nlp)
+    written = {same_wording(e.text) for e in examples}
+    # Dropped, not regenerated: the other generated ids (and so their splits) stay put.
+    examples += [g for g in generate(nlp) if same_wording(g.text) not in written]
     problems = validate_corpus(examples, nlp)
     if problems:
         raise CorpusError(f"{len(problems)} problems in the corpus:\n" + "\n".join(problems))

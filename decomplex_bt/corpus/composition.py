@@ -11,6 +11,7 @@ read the labels the same way.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -130,6 +131,11 @@ def finish(items: list[Item]) -> list[Item]:
     items = _tidy(_questions(items))
     _capitalise(items)
     return items
+
+
+def same_wording(text: str) -> str:
+    """A text reduced to its words (case and punctuation ignored), to spot repeats across sources."""
+    return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
 def render(items: list[Item]) -> tuple[str, dict[int, tuple[int, int]]]:

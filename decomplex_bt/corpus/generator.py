@@ -21,7 +21,7 @@ from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tasks, join_blocks, sequence
 from decomplex_bt.corpus.clauses import Composer
-from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render
+from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render, same_wording
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp, parse
 from decomplex_bt.corpus.validate import validate_example
@@ -116,7 +116,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
                 raise RuntimeError(f"generator: only {made} of {n} {build.__name__} examples came out valid")
             items = _style(c, finish(build(c)))
             text, _ = render(items)
-            if text in seen:
+            if same_wording(text) in seen:
                 continue
             doc = parse(nlp, text)
             example = assemble(items, lambda _: doc)
@@ -126,7 +126,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
                 continue  # the graph rules read it differently from how it was composed
             if validate_example(example, nlp, doc=doc):
                 continue
-            seen.add(example.text)
+            seen.add(same_wording(example.text))
             examples.append(example)
             made += 1
     for k, ex in enumerate(examples, 1):

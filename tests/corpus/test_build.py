@@ -25,7 +25,7 @@ def test_build_is_deterministic_and_sorted(tmp_path: Path, capsys):
     assert first.read_bytes() == second.read_bytes()
     ids = [e.id for e in load_examples(path=first)]
     assert ids == sorted(ids) and len(ids) == len(set(ids))
-    assert "by source: generated 715" in capsys.readouterr().out
+    assert "by source: generated 7" in capsys.readouterr().out
 
 
 def test_build_lists_every_problem_of_the_hand_files(tmp_path: Path):

@@ -11,6 +11,7 @@ import json
 import pytest
 
 from decomplex_bt.corpus import CORPUS_FILE, SPLITS, load_examples, split_of
+from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.stats import PHENOMENA, corpus_stats
 from decomplex_bt.corpus.validate import validate_corpus
@@ -44,6 +45,14 @@ def test_file_is_sorted_by_id_with_the_split_of_each_id():
     for line in lines:
         d = json.loads(line)
         assert d["split"] == split_of(d["id"])
+
+
+def test_no_wording_appears_twice(corpus):
+    seen: dict[str, str] = {}
+    for ex in corpus:
+        key = same_wording(ex.text)
+        assert key not in seen, f"{ex.id} repeats {seen[key]}"
+        seen[key] = ex.id
 
 
 def test_coverage_minimums(stats):
