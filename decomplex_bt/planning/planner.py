@@ -30,7 +30,7 @@ from decomplex_bt.planning.plan import ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.planning.problem import problem_text, scope_of
 from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
-from decomplex_bt.planning.wording import human, task_phrase
+from decomplex_bt.planning.wording import entity, human, task_phrase
 from decomplex_bt.world.model import WorldModel
 
 #: task types that move their theme, so its place must be known
@@ -156,9 +156,12 @@ class _Planner:
         When they do not ("look in the cabinet, else in the drawer; bring them
         to grandma": the pills are in one place or the other) the rest is
         planned for each branch and appended to it, so ``then``/``else`` then
-        hold task ids that also follow in the other branch. A branch on which
-        the rest cannot be planned (the object was never found) shares the
-        other's continuation and fails honestly at run time.
+        hold task ids that also follow in the other branch. When the rest
+        cannot be planned after one branch (the object was never found; or
+        "bring me the juice if it is cold; if it is warm, put it in the
+        fridge", where after the first branch the juice is with you), that
+        branch shares the other's continuation: it either never reaches the
+        impossible step (the juice is not warm) or fails honestly at run time.
         """
         from_then, from_else = st.after_either(then_end, else_end), st.after_either(else_end, then_end)
         if st.same_beliefs(from_then, from_else):
@@ -166,13 +169,11 @@ class _Planner:
         # first as if the robot could stand anywhere: often the plans agree then
         shared, shared_end = self._try_walk(rest, from_then, parent)
         other, other_end = self._try_walk(rest, from_else, parent)
-        if isinstance(shared, Exception) and isinstance(other, Exception):
-            raise shared
-        if isinstance(other, Exception):
-            return shared, shared_end
         if isinstance(shared, Exception):
+            if isinstance(other, Exception):
+                raise shared
             return other, other_end
-        if _same_plans(shared, other):
+        if isinstance(other, Exception) or _same_plans(shared, other):
             return shared, shared_end
         # they differ: plan the rest at the end of each branch, from exactly where it leaves the robot
         then_rest, then_rest_end = self._try_walk(rest, then_end, parent)
@@ -221,7 +222,7 @@ class _Planner:
             within = f"{self.deadline_s:.1f}" if self.deadline_s >= 0.1 else f"{self.deadline_s:.2g}"
             raise PlanningError(f"could not plan '{description}' within {within} s (task {gt.id})") from None
         if operators is None:
-            raise PlanningError(f"no plan for '{description}' (task {gt.id}): {self._why_unsolvable(gt)}")
+            raise PlanningError(f"no plan for '{description}' (task {gt.id}): {self._why_unsolvable(gt, state)}")
         plan.actions = [action_of_operator(op) for op in operators]
         after = state
         for action in plan.actions:
@@ -261,8 +262,12 @@ class _Planner:
                 f"({', '.join(map(human, ruled_out)) or 'unknown place'}), so I do not know where to get it"
             )
 
-    def _why_unsolvable(self, gt: GroundedTask) -> str:
+    def _why_unsolvable(self, gt: GroundedTask, state: st.State) -> str:
         theme = gt.roles.get("theme")
+        where = st.location(state, theme) if theme in self.world.objects else None
+        if gt.type in MOVING_TYPES and where and where[0] == "holder" and where[1] != "robot":
+            verb = "have" if where[1] == "user" else "has"
+            return f"{entity(self.world, where[1], 'robot')} now {verb} the {human(theme)}"
         if gt.type in MOVING_TYPES and theme in self.world.objects:
             o = self.world.objects[theme]
             if o.switchable and not o.on and not o.inside:

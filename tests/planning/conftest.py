@@ -5,10 +5,10 @@ what each skill needs (CONTRACT skill table) and what it changes, walks every
 path through the conditionals (then: the object is where it was looked for;
 else: it is not) and reports the first action whose precondition fails.
 
-One failure is expected, not an error: after a conditional the plan goes on
-from the then-branch (planner.py's rule), so on an else path a later task may
-reach for the very object that was not found; the robot fails there honestly
-at run time and that path ends.
+One failure is expected, not an error: on a path where a search or check
+said an object is not where it was looked for, a later task may still reach
+for it (a continuation that could only be planned for the other branch); the
+robot fails there honestly at run time and that path ends.
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ class Sim:
         elif a.name == "pick":
             o, p = args
             need(self.at == p, f"robot at {self.at}")
-            if self.where.get(o) is None and o in self.lost:
+            if o in self.lost and self.where.get(o) not in (("on", p), ("in", p)):
                 raise ObjectLost(o)
             need(self.where.get(o) in (("on", p), ("in", p)), f"{o} is {self.where.get(o)}")
             need(self.holding is None, f"holding {self.holding}")
@@ -137,9 +137,10 @@ class Sim:
             kind = "on" if self.world.places[place].surface else "in"
             if positive:
                 self.where[o] = (kind, place)
-            elif self.where.get(o) in (("on", place), ("in", place)):
-                self.where[o] = None  # it is not there, and nobody knows where it is
-                self.lost.add(o)
+            else:
+                if self.where.get(o) in (("on", place), ("in", place)):
+                    self.where[o] = None  # it is not there, and nobody knows where it is
+                self.lost.add(o)  # on this path, reaching for it later may fail honestly
         elif condition.args[1] == "powered":
             self.powered[o] = (condition.args[2] == "on") == positive
         elif condition.args[1] == "open":
