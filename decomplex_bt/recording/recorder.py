@@ -84,6 +84,10 @@ class McapRecorder:
         self._closed = False
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise RecordingError(f"cannot write recording {self.path}: the recordings folder {self.path.parent} "
+                                 f"cannot be created ({exc.strerror}); fix it or run without recording") from exc
+        try:
             self._file: BinaryIO = self.path.open("wb")
         except OSError as exc:
             raise RecordingError(f"cannot write recording {self.path}: {exc.strerror}") from exc

@@ -29,7 +29,7 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
-from decomplex_bt.errors import DecomplexError, InputError
+from decomplex_bt.errors import DecomplexError, InputError, RecordingError
 from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
 from decomplex_bt.recording.sink import EventSink, NullSink
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
@@ -285,8 +285,13 @@ class ExecutorService:
         path: Path | None = None
         if self.options.record:
             path = default_recording_path(f"{self.world.name}_{rid}", directory=self.options.recordings_dir)
-            recorder = McapRecorder(path, metadata={"instruction_id": rid, "world": self.world.name,
-                                                     "robot": self.options.robot})
+            try:
+                recorder = McapRecorder(path, metadata={"instruction_id": rid, "world": self.world.name,
+                                                         "robot": self.options.robot})
+            except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
+                log.warning("%s", exc)
+                self._publish(rid, "failure", job=job, error=str(exc))
+                return
         # The terminal status goes out only once the recording is closed, so a
         # client told "done" can open a complete file.
         final: dict[str, Any] = {}

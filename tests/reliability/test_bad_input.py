@@ -30,6 +30,8 @@ from decomplex_bt.service.messages import (
 from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.world.model import WorldModel, world_from_dict, world_from_yaml
 
+pytestmark = pytest.mark.timeout(900)  # no input may hang the suite (soak runs raise BAD_INPUT_EXAMPLES)
+
 EXAMPLES = int(os.environ.get("BAD_INPUT_EXAMPLES", "25"))
 SETTINGS = settings(max_examples=EXAMPLES, deadline=None,
                     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,

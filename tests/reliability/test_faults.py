@@ -16,6 +16,8 @@ import textwrap
 import time
 from pathlib import Path
 
+import pytest
+
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient
@@ -23,6 +25,8 @@ from decomplex_bt.service.executor_service import ServiceOptions
 from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import cancel_skill
+
+pytestmark = pytest.mark.timeout(180)  # a fault must never hang the suite
 
 REPO = Path(__file__).resolve().parents[2]
 APARTMENT = str(REPO / "worlds" / "apartment.yaml")
@@ -198,3 +202,20 @@ def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_t
         assert options.question_timeout_s - 0.5 < took < options.question_timeout_s + 5
         after = stack.client.run("turn on the tv", instruction_id="next-one", timeout_s=60)
         assert after["state"] == "success", after
+
+
+def test_a_recordings_folder_that_cannot_be_written_fails_the_instruction_by_name(
+        tmp_path: Path, make_stack, status_log, caplog) -> None:
+    blocked = tmp_path / "recordings"
+    blocked.write_text("a file where the folder should be")
+    options = ServiceOptions(recordings_dir=blocked, world_wait_s=2.0)
+    with make_stack(options=options) as stack:
+        final = stack.client.run("turn on the tv", instruction_id="unrecordable", timeout_s=60)
+        assert final["state"] == "failure"
+        assert "cannot write recording" in final["error"] and str(blocked) in final["error"], final["error"]
+        assert "internal error" not in final["error"]
+        assert not any(r.exc_info for r in caplog.records)  # an operator's problem, not a traceback
+        blocked.unlink()
+        after = stack.client.run("turn on the tv", instruction_id="recordable", timeout_s=60)
+    assert after["state"] == "success", after
+    assert Path(after["recording"]).parent == blocked

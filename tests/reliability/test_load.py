@@ -22,6 +22,8 @@ import pytest
 
 from decomplex_bt.runner import free_port
 
+pytestmark = pytest.mark.timeout(900)  # a lost instruction must fail the test, not hang it
+
 REPO = Path(__file__).resolve().parents[2]
 LOAD_CLIENT = Path(__file__).parent / "data" / "load_client.py"
 APARTMENT = str(REPO / "worlds" / "apartment.yaml")

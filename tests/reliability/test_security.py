@@ -23,6 +23,8 @@ from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.model import world_from_yaml
 from decomplex_bt.world.server import WorldServer
 
+pytestmark = pytest.mark.timeout(120)  # a refused link must not hang the suite
+
 DATA = Path(__file__).parent / "data"
 KEYS = RobotKeys()
 LOOPBACK = {"127.0.0.1", "::1"}
