@@ -8,6 +8,18 @@ from decomplex_bt.world.model import (
     generate_world,
     load_world,
     resolve_world_path,
+    world_from_dict,
+    world_from_yaml,
 )
 
-__all__ = ["Person", "Place", "WorldModel", "WorldObject", "generate_world", "load_world", "resolve_world_path"]
+__all__ = [
+    "Person",
+    "Place",
+    "WorldModel",
+    "WorldObject",
+    "generate_world",
+    "load_world",
+    "resolve_world_path",
+    "world_from_dict",
+    "world_from_yaml",
+]

@@ -66,3 +66,12 @@ def test_plan_interprets_text_with_the_trained_models(capsys) -> None:
     plan = json.loads(capsys.readouterr().out)
     steps = [a["action"] for n in plan["nodes"] for a in n["actions"]]
     assert steps[:3] == ["navigate", "open", "pick"] and steps[-1] == "hand_over"
+
+
+def test_ask_with_nobody_answering_rejects(tmp_path, capsys, monkeypatch) -> None:
+    path = tmp_path / "mug.json"
+    interp = samples.make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    path.write_text(json.dumps(interp.to_dict()), encoding="utf-8")
+    monkeypatch.setattr("sys.stdin", io.StringIO(""))  # end of input
+    assert main(["plan", "--ask", "--interpretation", str(path)]) == 2
+    assert "no answer" in capsys.readouterr().err
