@@ -139,8 +139,8 @@ class ArgumentTagger:
             return []
         model, doc = self.model, df.doc
         if self.association == "none":
-            path, _ = model.viterbi(model.emissions(df.base_items))
-            shared = arguments_from_labels(doc, [model.labels[y] for y in path])
+            labels, _ = model.tag(df.base_items)
+            shared = arguments_from_labels(doc, labels)
             return [list(shared) for _ in lus]
         n = len(doc)
         # Task k's arguments can only come from between its neighbours' lexical

@@ -1,19 +1,22 @@
-"""A trained linear-chain CRF (a CRFsuite model file) and fast inference on it.
+"""A trained linear-chain CRF (a CRFsuite model file) and the inference the stages need.
 
-Training and the model files are CRFsuite's (python-crfsuite). For inference
-the weights are read out of the model once and scored with numpy: the
-argument stage evaluates many association hypotheses per task (slices of one
-token sequence), and one pass over a sequence yields the best path and the
-partition function of *every* prefix (or suffix) at once, which CRFsuite's
-Tagger cannot do without re-tagging each slice. The scores are exactly
-CRFsuite's: the sum of state-feature weights of an item's attributes plus the
-transition weight from the previous label (CRFsuite's CRF1d has no start/end
-transitions).
+Training and the model files are CRFsuite's (python-crfsuite). One labelling
+of a whole sequence (task and dependency stages) is CRFsuite's own Viterbi and
+marginals. The argument stage needs more: for every split point between two
+tasks, the best labelling with the tokens on one side fixed to ``O``. For that
+the weights are read out of the model once and scored with numpy; one pass
+over a slice yields the constrained best score of *every* split at once. The
+scores are exactly CRFsuite's: the sum of state-feature weights of an item's
+attributes plus the transition weight from the previous label (CRFsuite's
+CRF1d has no start/end transitions).
 """
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
 from itertools import repeat
 from pathlib import Path
 from typing import Any
@@ -43,54 +46,88 @@ def train_crf(
     trainer.train(str(path))
 
 
-class CRFModel:
-    """A CRFsuite model's labels and weights, with Viterbi, marginals and slice scores."""
+@dataclass(frozen=True)
+class _Weights:
+    labels: tuple[str, ...]
+    label_index: dict[str, int]
+    attributes: dict[str, int]
+    state: np.ndarray  # one row per attribute, plus an all-zero row for unknown ones
+    transition: np.ndarray  # [from label, to label]
 
-    def __init__(self, labels: Sequence[str], attributes: dict[str, int], state: np.ndarray, transition: np.ndarray):
-        self.labels: tuple[str, ...] = tuple(labels)
-        self.label_index = {label: i for i, label in enumerate(self.labels)}
-        self.attributes = attributes
-        # One extra all-zero row: every item points at it, so an item whose
-        # attributes are all unknown still has a (zero) score row.
-        self.state = np.vstack([state, np.zeros((1, len(self.labels)))])
-        self.transition = transition
-        self._exp_transition = np.exp(transition)
-        self._pad = len(attributes)
+
+class CRFModel:
+    """A CRFsuite model: whole-sequence tagging by CRFsuite, constrained scoring with numpy.
+
+    :meth:`tag` runs CRFsuite's own Viterbi and marginals (fastest for one
+    labelling of a whole sequence). The numpy side (:meth:`emissions`,
+    :meth:`viterbi`, :meth:`free_then_fixed`, :meth:`fixed_then_free`) reads the
+    weights out of the model on first use.
+    """
+
+    def __init__(self, path: Path, tagger: pycrfsuite.Tagger):
+        self.path = path
+        self._tagger = tagger
+        self._lock = threading.Lock()  # a CRFsuite tagger holds the current sequence
 
     @classmethod
     def load(cls, path: str | Path) -> "CRFModel":
-        """Read a CRFsuite model file (ModelError if it is missing or not a model)."""
+        """Open a CRFsuite model file (ModelError if it is missing or not a model)."""
         path = Path(path)
         if not path.is_file():
             raise ModelError(f"model file {path} not found; run `decomplex-bt train` or pass --models DIR")
         tagger = pycrfsuite.Tagger()
         try:
             tagger.open(str(path))
-            info = tagger.info()
         except (OSError, ValueError, RuntimeError) as exc:
             raise ModelError(f"{path} is not a CRFsuite model ({exc}); retrain with `decomplex-bt train`") from exc
-        finally:
-            tagger.close()
-        labels = sorted(info.labels, key=info.labels.get)
+        return cls(path, tagger)
+
+    def tag(self, xseq: ItemSeq) -> tuple[list[str], list[float]]:
+        """The best labels of a sequence and the marginal probability of each chosen label."""
+        if not xseq:
+            return [], []
+        with self._lock:
+            self._tagger.set(xseq)
+            labels = self._tagger.tag()
+            return labels, [self._tagger.marginal(y, t) for t, y in enumerate(labels)]
+
+    @cached_property
+    def _weights(self) -> _Weights:
+        with self._lock:
+            info = self._tagger.info()
+        labels = tuple(sorted(info.labels, key=info.labels.get))
         label_index = {label: i for i, label in enumerate(labels)}
         attrs: dict[str, int] = {}
         rows: list[tuple[int, int, float]] = []
         for (attr, label), weight in info.state_features.items():
-            a = attrs.setdefault(attr, len(attrs))
-            rows.append((a, label_index[label], weight))
-        state = np.zeros((len(attrs), len(labels)))
+            rows.append((attrs.setdefault(attr, len(attrs)), label_index[label], weight))
+        state = np.zeros((len(attrs) + 1, len(labels)))
         for a, y, w in rows:
             state[a, y] = w
         transition = np.zeros((len(labels), len(labels)))
         for (src, dst), weight in info.transitions.items():
             transition[label_index[src], label_index[dst]] = weight
-        return cls(labels, attrs, state, transition)
+        return _Weights(labels, label_index, attrs, state, transition)
+
+    @property
+    def labels(self) -> tuple[str, ...]:
+        """The labels, in the order of the columns of :meth:`emissions`."""
+        return self._weights.labels
+
+    @property
+    def label_index(self) -> dict[str, int]:
+        return self._weights.label_index
+
+    @property
+    def transition(self) -> np.ndarray:
+        return self._weights.transition
 
     # -- scoring ------------------------------------------------------------
     def emissions(self, xseq: ItemSeq) -> np.ndarray:
         """State scores, one row per item and one column per label."""
-        get = self.attributes.get
-        pad = self._pad
+        w = self._weights
+        get = w.attributes.get
+        pad = len(w.attributes)  # the all-zero row
         flat: list[int] = []
         starts: list[int] = []
         for item in xseq:
@@ -99,8 +136,8 @@ class CRFModel:
             # unknown attributes map to the all-zero row
             flat.extend(map(get, item, repeat(pad, len(item))))
         if not starts:
-            return np.zeros((0, len(self.labels)))
-        return np.add.reduceat(self.state[flat], starts, axis=0)
+            return np.zeros((0, len(w.labels)))
+        return np.add.reduceat(w.state[flat], starts, axis=0)
 
     def viterbi(
         self, emissions: np.ndarray, enter_from: int | None = None, exit_to: int | None = None
@@ -179,50 +216,3 @@ class CRFModel:
         else:
             out[0] = phis[0].max()
         return out
-
-    # Forward/backward run in the probability domain, rescaled at every item
-    # (rows of the emissions are shifted by their maximum first), which is
-    # several times faster than log-sum-exp on these tiny matrices.
-    def _scaled(self, emissions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        shift = emissions.max(axis=1)
-        return np.exp(emissions - shift[:, None]), shift
-
-    def _forward(self, emissions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Normalised forward vectors, the scales, and log Z of every prefix."""
-        expe, shift = self._scaled(emissions)
-        n = len(emissions)
-        alpha = np.empty_like(expe)
-        scale = np.empty(n)
-        a = expe[0]
-        for t in range(n):
-            if t:
-                a = (a @ self._exp_transition) * expe[t]
-            c = a.sum()
-            alpha[t] = a = a / c
-            scale[t] = c
-        return alpha, scale, np.cumsum(np.log(scale) + shift)
-
-    def marginals(self, emissions: np.ndarray) -> np.ndarray:
-        """P(label y at item t | the whole sequence), one row per item."""
-        n = len(emissions)
-        if n == 0:
-            return np.zeros((0, len(self.labels)))
-        alpha, scale, _ = self._forward(emissions)
-        expe, _ = self._scaled(emissions)
-        beta = np.ones_like(alpha)
-        for t in range(n - 2, -1, -1):
-            beta[t] = (self._exp_transition @ (expe[t + 1] * beta[t + 1])) / scale[t + 1]
-        return alpha * beta
-
-    def tag(self, emissions: np.ndarray) -> tuple[list[str], np.ndarray]:
-        """The best labels and, for each item, the marginal probability of its chosen label."""
-        path, _ = self.viterbi(emissions)
-        marg = self.marginals(emissions)
-        return [self.labels[y] for y in path], marg[np.arange(len(path)), path] if path else np.zeros(0)
-
-    def sequence_logprob(self, emissions: np.ndarray, labels: Sequence[str]) -> float:
-        """log P(labels | items): what CRFsuite's ``Tagger.probability`` returns, in log."""
-        ys = [self.label_index[y] for y in labels]
-        score = float(sum(emissions[t, y] for t, y in enumerate(ys)))
-        score += float(sum(self.transition[a, b] for a, b in zip(ys, ys[1:])))
-        return score - float(self._forward(emissions)[2][-1])

@@ -48,5 +48,5 @@ class DependencyTagger:
         if not lus:
             return []
         items = dependency_items(df, lus, types, with_type=self.variant == "full")
-        labels, confidence = self.model.tag(self.model.emissions(items))
-        return [(label, float(p)) for label, p in zip(labels, confidence)]
+        labels, confidence = self.model.tag(items)
+        return list(zip(labels, confidence))

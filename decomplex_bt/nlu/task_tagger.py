@@ -70,9 +70,9 @@ class TaskTagger:
         """The task-evoking tokens of one instruction, in textual order."""
         if not df.task_items:
             return []
-        labels, confidence = self.model.tag(self.model.emissions(df.task_items))
+        labels, confidence = self.model.tag(df.task_items)
         return [
-            TaskMention(token=i, type=label, confidence=float(confidence[i]))
+            TaskMention(token=i, type=label, confidence=confidence[i])
             for i, label in enumerate(labels)
             if label != OUTSIDE and df.pos[i] != "PUNCT"
         ]

@@ -37,16 +37,21 @@ def toy_model(tmp_path_factory):
 def test_engine_agrees_with_crfsuite(toy_model) -> None:
     model, tagger, xs = toy_model
     for x in xs[:15]:
-        e = model.emissions(x)
         tagger.set(x)
         expected = tagger.tag()
-        path, _ = model.viterbi(e)
+        path, score = model.viterbi(model.emissions(x))
         assert [model.labels[y] for y in path] == expected
-        assert np.exp(model.sequence_logprob(e, expected)) == pytest.approx(tagger.probability(expected), abs=1e-6)
-        marginals = model.marginals(e)
-        for t in range(len(x)):
-            for label in model.labels:
-                assert marginals[t, model.label_index[label]] == pytest.approx(tagger.marginal(label, t), abs=1e-6)
+        labels, marginals = model.tag(x)
+        assert labels == expected
+        assert marginals == pytest.approx([tagger.marginal(y, t) for t, y in enumerate(expected)])
+        # the path score is CRFsuite's: the same probability once normalised by any other path's score
+        alt = ["O"] * len(x)
+        e = model.emissions(x)
+        alt_score = sum(e[t, model.label_index[y]] for t, y in enumerate(alt)) + sum(
+            model.transition[model.label_index[a], model.label_index[b]] for a, b in zip(alt, alt[1:])
+        )
+        log_ratio = np.log(tagger.probability(expected)) - np.log(tagger.probability(alt))
+        assert score - alt_score == pytest.approx(log_ratio, abs=1e-4)
 
 
 def test_unknown_attributes_score_zero(toy_model) -> None:
