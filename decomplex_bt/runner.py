@@ -34,7 +34,7 @@ from typing import TYPE_CHECKING, Any
 import zenoh
 
 from decomplex_bt.bt.compiler import compile_plan
-from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S, SkillContext
+from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S, ActionLog, SkillContext
 from decomplex_bt.bt.executor import ExecutionResult, TickHook, execute
 from decomplex_bt.bt.snapshot import SnapshotPublisher, tree_snapshot
 from decomplex_bt.bt.xml import tree_to_xml
@@ -191,7 +191,7 @@ class _Run:
         if cancel.is_set():
             return self.end("failure", error="cancelled before it started")
         context = SkillContext(self.session, keys, sink, skill_timeout_s=limits.skill_timeout_s)
-        tracker = _NodeTracker(self, on_tick)
+        tracker = _NodeTracker(self, context.log, on_tick)
         self.status("running", {"node": None, "plan": report.plan})
         with _StateSamples(self.session, keys, sink) as samples:
             def tick(tree_: Any, ticks: int) -> None:
@@ -251,18 +251,18 @@ class _Run:
 
 
 class _NodeTracker:
-    """Reports ``running`` again whenever the task or action being worked on changes."""
+    """Reports ``running`` for every action the tree starts, in order (even one that ended within its tick)."""
 
-    def __init__(self, run: _Run, on_tick: TickHook | None) -> None:
-        self.run, self.on_tick = run, on_tick
-        self.last: str | None = None
+    def __init__(self, run: _Run, log: ActionLog, on_tick: TickHook | None) -> None:
+        self.run, self.log, self.on_tick = run, log, on_tick
+        self.reported = 0
 
     def __call__(self, tree: Any, ticks: int) -> None:
-        tip = tree.root.tip()
-        name = tip.name if tip is not None and tip.status.value == "RUNNING" else None
-        if name is not None and name != self.last:
-            self.last = name
-            self.run.status("running", {"node": name})
+        records = self.log.records()
+        for record in records[self.reported:]:
+            self.run.status("running", {"node": record.node, "action": {"action": record.action,
+                                                                       "args": list(record.args)}})
+        self.reported = len(records)
         if self.on_tick is not None:
             self.on_tick(tree, ticks)
 

@@ -87,7 +87,9 @@ def test_statuses_records_and_the_contract_json(interpreter):
     states = [s for s, _ in statuses]
     assert states[:3] == ["received", "planned", "running"] and states[-1] == "success"
     assert "plan" in statuses[1][1] and statuses[-1][1]["final_state"] == report.final_state
-    assert any(p.get("node") == "Navigate to kitchen" for s, p in statuses if s == "running")
+    started = [p for s, p in statuses if s == "running" and p.get("node")]
+    assert [p["action"] for p in started] == [{"action": a["action"], "args": a["args"]} for a in report.actions]
+    assert started[0]["node"] == "Navigate to kitchen"
     d = report.to_dict()
     assert {"status", "actions", "final_state", "recording"} <= set(d) and "error" not in d
     assert all({"action", "args", "result"} <= set(a) for a in d["actions"])

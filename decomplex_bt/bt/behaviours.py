@@ -106,7 +106,7 @@ class SkillAction(py_trees.behaviour.Behaviour):
         request_id = uuid.uuid4().hex
         self._slot = _ReplySlot(request_id)
         self._record = ActionRecord(action=self.action.name, args=list(self.action.args),
-                                    started=time.time(), request_id=request_id)
+                                    started=time.time(), request_id=request_id, node=self.name)
         ctx.log.append(self._record)
         # The world's own guard (timeout_s) and Zenoh's query timeout come a second after ours, so
         # the message a person reads is ours, naming the skill; our cancel then stops the world.

@@ -33,6 +33,7 @@ class ActionRecord:
     ended: float | None = None
     sim_time: float | None = None
     request_id: str = ""
+    node: str = ""  # the behaviour's name, e.g. "Pick mug"
 
     def to_dict(self) -> dict[str, Any]:
         """The action-log entry of CONTRACT §4 (``action``, ``args``, ``result``) with the extra keys."""

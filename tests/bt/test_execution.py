@@ -42,7 +42,8 @@ def test_a_sequence_runs_in_order_and_changes_the_world(task, apartment, robot_i
     assert len(sink.on(robot.keys.skill_request("navigate"))) == 3
     assert [r["result"] for r in sink.on(robot.keys.skill_reply("pick"))] == ["success"]
     snapshots = sink.on(robot.keys.bt_snapshot)
-    assert snapshots[-1]["status"] == "success" and len(snapshots) >= len(result.actions)
+    # the world is fast enough to finish several skills within one tick: snapshots follow ticks, not skills
+    assert snapshots[0]["status"] == "running" and snapshots[-1]["status"] == "success"
 
 
 def _mug_conditional(task):

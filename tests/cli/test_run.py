@@ -35,13 +35,14 @@ def test_run_rejected_exits_2_with_an_error(capfd):
 
 
 def test_run_failure_exits_1(capfd):
-    # An overall deadline far shorter than the first navigate: the tree is stopped and fails.
-    code = main(["run", "--world", "apartment", "--json", "--no-record", "--timeout", "0.001",
+    # A world at real time and an overall deadline far shorter than the navigate: the tree is stopped and fails.
+    code = main(["run", "--world", "apartment", "--json", "--no-record", "--pace", "1", "--timeout", "0.3",
                  "Go to the bathroom"])
     out = json.loads(capfd.readouterr().out)
     assert code == 1
     assert out["status"] == "failure" and "did not finish" in out["error"]
     assert out["actions"][0]["message"] == "cancelled" and out["failed_node"] == "Navigate to bathroom"
+    assert out["final_state"]["robot"]["at"] != "bathroom"
 
 
 def test_run_without_json_shows_the_tree_and_a_summary(capfd):
