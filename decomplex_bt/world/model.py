@@ -13,7 +13,7 @@ from __future__ import annotations
 import io
 import random
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -278,6 +278,15 @@ class _Checker:
 
     def __init__(self, source: Path | None) -> None:
         self.source = str(source) if source is not None else "<world>"
+        self.seen: dict[str, str] = {}
+
+    def claim(self, entry: dict[str, Any], where: str) -> str:
+        """The entry's name, which no other entry may have."""
+        name = self.name(entry, where)
+        if name in self.seen:
+            raise self.fail(where, f"duplicate name {name!r} (already used by {self.seen[name]})")
+        self.seen[name] = where
+        return name
 
     def fail(self, where: str, what: str) -> WorldError:
         return WorldError(f"{self.source}: {where}: {what}")
@@ -335,42 +344,58 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
     check = _Checker(source)
     data = check.mapping(data, "top level", _TOP_KEYS)
     name = check.word(data.get("name", source.stem if source else "world"), "top level", "name")
-    seen: dict[str, str] = {}
+    places = _read_places(check, data)
+    objects = {}
+    for where, raw in _entries(check, data, "objects"):
+        obj = _read_object(check, where, check.mapping(raw, where, _OBJECT_KEYS), places)
+        objects[obj.name] = obj
+    people = {}
+    for where, raw in _entries(check, data, "people"):
+        entry = check.mapping(raw, where, _PERSON_KEYS)
+        person = Person(
+            name=check.claim(entry, where),
+            at=check.word(entry.get("at"), where, "at"),
+            synonyms=check.words(entry.get("synonyms"), where, "synonyms"),
+        )
+        if person.at not in places:
+            raise check.fail(where, f"'at: {person.at}' is not a place of this world")
+        people[person.name] = person
+    robot = check.mapping(data.get("robot") or {}, "robot", _ROBOT_KEYS)
+    if "at" not in robot:
+        raise check.fail("robot", "missing 'at' (where the robot starts)")
+    robot_at = check.word(robot["at"], "robot", "at")
+    if robot_at not in places:
+        raise check.fail("robot", f"'at: {robot_at}' is not a place of this world")
+    _add_synonyms(check, data.get("synonyms") or {}, places, objects, people)
+    return WorldModel(name=name, robot_at=robot_at, people=people, places=places, objects=objects, source=source)
 
-    def claim(entity: str, where: str) -> None:
-        if entity in seen:
-            raise check.fail(where, f"duplicate name {entity!r} (already used by {seen[entity]})")
-        seen[entity] = where
 
-    # places: rooms first in any order, so furniture may name a room listed later
-    raw_places: list[tuple[str, dict[str, Any]]] = []
+def _read_places(check: _Checker, data: dict[str, Any]) -> dict[str, Place]:
+    """The places; rooms are known first, so furniture may name a room listed after it."""
+    entries = []
     for where, raw in _entries(check, data, "places"):
         entry = check.mapping(raw, where, _PLACE_KEYS)
-        pname = check.name(entry, where)
-        claim(pname, where)
-        raw_places.append((where, entry))
-    room_names = {e["name"] for _, e in raw_places if e.get("type") == "room"}
-
+        check.claim(entry, where)
+        entries.append((where, entry))
+    rooms = {e["name"] for _, e in entries if e.get("type") == "room"}
     places: dict[str, Place] = {}
-    for where, entry in raw_places:
-        ptype = check.word(entry.get("type"), where, "type") if "type" in entry else None
-        if ptype is None:
+    for where, entry in entries:
+        if "type" not in entry:
             raise check.fail(where, "missing 'type' (use 'room' for a room)")
-        surface = bool(check.flag(entry, "surface", where))
-        container = bool(check.flag(entry, "container", where))
-        openable = bool(check.flag(entry, "openable", where))
+        ptype = check.word(entry["type"], where, "type")
+        surface, container, openable = (bool(check.flag(entry, k, where)) for k in ("surface", "container", "openable"))
         is_open = check.flag(entry, "open", where)
+        room = None
         if ptype == "room":
             if "in" in entry:
                 raise check.fail(where, "a room cannot be 'in' another place")
             if surface or container or openable:
                 raise check.fail(where, "a room cannot be a surface, a container or openable")
-            room = None
         else:
-            room = check.word(entry.get("in"), where, "in") if "in" in entry else None
-            if room is None:
+            if "in" not in entry:
                 raise check.fail(where, "furniture needs 'in: <room>'")
-            if room not in room_names:
+            room = check.word(entry["in"], where, "in")
+            if room not in rooms:
                 raise check.fail(where, f"'in: {room}' is not a room of this world")
         if is_open is not None and not openable:
             raise check.fail(where, "'open' is given but the place is not 'openable: true'")
@@ -384,83 +409,56 @@ def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
             open=(bool(is_open) if openable else None),
             synonyms=check.words(entry.get("synonyms"), where, "synonyms"),
         )
+    return places
 
-    objects: dict[str, WorldObject] = {}
-    for where, raw in _entries(check, data, "objects"):
-        entry = check.mapping(raw, where, _OBJECT_KEYS)
-        oname = check.name(entry, where)
-        claim(oname, where)
-        otype = check.word(entry.get("type", oname), where, "type")
-        if "on" in entry and "in" in entry:
-            raise check.fail(where, "an object is either 'on' a surface or 'in' a container or room, not both")
-        on = inside = room = None
-        if "on" in entry:
-            on = check.word(entry["on"], where, "on")
-            if on not in places or not places[on].surface:
-                raise check.fail(where, f"'on: {on}' is not a surface of this world (surfaces need 'surface: true')")
-            room = places[on].room
-        elif "in" in entry:
-            target = check.word(entry["in"], where, "in")
-            if target not in places or not (places[target].is_room or places[target].container):
-                raise check.fail(where, f"'in: {target}' is neither a room nor a container of this world")
-            if places[target].is_room:
-                room = target
-            else:
-                inside, room = target, places[target].room
-        else:
-            raise check.fail(where, "needs 'on: <surface>' or 'in: <container or room>'")
-        switchable = bool(check.flag(entry, "switchable", where))
-        powered = check.flag(entry, "powered", where)
-        if powered is not None and not switchable:
-            raise check.fail(where, "'powered' is given but the object is not 'switchable: true'")
-        objects[oname] = WorldObject(
-            name=oname,
-            type=otype,
-            on=on,
-            inside=inside,
-            states=check.words(entry.get("states"), where, "states"),
-            switchable=switchable,
-            powered=(bool(powered) if switchable else None),
-            room=room,
-            synonyms=check.words(entry.get("synonyms"), where, "synonyms"),
-        )
 
-    people: dict[str, Person] = {}
-    for where, raw in _entries(check, data, "people"):
-        entry = check.mapping(raw, where, _PERSON_KEYS)
-        hname = check.name(entry, where)
-        claim(hname, where)
-        at = check.word(entry.get("at"), where, "at")
-        if at not in places:
-            raise check.fail(where, f"'at: {at}' is not a place of this world")
-        people[hname] = Person(hname, at, check.words(entry.get("synonyms"), where, "synonyms"))
+def _read_object(check: _Checker, where: str, entry: dict[str, Any], places: dict[str, Place]) -> WorldObject:
+    """One object: on a surface, in a container, or (an appliance) standing in a room."""
+    oname = check.claim(entry, where)
+    if "on" in entry and "in" in entry:
+        raise check.fail(where, "an object is either 'on' a surface or 'in' a container or room, not both")
+    on = inside = None
+    if "on" in entry:
+        on = check.word(entry["on"], where, "on")
+        if on not in places or not places[on].surface:
+            raise check.fail(where, f"'on: {on}' is not a surface of this world (surfaces need 'surface: true')")
+        room = places[on].room
+    elif "in" in entry:
+        target = check.word(entry["in"], where, "in")
+        if target not in places or not (places[target].is_room or places[target].container):
+            raise check.fail(where, f"'in: {target}' is neither a room nor a container of this world")
+        room = target if places[target].is_room else places[target].room
+        inside = None if places[target].is_room else target
+    else:
+        raise check.fail(where, "needs 'on: <surface>' or 'in: <container or room>'")
+    switchable = bool(check.flag(entry, "switchable", where))
+    powered = check.flag(entry, "powered", where)
+    if powered is not None and not switchable:
+        raise check.fail(where, "'powered' is given but the object is not 'switchable: true'")
+    return WorldObject(
+        name=oname,
+        type=check.word(entry.get("type", oname), where, "type"),
+        on=on,
+        inside=inside,
+        states=check.words(entry.get("states"), where, "states"),
+        switchable=switchable,
+        powered=(bool(powered) if switchable else None),
+        room=room,
+        synonyms=check.words(entry.get("synonyms"), where, "synonyms"),
+    )
 
-    robot = check.mapping(data.get("robot") or {}, "robot", _ROBOT_KEYS)
-    if "at" not in robot:
-        raise check.fail("robot", "missing 'at' (where the robot starts)")
-    robot_at = check.word(robot["at"], "robot", "at")
-    if robot_at not in places:
-        raise check.fail("robot", f"'at: {robot_at}' is not a place of this world")
 
-    extra = data.get("synonyms") or {}
+def _add_synonyms(check: _Checker, extra: Any, places: dict, objects: dict, people: dict) -> None:
+    """The top-level ``synonyms:`` mapping, added to the entities it names."""
     if not isinstance(extra, dict):
         raise check.fail("synonyms", "expected a mapping from entity name to a list of words")
     for entity, words in extra.items():
         where = f"synonyms ({entity})"
         more = check.words(words, where, "synonyms")
-        if entity in places:
-            p = places[entity]
-            places[entity] = Place(**{**p.__dict__, "synonyms": p.synonyms + more})
-        elif entity in objects:
-            o = objects[entity]
-            objects[entity] = WorldObject(**{**o.__dict__, "synonyms": o.synonyms + more})
-        elif entity in people:
-            h = people[entity]
-            people[entity] = Person(h.name, h.at, h.synonyms + more)
-        else:
+        table = next((t for t in (places, objects, people) if entity in t), None)
+        if table is None:
             raise check.fail(where, f"{entity!r} is not a place, object or person of this world")
-
-    return WorldModel(name=name, robot_at=robot_at, people=people, places=places, objects=objects, source=source)
+        table[entity] = replace(table[entity], synonyms=table[entity].synonyms + more)
 
 
 # --------------------------------------------------------------------------- generated worlds

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from decomplex_bt.errors import WorldError
-from decomplex_bt.world.model import generate_world, load_world, resolve_world_path, world_from_dict
+from decomplex_bt.world.model import generate_world, load_world, resolve_world_path, world_from_dict, world_from_yaml
 
 BROKEN = Path(__file__).resolve().parents[1] / "data" / "worlds"
 
@@ -100,3 +100,38 @@ def test_generated_world_is_large_and_deterministic(apartment) -> None:
     assert generate_world(20, 200, seed=3, base=apartment).initial_state() == big.initial_state()
     # generated things do not make the apartment's words ambiguous
     assert sorted(big.entities_matching("mug")) == ["mug", "red_mug"]
+
+
+CONTRACT_EXAMPLE = """
+name: apartment
+robot: {at: living_room}
+people:
+  - {name: user, at: living_room}
+places:
+  - {name: kitchen, type: room}
+  - {name: living_room, type: room}
+  - {name: bedroom, type: room}
+  - {name: counter, type: counter, in: kitchen, surface: true}
+  - {name: table, type: table, in: kitchen, surface: true}
+  - {name: drawer, type: drawer, in: bedroom, container: true, openable: true, open: false}
+objects:
+  - {name: pen, type: pen, on: table}
+  - {name: mug, type: mug, in: drawer}
+  - {name: coffee, type: coffee, on: counter, states: [hot]}
+  - {name: tv, type: tv, in: living_room, switchable: true, powered: false}
+synonyms:
+  mug: [cup]
+"""
+
+
+def test_contract_example_with_top_level_synonyms() -> None:
+    world = world_from_yaml(CONTRACT_EXAMPLE)
+    assert world.entities_matching("cup") == ["mug"]
+    assert world.objects["mug"].inside == "drawer" and world.objects["mug"].room == "bedroom"
+    assert world.objects["coffee"].states == ("hot",)
+    assert world.places["drawer"].open is False
+
+
+def test_synonyms_of_an_unknown_entity_are_an_error() -> None:
+    with pytest.raises(WorldError, match=r"synonyms \(spoon\): 'spoon' is not a place, object or person"):
+        world_from_yaml(CONTRACT_EXAMPLE + "  spoon: [teaspoon]\n", source="example.yaml")
