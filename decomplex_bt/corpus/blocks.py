@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.clauses import WRAPPERS, Composer, Wrapper
-from decomplex_bt.corpus.composition import QUESTION, Clause, Item, Mention, Piece, TaskSpec
+from decomplex_bt.corpus.composition import QUESTION, SENTENCE_END, Clause, Item, Mention, Piece, TaskSpec
 
 
 @dataclass
@@ -68,11 +68,25 @@ def condition_clause(
     "turn off the tv if it is on" reads sensibly).
     """
     if lead is None:
-        lead = c.weighted(((("if",), 12), (("when",), 2), (("in", "case"), 2), (("as", "long", "as"), 1), (("provided",), 1), (("once",), 1)))
+        lead = c.weighted(
+            (
+                (("if",), 12),
+                (("when",), 2),
+                (("in", "case"), 2),
+                (("as", "long", "as"), 1),
+                (("provided",), 1),
+                (("once",), 1),
+                (("should",), 1),
+                (("if", "by", "any", "chance"), 1),
+                (("assuming",), 1),
+            )
+        )
         if negated:
             lead = c.weighted(((("if",), 8), (("in", "case"), 1), (("when",), 1)))
-    if kind != "search" and lead == ("once",):
+    if kind != "search" and lead in (("once",), ("should",)):
         lead = ("if",)
+    if kind == "search" and lead == ("assuming",):
+        lead = ("when",)
     lead_items = list(lead)
     if kind == "search":
         spec.type = "searching"
@@ -83,8 +97,10 @@ def condition_clause(
             theme, m = _subject(c, spec, thing, None, subject=False)
         if negated:
             modal = c.pick((("can't",), ("cannot",), ("don't",), ("can", "not"), ("are", "unable", "to"), ("do", "not")))
+        elif lead == ("should",):
+            modal = ()  # "should you find the keys, ..."
         else:
-            modal = c.pick(((), ("can",), ("can",), ("manage", "to"), ("are", "able", "to")))
+            modal = c.pick(((), ("can",), ("can",), ("manage", "to"), ("are", "able", "to"), ("happen", "to")))
         items: list[Item] = [*lead_items, "you", *modal, c.lu(spec, "find"), theme]
         place = None
         if c.chance(0.4):
@@ -129,6 +145,10 @@ def condition_clause(
     theme, m = _subject(c, spec, thing, ref, indefinite=False)
     pt = c.place_for(thing)
     loc = Piece(c.place_phrase(pt), spec, "location")
+    if not negated and ref is None and c.chance(0.1):
+        # "if the keys happen to be in the car": the lexical unit is "be".
+        items = [*lead_items, theme, "happen" if thing.plural else "happens", "to", c.lu(spec, "be"), loc]
+        return items, Condition(spec, kind, m, Mention(pt, loc))
     copula = _copula(c, spec, thing, ref is not None)
     neg = ["not"] if negated and copula.text.startswith("'") else _negation(c, negated)
     still = ["still"] if not negated and c.chance(0.1) else []
@@ -176,11 +196,16 @@ def count_tasks(items: list[Item]) -> int:
 
 def wrap(
     c: Composer, clause_fn: Callable[[str], Clause], wrappers: Sequence[tuple[Wrapper, int]] = WRAPPERS, allowed: bool | None = None
-) -> tuple[list[Item], Clause]:
-    """Build a clause inside a politeness frame (the frame fixes the verb form), if frames are allowed here."""
+) -> tuple[list[Item], Clause, str]:
+    """Build a clause inside a politeness frame, if frames are allowed here.
+
+    Returns the items, the clause and the verb form the frame asked for
+    ("would you mind" takes "bringing"), which later clauses of the same
+    sentence must use too.
+    """
     w = c.weighted(wrappers) if (c.frames_allowed if allowed is None else allowed) else Wrapper(())
     clause = clause_fn(w.form)
-    return [*((QUESTION,) if w.end == "?" else ()), *w.before, *clause.items, *w.after], clause
+    return [*((QUESTION,) if w.end == "?" else ()), *w.before, *clause.items, *w.after], clause, w.form
 
 
 SEQ_JOINS: tuple[tuple[tuple[str, ...], int], ...] = (
@@ -223,6 +248,7 @@ def sequence(c: Composer, n: int, opening: bool = True) -> Block:
     items: list[Item] = []
     first = opening and n > 1 and c.chance(0.12)
     previous: Clause | None = None
+    form = "base"  # the verb form of the current sentence's frame
     for i in range(n):
         spec = TaskSpec("motion")
         join: tuple[str, ...] = ()
@@ -233,54 +259,56 @@ def sequence(c: Composer, n: int, opening: bool = True) -> Block:
             elif i == n - 1 and n > 2 and join[0] == "." and c.chance(0.3):
                 join = (".", "finally", ",")
             items.extend(join)
+            if any(j in SENTENCE_END for j in join):
+                form = "base"
         build = _follow_up(c, spec, previous)
         if first and i == 0:
             clause = build("base")
             items += ["first", *clause.items]
         elif i == 0 or join == (".",):
-            part, clause = wrap(c, build, allowed=None if i == 0 else True)
+            part, clause, form = wrap(c, build, allowed=None if i == 0 else True)
             items.extend(part)
         else:
-            clause = build("base")
-            items += [*(["please"] if c.chance(0.06) else []), *clause.items]
+            clause = build(form)
+            items += [*(["please"] if form == "base" and c.chance(0.06) else []), *clause.items]
         previous = clause
     return Block(items)
 
 
-def dependents(c: Composer, cond: Condition, positive: bool, n: int, start: int = 0) -> list[Item]:
-    """n dependent tasks of one branch, the first usually acting on the condition's thing."""
+def dependents(c: Composer, cond: Condition, positive: bool, n: int, start: int = 0, form: str = "base") -> list[Item]:
+    """n dependent tasks of one branch, the first usually acting on the condition's thing (verbs in ``form``)."""
     items: list[Item] = []
     for i in range(start, start + n):
         spec = TaskSpec("motion", "dependent_positive" if positive else "dependent_negative", host=cond.spec)
         if i > start:
             items.extend(c.weighted(((("and",), 5), (("and", "then"), 3), ((",", "then"), 2), (("then",), 1))))
-        items.extend(_branch_clause(c, spec, cond, positive, i).items)
+        items.extend(_branch_clause(c, spec, cond, positive, i, form).items)
     return items
 
 
-def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool, i: int) -> Clause:
+def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool, i: int, form: str = "base") -> Clause:
     """A task that suits its branch: bring what was found, search elsewhere, switch off what is on."""
     m = cond.theme
     if i > 0 or c.chance(0.1):
-        return c.action(spec, "base")
+        return c.action(spec, form)
     if cond.kind == "search":
         if positive:
-            return c.action_on(spec, m)
+            return c.action_on(spec, m, form)
         if c.chance(0.25):
-            return c.bringing(spec)
-        return c.searching(spec, ref=m if c.chance(0.7) else None, area=c.chance(0.4), elsewhere=True)
+            return c.bringing(spec, form)
+        return c.searching(spec, form, ref=m if c.chance(0.7) else None, area=c.chance(0.4), elsewhere=True)
     if cond.kind == "device" and c.chance(0.75):
         opposite = {"on": "off", "off": "on"}[cond.state or "on"]
-        return c.switching(spec, ref=m, state=opposite if positive else cond.state)
+        return c.switching(spec, form, ref=m, state=opposite if positive else cond.state)
     if cond.kind == "openable":
         if positive == (cond.state == "open"):
-            return c.closing(spec, ref=m)
-        return c.opening(spec, ref=m)
+            return c.closing(spec, form, ref=m)
+        return c.opening(spec, form, ref=m)
     if cond.kind in ("located", "exists", "object_state") and positive:
-        return c.action_on(spec, m)
+        return c.action_on(spec, m, form)
     if cond.kind == "located":
-        return c.searching(spec, ref=m, area=c.chance(0.4), elsewhere=True)
-    return c.action(spec)
+        return c.searching(spec, form, ref=m, area=c.chance(0.4), elsewhere=True)
+    return c.action(spec, form)
 
 
 NEG_INTROS: tuple[tuple[tuple[str, ...], int], ...] = (
@@ -373,13 +401,13 @@ def arrange_dep_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     """'Bring me the keys if you can find them[, otherwise ...]' - the dependent before its condition."""
     spec = TaskSpec("searching", "conditional")
     dep = TaskSpec("bringing", "dependent_positive", host=spec)
-    first, clause = wrap(c, _dependent_first_clause(c, kind, dep))
+    first, clause, form = wrap(c, _dependent_first_clause(c, kind, dep))
     if kind in ("device", "openable", "object_state") and not (clause.theme and fits(kind, clause.theme)):
         kind = "located"
     # With a second dependent in between, "it" would read as that one's theme: name the thing again.
     ref = clause.theme if clause.theme is not None and kind != "exists" and fits(kind, clause.theme) and n_pos == 1 else None
     stub = Condition(spec, kind, clause.theme or Mention(V.OBJECTS[0], Piece("", spec)))
-    extra = [c.pick(("and", "and then")), *dependents(c, stub, True, n_pos - 1, start=1)] if n_pos > 1 else []
+    extra = [c.pick(("and", "and then")), *dependents(c, stub, True, n_pos - 1, start=1, form=form)] if n_pos > 1 else []
     cond_items, cond = condition_clause(c, spec, kind, negated=False, ref=ref, state=_state_for(clause, when_done=True))
     sep = [","] if c.chance(0.2) else []
     return Block([*first, *extra, *sep, *cond_items, *_negative_tail(c, cond, n_neg)])
@@ -412,25 +440,35 @@ def fits(kind: str, m: Mention) -> bool:
     return m.thing in V.OBJECTS
 
 
+def _check_head(c: Composer, spec: TaskSpec, kind: str) -> tuple[list[Item], Condition]:
+    """'Check whether the tv is on' (the check verb is the lexical unit) or 'Is the tv on?' (the copula is)."""
+    if c.chance(0.25):
+        items, cond = condition_clause(c, spec, kind, negated=False, lead=())
+        if len(items) == 3 and isinstance(items[1], Piece) and items[1].text in ("is", "are"):
+            return [QUESTION, items[1], items[0], items[2]], cond
+    spec.type = "check_state"
+    check = c.pick(V.CHECK_VERBS)
+    conj = c.pick(("whether", "if", "that")) if check.base == "verify" else c.pick(("whether", "if"))
+    sub_items, cond = condition_clause(c, TaskSpec("check_state", "conditional"), kind, negated=False, lead=(conj,))
+    # The check verb is the lexical unit; the copula under it is no task (CONTRACT §1b).
+    sub_items = [i.text if isinstance(i, Piece) and i.role is None else i for i in sub_items]
+    for i in sub_items:
+        if isinstance(i, Piece):
+            i.task = spec
+    cond.spec = spec
+    head, _, _ = wrap(c, lambda form: Clause([c.lu(spec, c.verb_word(check, form)), *sub_items]), WRAPPERS[:12])
+    return head, cond
+
+
 def arrange_lead_in(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     """'Look for the pen in the study. If you find it, ...' / 'Check whether the tv is on; if so, ...'."""
     spec = TaskSpec("searching", "conditional")
     if kind == "search":
-        head, clause = wrap(c, lambda form: c.searching(spec, form, area=False))
+        head, clause, _ = wrap(c, lambda form: c.searching(spec, form, area=False))
         assert clause.theme is not None
         cond = Condition(spec, kind, clause.theme, clause.place)
     else:
-        check = c.pick(V.CHECK_VERBS)
-        conj = c.pick(("whether", "if", "that")) if check.base == "verify" else c.pick(("whether", "if"))
-        sub_items, cond = condition_clause(c, TaskSpec("check_state", "conditional"), kind, negated=False, lead=(conj,))
-        # The check verb is the lexical unit; the copula under it is no task (CONTRACT §1b).
-        sub_items = [i.text if isinstance(i, Piece) and i.role is None else i for i in sub_items]
-        for i in sub_items:
-            if isinstance(i, Piece):
-                i.task = spec
-        spec.type = "check_state"
-        cond.spec = spec
-        head, _ = wrap(c, lambda form: Clause([c.lu(spec, c.verb_word(check, form)), *sub_items]), WRAPPERS[:12])
+        head, cond = _check_head(c, spec, kind)
     items: list[Item] = list(head)
     if c.chance(0.5):
         items += [c.pick((".", ".", ";", ",")), *restatement(c, TaskSpec(spec.type, "conditional"), cond, negated=False), ","]
@@ -493,7 +531,7 @@ def arrange_unless(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     if c.chance(0.4):
         cond_items, cond = condition_clause(c, spec, kind, negated=False, lead=("unless",))
         return Block([*cond_items, ",", *_branch_clause(c, dep, cond, positive=False, i=0).items])
-    first, clause = wrap(c, lambda form: c.action(dep, form))
+    first, clause, _ = wrap(c, lambda form: c.action(dep, form))
     ref = clause.theme if clause.theme is not None and fits(kind, clause.theme) else None
     if ref is None and kind == "device":
         kind = "openable"

@@ -49,6 +49,13 @@ WRAPPERS: tuple[tuple[Wrapper, int], ...] = (
     (Wrapper(("go", "ahead", "and")), 1),
     (Wrapper(("be", "a", "dear", "and")), 1),
     (Wrapper(("when", "you", "have", "a", "moment", ",")), 1),
+    (Wrapper(("would", "you", "be", "so", "kind", "as", "to"), end="?"), 1),
+    (Wrapper(("could", "I", "ask", "you", "to"), end="?"), 1),
+    (Wrapper(("I'd", "appreciate", "it", "if", "you", "could")), 1),
+    (Wrapper(("please", "could", "you"), end="?"), 1),
+    (Wrapper(("hey", ",", "can", "you"), end="?"), 1),
+    (Wrapper(("mind",), form="ing", end="?"), 1),
+    (Wrapper(("can", "you", "do", "me", "a", "favour", "and"), end="?"), 1),
 )
 
 
@@ -211,6 +218,8 @@ class Composer:
         """"take the book", "pick it up", "grab the keys off the shelf"."""
         spec.type = "taking"
         v = self.pick(V.TAKING_VERBS)
+        if v.base == "remove" and ref is not None:
+            v = V.TAKING_VERBS[0]  # "remove" wants a source, and a thing referred back to has none
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
         word = self.lu(spec, self.verb_word(v, form))
         items: list[Item]
@@ -219,7 +228,7 @@ class Composer:
         else:
             items = [word, theme]
         place = None
-        if self.chance(0.45 if ref is None else 0.05):
+        if v.base == "remove" or self.chance(0.45 if ref is None else 0.05):
             place_thing = self.place_for(m.thing, V.SURFACES + V.CONTAINERS)
             prep = "from" if place_thing.prep == "in" or self.chance(0.6) else "off"
             if place_thing.prep == "in" and self.chance(0.3):
@@ -232,8 +241,10 @@ class Composer:
     def placing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None, goal_ref: Mention | None = None) -> Clause:
         """"put the mug on the table", "leave it there", "drop the keys into the bowl"."""
         spec.type = "placing"
-        v = self.pick(V.PLACING_VERBS)
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
+        v = self.pick(V.PLACING_VERBS)
+        if v.base == "hang" and m.thing.noun not in V.HANGABLE:
+            v = V.PLACING_VERBS[0]
         items: list[Item] = [self.lu(spec, self.verb_word(v, form)), theme]
         if v.base in ("put", "place", "set") and self.chance(0.15):
             items.append("back")

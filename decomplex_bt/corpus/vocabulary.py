@@ -252,19 +252,21 @@ def verb(base: str, ing: str | None = None, particle: str = "") -> Verb:
     return Verb(base, ing or (base[:-1] + "ing" if base.endswith("e") else base + "ing"), particle)
 
 
-MOTION_VERBS = (verb("go", "going"), verb("head"), verb("move"), verb("walk"), verb("come", "coming"), verb("return"))
+MOTION_VERBS = (verb("go", "going"), verb("head"), verb("move"), verb("walk"), verb("come", "coming"), verb("return"), verb("navigate", "navigating"), verb("proceed"))
 BRINGING_VERBS = (verb("bring"), verb("fetch"), verb("get", "getting"), verb("grab", "grabbing"))
 GIVING_VERBS = (verb("give", "giving"), verb("hand"), verb("pass"), verb("deliver"), verb("bring"))
 CARRYING_VERBS = (verb("carry"), verb("bring"), verb("move"))
-TAKING_VERBS = (verb("take", "taking"), verb("grab", "grabbing"), verb("collect"), verb("pick", "picking", "up"))
-PLACING_VERBS = (verb("put", "putting"), verb("place", "placing"), verb("leave", "leaving"), verb("set", "setting"), verb("drop", "dropping"), verb("store", "storing"))
+TAKING_VERBS = (verb("take", "taking"), verb("grab", "grabbing"), verb("collect"), verb("pick", "picking", "up"), verb("remove", "removing"))
+PLACING_VERBS = (verb("put", "putting"), verb("place", "placing"), verb("leave", "leaving"), verb("set", "setting"), verb("drop", "dropping"), verb("store", "storing"), verb("hang"), verb("throw"))
 SEARCHING_VERBS = (verb("find"), verb("look", particle="for"), verb("search", particle="for"), verb("locate", "locating"), verb("hunt", particle="for"))
 AREA_SEARCH_VERBS = (verb("search"), verb("check"), verb("look", particle="in"))
-SWITCHING_VERBS = (verb("turn"), verb("switch"))
+SWITCHING_VERBS = (verb("turn"), verb("switch"), verb("turn"), verb("switch"), verb("power"))
 START_STOP_VERBS = (verb("start"), verb("stop", "stopping"))
 STARTABLE: frozenset[str] = frozenset({"dishwasher", "washing machine", "music", "vacuum cleaner", "fan", "coffee machine", "kettle", "radio", "computer", "printer"})
 """Appliances one can "start" and "stop" as well as switch."""
 OPENING_VERBS = (verb("open"),)
+HANGABLE: frozenset[str] = frozenset({"jacket", "scarf", "towel", "umbrella", "backpack", "bag"})
+"""Things one "hangs" somewhere."""
 CLOSING_VERBS = (verb("close", "closing"), verb("shut", "shutting"))
 CHECK_VERBS = (verb("check"), verb("see", "seeing"), verb("verify", "verifying"))
 
