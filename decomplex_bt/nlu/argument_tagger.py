@@ -155,22 +155,23 @@ class ArgumentTagger:
             for (lo, hi), lu, tt in zip(windows, lus, types)
         ]
         splits = naive_splits(df, lus)
+        paths: list[list[int] | None] = [None] * len(lus)
         if self.association == "max_joint":
-            splits = self._max_joint_splits(emissions, lus, splits, n)
+            splits, paths = self._max_joint_splits(emissions, lus, splits, n)
         outside = model.label_index[OUTSIDE]
         out = []
-        for (lo, hi), (wlo, _), e in zip(regions_from_splits(lus, splits, n), windows, emissions):
-            if self.association == "max_joint":
+        for (lo, hi), (wlo, _), e, path in zip(regions_from_splits(lus, splits, n), windows, emissions, paths):
+            if path is None and self.association == "max_joint":
                 # labelled over the whole text: the tokens of other tasks' regions are fixed to O
                 path, _ = model.viterbi(e[lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None)
-            else:
+            elif path is None:
                 path, _ = model.viterbi(e[lo - wlo : hi - wlo])
             out.append(arguments_from_labels(doc, [model.labels[y] for y in path], lo))
         return out
 
     def _max_joint_splits(
         self, emissions: list[np.ndarray], lus: Sequence[int], provisional: list[int], n: int
-    ) -> list[int]:
+    ) -> tuple[list[int], list[list[int] | None]]:
         """Choose each gap's split by the joint probability of the two tasks' label sequences.
 
         The model labels each task over the whole text (with the task's g
@@ -183,18 +184,21 @@ class ArgumentTagger:
         j+1's after the provisional (parse-based) split of the next gap too.
         ``emissions[k]`` covers task k's window, from just after the previous
         lexical unit to just before the next one; the O labels beyond it add
-        the same score to every hypothesis and are left out.
+        the same score to every hypothesis and are left out. Returns the
+        splits and, for every task but the last, its best labels in its region
+        (read off the same forward pass).
         """
         model = self.model
         outside = model.label_index[OUTSIDE]
         splits = list(provisional)
+        paths: list[list[int] | None] = [None] * len(lus)
         lo = 0
         for j in range(len(lus) - 1):
             left, right = lus[j], lus[j + 1]
             left_window = lus[j - 1] + 1 if j else 0
             hi = splits[j + 1] if j + 1 < len(splits) else n
             # left task: items [lo, right), free up to s, O from s on; index s - lo - 1
-            free_left = model.free_then_fixed(
+            free_left, prefixes = model.free_then_fixed(
                 emissions[j][lo - left_window : right - left_window], outside,
                 outside if lo > 0 else None, fixed_after=True,
             )
@@ -207,5 +211,7 @@ class ArgumentTagger:
             # Splits that only move O-labelled tokens from one task to the other tie;
             # of those, keep the one nearest the parse-based split.
             best = candidates[joint >= joint.max() - 1e-6]
-            splits[j] = lo = int(best[np.argmin(np.abs(best - provisional[j]))])
-        return splits
+            split = int(best[np.argmin(np.abs(best - provisional[j]))])
+            paths[j] = prefixes.path(split - lo, outside)
+            splits[j] = lo = split
+        return splits, paths

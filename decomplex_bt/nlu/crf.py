@@ -55,6 +55,31 @@ class _Weights:
     transition: np.ndarray  # [from label, to label]
 
 
+@dataclass(frozen=True)
+class Prefixes:
+    """A Viterbi forward pass over a sequence: the best path of any of its prefixes."""
+
+    deltas: np.ndarray
+    back: np.ndarray
+    transition: np.ndarray
+
+    def _last(self, end: int, exit_to: int | None) -> np.ndarray:
+        final = self.deltas[end - 1]
+        return final if exit_to is None else final + self.transition[:, exit_to]
+
+    def score(self, end: int, exit_to: int | None = None) -> float:
+        """Best score of items [0, end), followed by label ``exit_to`` if given."""
+        return float(self._last(end, exit_to).max())
+
+    def path(self, end: int, exit_to: int | None = None) -> list[int]:
+        """Best label path of items [0, end), followed by label ``exit_to`` if given."""
+        path = [int(self._last(end, exit_to).argmax())]
+        for t in range(end - 1, 0, -1):
+            path.append(int(self.back[t, path[-1]]))
+        path.reverse()
+        return path
+
+
 class CRFModel:
     """A CRFsuite model: whole-sequence tagging by CRFsuite, constrained scoring with numpy.
 
@@ -139,6 +164,19 @@ class CRFModel:
             return np.zeros((0, len(w.labels)))
         return np.add.reduceat(w.state[flat], starts, axis=0)
 
+    def _forward_max(self, emissions: np.ndarray, enter_from: int | None) -> tuple[np.ndarray, np.ndarray]:
+        """Viterbi forward pass: best score of each prefix ending in each label, and back pointers."""
+        n = len(emissions)
+        deltas = np.empty_like(emissions)
+        back = np.zeros((n, emissions.shape[1]), dtype=np.int64)
+        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
+        deltas[0] = delta
+        for t in range(1, n):
+            m = delta[:, None] + self.transition
+            back[t] = m.argmax(axis=0)
+            delta = deltas[t] = m.max(axis=0) + emissions[t]
+        return deltas, back
+
     def viterbi(
         self, emissions: np.ndarray, enter_from: int | None = None, exit_to: int | None = None
     ) -> tuple[list[int], float]:
@@ -147,37 +185,22 @@ class CRFModel:
         ``enter_from`` / ``exit_to``: the label fixed just before the first /
         just after the last item (the sequence is a slice of a longer one).
         """
-        n = len(emissions)
-        if n == 0:
+        if len(emissions) == 0:
             return [], 0.0
-        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
-        back = np.zeros((n, len(self.labels)), dtype=np.int64)
-        for t in range(1, n):
-            m = delta[:, None] + self.transition
-            back[t] = m.argmax(axis=0)
-            delta = m.max(axis=0) + emissions[t]
-        if exit_to is not None:
-            delta = delta + self.transition[:, exit_to]
-        path = [int(delta.argmax())]
-        for t in range(n - 1, 0, -1):
-            path.append(int(back[t, path[-1]]))
-        path.reverse()
-        return path, float(delta.max())
+        prefixes = Prefixes(*self._forward_max(emissions, enter_from), self.transition)
+        return prefixes.path(len(emissions), exit_to), prefixes.score(len(emissions), exit_to)
 
     def free_then_fixed(
         self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
-    ) -> np.ndarray:
+    ) -> tuple[np.ndarray, "Prefixes"]:
         """out[s-1], s = 1..n: best score when items [0, s) are free and items [s, n) get label ``fixed``.
 
-        ``fixed_after``: the sequence goes on past the slice with ``fixed`` labels.
+        ``fixed_after``: the sequence goes on past the slice with ``fixed``
+        labels. Also returns the forward pass, from which the best path of any
+        free prefix can be read.
         """
         n = len(emissions)
-        deltas = np.empty_like(emissions)
-        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
-        deltas[0] = delta
-        for t in range(1, n):
-            delta = (delta[:, None] + self.transition).max(axis=0) + emissions[t]
-            deltas[t] = delta
+        deltas, back = self._forward_max(emissions, enter_from)
         stay = self.transition[fixed, fixed]
         # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded)
         tail = np.append(np.cumsum(emissions[::-1, fixed])[::-1] + stay * np.arange(n - 1, -1, -1), 0.0)
@@ -189,7 +212,7 @@ class CRFModel:
             out[n - 1] = (deltas[-1] + into).max()
         else:
             out[n - 1] = deltas[-1].max()
-        return out
+        return out, Prefixes(deltas, back, self.transition)
 
     def fixed_then_free(
         self, emissions: np.ndarray, fixed: int, exit_to: int | None = None, fixed_before: bool = False

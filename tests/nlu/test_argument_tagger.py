@@ -99,10 +99,12 @@ def test_constrained_scores_match_brute_force(taggers) -> None:
     o = model.label_index["O"]
     for n in (1, 2, 5, 9):
         e = rng.normal(size=(n, len(model.labels))) * 3
-        left = model.free_then_fixed(e, o)
+        left, prefixes = model.free_then_fixed(e, o)
         right = model.fixed_then_free(e, o)
         for s in range(1, n + 1):
             assert left[s - 1] == pytest.approx(_masked_best(model, e, 0, s, o))
+            # the forward pass gives each prefix's own best path
+            assert prefixes.path(s) == model.viterbi(e[:s])[0]
         for s in range(n):
             assert right[s] == pytest.approx(_masked_best(model, e, s, n, o))
         if n > 2:
@@ -111,7 +113,7 @@ def test_constrained_scores_match_brute_force(taggers) -> None:
             assert inner + e[0, o] + e[n - 1, o] == pytest.approx(_masked_best(model, e, 1, n - 1, o))
             # slices with O labels before / after them: scores differ from the whole by a constant
             before = model.fixed_then_free(e[1:], o, fixed_before=True) + e[0, o]
-            after = model.free_then_fixed(e[:-1], o, fixed_after=True) + e[-1, o]
+            after = model.free_then_fixed(e[:-1], o, fixed_after=True)[0] + e[-1, o]
             for s in range(1, n):
                 assert before[s - 1] == pytest.approx(_masked_best(model, e, s, n, o))
                 assert after[s - 1] == pytest.approx(_masked_best(model, e, 0, s, o))
@@ -135,7 +137,7 @@ def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
         for (lo, hi), lu, tt in zip(windows, lus, types)
     ]
     naive = naive_splits(df, lus)
-    fast = tagger._max_joint_splits(emissions, lus, naive, n)
+    fast, _ = tagger._max_joint_splits(emissions, lus, naive, n)
     whole = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
     lo = 0
     for j in range(len(lus) - 1):
