@@ -173,6 +173,8 @@ def example_from_entry(entry: Any, nlp: Language) -> Example:
     if unknown:
         raise CorpusError(f"unknown keys {', '.join(sorted(map(str, unknown)))}; allowed: id, text, tasks, note")
     text, lines = entry.get("text"), entry.get("tasks")
+    if not entry.get("id"):
+        raise CorpusError("'id' is missing")
     if not isinstance(text, str) or not text.strip():
         raise CorpusError("'text' is missing or empty")
     if not isinstance(lines, list):
@@ -216,10 +218,14 @@ def load_hand_file(path: str | Path, nlp: Language) -> tuple[list[Example], list
 def check_files(paths: list[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
     """Convert and validate hand files: the examples (with gold graphs) and all problems found."""
     examples, problems = [], []
+    first_seen: dict[str, Path | str] = {}
     for path in paths:
         found, file_problems = load_hand_file(path, nlp)
         problems.extend(file_problems)
         for ex in found:
+            if ex.id in first_seen:
+                problems.append(f"{path}: {ex.id}: id already used in {first_seen[ex.id]}")
+            first_seen.setdefault(ex.id, path)
             ex.graph = gold_graph(ex.tasks)
             problems.extend(f"{path}: {ex.id}: {p}" for p in validate_example(ex, nlp))
         examples.extend(found)

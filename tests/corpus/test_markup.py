@@ -120,6 +120,7 @@ def test_bad_task_lines_say_what_is_wrong(line: str, message: str):
         (entry("Turn on the tv", "switching Turn s | theme=the tv@2"), "occurs only 1 times"),
         (entry("Turn on the tv", "switching Turn s", "switching Turn s"), "task 2: lexical unit 'Turn' does not occur"),
         ({"id": "x", "tasks": []}, "'text' is missing"),
+        ({"text": "Go", "tasks": []}, "'id' is missing"),
         ({"id": "x", "text": "Go", "tasks": "motion Go s"}, "'tasks' must be a list"),
         ({"id": "x", "text": "Go", "tasks": [], "label": 1}, "unknown keys label"),
     ],
@@ -144,6 +145,15 @@ def test_script_reports_every_problem_as_file_id_message(tmp_path: Path, capsys)
     assert any(line.startswith(f"{path}: b-4: ") and "not exactly one spaCy token" in line for line in out)
     assert not any(": b-1: " in line for line in out)
     assert len(out) == 3
+
+
+def test_an_id_used_twice_is_reported_with_the_file_that_had_it_first(tmp_path: Path, nlp):
+    entry_yaml = '- id: d-1\n  text: "Open the door."\n  tasks:\n    - "opening Open s | theme=the door"\n'
+    first, second = tmp_path / "one.yaml", tmp_path / "two.yaml"
+    first.write_text(entry_yaml)
+    second.write_text(entry_yaml)
+    _, problems = check_files([first, second], nlp)
+    assert problems == [f"{second}: d-1: id already used in {first}"]
 
 
 def test_script_passes_a_clean_file_and_reports_broken_yaml(tmp_path: Path, capsys):
