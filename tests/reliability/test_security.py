@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
+import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -26,6 +28,8 @@ from decomplex_bt.world.server import WorldServer
 pytestmark = pytest.mark.timeout(120)  # a refused link must not hang the suite
 
 DATA = Path(__file__).parent / "data"
+REPO = Path(__file__).resolve().parents[2]
+CLI = [sys.executable, "-m", "decomplex_bt"]
 KEYS = RobotKeys()
 LOOPBACK = {"127.0.0.1", "::1"}
 
@@ -77,21 +81,29 @@ def _config(tmp_path: Path, template: str, name: str, **fields: str) -> Path:
 
 
 @pytest.fixture
-def guarded(tmp_path: Path, interpreter, apartment) -> Iterator[dict]:
-    """A robot (service + world on one session, as `decomplex-bt serve` has it) behind access control."""
+def acl(tmp_path: Path) -> dict:
+    """The robot's access-controlled config and a maker of client configs, written into tmp_path."""
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     dictionary = tmp_path / "credentials.txt"
     dictionary.write_text((DATA / "credentials.txt").read_text(encoding="utf-8"), encoding="utf-8")
     service_conf = _config(tmp_path, "acl_service.json5", "service.json5", endpoint=endpoint, dictionary=str(dictionary))
 
-    def client_conf(user: str | None, password: str = "") -> SessionOptions:
+    def client_conf(user: str | None, password: str = "") -> Path:
         if user is None:
-            path = _config(tmp_path, "client_anonymous.json5", "anonymous.json5", endpoint=endpoint)
-        else:
-            path = _config(tmp_path, "client.json5", f"client-{user}-{len(password)}.json5",
-                           endpoint=endpoint, user=user, password=password)
-        return SessionOptions(config_file=path)
+            return _config(tmp_path, "client_anonymous.json5", "anonymous.json5", endpoint=endpoint)
+        return _config(tmp_path, "client.json5", f"client-{user}-{len(password)}.json5",
+                       endpoint=endpoint, user=user, password=password)
 
+    return {"service": service_conf, "client": client_conf}
+
+
+@pytest.fixture
+def guarded(tmp_path: Path, acl: dict, interpreter, apartment) -> Iterator[dict]:
+    """A robot (service + world on one session, as `decomplex-bt serve` has it) behind access control."""
+    def client_conf(user: str | None, password: str = "") -> SessionOptions:
+        return SessionOptions(config_file=acl["client"](user, password))
+
+    service_conf = acl["service"]
     arrived: list[bytes] = []
     options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0)
     with open_session(SessionOptions(config_file=service_conf)) as session, \
@@ -140,6 +152,21 @@ def test_a_client_without_the_right_credentials_cannot_submit_or_call_skills(gua
     assert state["objects"]["radio"]["powered"] is False
     assert [json.loads(p)["id"] for p in guarded["arrived"]] == ["op-barrier"]
     assert guarded["service"].completed == 1
+
+
+def test_serve_and_send_with_access_control_configs(tmp_path: Path, acl: dict, spawn) -> None:
+    spawn(["serve", "--world", "apartment", "--zenoh-config", str(acl["service"]),
+           "--recordings", str(tmp_path / "recordings")], "serving")
+    send = CLI + ["send", "--presence-timeout", "3", "--json"]
+    operator = subprocess.run(send + ["--zenoh-config", str(acl["client"]("operator", "op-7c1e-secret")),
+                                      "turn on the tv"], cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert operator.returncode == 0, operator.stdout + operator.stderr
+    assert json.loads(operator.stdout.splitlines()[-1])["state"] == "success"
+    guest = subprocess.run(send + ["--zenoh-config", str(acl["client"]("guest", "guest-2b9d-secret")),
+                                   "turn off the tv"], cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert guest.returncode == 2
+    assert "no robot named 'robot' is answering" in guest.stderr and "Traceback" not in guest.stderr
+    assert len(list((tmp_path / "recordings").glob("*.mcap"))) == 1  # the operator's run only
 
 
 # -- capped input --------------------------------------------------------------------------------
