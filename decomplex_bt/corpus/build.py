@@ -21,7 +21,7 @@ from decomplex_bt.corpus.generator import generate
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files
 from decomplex_bt.corpus.validate import validate_corpus
-from decomplex_bt.errors import CorpusError
+from decomplex_bt.errors import CorpusError, DecomplexError
 
 
 def hand_files(hand_dir: Path = HAND_DIR) -> list[Path]:
@@ -46,10 +46,13 @@ def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
 
 def write_corpus(examples: list[Example], path: Path = CORPUS_FILE) -> None:
     """One JSON object per line, keys in a fixed order, UTF-8, newline-terminated."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", encoding="utf-8", newline="\n") as fh:
-        for ex in examples:
-            fh.write(json.dumps(ex.to_dict(), ensure_ascii=False) + "\n")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with path.open("w", encoding="utf-8", newline="\n") as fh:
+            for ex in examples:
+                fh.write(json.dumps(ex.to_dict(), ensure_ascii=False) + "\n")
+    except OSError as exc:
+        raise CorpusError(f"cannot write the corpus to {path}: {exc.strerror or exc}") from exc
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -60,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         examples = compile_corpus()
         write_corpus(examples, args.output)
-    except CorpusError as exc:
+    except DecomplexError as exc:
         print(f"build failed: {exc}", file=sys.stderr)
         return 1
     by_source = Counter(e.source for e in examples)

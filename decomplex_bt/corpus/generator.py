@@ -25,6 +25,7 @@ from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, rende
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp, parse
 from decomplex_bt.corpus.validate import validate_example
+from decomplex_bt.errors import CorpusError, DecomplexError
 
 
 SEED = 20261213
@@ -113,7 +114,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
         while made < n:
             attempts += 1
             if attempts > 20 * n:
-                raise RuntimeError(f"generator: only {made} of {n} {build.__name__} examples came out valid")
+                raise CorpusError(f"generator: only {made} of {n} {build.__name__} examples came out valid; the composition rules and the graph rules disagree")
             items = _style(c, finish(build(c)))
             text, _ = render(items)
             if same_wording(text) in seen:
@@ -137,8 +138,16 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
 def main(argv: list[str] | None = None) -> int:
     """Print sample generated instructions (for reading, not for the build)."""
     args = list(sys.argv[1:] if argv is None else argv)
+    if args and not args[0].isdigit():
+        print("usage: python -m decomplex_bt.corpus.generator [N]", file=sys.stderr)
+        return 2
     n = int(args[0]) if args else 20
-    for ex in generate(load_nlp(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]:
+    try:
+        examples = generate(load_nlp(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]
+    except DecomplexError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    for ex in examples:
         print(ex.text)
         for t in ex.tasks:
             args_ = ", ".join(f"{a.role}={a.text}" + (f"->{a.resolved}" if a.resolved else "") for a in t.arguments)

@@ -28,7 +28,7 @@ from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
 from decomplex_bt.corpus.validate import validate_example
-from decomplex_bt.errors import CorpusError
+from decomplex_bt.errors import CorpusError, DecomplexError
 from decomplex_bt.interpretation import Argument, Span, Task
 
 DEPENDENCY_CODES: dict[str, str] = {
@@ -240,7 +240,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         examples, problems = check_files(paths, load_nlp())
-    except CorpusError as exc:
+    except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1
     for p in problems:

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable
 
 from decomplex_bt.corpus import SPLITS, Example, load_examples
 from decomplex_bt.corpus.vocabulary import PEOPLE
-from decomplex_bt.errors import CorpusError
+from decomplex_bt.errors import DecomplexError
 from decomplex_bt.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, GraphNode, Task
 
 _SUBORDINATORS = frozenset("if when whether unless case provided long once that".split())
@@ -130,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     try:
         examples = load_examples(path=args[0] if args else None)
-    except CorpusError as exc:
+    except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1
     print(format_stats(corpus_stats(examples)))

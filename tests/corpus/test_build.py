@@ -17,6 +17,13 @@ def test_writing_the_loaded_corpus_gives_back_the_shipped_bytes(tmp_path: Path):
     assert out.read_bytes() == CORPUS_FILE.read_bytes()
 
 
+def test_an_unwritable_output_is_a_corpus_error(tmp_path: Path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    with pytest.raises(CorpusError, match="cannot write the corpus"):
+        write_corpus([], blocker / "corpus.jsonl")
+
+
 @pytest.mark.slow
 def test_build_is_deterministic_and_sorted(tmp_path: Path, capsys):
     first, second = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
