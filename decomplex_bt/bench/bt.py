@@ -5,8 +5,8 @@
 * one executor tick (tree tick + snapshot check) of a 5-task tree whose
   navigate is waiting on the world, against ticking an empty tree;
 * a whole 5-task instruction (interpret → plan → execute → final state) in
-  wall seconds, against the simulated seconds it took (the world's
-  real-time factor);
+  wall seconds, against interpret + plan + the wall time the skills
+  themselves took (what remains is compiling, ticking and state fetches);
 * wall ms from calling the runner to the first skill request sent to the
   world, against interpret + plan (which must come first).
 """
@@ -109,7 +109,7 @@ def _tick_row(quick: bool) -> BenchRow:
 def _run_rows(quick: bool) -> list[BenchRow]:
     world = load_world(resolve_world_path("apartment"))
     interpreter = load_interpreter()
-    walls, sims, firsts, before_first, factors = [], [], [], [], []
+    walls, sims, firsts, before_first, factors, floors = [], [], [], [], [], []
     for i in range(1 if quick else 5):
         with EmbeddedRobot(world, robot=f"benchrun{i}") as robot:
             start_sim = fetch_world_state(robot.session, robot.keys)["sim_time"]
@@ -127,11 +127,14 @@ def _run_rows(quick: bool) -> list[BenchRow]:
             first = min(t for t, topic, _ in sink.events if topic.endswith("/request"))
             firsts.append((first - t0_ns) / 1e6)
             before_first.append(report.timings["interpret_ms"] + report.timings["plan_ms"])
+            skills = sum(a["ended"] - a["started"] for a in report.actions)
+            floors.append(before_first[-1] / 1e3 + skills)
     actions = len(report.actions)
     return [
         BenchRow("bt", "whole 5-task run, interpret → final state", statistics.median(walls), "s",
-                 "simulated seconds of the run", statistics.median(sims),
-                 f"{actions} actions; world real-time factor {statistics.median(factors):.0f}x (unpaced)"),
+                 "interpret + plan + the skills' own wall time", statistics.median(floors),
+                 f"{actions} actions, {statistics.median(sims):.1f} s simulated; "
+                 f"world real-time factor {statistics.median(factors):.0f}x (unpaced)"),
         BenchRow("bt", "run start → first skill request sent to the world", statistics.median(firsts), "ms",
                  "interpret + plan", statistics.median(before_first),
                  "loopback Zenoh adds ~0.2 ms to reach the world"),
