@@ -19,7 +19,7 @@ from spacy.tokens import Doc
 
 from decomplex_bt.errors import InputError
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import Argument, ControlFlowGraph, Interpretation, Task
+from decomplex_bt.interpretation import ControlFlowGraph, Interpretation, Task
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
@@ -154,11 +154,11 @@ class Interpreter:
 
     def interpret_batch(self, texts: Iterable[str]) -> list[Interpretation]:
         """Interpretations of many instructions, parsed together with ``nlp.pipe`` (order kept)."""
-        checked = [check_text(t) for t in texts]
+        checked = []
+        for k, text in enumerate(texts, 1):
+            try:
+                checked.append(check_text(text))
+            except InputError as exc:
+                raise InputError(f"instruction {k}: {exc}") from None
         docs = self.nlp.pipe(checked)
         return [self.interpret_doc(text, doc) for text, doc in zip(checked, docs)]
-
-
-def gold_arguments(task: Task) -> list[Argument]:
-    """A task's arguments without co-reference results (what the argument stage predicts)."""
-    return [replace(a, resolved=None) for a in task.arguments]

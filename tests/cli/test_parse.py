@@ -78,6 +78,14 @@ def test_bad_input_exits_2_with_one_line(argv, capsys) -> None:
     assert len(err.strip().splitlines()) == 1 and err.startswith("decomplex-bt parse: ")
 
 
+def test_bad_batch_line_is_named(capsys, tmp_path) -> None:
+    batch = tmp_path / "in.txt"
+    batch.write_text("Go to the kitchen\nopen the \x07door\n", encoding="utf-8")
+    assert main(["parse", "--json", "--batch", str(batch)]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and "instruction 2:" in err and "U+0007" in err
+
+
 def test_binary_batch_file_is_refused_without_traceback(tmp_path) -> None:
     junk = tmp_path / "junk.bin"
     junk.write_bytes(b"\xff\xfe\x00\x81binary")
