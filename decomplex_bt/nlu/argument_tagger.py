@@ -11,9 +11,14 @@ the last). Three variants decide the split points:
 - ``naive``: a token between two tasks goes to the task whose clause it is in
   (the nearest of the two lexical units above it in the parse), else to the
   nearest task;
-- ``max_joint`` (the seed's method): every split point between task i and
-  task i+1 is a hypothesis; the one maximising P(best labels of i's region) ·
-  P(best labels of i+1's region) is kept.
+- ``max_joint`` (the seed's method): the CRF labels each task over the whole
+  text with the task-association feature g; every split point between task
+  i and task i+1 is a hypothesis (the tokens outside a task's region are
+  fixed to O for it), and the one maximising P(labels of task i) · P(labels
+  of task i+1) is kept.
+
+The naive and max_joint models share the features; the naive one is trained
+on the parse-based regions, the max_joint one on whole texts.
 """
 
 from __future__ import annotations
