@@ -126,6 +126,7 @@ def _recording(args: argparse.Namespace, world_name: str, stack: contextlib.Exit
 def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:
     """Run in a worker thread so Ctrl-C cancels the tree (the world gets its cancel) instead of killing it."""
     cancel = threading.Event()
+    done = threading.Event()
     box: dict[str, Any] = {}
 
     def work() -> None:
@@ -133,15 +134,17 @@ def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:
             box["report"] = run_instruction(text, cancel=cancel, **kwargs)
         except BaseException as exc:  # handed to the main thread, which raises it
             box["error"] = exc
+        finally:
+            done.set()
 
-    worker = threading.Thread(target=work, name="decomplex-run", daemon=True)
-    worker.start()
+    threading.Thread(target=work, name="decomplex-run", daemon=True).start()
     try:
-        while worker.is_alive():
-            worker.join(0.1)
+        # Waiting on an Event, not Thread.join: a join interrupted by Ctrl-C can wrongly report the thread ended.
+        while not done.wait(0.1):
+            pass
     except KeyboardInterrupt:
         cancel.set()
-        worker.join(timeout=30)
+        done.wait(timeout=30)
         raise
     if "error" in box:
         raise box["error"]

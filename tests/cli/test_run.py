@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
+import time
+
+import pytest
 
 from decomplex_bt.cli import main
 from decomplex_bt.recording.reader import read_recording
@@ -79,3 +83,28 @@ def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tm
         assert fetch_world_state(session, RobotKeys("netbot"))["objects"]["radio"]["powered"] is True
     out = json.loads(capfd.readouterr().out)
     assert code == 0 and out["final_state"]["objects"]["radio"]["powered"] is True
+
+
+@pytest.mark.slow
+def test_sigterm_cancels_the_running_tree_and_the_recording_says_so(tmp_path):
+    record = tmp_path / "run.mcap"
+    process = subprocess.Popen([sys.executable, "-m", "decomplex_bt", "run", "--world", "apartment", "--pace", "1",
+                                "--json", "--record", str(record), "Go to the bathroom"],
+                               stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:  # wait until the navigate has been sent
+            if record.exists() and read_recording(record).counts()["decomplex/robot/world/skill/navigate/request"]:
+                break
+            time.sleep(0.1)
+        process.send_signal(signal.SIGTERM)
+        _, err = process.communicate(timeout=30)
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.communicate()
+    assert process.returncode == 130, err
+    recording = read_recording(record)
+    assert recording.counts()["decomplex/robot/world/cancel"] == 1
+    terminal = [m.data for m in recording.messages if "/status/" in m.topic][-1]
+    assert terminal["state"] == "failure" and "cancelled" in terminal["error"]
