@@ -15,7 +15,7 @@ from collections.abc import Callable
 from decomplex_bt.bench import BenchRow
 
 
-def _interleaved_medians(fns: list[Callable[[], object]], repeats: int, warmup: int = 2) -> list[float]:
+def interleaved_medians(fns: list[Callable[[], object]], repeats: int, warmup: int = 2) -> list[float]:
     """Median wall seconds of each function, timed in turn so load on the machine hits all alike."""
     for _ in range(warmup):
         for fn in fns:
@@ -42,7 +42,7 @@ def measure(quick: bool = False) -> list[BenchRow]:
     totals = {apartment.name: 0.0, large.name: 0.0}
     for make in samples.APARTMENT_SAMPLES:
         interp = make()
-        medians = _interleaved_medians([lambda w=w: plan_interpretation(interp, w) for w in (apartment, large)], repeats)
+        medians = interleaved_medians([lambda w=w: plan_interpretation(interp, w) for w in (apartment, large)], repeats)
         ms = {w.name: m * 1000 for w, m in zip((apartment, large), medians)}
         for name, value in ms.items():
             totals[name] += value

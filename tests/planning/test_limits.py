@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import statistics
 import time
 
 import pytest
 
+from decomplex_bt.bench.planning import interleaved_medians
 from decomplex_bt.errors import GroundingError, PlanningError
 from decomplex_bt.planning import samples
 from decomplex_bt.planning.plan import Action
@@ -41,20 +41,15 @@ def test_planner_deadline_is_a_planning_error_naming_the_task(apartment) -> None
 
 def test_a_200_object_world_plans_about_as_fast_as_the_apartment(apartment) -> None:
     big = generate_world(20, 200, seed=0, base=apartment)
+    interps = [make() for make in samples.APARTMENT_SAMPLES]
 
-    def median_ms(world) -> float:
-        times = []
-        for _ in range(5):
-            for make in samples.APARTMENT_SAMPLES:
-                interp = make()
-                t0 = time.perf_counter()
-                plan_interpretation(interp, world)
-                times.append(time.perf_counter() - t0)
-        return statistics.median(times) * 1000
+    def plan_all(world) -> None:
+        for interp in interps:
+            plan_interpretation(interp, world)
 
-    median_ms(apartment)  # warm up (domain parse, imports)
-    small, large = median_ms(apartment), median_ms(big)
-    assert large < 2.0 * small + 1.0, (small, large)
+    # timed in turn, so load on the machine falls on both alike
+    small, large = (m * 1000 / len(interps) for m in interleaved_medians([lambda: plan_all(apartment), lambda: plan_all(big)], 7))
+    assert large < 1.5 * small + 0.5, (small, large)
     assert small < 50  # low milliseconds per instruction
 
 
