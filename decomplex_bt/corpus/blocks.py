@@ -470,6 +470,11 @@ def arrange_lead_in(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     else:
         head, cond = _check_head(c, spec, kind)
     items: list[Item] = list(head)
+    if kind == "search" and c.chance(0.35):
+        # "Find my keys and give them to Tom. If you cannot find them, ...": with a failure
+        # clause the find is conditional and what follows it dependent_positive (CONTRACT §1b).
+        items += [c.pick(("and", "and then", ", then"))]
+        return Block([*items, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, max(1, n_neg), restate=0.6)])
     if c.chance(0.5):
         items += [c.pick((".", ".", ";", ",")), *restatement(c, TaskSpec(spec.type, "conditional"), cond, negated=False), ","]
     else:
@@ -477,7 +482,7 @@ def arrange_lead_in(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     return Block([*items, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, n_neg, restate=0.6)])
 
 
-HEDGES: tuple[str, ...] = ("think", "believe", "guess", "might", "should", "could", "probably", "maybe")
+HEDGES: tuple[str, ...] = ("think", "believe", "guess", "might", "should", "could", "may", "probably", "maybe")
 
 
 def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
@@ -499,7 +504,7 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
         state = c.pick(thing.states)
         pred = Piece(state, spec, "state")
     frame = c.pick(HEDGES)
-    if frame in ("might", "should", "could"):
+    if frame in ("might", "should", "could", "may"):
         body = [subj, frame, *(["still"] if c.chance(0.3) else []), c.lu(spec, "be"), pred]
     elif frame == "probably":
         body = [subj, c.lu(spec, thing.copula), "probably", pred]
@@ -531,8 +536,12 @@ def arrange_unless(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     if c.chance(0.4):
         cond_items, cond = condition_clause(c, spec, kind, negated=False, lead=("unless",))
         return Block([*cond_items, ",", *_branch_clause(c, dep, cond, positive=False, i=0).items])
-    first, clause, _ = wrap(c, lambda form: c.action(dep, form))
-    ref = clause.theme if clause.theme is not None and fits(kind, clause.theme) else None
+    first, clause, form = wrap(c, lambda form: c.action(dep, form))
+    if n_pos > 1:
+        # "Grab the towel and give it to Anna unless ...": unless governs both.
+        follow = TaskSpec("bringing", "dependent_negative", host=spec)
+        first += [c.pick(("and", "and then")), *_follow_up(c, follow, clause)(form).items]
+    ref = clause.theme if clause.theme is not None and fits(kind, clause.theme) and n_pos == 1 else None
     if ref is None and kind == "device":
         kind = "openable"
     cond_items, _ = condition_clause(c, spec, kind, negated=False, ref=ref, lead=("unless",), state=_state_for(clause, when_done=False))
