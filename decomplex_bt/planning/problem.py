@@ -2,7 +2,8 @@
 
 A problem holds the task's grounded entities, where they are and their rooms,
 the robot's place, what the robot holds and where it could put that down
-(surfaces in the rooms involved), and the container an object is in. So a
+(the surfaces of the robot's room, else of the rooms involved), and the
+container an object is in. So a
 world of 200 objects gives the same small problem as one of 20 and plans as
 fast (NOTES.md: pyperplan's search grows quickly with every extra object).
 """
