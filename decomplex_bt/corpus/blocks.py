@@ -365,9 +365,25 @@ def conditional_block(c: Composer, max_tasks: int) -> Block:
     return arrangement(c, kind, n_pos, n_neg)
 
 
+NOTHING_TO_DO: tuple[tuple[str, ...], ...] = (
+    ("never", "mind"),
+    ("don't", "bother"),
+    ("do", "not", "bother"),
+    ("forget", "about", "it"),
+    ("that's", "fine"),
+    ("don't", "worry", "about", "it"),
+    ("no", "problem"),
+)
+"""Endings of a negative branch in which the robot has nothing to do (no task)."""
+
+
 def _negative_tail(c: Composer, cond: Condition, n_neg: int, restate: float = 0.4) -> list[Item]:
-    """', otherwise search the drawer' or '. If you can't find it there, ...' (a restatement that merges)."""
-    if n_neg == 0:
+    """', otherwise search the drawer' or '. If you can't find it there, ...' (a restatement that merges).
+
+    With no negative task, the branch is sometimes still spoken: "otherwise never mind".
+    """
+    nothing = n_neg == 0
+    if nothing and not c.chance(0.15):
         return []
     if cond.kind != "exists" and c.chance(restate):
         join = c.pick(((".",), (";",), (",",), (",", "but")))
@@ -375,6 +391,8 @@ def _negative_tail(c: Composer, cond: Condition, n_neg: int, restate: float = 0.
     else:
         intros = NEG_INTROS + (((".", "if", "you", "can't", ","), 1),) if cond.kind == "search" else NEG_INTROS
         items = list(c.weighted(intros))
+    if nothing:
+        return [*items, *c.pick(NOTHING_TO_DO)]
     return items + dependents(c, cond, positive=False, n=n_neg)
 
 
