@@ -275,14 +275,14 @@ def sequence(c: Composer, n: int, opening: bool = True) -> Block:
     return Block(items)
 
 
-def dependents(c: Composer, cond: Condition, positive: bool, n: int, start: int = 0, form: str = "base") -> list[Item]:
-    """n dependent tasks of one branch, the first usually acting on the condition's thing (verbs in ``form``)."""
+def dependents(c: Composer, cond: Condition, positive: bool, n: int) -> list[Item]:
+    """n dependent tasks of one branch, the first usually acting on the condition's thing."""
     items: list[Item] = []
-    for i in range(start, start + n):
+    for i in range(n):
         spec = TaskSpec("motion", "dependent_positive" if positive else "dependent_negative", host=cond.spec)
-        if i > start:
+        if i > 0:
             items.extend(c.weighted(((("and",), 5), (("and", "then"), 3), ((",", "then"), 2), (("then",), 1))))
-        items.extend(_branch_clause(c, spec, cond, positive, i, form).items)
+        items.extend(_branch_clause(c, spec, cond, positive, i).items)
     return items
 
 
@@ -424,8 +424,10 @@ def arrange_dep_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
         kind = "located"
     # With a second dependent in between, "it" would read as that one's theme: name the thing again.
     ref = clause.theme if clause.theme is not None and kind != "exists" and fits(kind, clause.theme) and n_pos == 1 else None
-    stub = Condition(spec, kind, clause.theme or Mention(V.OBJECTS[0], Piece("", spec)))
-    extra = [c.pick(("and", "and then")), *dependents(c, stub, True, n_pos - 1, start=1, form=form)] if n_pos > 1 else []
+    extra: list[Item] = []
+    for _ in range(n_pos - 1):
+        more = TaskSpec("motion", "dependent_positive", host=spec)
+        extra += [c.pick(("and", "and then")), *c.action(more, form).items]
     cond_items, cond = condition_clause(c, spec, kind, negated=False, ref=ref, state=_state_for(clause, when_done=True))
     sep = [","] if c.chance(0.2) else []
     return Block([*first, *extra, *sep, *cond_items, *_negative_tail(c, cond, n_neg)])
