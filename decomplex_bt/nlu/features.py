@@ -38,7 +38,7 @@ def _governing_preposition(token: Token) -> str | None:
     for _ in range(4):
         if node.dep_ == "prep" or node.dep_ == "agent":
             return node.lower_
-        if node.head is node or node.pos_ in ("VERB", "AUX"):
+        if node.head.i == node.i or node.pos_ in ("VERB", "AUX"):
             return None
         node = node.head
     return None
