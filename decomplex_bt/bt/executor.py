@@ -103,6 +103,8 @@ def execute(
                 break
             cancel.wait(period_s)
     finally:
+        if tree.root.status == Status.RUNNING:  # left by an exception: still cancel what the world is doing
+            tree.root.stop(Status.INVALID)
         tree.shutdown()
     wall = time.monotonic() - started
     actions = [r.to_dict() for r in context.log.records()]

@@ -11,6 +11,8 @@ import math
 import threading
 import time
 
+import pytest
+
 from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.planning.plan import ExecutionPlan, PlanNode
 from decomplex_bt.recording.sink import MemorySink
@@ -187,3 +189,19 @@ def test_a_skill_that_outlasts_its_timeout_fails_naming_it_and_is_cancelled(task
     time.sleep(0.4)
     assert fetch_world_state(robot.session, robot.keys)["robot"]["pose"] == first["pose"]
     assert first["at"] != "bathroom"
+
+
+def test_an_error_in_a_tick_hook_still_cancels_the_running_skill(task, apartment, robot_in):
+    robot = robot_in(apartment, server_options={"pace": 1.0})
+    far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
+    sink = MemorySink()
+    context = SkillContext(robot.session, robot.keys, sink)
+
+    def broken_viewer(tree, ticks):
+        if ticks == 3:
+            raise ValueError("viewer crashed")
+
+    with pytest.raises(ValueError, match="viewer crashed"):
+        execute(compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)])), context, on_tick=broken_viewer)
+    assert len(sink.on(robot.keys.skill_cancel)) == 1
+    assert context.log.records()[0].message == "cancelled"
