@@ -107,3 +107,20 @@ def test_evaluation_tables_on_the_training_data(trained) -> None:
 def test_prf_counts() -> None:
     assert PRF(tp=3, pred=4, gold=6).to_dict() == {"precision": 0.75, "recall": 0.5, "f1": 0.6, "support": 6}
     assert PRF().to_dict()["f1"] == 0.0
+
+
+@pytest.mark.slow
+def test_shipped_models_on_the_test_split() -> None:
+    """The paper's figures (dependency: the rule baseline's plus a margin) and its orderings."""
+    from decomplex_bt.corpus import load_examples
+
+    r = evaluate(load_examples("test"))
+    assert r["tasks"]["micro"]["f1"] >= 0.94
+    args = r["arguments"]
+    assert args["max_joint"]["span"]["f1"] >= 0.93
+    assert args["max_joint"]["exact_match"] >= args["naive"]["exact_match"] > args["none"]["exact_match"]
+    deps = r["dependencies"]
+    assert deps["full"]["weighted_f1"] >= 0.9 and deps["full"]["weighted_f1"] > deps["baseline"]["weighted_f1"]
+    graph = r["graph"]["full"]
+    assert graph["merge"]["exact_match"] >= 0.62 and graph["merge"]["oer"] <= 0.15
+    assert graph["merge"]["exact_match"] > graph["no_merge"]["exact_match"]
