@@ -3,7 +3,8 @@
 ``initialise`` sends the request (a Zenoh ``get`` on ``world/skill/<name>``);
 the reply arrives on a Zenoh thread and only lands in a locked slot; every
 tick reads the slot, so ``tick()`` never waits. A preempted action (stopped
-with INVALID while waiting) puts a cancel for its request on ``world/cancel``.
+with INVALID while waiting) or one that outlasts its timeout puts a cancel
+for its request on ``world/cancel``.
 """
 
 from __future__ import annotations
