@@ -369,8 +369,10 @@ def dependency_items(
             item.append("last_cond=" + polarity)
             if any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item):
                 item.append("last_cond=" + polarity + "|alt")
-        if any(a.startswith(("mark=", "anc_mark=")) and a.split("=", 1)[1] in CONDITION_MARKS for a in item):
-            condition_negated = "neg" in item
+        marks = {a.split("=", 1)[1] for a in item if a.startswith(("mark=", "anc_mark="))} & CONDITION_MARKS
+        if marks:
+            # "unless X" is "if not X"
+            condition_negated = ("neg" in item) != ("unless" in marks)
     # neighbours' marks: whether a condition is next to this task
     marks_of = [[a for a in it if a.startswith(("mark=", "gap=", "neg"))] for it in items]
     for k, item in enumerate(items):
