@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import py_trees
@@ -17,6 +18,11 @@ def text_tree(root: Behaviour, *, show_status: bool = False, unicode: bool = Tru
     """The tree as indented text (py_trees.display), with each node's status when ``show_status``."""
     render = py_trees.display.unicode_tree if unicode else py_trees.display.ascii_tree
     return render(root, show_status=show_status)
+
+
+def stdout_is_utf8() -> bool:
+    """Whether unicode status marks (✓ ✕) can be printed on stdout without an encoding error."""
+    return (getattr(sys.stdout, "encoding", None) or "").lower().replace("-", "") == "utf8"
 
 
 def dot_source(root: Behaviour) -> str:

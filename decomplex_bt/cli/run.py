@@ -157,9 +157,12 @@ class _LiveTree:
     def __init__(self) -> None:
         from rich.console import Console
 
+        from decomplex_bt.bt.display import stdout_is_utf8
+
         self.console = Console(file=sys.stdout)
         self.live: Any = None
         self.stage = "interpreting and planning the instruction ..."
+        self.unicode = stdout_is_utf8()
         self.tree = ""
 
     def __enter__(self) -> "_LiveTree":
@@ -185,7 +188,7 @@ class _LiveTree:
     def update(self, tree: Any, ticks: int) -> None:
         from decomplex_bt.bt.display import text_tree
 
-        text = text_tree(tree.root, show_status=True)
+        text = text_tree(tree.root, show_status=True, unicode=self.unicode)
         if text != self.tree:
             self.tree = text
             self._draw()

@@ -21,14 +21,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--xml", metavar="FILE", help="also write BehaviorTree.CPP v4 XML to FILE")
     p.add_argument("--ask", action="store_true",
                    help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
-    p.add_argument("--ascii", action="store_true", help="plain ASCII instead of unicode")
+    p.add_argument("--unicode", action="store_true", help="unicode symbols instead of plain ASCII")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Print (and optionally write out) the tree of one instruction."""
     from decomplex_bt.bt.compiler import compile_plan
-    from decomplex_bt.bt.display import text_tree, write_dot, write_png
+    from decomplex_bt.bt.display import stdout_is_utf8, text_tree, write_dot, write_png
     from decomplex_bt.bt.xml import tree_to_xml
     from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
     from decomplex_bt.runner import interpret, plan_for
@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(resolve_world_path(args.world))
     answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()
     tree = compile_plan(plan_for(interpret(args.text), world, answerer=answerer), world=world)
-    print(text_tree(tree.root, unicode=not args.ascii), end="")
+    print(text_tree(tree.root, unicode=args.unicode and stdout_is_utf8()), end="")
     if args.dot:
         write_dot(tree.root, args.dot)
     if args.png:
