@@ -161,16 +161,14 @@ class Composer:
         return v.ing if form == "ing" else v.base
 
     # --------------------------------------------------------------- clauses
-    def motion(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
-        """"go to the kitchen", "turn left", "come back to me", "head there"."""
+    def motion(self, spec: TaskSpec, form: str = "base") -> Clause:
+        """"go to the kitchen", "turn left", "come back to me", "walk through the hall to the study"."""
         spec.type = "motion"
         if self.chance(0.08):
             turn = self.lu(spec, self.verb_word(self.pick((V.verb("turn"), V.verb("go", "going"))), form))
             return Clause([turn, Piece(self.pick(V.DIRECTIONS), spec, "direction")])
         v = self.pick(V.MOTION_VERBS)
         word = self.lu(spec, self.verb_word(v, form))
-        if ref is not None and ref.piece.role in ("location", "goal"):
-            return Clause([word, *(["back"] if self.chance(0.3) else []), self.there(ref, spec, "goal")])
         if self.chance(0.08):
             come = self.lu(spec, self.verb_word(V.verb("come", "coming"), form))
             return Clause([come, "back", Piece("to me", spec, "goal")])
@@ -179,8 +177,15 @@ class Composer:
         if prep == "to" and self.chance(0.2) and v.base in ("go", "walk", "come", "head", "move"):
             prep = "into"
         goal = Piece(self.place_phrase(room, prep), spec, "goal")
-        extra = ["back"] if v.base in ("go", "come", "head") and self.chance(0.15) else []
-        return Clause([word, *extra, goal], place=Mention(room, goal))
+        extra: list[Item] = ["back"] if v.base in ("go", "come", "head") and self.chance(0.15) else []
+        if not extra and self.chance(0.08):
+            way = self.pick([r for r in V.ROOMS if r.noun in ("hallway", "hall", "living room", "kitchen", "garden") and r is not room])
+            extra = [Piece(self.place_phrase(way, self.pick(("through", "via"))), spec, "path")]
+        return Clause([word, *extra, goal, *self.manner(spec)], place=Mention(room, goal))
+
+    def manner(self, spec: TaskSpec) -> list[Item]:
+        """Now and then a manner adverb at the end of a clause ("carefully", "quickly")."""
+        return [Piece(self.pick(V.MANNERS), spec, "manner")] if self.chance(0.04) else []
 
     def bringing(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None) -> Clause:
         """"bring me the mug", "give it to Anna", "fetch the pen from the desk for me", "carry it to the kitchen"."""
@@ -256,7 +261,7 @@ class Composer:
         if v.base in ("put", "place", "drop") and self.chance(0.2):
             prep = "into" if place.prep == "in" else "onto"
         goal = Piece(self.place_phrase(place, prep), spec, "goal")
-        items.append(goal)
+        items += [goal, *self.manner(spec)]
         return Clause(items, theme=m, place=Mention(place, goal))
 
     def searching(

@@ -211,6 +211,8 @@ POSSESSORS: tuple[str, ...] = ("my", "my", "your", "Anna's", "Tom's", "grandma's
 
 DIRECTIONS: tuple[str, ...] = ("left", "right", "around", "back")
 
+MANNERS: tuple[str, ...] = ("carefully", "quickly", "slowly", "gently", "quietly")
+
 CONTEXT_SENTENCES: tuple[str, ...] = (
     "I left my keys in the car this morning.",
     "It's getting a bit cold in here.",
