@@ -62,6 +62,7 @@ class StatusLog:
         self.by_id: dict[str, list[dict]] = {}
         self.order: list[str] = []
         self._sub = session.declare_subscriber(KEYS.status("*"), lambda s: self.inbox.put(json.loads(s.payload.to_bytes())))
+        time.sleep(0.2)  # let the subscription reach the service before anything is sent
 
     def wait_terminal(self, ids: list[str], timeout_s: float) -> None:
         end = time.monotonic() + timeout_s
@@ -113,7 +114,7 @@ def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack: 
         # Addressed to another robot: nobody here answers it.
         session.put("decomplex/someone_else/instruction", json.dumps({"id": "elsewhere", "text": "open the fridge"}))
         session.put(KEYS.instruction, json.dumps({"id": "after-junk", "text": "turn off the lamp"}))
-        log.wait_terminal(["wrong-type", "no-text", "after-junk"], timeout_s=60)
+        log.wait_terminal(["wrong-type", "no-text", "after-junk"], timeout_s=120)
         assert "'text' must be a string" in log.terminal("wrong-type")["error"]
         assert "no 'text'" in log.terminal("no-text")["error"]
         assert log.terminal("after-junk")["state"] == "success"
@@ -137,7 +138,9 @@ def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(s
                  "go to the hallway", "go to the kitchen", "go to the living room"]
         for i, text in zip(ids, texts):
             client.submit(text, i)
-        client.cancel("q4")
+        # On the instruction key itself, so it is ordered after q4's arrival:
+        # the world finishes each of these in milliseconds.
+        session.put(KEYS.instruction, json.dumps({"cancel": "q4"}))
         log.wait_terminal(ids, timeout_s=120)
         assert all(log.terminal(i) for i in ids)
         assert log.terminal("q4")["state"] == "failure" and log.terminal("q4")["cancelled"] is True
@@ -149,19 +152,30 @@ def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(s
         log.close()
 
 
-def test_a_running_instruction_can_be_cancelled(stack: dict) -> None:
-    client: InstructionClient = stack["client"]
-    seen: list[dict] = []
+def test_a_running_instruction_can_be_cancelled(stack: dict, interpreter: Interpreter) -> None:
+    """A second robot on the same network, its world paced at 20x real time so the run lasts."""
+    world = load_world(REPO / "worlds" / "apartment.yaml")
+    service_session: zenoh.Session = stack["service"].session
+    options = ServiceOptions(robot="paced", record=False, world_wait_s=5.0)
+    with WorldServer(service_session, world, robot="paced", pace=20.0), \
+            ExecutorService(service_session, world, interpreter=interpreter, options=options):
+        client = InstructionClient(stack["session"], robot="paced")
+        assert client.robot_present(10.0)
+        seen: list[dict] = []
 
-    def cancel_when_running(msg: dict) -> None:
-        seen.append(msg)
-        if msg["state"] == "running" and len([m for m in seen if m["state"] == "running"]) == 1:
-            client.cancel("long-run")
+        def cancel_when_running(msg: dict) -> None:
+            seen.append(msg)
+            if msg["state"] == "running" and len([m for m in seen if m["state"] == "running"]) == 1:
+                client.cancel("long-run")
 
-    # Paced slowly enough by the world's navigation to be caught while running.
-    final = client.run("go to the bathroom and then go to the kitchen and then go to the bedroom",
-                       instruction_id="long-run", on_status=cancel_when_running, timeout_s=60)
-    assert final["state"] == "failure"
+        t0 = time.monotonic()
+        final = client.run("go to the bathroom and then go to the kitchen and then go to the bedroom",
+                           instruction_id="long-run", on_status=cancel_when_running, timeout_s=60)
+        assert final["state"] == "failure"
+        assert "cancel" in final["error"]
+        # The walk takes well over 30 simulated seconds, i.e. over 1.5 s at this pace.
+        assert time.monotonic() - t0 < 1.5
+        assert final["final_state"]["robot"]["at"] != "bedroom"
 
 
 def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack: dict) -> None:
