@@ -61,9 +61,12 @@ def complex_(c: Composer) -> list[Item]:
     )
     blocks = []
     joins = [c.weighted(BLOCK_JOINS) for _ in shape]
+    for k in range(1, len(shape)):
+        if c.chance(0.08):
+            joins[k] = (".", *_context(c))  # a remark between two requests
     budget = 7
     for k, kind in enumerate(shape):
-        c.frames_allowed = k == 0 or joins[k] == (".",)
+        c.frames_allowed = k == 0 or joins[k][-1] == "."
         left = len(shape) - k - 1
         if kind == "seq":
             n = c.weighted(((1, 4), (2, 3), (3, 1))) if len(shape) > 1 else c.weighted(((2, 5), (3, 3), (4, 1)))
@@ -72,7 +75,7 @@ def complex_(c: Composer) -> list[Item]:
         else:
             blocks.append(conditional_block(c, max(2, budget - left * 2)))
         budget -= count_tasks(blocks[-1].items)
-        if not blocks[-1].lead_ok:
+        if not blocks[-1].lead_ok and joins[k][-1] != ".":
             joins[k] = (".",)
     c.frames_allowed = True
     items = join_blocks(blocks, joins)
