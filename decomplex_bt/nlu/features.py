@@ -360,19 +360,21 @@ def dependency_items(
             if k + 1 < len(lus):
                 item.append("next_tt=" + task_types[k + 1])
         items.append(item)
-    # The polarity of the last condition before a task: "if X is not on, A;
-    # otherwise B" makes B positive, "if X is on, A; otherwise B" negative.
+    # The branch a task would be in after the last condition: "if X is not on,
+    # A; otherwise B, C" puts A in the negative and B, C in the positive one
+    # ("otherwise" flips the polarity of the condition, "unless" is "if not").
     condition_negated: bool | None = None
+    flipped = False
     for item in items:
         if condition_negated is not None:
+            flipped = flipped or any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item)
             polarity = "neg" if condition_negated else "pos"
             item.append("last_cond=" + polarity)
-            if any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item):
-                item.append("last_cond=" + polarity + "|alt")
+            item.append("branch=" + ("neg" if condition_negated != flipped else "pos"))
         marks = {a.split("=", 1)[1] for a in item if a.startswith(("mark=", "anc_mark="))} & CONDITION_MARKS
         if marks:
-            # "unless X" is "if not X"
             condition_negated = ("neg" in item) != ("unless" in marks)
+            flipped = False
     # neighbours' marks: whether a condition is next to this task
     marks_of = [[a for a in it if a.startswith(("mark=", "gap=", "neg"))] for it in items]
     for k, item in enumerate(items):
