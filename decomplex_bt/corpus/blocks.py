@@ -528,6 +528,8 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
         body = [subj, frame, *(["still"] if c.chance(0.3) else []), c.lu(spec, "be"), pred]
     elif frame == "probably":
         body = [subj, c.lu(spec, thing.copula), "probably", pred]
+    elif frame == "maybe":
+        body = ["maybe", subj, c.lu(spec, thing.copula), pred]
     else:
         body = ["I", frame, subj, c.lu(spec, thing.copula), pred]
     cond = Condition(spec, kind, m, place, state)
