@@ -483,17 +483,18 @@ def _check_head(c: Composer, spec: TaskSpec, kind: str) -> tuple[list[Item], Con
 def arrange_lead_in(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     """'Look for the pen in the study. If you find it, ...' / 'Check whether the tv is on; if so, ...'."""
     spec = TaskSpec("searching", "conditional")
+    form = "base"
     if kind == "search":
-        head, clause, _ = wrap(c, lambda form: c.searching(spec, form, area=False))
+        head, clause, form = wrap(c, lambda form: c.searching(spec, form, area=False))
         assert clause.theme is not None
         cond = Condition(spec, kind, clause.theme, clause.place)
     else:
         head, cond = _check_head(c, spec, kind)
     items: list[Item] = list(head)
-    if kind == "search" and c.chance(0.35):
+    if kind == "search" and form == "base" and c.chance(0.35):
         # "Find my keys and give them to Tom. If you cannot find them, ...": with a failure
         # clause the find is conditional and what follows it dependent_positive (CONTRACT §1b).
-        items += [c.pick(("and", "and then", ", then"))]
+        items += c.pick((["and"], ["and", "then"], [",", "then"]))
         return Block([*items, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, max(1, n_neg), restate=0.6)])
     if c.chance(0.5):
         items += [c.pick((".", ".", ";", ",")), *restatement(c, TaskSpec(spec.type, "conditional"), cond, negated=False), ","]
