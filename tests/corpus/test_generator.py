@@ -89,3 +89,11 @@ def test_restated_condition_merges_and_pronouns_resolve(nlp):
     restated = ex.tasks[2]
     assert restated.argument("theme").resolved == ex.tasks[0].argument("theme").text
     assert re.match(r"(if|in case) you (can.t|cannot|don.t|do not) find", ex.text.split(". ")[1], re.IGNORECASE)
+
+
+def test_surface_forms_are_clean(sample):
+    for e in sample:
+        assert not re.search(r"\s[,.;?]|  |[,;] [,;.]", e.text), e.text
+        assert not re.search(r"\ba [aeiou]|\ban [bcdfgjklmnpqrstvwxz]", e.text, re.IGNORECASE), e.text
+        assert not re.search(r"\b(\w+) \1\b", e.text, re.IGNORECASE), e.text
+        assert not re.search(r"\bif them\b|\bthey is\b|\bit are\b", e.text, re.IGNORECASE), e.text
