@@ -87,9 +87,13 @@ PHENOMENA: dict[str, Callable[[Example], bool]] = {
 
 
 def corpus_stats(examples: Iterable[Example]) -> dict[str, Counter[str]]:
-    """Counts per source, split, source/split, size class, task type, role, dependency label and phenomenon."""
+    """Counts per source, split, source/split, size class, task type, role, dependency label and phenomenon.
+
+    ``phenomenon_source`` counts each phenomenon per source ("unless/hand").
+    """
     stats: dict[str, Counter[str]] = {
-        k: Counter() for k in ("source", "split", "source_split", "size", "task_type", "role", "dependency", "phenomenon")
+        k: Counter()
+        for k in ("source", "split", "source_split", "size", "task_type", "role", "dependency", "phenomenon", "phenomenon_source")
     }
     for ex in examples:
         stats["source"][ex.source] += 1
@@ -104,6 +108,7 @@ def corpus_stats(examples: Iterable[Example]) -> dict[str, Counter[str]]:
         for name, present in PHENOMENA.items():
             if present(ex):
                 stats["phenomenon"][name] += 1
+                stats["phenomenon_source"][f"{name}/{ex.source}"] += 1
     return stats
 
 
@@ -116,12 +121,13 @@ def format_stats(stats: dict[str, Counter[str]]) -> str:
         "role": CORE_ROLES,
         "dependency": DEPENDENCY_LABELS,
         "phenomenon": tuple(PHENOMENA),
+        "phenomenon_source": tuple(f"{p}/{s}" for p in PHENOMENA for s in ("hand", "generated")),
     }
     lines = [f"examples: {sum(stats['source'].values())}"]
     for section, counts in stats.items():
         keys = list(order.get(section, ())) + sorted(k for k in counts if k not in order.get(section, ()))
         lines.append(f"{section}:")
-        lines.extend(f"  {k:<22} {counts[k]:>6}" for k in keys)
+        lines.extend(f"  {k:<30} {counts[k]:>6}" for k in keys)
     return "\n".join(lines)
 
 

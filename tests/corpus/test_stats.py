@@ -63,6 +63,7 @@ def test_counts(examples):
     assert stats["dependency"]["dependent_negative"] == 2
     assert stats["role"]["beneficiary"] == 4
     assert sum(stats["split"].values()) == len(CASES)
+    assert stats["phenomenon_source"]["unless/hand"] == 1 and stats["phenomenon_source"]["unless/generated"] == 0
     assert size_class(examples["plain"]) == "complex"
     report = format_stats(stats)
     assert "merged_restatement" in report and "check_state" in report
