@@ -19,6 +19,7 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.recording.sink import EventSink, NullSink
+from decomplex_bt.service.messages import put_reliably
 from decomplex_bt.transport.keys import RobotKeys
 
 DEFAULT_QUESTION_TIMEOUT_S = 60.0
@@ -90,7 +91,7 @@ class ZenohAnswerer:
         msg = {"id": self.instruction_id, "question": self._asked, **fields}
         topic = self.keys.question(self.instruction_id)
         self.sink.record(topic, msg)
-        self.session.put(topic, json.dumps(msg))
+        put_reliably(self.session, topic, json.dumps(msg))
         end = time.monotonic() + self.timeout_s
         while (left := end - time.monotonic()) > 0:
             try:

@@ -16,7 +16,7 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.errors import TransportError
-from decomplex_bt.service.messages import TERMINAL_STATES, new_id
+from decomplex_bt.service.messages import TERMINAL_STATES, new_id, put_reliably
 from decomplex_bt.transport.keys import RobotKeys
 
 #: what ``follow`` calls for each question: the question's JSON in, an answer (or None) out
@@ -44,12 +44,16 @@ class InstructionClient:
     def submit(self, text: str, instruction_id: str | None = None) -> str:
         """Publish one instruction and return its id (without waiting)."""
         instruction_id = instruction_id or new_id()
-        self.session.put(self.keys.instruction, json.dumps({"id": instruction_id, "text": text}))
+        put_reliably(self.session, self.keys.instruction, json.dumps({"id": instruction_id, "text": text}))
         return instruction_id
 
     def cancel(self, instruction_id: str) -> None:
-        """Ask the service to stop a queued or running instruction."""
-        self.session.put(self.keys.cancel, json.dumps({"id": instruction_id}))
+        """Ask the service to stop a queued or running instruction.
+
+        Sent on the instruction key (``{"cancel": ID}``): Zenoh keeps the order
+        of one key's samples, so the cancel cannot overtake its instruction.
+        """
+        put_reliably(self.session, self.keys.instruction, json.dumps({"cancel": instruction_id}))
 
     def run(self, text: str, *, instruction_id: str | None = None, timeout_s: float = 600.0,
             on_status: Callable[[dict[str, Any]], None] | None = None,
@@ -78,8 +82,8 @@ class InstructionClient:
                 if kind == "question":
                     answer = on_question(msg) if on_question else None
                     if answer is not None:
-                        self.session.put(self.keys.answer(instruction_id),
-                                         json.dumps({"question": msg.get("question"), "answer": answer}))
+                        put_reliably(self.session, self.keys.answer(instruction_id),
+                                     json.dumps({"question": msg.get("question"), "answer": answer}))
                     continue
                 if on_status:
                     on_status(msg)

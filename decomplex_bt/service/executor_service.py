@@ -41,12 +41,17 @@ from decomplex_bt.service.messages import (
     InstructionRequest,
     parse_cancel_payload,
     parse_instruction_payload,
+    put_reliably,
     status_message,
 )
 from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.world.model import WorldModel
 
 log = logging.getLogger(__name__)
+
+#: a cancel for an id not (yet) seen is kept this long, for an instruction it overtook on the way
+EARLY_CANCEL_TTL_S = 30.0
+EARLY_CANCELS_KEPT = 1024
 
 
 @dataclass
@@ -91,6 +96,7 @@ class ExecutorService:
         self._jobs: collections.deque[_Job] = collections.deque()
         self._jobs_ready = threading.Condition()
         self._active: dict[str, _Job] = {}  # queued or running, by id
+        self._early_cancels: collections.OrderedDict[str, float] = collections.OrderedDict()  # dispatch thread only
         self._running: _Job | None = None
         self._stop = threading.Event()
         self._router = AnswerRouter()
@@ -174,7 +180,7 @@ class ExecutorService:
         if sink is not None:
             sink.record(topic, msg)
         try:
-            self.session.put(topic, json.dumps(msg, default=str))
+            put_reliably(self.session, topic, json.dumps(msg, default=str))
         except Exception as exc:  # the session is closing; the recording still has it
             log.warning("could not publish %s for %s: %s", state, instruction_id, exc)
 
@@ -212,6 +218,10 @@ class ExecutorService:
             log.warning("instruction id %s is already queued or running; ignoring the duplicate", request.id)
             return
         job = _Job(request)
+        if self._early_cancels.pop(request.id, None) is not None:
+            self._publish(request.id, "received", job=job, text=request.text, queue_position=0)
+            self._publish(request.id, "failure", job=job, cancelled=True, error="cancelled before it started")
+            return
         with self._jobs_ready:
             self._active[request.id] = job
             self._jobs.append(job)
@@ -219,10 +229,21 @@ class ExecutorService:
             self._jobs_ready.notify()
         self._publish(request.id, "received", job=job, text=request.text, queue_position=position)
 
+    def _remember_cancel(self, instruction_id: str) -> None:
+        # Zenoh keeps the order of samples on one key, not across keys: a cancel put on
+        # ``cancel`` right after its instruction on ``instruction`` may arrive first.
+        now = time.monotonic()
+        self._early_cancels[instruction_id] = now
+        self._early_cancels.move_to_end(instruction_id)
+        while self._early_cancels and (len(self._early_cancels) > EARLY_CANCELS_KEPT
+                                       or next(iter(self._early_cancels.values())) < now - EARLY_CANCEL_TTL_S):
+            self._early_cancels.popitem(last=False)
+
     def _cancel(self, instruction_id: str) -> None:
         with self._jobs_ready:
             job = self._active.get(instruction_id)
             if job is None:
+                self._remember_cancel(instruction_id)
                 return
             job.cancel.set()
             queued = job in self._jobs
@@ -342,4 +363,6 @@ class ExecutorService:
         fields = dict(final["fields"])
         if path is not None:
             fields["recording"] = str(path)
+        if final["state"] == "failure" and job.cancel.is_set():
+            fields["cancelled"] = True  # queued or running, a cancelled instruction says so the same way
         self._publish(rid, final["state"], job=job, **fields)

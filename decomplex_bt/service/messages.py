@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from typing import Any
 
+import zenoh
+
 #: the largest instruction payload the service reads (bytes); larger ones are rejected unread
 MAX_PAYLOAD_BYTES = 64 * 1024
 
@@ -116,3 +118,14 @@ def status_message(instruction_id: str, state: str, **fields: Any) -> dict[str, 
     msg: dict[str, Any] = {"id": instruction_id, "state": state, "time": now_iso()}
     msg.update({k: v for k, v in fields.items() if v is not None})
     return msg
+
+
+def put_reliably(session: zenoh.Session, key: str, payload: str | bytes) -> None:
+    """Put one service message so that it is never dropped on the way.
+
+    Zenoh's default congestion control drops a sample when the link's queue is
+    full (a burst of large instructions loses some); instructions, cancels,
+    questions, answers and statuses wait for room instead. Never call this from
+    a Zenoh callback: it may block.
+    """
+    session.put(key, payload, congestion_control=zenoh.CongestionControl.BLOCK)

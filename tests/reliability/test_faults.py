@@ -219,3 +219,44 @@ def test_a_recordings_folder_that_cannot_be_written_fails_the_instruction_by_nam
         after = stack.client.run("turn on the tv", instruction_id="recordable", timeout_s=60)
     assert after["state"] == "success", after
     assert Path(after["recording"]).parent == blocked
+
+
+FROZEN_LISTENER = textwrap.dedent("""
+    import sys, threading
+    from decomplex_bt.transport.keys import RobotKeys
+    from decomplex_bt.transport.session import SessionOptions, open_session
+    with open_session(SessionOptions(connect=[sys.argv[1]])) as session:
+        sub = session.declare_subscriber(RobotKeys().status("*"), lambda s: None)
+        print("listening", flush=True)
+        sys.stdin.readline()
+""")
+
+
+def test_a_frozen_client_does_not_stall_the_service(tmp_path: Path, make_stack, status_log) -> None:
+    # Statuses are sent with blocking congestion control (never dropped); a client that
+    # stops reading must not hold the service up beyond Zenoh's link timeout.
+    with make_stack() as stack:
+        listener = subprocess.Popen([sys.executable, "-c", FROZEN_LISTENER, stack.endpoint], cwd=REPO,
+                                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        log = status_log(stack.session)
+        try:
+            assert listener.stdout.readline().strip() == "listening"
+            time.sleep(0.5)
+            listener.send_signal(signal.SIGSTOP)
+            ids = [f"while-frozen{i:03d}" for i in range(300)]
+            padding = "please " * 8500  # each status echoes the 60 KB text back
+            t0 = time.monotonic()
+            for i in ids:
+                stack.client.submit(f"turn on the tv {padding}", i)
+            assert log.wait_terminal(ids, timeout_s=90), f"{sum(1 for i in ids if not log.terminal(i))} never ended"
+            took = time.monotonic() - t0
+            after = stack.client.run("turn on the tv", instruction_id="after-frozen", timeout_s=60)
+        finally:
+            listener.send_signal(signal.SIGCONT)
+            listener.kill()
+            listener.wait(timeout=10)
+            listener.stdin.close()
+            listener.stdout.close()
+            log.close()
+    assert after["state"] == "success"
+    assert took < 60

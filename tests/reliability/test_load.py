@@ -130,3 +130,60 @@ def test_1000_instructions_from_5_client_processes(tmp_path: Path, spawn) -> Non
     check_load(summaries, recordings, 1000)
     # Levels off: the last quarter's peak is within 64 MiB of the first quarter's.
     assert memory.peak_in(0.75, 1.0) < memory.peak_in(0, 0.25) + 64 * MiB
+
+
+def test_a_cancel_that_overtakes_its_instruction_still_cancels_it(make_stack, status_log) -> None:
+    # Zenoh orders samples per key only: a cancel put on `cancel` may arrive before the
+    # instruction put just before it on `instruction`. Here it is sent first on purpose.
+    with make_stack() as stack:
+        log = status_log(stack.session)
+        try:
+            for n in range(5):
+                stack.session.put(stack.client.keys.cancel, json.dumps({"id": f"early{n}"}))
+                stack.client.submit("go to the bathroom", f"early{n}")
+                stack.client.submit("turn on the tv", f"kept{n}")
+                stack.client.cancel(f"kept{n}-never-sent")  # an id nobody uses: nothing happens to others
+            ids = [f"early{n}" for n in range(5)] + [f"kept{n}" for n in range(5)]
+            assert log.wait_terminal(ids, timeout_s=120)
+        finally:
+            log.close()
+    for n in range(5):
+        assert log.terminal(f"early{n}")["state"] == "failure" and log.terminal(f"early{n}")["cancelled"] is True
+        assert log.terminal(f"kept{n}")["state"] == "success"
+        assert len(log.terminals(f"early{n}")) == 1
+
+
+def test_submit_then_cancel_under_load_always_cancels(make_stack, status_log) -> None:
+    with make_stack() as stack:
+        log = status_log(stack.session)
+        try:
+            ids = []
+            for n in range(10):
+                for i in range(4):
+                    stack.client.submit("go to the kitchen" if i % 2 else "go to the bedroom", f"b{n}-{i}")
+                stack.client.cancel(f"b{n}-3")
+                ids += [f"b{n}-{i}" for i in range(4)]
+            assert log.wait_terminal(ids, timeout_s=180)
+        finally:
+            log.close()
+    for n in range(10):
+        assert log.terminal(f"b{n}-3")["state"] == "failure" and log.terminal(f"b{n}-3").get("cancelled") is True
+        assert all(log.terminal(f"b{n}-{i}")["state"] == "success" for i in range(3))
+
+
+def test_a_burst_of_large_instructions_loses_none(make_stack, status_log) -> None:
+    # Zenoh's default congestion control drops samples when a link's queue is full: a burst
+    # of 60 KB instructions overflows it at once. Each must still be heard and answered.
+    with make_stack() as stack:
+        log = status_log(stack.session)
+        try:
+            ids = [f"big{i:04d}" for i in range(1000)]
+            padding = "please " * 8500  # 60 KB: inside the payload cap, over the instruction limit
+            for i in ids:
+                stack.client.submit(f"turn on the tv {padding}", i)
+            assert log.wait_terminal(ids, timeout_s=240), \
+                f"{sum(1 for i in ids if not log.terminal(i))} of {len(ids)} never ended"
+        finally:
+            log.close()
+    assert all(log.terminal(i)["state"] == "rejected" and "limit" in log.terminal(i)["error"] for i in ids)
+    assert log.terminal_order == ids
