@@ -157,6 +157,12 @@ def make_stack(interpreter: Interpreter, apartment: WorldModel, tmp_path: Path):
     return make
 
 
+@pytest.fixture(scope="session")
+def open_stack():
+    """:func:`service_stack` itself, for fixtures wider than one test."""
+    return service_stack
+
+
 @pytest.fixture
 def status_log() -> type[StatusLog]:
     """The :class:`StatusLog` class (construct it on a session; close it in ``finally``)."""

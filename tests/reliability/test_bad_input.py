@@ -16,7 +16,7 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from decomplex_bt.errors import DecomplexError, GroundingError, InputError, PlanningError, WorldError
+from decomplex_bt.errors import GroundingError, InputError, PlanningError, WorldError
 from decomplex_bt.interpretation import Interpretation
 from decomplex_bt.planning.plan import ExecutionPlan
 from decomplex_bt.runner import plan_for
@@ -249,35 +249,14 @@ def test_every_payload_decodes_to_a_request_or_a_named_rejection(payload: bytes)
 
 
 @pytest.fixture(scope="module")
-def live_stack(interpreter, apartment, tmp_path_factory):
+def live_stack(interpreter, apartment, tmp_path_factory, open_stack):
     """One service for the whole module (hypothesis runs many examples; a stack per example would be slow)."""
     from decomplex_bt.service.executor_service import ServiceOptions
 
     recordings = tmp_path_factory.mktemp("recordings")
     options = ServiceOptions(recordings_dir=recordings, question_timeout_s=0.5, world_wait_s=2.0, record=False)
-    yield from _module_stack(interpreter, apartment, recordings, options)
-
-
-def _module_stack(interpreter, apartment, recordings: Path, options):
-    import contextlib
-
-    from decomplex_bt.runner import free_port
-    from decomplex_bt.service.client import InstructionClient
-    from decomplex_bt.service.executor_service import ExecutorService
-    from decomplex_bt.transport.session import SessionOptions, open_session
-    from decomplex_bt.world.server import WorldServer
-
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
-    with contextlib.ExitStack() as stack:
-        service_session = stack.enter_context(open_session(SessionOptions(listen=[endpoint])))
-        world_session = stack.enter_context(open_session(SessionOptions(connect=[endpoint])))
-        client_session = stack.enter_context(open_session(SessionOptions(connect=[endpoint])))
-        stack.enter_context(WorldServer(world_session, apartment))
-        service = stack.enter_context(ExecutorService(service_session, apartment, interpreter=interpreter,
-                                                      options=options))
-        client = InstructionClient(client_session)
-        assert client.robot_present(10.0)
-        yield {"service": service, "client": client, "session": client_session}
+    with open_stack(apartment, interpreter, recordings, options=options) as stack:
+        yield stack
 
 
 _sent = iter(range(10**9))
@@ -289,7 +268,7 @@ _sent = iter(range(10**9))
 @example(text="\x00\x1b[31m red \x07")
 @example(text=many_tasks(50))
 def test_the_service_answers_every_text_with_one_terminal_status_and_stays_up(live_stack, text: str) -> None:
-    client = live_stack["client"]
+    client = live_stack.client
     instruction_id = f"fuzz{next(_sent)}"
     t0 = time.monotonic()
     final = client.run(text, instruction_id=instruction_id, timeout_s=120, on_question=lambda q: None)
@@ -310,7 +289,7 @@ def test_the_service_answers_every_text_with_one_terminal_status_and_stays_up(li
 @example(payload=b"a" + "é".encode() * (MAX_PAYLOAD_BYTES // 2 + 1))  # a multi-byte character across the cap
 def test_the_interpret_queryable_answers_every_payload_with_an_interpretation_or_an_error(live_stack,
                                                                                           payload: bytes) -> None:
-    replies = list(live_stack["session"].get(KEYS.interpret, payload=payload, timeout=10))
+    replies = list(live_stack.session.get(KEYS.interpret, payload=payload, timeout=10))
     assert len(replies) == 1 and replies[0].ok is not None, [r.err for r in replies]
     body = json.loads(replies[0].ok.payload.to_bytes())
     if "error" in body:
