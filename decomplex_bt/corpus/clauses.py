@@ -56,6 +56,13 @@ WRAPPERS: tuple[tuple[Wrapper, int], ...] = (
     (Wrapper(("hey", ",", "can", "you"), end="?"), 1),
     (Wrapper(("mind",), form="ing", end="?"), 1),
     (Wrapper(("can", "you", "do", "me", "a", "favour", "and"), end="?"), 1),
+    (Wrapper(("can", "u"), end="?"), 1),
+    (Wrapper(("pls",)), 1),
+    (Wrapper((), after=(",", "thanks")), 1),
+    (Wrapper(("please",), after=(",", "thank", "you")), 1),
+    (Wrapper(("I", "would", "like", "you", "to")), 1),
+    (Wrapper(("you", "need", "to")), 1),
+    (Wrapper(("try", "and")), 1),
 )
 
 
