@@ -23,7 +23,7 @@ _SUBORDINATORS = frozenset("if when whether unless case provided long once that"
 _COPULAS = frozenset("is are be 's 're am was were".split())
 _POLITE = re.compile(
     r"\b(please|could you|can you|would you|i'd like you|i would like you|i need you|i want you|kindly|"
-    r"if you could|do me a favou?r|would you mind|be a dear|i'd be grateful)\b",
+    r"if you could|do me a favou?r|would you mind|be a dear|i.d be grateful|pls|can u|thanks|thank you|could i ask you)\b",
     re.IGNORECASE,
 )
 _NAMES = frozenset(p.lower() for p in PEOPLE) | {"anna", "tom", "grandma"}
