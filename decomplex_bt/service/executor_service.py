@@ -10,7 +10,10 @@ out on ``question/<id>`` and their answers come back on ``answer/<id>``
 there.
 
 Zenoh callbacks only put what they receive on a Python queue; everything
-else happens on the service's own threads (shared/NOTES.md).
+else happens on the service's own threads (shared/NOTES.md): one takes
+instructions and cancels, one runs instructions, one answers interpret
+queries (so a long one holds up nothing else). Messages go out with blocking
+congestion control, so a burst is never thinned out by dropped samples.
 """
 
 from __future__ import annotations
@@ -93,6 +96,8 @@ class ExecutorService:
         self.interpreter = interpreter
         self._run = run
         self._inbox: queue.Queue[tuple[str, Any]] = queue.Queue()
+        # Interpret queries wait apart: a long one must not hold up instructions and cancels.
+        self._queries: queue.Queue[zenoh.Query] = queue.Queue()
         self._jobs: collections.deque[_Job] = collections.deque()
         self._jobs_ready = threading.Condition()
         self._active: dict[str, _Job] = {}  # queued or running, by id
@@ -120,10 +125,11 @@ class ExecutorService:
             s.declare_subscriber(self.keys.instruction, lambda smp: self._inbox.put(("instruction", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.cancel, lambda smp: self._inbox.put(("cancel", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.answer("*"), self._router.on_sample),
-            s.declare_queryable(self.keys.interpret, lambda q: self._inbox.put(("interpret", q))),
+            s.declare_queryable(self.keys.interpret, self._queries.put),
             s.liveliness().declare_token(self.keys.alive),
         ]
-        for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop)):
+        for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop),
+                             ("interpret", self._interpret_loop)):
             thread = threading.Thread(target=target, name=f"decomplex-service-{name}", daemon=True)
             thread.start()
             self._threads.append(thread)
@@ -141,6 +147,8 @@ class ExecutorService:
             self._jobs_ready.notify_all()
         for thread in self._threads:
             thread.join(timeout=30)
+        while not self._queries.empty():  # unanswered interpret queries end now, not at garbage collection
+            self._queries.get_nowait().drop()
         for declared in reversed(self._declared):
             try:
                 declared.undeclare()
@@ -199,12 +207,8 @@ class ExecutorService:
                     request = parse_cancel_payload(item)
                     if request is not None:
                         self._cancel(request.id)
-                elif kind == "interpret":
-                    self._on_interpret(item)
             except Exception:  # a bug must not stop the service
                 log.exception("error while handling a %s message", kind)
-            finally:
-                item = None  # a Query sends its final reply when dropped
 
     def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> None:
         if isinstance(request, CancelRequest):
@@ -251,6 +255,19 @@ class ExecutorService:
                 self._jobs.remove(job)
         if queued:
             self._publish(instruction_id, "failure", job=job, cancelled=True, error="cancelled before it started")
+
+    def _interpret_loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                query = self._queries.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            try:
+                self._on_interpret(query)
+            except Exception:  # a bug must not stop the service
+                log.exception("error while answering an interpret query")
+            finally:
+                query = None  # a Query sends its final reply when dropped
 
     def _on_interpret(self, query: zenoh.Query) -> None:
         """Reply to one interpret query: the Interpretation JSON, or ``{"error": ...}``; always exactly one reply."""

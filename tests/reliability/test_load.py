@@ -187,3 +187,29 @@ def test_a_burst_of_large_instructions_loses_none(make_stack, status_log) -> Non
             log.close()
     assert all(log.terminal(i)["state"] == "rejected" and "limit" in log.terminal(i)["error"] for i in ids)
     assert log.terminal_order == ids
+
+
+def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_log) -> None:
+    text = ("go to the kitchen and turn on the tv, then bring me the apple. " * 200)[:9999]  # ~1 s each
+    with make_stack() as stack:
+        log = status_log(stack.session)
+        replies = []
+        try:
+            askers = [threading.Thread(target=lambda: replies.append(list(stack.session.get(
+                stack.client.keys.interpret, payload=text, timeout=60)))) for _ in range(4)]
+            for asker in askers:
+                asker.start()
+            time.sleep(0.3)  # the first query is being interpreted
+            t0 = time.monotonic()
+            stack.client.submit("turn on the tv", "not-held-up")
+            while time.monotonic() - t0 < 30 and "not-held-up" not in log.by_id:
+                log.pump()
+            received_after = time.monotonic() - t0
+            assert log.wait_terminal(["not-held-up"], timeout_s=60)
+            for asker in askers:
+                asker.join(timeout=60)
+        finally:
+            log.close()
+    assert received_after < 0.5, f"'received' came {received_after:.2f} s after the put"
+    assert log.terminal("not-held-up")["state"] == "success"
+    assert len(replies) == 4 and all(len(r) == 1 and r[0].ok is not None for r in replies)
