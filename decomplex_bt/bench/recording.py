@@ -2,7 +2,8 @@
 
 * a whole 5-task run through the service (publish → terminal status) with
   the McapRecorder on, against the same run with recording off, turn about,
-  each in a fresh world (aim: under 5 % more);
+  each in a fresh world (aim: under 5 % more), with the world unpaced (the
+  run takes ~0.2 s, so every message counts) and paced at 20x real time;
 * bytes of a recording per simulated minute, against the bytes of the JSON
   messages alone (what the MCAP framing, schemas and summary add);
 * one ``record()`` call of a typical world-state message, against
@@ -25,39 +26,54 @@ from decomplex_bt.recording.recorder import McapRecorder
 from decomplex_bt.runner import load_interpreter
 from decomplex_bt.world.model import load_world, resolve_world_path
 
+#: simulated seconds per wall second of the paced runs: a brisk robot, not a simulation flat out
+PACE = 20.0
 
-def _run_rows(quick: bool) -> list[BenchRow]:
+
+def _runs(pace: float | None, pairs: int, tmp: Path) -> tuple[dict[bool, list[float]], list[tuple[int, int, float]]]:
+    """Wall seconds of recorded and unrecorded 5-task runs, turn about (one warm-up pair first);
+    and (file bytes, JSON bytes, simulated minutes) of each recorded one."""
     world = load_world(resolve_world_path("apartment"))
     interpreter = load_interpreter()
     walls: dict[bool, list[float]] = {True: [], False: []}
-    sizes, payloads, sim_minutes = [], [], []
-    with tempfile.TemporaryDirectory(prefix="decomplex-bench-rec-") as tmp:
-        for i in range(4 if quick else 24):
-            record = i % 2 == 0  # turn about, so both see the same machine load
-            with service_stack(world, interpreter, Path(tmp), record=record) as stack:
-                start_sim, _ = sim_seconds(stack)
-                t0, t_end, final = run_through(stack, FIVE_TASKS)
-                end_sim, _ = sim_seconds(stack)
-            if i < 2:
-                continue  # warm-up pair
-            walls[record].append(t_end - t0)
-            if record:
-                path = Path(final["recording"])
-                recording = read_recording(path)
-                sizes.append(path.stat().st_size)
-                payloads.append(sum(len(json.dumps(m.data, separators=(",", ":"))) for m in recording.messages))
-                sim_minutes.append((end_sim - start_sim) / 60)
+    files: list[tuple[int, int, float]] = []
+    for i in range(2 * (pairs + 1)):
+        record = i % 2 == 0  # turn about, so both see the same machine load
+        with service_stack(world, interpreter, tmp, record=record, pace=pace) as stack:
+            start_sim, _ = sim_seconds(stack)
+            t0, t_end, final = run_through(stack, FIVE_TASKS)
+            end_sim, _ = sim_seconds(stack)
+        if i < 2:
+            continue
+        walls[record].append(t_end - t0)
+        if record:
+            path = Path(final["recording"])
+            payload = sum(len(json.dumps(m.data, separators=(",", ":"))) for m in read_recording(path).messages)
+            files.append((path.stat().st_size, payload, (end_sim - start_sim) / 60))
+    return walls, files
+
+
+def _cost_row(walls: dict[bool, list[float]], world_speed: str) -> BenchRow:
     on, off = statistics.median(walls[True]), statistics.median(walls[False])
-    per_minute = statistics.median(s / m for s, m in zip(sizes, sim_minutes))
-    payload_per_minute = statistics.median(p / m for p, m in zip(payloads, sim_minutes))
+    return BenchRow("recording", f"whole 5-task run through the service, recorded ({world_speed})", on, "s",
+                    "same run, recording off", off,
+                    f"{len(walls[True])} runs each, turn about; {(on / off - 1) * 100:+.1f} %; aim < 5 %")
+
+
+def _run_rows(quick: bool) -> list[BenchRow]:
+    with tempfile.TemporaryDirectory(prefix="decomplex-bench-rec-") as tmp:
+        unpaced, files = _runs(None, 2 if quick else 15, Path(tmp))
+        paced, _ = _runs(PACE, 1 if quick else 4, Path(tmp))
+    per_minute = statistics.median(size / minutes for size, _, minutes in files)
+    payload_per_minute = statistics.median(payload / minutes for _, payload, minutes in files)
     return [
-        BenchRow("recording", "whole 5-task run through the service, recorded", on, "s",
-                 "same run, recording off", off,
-                 f"{len(walls[True])} runs each, turn about; +{(on / off - 1) * 100:.1f} %; aim < 5 %"),
+        _cost_row(unpaced, "world unpaced, ~200x real time"),
+        _cost_row(paced, f"world paced at {PACE:g}x real time"),
         BenchRow("recording", "recording size per simulated minute", per_minute / 1024, "KiB",
                  "the JSON messages alone", payload_per_minute / 1024,
-                 f"{statistics.median(sizes) / 1024:.0f} KiB for {statistics.median(sim_minutes):.2f} simulated min; "
-                 "unchunked, uncompressed (survives SIGKILL)"),
+                 f"{statistics.median(f[0] for f in files) / 1024:.0f} KiB for "
+                 f"{statistics.median(f[2] for f in files):.2f} simulated min; unchunked, uncompressed "
+                 "(survives SIGKILL); state sampled at 5 Hz wall, so an unpaced run records few samples"),
     ]
 
 

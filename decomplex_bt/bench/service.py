@@ -91,14 +91,17 @@ class StatusInbox:
 
 @contextmanager
 def service_stack(world: WorldModel, interpreter: Any, recordings_dir: Path, *, record: bool = True,
-                  robot: str = "robot") -> Iterator[ServiceStack]:
-    """Service (listening on a free port), world and client sessions; everything closed on exit."""
+                  robot: str = "robot", pace: float | None = None) -> Iterator[ServiceStack]:
+    """Service (listening on a free port), world and client sessions; everything closed on exit.
+
+    ``pace`` caps the world's simulated seconds per wall second (None: as fast as it can).
+    """
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     options = ServiceOptions(robot=robot, recordings_dir=recordings_dir, record=record, world_wait_s=5.0)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \
             open_session(SessionOptions(connect=[endpoint])) as client_session, \
-            TimedWorldServer(world_session, world, robot=robot) as world_server, \
+            TimedWorldServer(world_session, world, robot=robot, pace=pace) as world_server, \
             ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
         client = InstructionClient(client_session, robot)
         if not client.robot_present(10.0):
