@@ -298,3 +298,50 @@ def test_the_interpret_queryable_answers_every_payload_with_an_interpretation_or
             assert "limit" in body["error"], body["error"]
     else:
         assert_valid(Interpretation.from_dict(body))
+
+
+# -- recordings ----------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def real_recording(interpreter, apartment, tmp_path_factory) -> bytes:
+    """The bytes of a real, complete recording of a short run."""
+    from decomplex_bt.recording.recorder import McapRecorder
+    from decomplex_bt.runner import EmbeddedRobot, run_instruction
+
+    path = tmp_path_factory.mktemp("recording") / "run.mcap"
+    with EmbeddedRobot(apartment) as robot, McapRecorder(path) as recorder:
+        report = run_instruction("open the fridge and turn on the tv", world=apartment, session=robot.session,
+                                 interpreter=interpreter, sink=recorder)
+    assert report.status == "success"
+    return path.read_bytes()
+
+
+@SETTINGS
+@given(data=st.data())
+def test_a_damaged_recording_reads_back_as_far_as_it_goes_or_is_named_unreadable(real_recording: bytes, tmp_path_factory,
+                                                                                 data) -> None:
+    from decomplex_bt.errors import RecordingError
+    from decomplex_bt.recording.inspect import format_summary, replay_tree, summarize
+    from decomplex_bt.recording.reader import read_recording
+
+    raw = bytearray(real_recording)
+    cut = data.draw(st.integers(0, len(raw)), label="cut")
+    damaged = raw[:cut]
+    for _ in range(data.draw(st.integers(0, 5), label="flips")):
+        if damaged:
+            at = data.draw(st.integers(0, len(damaged) - 1))
+            damaged[at] = data.draw(st.integers(0, 255))
+    folder = tmp_path_factory.mktemp("damaged")
+    (folder / "intact.mcap").write_bytes(real_recording)
+    intact = read_recording(folder / "intact.mcap")
+    path = folder / "damaged.mcap"
+    path.write_bytes(bytes(damaged))
+    try:
+        recording = read_recording(path)
+        assert len(recording.messages) <= len(intact.messages)  # nothing made up
+        if cut < len(raw):
+            assert not recording.complete
+        assert isinstance(format_summary(summarize(recording)), str)
+        assert isinstance(replay_tree(recording), str)
+    except RecordingError as exc:
+        assert str(exc)
