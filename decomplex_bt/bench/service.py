@@ -7,16 +7,18 @@ third, as three processes would have them:
 * publish an instruction → its first skill request reaches the world's
   thread, after warm-up, against the work that must come first (interpret +
   plan + compile of the same text, in-process);
-* publish a 5-task instruction → its terminal status, against the simulated
-  seconds the world spent, with the world's real-time factor.
+* publish a 5-task instruction → its terminal status, against the same run
+  carried out in-process by ``run_instruction`` (what the service adds), with
+  the run's real-time factor (simulated seconds per wall second).
 """
 
 from __future__ import annotations
 
+import itertools
 import json
 import queue
 import statistics
-import threading
+import tempfile
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -30,7 +32,16 @@ from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bench.bt import FIVE_TASKS
 from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.errors import ExecutionError, TransportError
-from decomplex_bt.runner import fetch_world_state, free_port, load_interpreter, plan_for, without_poses
+from decomplex_bt.recording.recorder import McapRecorder
+from decomplex_bt.runner import (
+    EmbeddedRobot,
+    fetch_world_state,
+    free_port,
+    load_interpreter,
+    plan_for,
+    run_instruction,
+    without_poses,
+)
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import TERMINAL_STATES
@@ -114,14 +125,12 @@ def service_stack(world: WorldModel, interpreter: Any, recordings_dir: Path, *, 
             statuses.close()
 
 
-_counter = iter(range(10**9))
-_counter_lock = threading.Lock()
+_ids = itertools.count()
 
 
 def run_through(stack: ServiceStack, text: str, timeout_s: float = 300.0) -> tuple[float, float, dict[str, Any]]:
     """Publish ``text``; (publish time, terminal status time, terminal status). Raises unless it succeeded."""
-    with _counter_lock:
-        instruction_id = f"bench{next(_counter)}"
+    instruction_id = f"bench{next(_ids)}"
     while not stack.world.arrivals.empty():
         stack.world.arrivals.get()
     t0 = time.perf_counter()
@@ -159,26 +168,37 @@ def _first_request_row(world: WorldModel, interpreter: Any, recordings: Path, qu
                     f"{repeats} runs of '{SHORT_TEXTS[0]}'/'{SHORT_TEXTS[1]}', recorded; aim < 50 ms")
 
 
+def _in_process_run(world: WorldModel, interpreter: Any, recordings: Path) -> float:
+    """Wall seconds of the same run without the service: run_instruction on an embedded robot, recorded."""
+    with EmbeddedRobot(world) as robot, McapRecorder(recordings / f"in-process-{next(_ids)}.mcap") as recorder:
+        t0 = time.perf_counter()
+        report = run_instruction(FIVE_TASKS, world=world, session=robot.session, interpreter=interpreter,
+                                 sink=recorder)
+        wall = time.perf_counter() - t0
+    if report.status != "success":
+        raise ExecutionError(f"benchmark instruction ended {report.status}: {report.error}")
+    return wall
+
+
 def _whole_run_row(world: WorldModel, interpreter: Any, recordings: Path, quick: bool) -> BenchRow:
-    walls, sims, factors = [], [], []
-    for _ in range(1 if quick else 5):
+    walls, floors, sims = [], [], []
+    for _ in range(2 if quick else 7):
         with service_stack(world, interpreter, recordings, record=True) as stack:
             start_sim, _ = sim_seconds(stack)
             t0, t_end, final = run_through(stack, FIVE_TASKS)
             end_sim, _ = sim_seconds(stack)
         walls.append(t_end - t0)
         sims.append(end_sim - start_sim)
-        factors.append(sims[-1] / walls[-1])
-    return BenchRow("service", "publish 5-task instruction → terminal status", statistics.median(walls), "s",
-                    "simulated seconds of the run", statistics.median(sims),
-                    f"{len(final['actions'])} actions; real-time factor of the run (simulated / wall) "
-                    f"{statistics.median(factors):.0f}x, unpaced world; fresh world per run, recorded")
+        floors.append(_in_process_run(world, interpreter, recordings))
+    wall, sim = statistics.median(walls), statistics.median(sims)
+    return BenchRow("service", "publish 5-task instruction → terminal status", wall, "s",
+                    "same run in-process (run_instruction, recorded)", statistics.median(floors),
+                    f"{len(final['actions'])} actions, {sim:.1f} s simulated: real-time factor {sim / wall:.0f}x "
+                    "(unpaced world); fresh world per run")
 
 
 def measure(quick: bool = False) -> list[BenchRow]:
     """The service benchmark rows."""
-    import tempfile
-
     world = load_world(resolve_world_path("apartment"))
     interpreter = load_interpreter()
     with tempfile.TemporaryDirectory(prefix="decomplex-bench-") as tmp:

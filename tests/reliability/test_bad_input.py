@@ -7,6 +7,7 @@ message, never another exception, never a hang. ``BAD_INPUT_EXAMPLES``
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import time
@@ -259,7 +260,7 @@ def live_stack(interpreter, apartment, tmp_path_factory, open_stack):
         yield stack
 
 
-_sent = iter(range(10**9))
+_sent = itertools.count()
 
 
 @settings(max_examples=max(5, EXAMPLES // 3), deadline=None,
