@@ -7,7 +7,6 @@ import time
 
 import pytest
 
-from decomplex_bt.planning.questions import FixedAnswerer
 from decomplex_bt.recording.sink import MemorySink
 from decomplex_bt.runner import EmbeddedRobot, run_instruction
 from decomplex_bt.transport.keys import RobotKeys
@@ -43,9 +42,9 @@ def calls(report) -> list[tuple]:
 
 
 def test_same_instruction_takes_then_in_apartment_and_else_in_apartment_moved(interpreter):
-    picks = FixedAnswerer(lambda q: next((c for c in q.candidates if c in ("mug", "kitchen_table")), None))
+    # No question in either world: "the mug" is the name of one of the two mugs.
     then, _, _ = run(MUG, "apartment", interpreter)
-    else_, _, _ = run(MUG, "apartment_moved", interpreter, answerer=picks)
+    else_, _, _ = run(MUG, "apartment_moved", interpreter)
     assert then.status == else_.status == "success", (then.error, else_.error)
     assert calls(then)[0] == calls(else_)[0] == ("check", "mug", "on", "kitchen_table")
     assert ("hand_over", "mug", "user") in calls(then)

@@ -140,6 +140,8 @@ class Grounder:
                 phrases["theme"] = parse_phrase(human(implied_theme))
                 candidates["theme"] = fitting
         self._narrow(gt, candidates, phrases, state)
+        if self._prefer_own_names(candidates, phrases):
+            self._narrow(gt, candidates, phrases, state)
         for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
         self._fill_missing(gt, state)
@@ -197,6 +199,21 @@ class Grounder:
                     if len(place_list) > 1:
                         place_list[:] = list(dict.fromkeys(p for _, p in pairs))
                     break
+
+    @staticmethod
+    def _prefer_own_names(cands: dict[str, list[str]], phrases: dict[str, Phrase]) -> bool:
+        """Where the words still fit several entities but are one entity's own name, keep that one.
+
+        "the mug" when there are a `mug` and a `red_mug` (and no place told them
+        apart): the world's author named it so people could say it.
+        """
+        changed = False
+        for role, found in cands.items():
+            named = [c for c in found if c.replace("_", " ") == " ".join(phrases[role].whole)]
+            if len(found) > 1 and len(named) == 1:
+                found[:] = named
+                changed = True
+        return changed
 
     def _same_place(self, state: st.State, obj: str, place: str) -> bool:
         return st.place_of(state, obj) == place

@@ -35,22 +35,22 @@ def test_plan_json_is_an_execution_plan(pen_file, capsys) -> None:
 
 
 def test_rejection_is_one_line_and_exit_2(tmp_path, capsys) -> None:
-    path = tmp_path / "mug.json"
-    interp = samples.make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    path = tmp_path / "drawer.json"
+    interp = samples.make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
     path.write_text(json.dumps(interp.to_dict()), encoding="utf-8")
     assert main(["plan", "--interpretation", str(path)]) == 2
     err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "Which mug do you mean" in err and "Traceback" not in err
+    assert len(err.splitlines()) == 1 and "Which drawer do you mean" in err and "Traceback" not in err
 
 
 def test_ask_reads_the_answer_from_the_terminal(tmp_path, capsys, monkeypatch) -> None:
-    path = tmp_path / "mug.json"
-    interp = samples.make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    path = tmp_path / "drawer.json"
+    interp = samples.make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
     path.write_text(json.dumps(interp.to_dict()), encoding="utf-8")
     monkeypatch.setattr("sys.stdin", io.StringIO("2\n"))
     assert main(["plan", "--ask", "--interpretation", str(path)]) == 0
     captured = capsys.readouterr()
-    assert "Which mug do you mean" in captured.err and "pick(red_mug, desk)" in captured.out
+    assert "Which drawer do you mean" in captured.err and "open(bedroom_drawer)" in captured.out
 
 
 def test_bad_inputs_are_user_errors(tmp_path, capsys) -> None:
@@ -69,8 +69,8 @@ def test_plan_interprets_text_with_the_trained_models(capsys) -> None:
 
 
 def test_ask_with_nobody_answering_rejects(tmp_path, capsys, monkeypatch) -> None:
-    path = tmp_path / "mug.json"
-    interp = samples.make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
+    path = tmp_path / "drawer.json"
+    interp = samples.make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
     path.write_text(json.dumps(interp.to_dict()), encoding="utf-8")
     monkeypatch.setattr("sys.stdin", io.StringIO(""))  # end of input
     assert main(["plan", "--ask", "--interpretation", str(path)]) == 2

@@ -57,24 +57,31 @@ def test_arguments_ground_by_name_type_synonym_and_context(apartment, text, task
     assert answerer.asked == []
 
 
-def test_ambiguous_mug_asks_with_both_candidates_and_uses_the_answer(apartment) -> None:
-    task = {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}
-    gt, answerer = ground(apartment, "Bring me the mug", task, {("t0", "theme"): "the red one on the desk"})
+def test_ambiguous_drawer_asks_with_both_candidates_and_uses_the_answer(apartment) -> None:
+    task = {"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}
+    gt, answerer = ground(apartment, "Open the drawer", task, {("t0", "theme"): "the one in the bedroom"})
     (question,) = answerer.asked
-    assert question.kind == "which" and sorted(question.candidates) == ["mug", "red_mug"]
-    assert question.text == "Which mug do you mean: the mug on the kitchen table or the red mug on the desk?"
-    assert gt.roles["theme"] == "red_mug"
+    assert question.kind == "which" and sorted(question.candidates) == ["bedroom_drawer", "kitchen_drawer"]
+    assert question.text == "Which drawer do you mean: the kitchen drawer or the bedroom drawer?"
+    assert gt.roles["theme"] == "bedroom_drawer"
+
+
+def test_a_word_that_is_one_entitys_own_name_picks_it_without_asking(apartment) -> None:
+    # `mug` and `red_mug` are both mugs, but "the mug" is the name of one of them.
+    task = {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}
+    gt, answerer = ground(apartment, "Bring me the mug", task)
+    assert gt.roles["theme"] == "mug" and answerer.asked == []
 
 
 def test_answer_is_used_in_the_plan(apartment) -> None:
-    interp = make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
-    plan = plan_interpretation(interp, apartment, answerer=FixedAnswerer({"theme": "mug"}))
-    assert [str(a) for a in plan.nodes[0].plan.actions][:2] == ["navigate(kitchen_table)", "pick(mug, kitchen_table)"]
+    interp = make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
+    plan = plan_interpretation(interp, apartment, answerer=FixedAnswerer({"theme": "the kitchen drawer"}))
+    assert [str(a) for a in plan.nodes[0].plan.actions] == ["navigate(kitchen_drawer)", "open(kitchen_drawer)"]
 
 
 def test_ambiguity_unanswered_is_rejected_with_the_question(apartment) -> None:
-    interp = make_interpretation("Bring me the mug", [{"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "the mug"}}])
-    with pytest.raises(GroundingError, match=r"Which mug do you mean: .* — no answer \(task t0, theme\)"):
+    interp = make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
+    with pytest.raises(GroundingError, match=r"Which drawer do you mean: .* — no answer \(task t0, theme\)"):
         plan_interpretation(interp, apartment, answerer=RefuseAnswerer())
 
 

@@ -183,20 +183,25 @@ def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack: dict) -> None
 
     def answer(question: dict) -> str:
         asked.append(question)
-        return "the red mug"
+        return "the one in the bedroom"
 
-    final = stack["client"].run("bring me the mug", on_question=answer, timeout_s=60)
-    assert asked and "mug" in asked[0]["text"]
-    assert set(asked[0]["candidates"]) >= {"mug", "red_mug"}
+    final = stack["client"].run("open the drawer", on_question=answer, timeout_s=60)
+    assert asked and asked[0]["text"] == "Which drawer do you mean: the kitchen drawer or the bedroom drawer?"
+    assert set(asked[0]["candidates"]) == {"kitchen_drawer", "bedroom_drawer"}
     assert final["state"] == "success", final
-    assert final["final_state"]["objects"]["red_mug"] == {"holder": "user"}
+    assert final["final_state"]["places"]["bedroom_drawer"] == {"open": True}
+    recording = read_recording(final["recording"])
+    assert recording.on(f"question/{final['id']}")[0].data["text"] == asked[0]["text"]
+    assert recording.on(f"answer/{final['id']}")[0].data["answer"] == "the one in the bedroom"
+    # Leave the apartment as the other tests expect it.
+    assert stack["client"].run("close the bedroom drawer", timeout_s=60)["state"] == "success"
 
 
 def test_an_unanswered_question_rejects_the_instruction_after_the_timeout(stack: dict) -> None:
     t0 = time.monotonic()
-    final = stack["client"].run("bring me the mug", on_question=lambda q: None, timeout_s=60)
+    final = stack["client"].run("open the drawer", on_question=lambda q: None, timeout_s=60)
     assert final["state"] == "rejected"
-    assert "mug" in final["error"]
+    assert "Which drawer do you mean" in final["error"]
     assert time.monotonic() - t0 < 30
 
 
