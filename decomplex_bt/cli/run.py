@@ -14,6 +14,7 @@ import json
 import os
 import sys
 import threading
+from pathlib import Path
 from typing import Any
 
 from decomplex_bt.cli.signals import interrupt_on_sigterm
@@ -36,8 +37,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print the run as JSON (CONTRACT §4)")
     rec = p.add_mutually_exclusive_group()
     rec.add_argument("--record", metavar="PATH", default=None,
-                     help="MCAP file to record the run to (default: recordings/<time>_<world>.mcap)")
+                     help="MCAP file inside the recordings folder to record the run to (default: <folder>/<time>_<world>.mcap)")
     rec.add_argument("--no-record", action="store_true", help="do not record the run")
+    p.add_argument("--recordings", metavar="DIR", default="recordings",
+                   help="the recordings folder: the only place a recording is written (default: recordings)")
     p.add_argument("--ask", action="store_true",
                    help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help="the robot's name in the key space (default: robot)")
@@ -117,10 +120,17 @@ def _native_stdout_to_stderr():
 def _recording(args: argparse.Namespace, world_name: str, stack: contextlib.ExitStack) -> tuple[EventSink, str | None]:
     if args.no_record:
         return NullSink(), None
-    from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
+    from decomplex_bt.recording.recorder import McapRecorder, default_recording_path, safe_recording_path
 
-    path = args.record or str(default_recording_path(world_name))
-    return stack.enter_context(McapRecorder(path)), str(path)
+    # Only ever written inside the recordings folder (a RecordingError says so otherwise).
+    root = Path(args.recordings)
+    path = (safe_recording_path(args.record, root=root) if args.record
+            else default_recording_path(world_name, directory=root).resolve())
+    try:
+        shown = path.relative_to(Path.cwd())
+    except ValueError:
+        shown = path
+    return stack.enter_context(McapRecorder(path)), str(shown)
 
 
 def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:

@@ -17,7 +17,7 @@ from decomplex_bt.recording.reader import read_recording
 def test_run_json_success_is_clean_json_on_stdout(tmp_path):
     record = tmp_path / "run.mcap"
     done = subprocess.run([sys.executable, "-m", "decomplex_bt", "run", "--world", "apartment", "--json",
-                           "--record", str(record), "Bring me the milk"],
+                           "--recordings", str(tmp_path), "--record", str(record), "Bring me the milk"],
                           capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stderr
     out = json.loads(done.stdout)  # nothing but the JSON (PyBullet's banner goes to stderr)
@@ -108,3 +108,13 @@ def test_sigterm_cancels_the_running_tree_and_the_recording_says_so(tmp_path):
     assert recording.counts()["decomplex/robot/world/cancel"] == 1
     terminal = [m.data for m in recording.messages if "/status/" in m.topic][-1]
     assert terminal["state"] == "failure" and "cancelled" in terminal["error"]
+
+
+def test_a_recording_outside_the_recordings_folder_is_refused(tmp_path, capfd):
+    outside = tmp_path / "elsewhere" / "run.mcap"
+    code = main(["run", "--world", "apartment", "--recordings", str(tmp_path / "recordings"),
+                 "--record", str(outside), "Switch on the fan"])
+    err = capfd.readouterr().err
+    assert code == 2
+    assert "outside the recordings folder" in err and "Traceback" not in err
+    assert not outside.exists()
