@@ -3,7 +3,7 @@
 motion → the robot is at the goal (a person's place for a person);
 bringing → the beneficiary has the object, or it is on/in the goal place
 (brought to a room: the robot stands there holding it); taking → the robot
-holds it; placing → it is on/in the goal; searching → the robot has searched
+holds it (taken *to* someone or somewhere, as bringing); placing → it is on/in the goal; searching → the robot has searched
 the place (the outcome comes at run time); switching → powered/unpowered;
 opening/closing → open/closed. check_state has no goal: it is one ``check``.
 """
@@ -62,7 +62,8 @@ def goal_facts(gt: GroundedTask, world: WorldModel, state: st.State) -> list[Fac
     r, t = gt.roles, gt.type
     if t == "motion":
         return [("robot-at", place_of_target(world, r["goal"]))] if "goal" in r else []
-    if t == "bringing":
+    if t == "bringing" or (t == "taking" and ("beneficiary" in r or "goal" in r)):
+        # "take the apple to Anna" carries it somewhere: a bringing in all but the verb
         to = r.get("beneficiary") or r["goal"]
         if to in world.people:
             return [("has", to, r["theme"])]

@@ -250,3 +250,11 @@ def test_a_conditional_without_an_outcome_skill_checks_its_effect(apartment, che
     assert node.plan.condition == Action("check", ("fan", "powered", "on")) == node.plan.actions[-1]
     assert [str(a) for a in node.else_[0].plan.actions] == ["navigate(front_door)", "open(front_door)"]
     check_plan(plan, apartment)
+
+
+def test_taking_something_to_someone_delivers_it(apartment, check_plan) -> None:
+    interp = make_interpretation("Take the apple to Anna", [
+        {"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "the apple", "beneficiary": "to Anna"}}])
+    plan = plan_interpretation(interp, apartment)
+    check_plan(plan, apartment)
+    assert [str(a) for a in plan.nodes[0].plan.actions][-1] == "hand_over(apple, anna)"
