@@ -172,6 +172,9 @@ class _Run:
         sink.record(keys.interpretation, report.interpretation)
         sink.record(keys.graph, {"instruction": text, "graph": interpretation.graph.to_list()})
         self.log(f"interpreted {len(interpretation.tasks)} task(s)")
+        if not interpretation.tasks:
+            raise InputError(f"I found nothing to do in {_quote(text)}: say what the robot should do "
+                             "(go, bring, take, put, find, check, switch, open or close something)")
 
         state = fetch_world_state(self.session, keys, timeout_s=limits.state_timeout_s)
         sink.record(keys.world_state, state)
@@ -293,6 +296,12 @@ class _StateSamples:
         if self.subscriber is not None:
             self.subscriber.undeclare()
         self.drain()
+
+
+def _quote(text: str, limit: int = 80) -> str:
+    """The instruction in quotes, shortened for a one-line message."""
+    text = " ".join(text.split())
+    return f'"{text if len(text) <= limit else text[:limit - 3] + "..."}"'
 
 
 def check_text(text: Any) -> str:

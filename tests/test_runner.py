@@ -108,7 +108,8 @@ def test_statuses_records_and_the_contract_json(interpreter):
     assert 'BTCPP_format="4"' in sink.on(keys.bt_tree)[0]["xml"]
 
 
-@pytest.mark.parametrize("text, why", [("Bring me the unicorn", "unicorn"), ("   ", "empty")])
+@pytest.mark.parametrize("text, why", [("Bring me the unicorn", "unicorn"), ("   ", "empty"),
+                                       ("thanks, that is all for today", "nothing to do")])
 def test_rejections_are_reports_not_exceptions(interpreter, text, why):
     report, statuses, _ = run(text, "apartment", interpreter)
     assert report.status == "rejected" and report.exit_code == 2
