@@ -105,6 +105,7 @@ class Grounder:
         self.among_others = among_others  # the instruction has more than one task
         self.answerer = answerer
         self.memory: dict[tuple[str, str], str] = {}
+        self.mentioned: list[str] = []  # entities grounded so far, in order
         words = set(re.findall(r"[a-z]+", instruction.lower()))
         #: people the instruction names, for "her"/"him" that co-reference left unresolved
         self.named_people = [
@@ -140,7 +141,7 @@ class Grounder:
                 phrases["theme"] = parse_phrase(human(implied_theme))
                 candidates["theme"] = fitting
         self._narrow(gt, candidates, phrases, state)
-        if self._prefer_own_names(candidates, phrases):
+        if self._prefer(candidates, phrases):
             self._narrow(gt, candidates, phrases, state)
         for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
@@ -200,19 +201,25 @@ class Grounder:
                         place_list[:] = list(dict.fromkeys(p for _, p in pairs))
                     break
 
-    @staticmethod
-    def _prefer_own_names(cands: dict[str, list[str]], phrases: dict[str, Phrase]) -> bool:
-        """Where the words still fit several entities but are one entity's own name, keep that one.
+    def _prefer(self, cands: dict[str, list[str]], phrases: dict[str, Phrase]) -> bool:
+        """Where the words still fit several entities, keep the one the speaker most likely means.
 
-        "the mug" when there are a `mug` and a `red_mug` (and no place told them
-        apart): the world's author named it so people could say it.
+        That is the one whose own name the words are ("the mug" when there are a
+        `mug` and a `red_mug`: the world's author named it so people could say
+        it), else the one this instruction already spoke of ("put it in the
+        bedroom drawer and close the drawer").
         """
         changed = False
         for role, found in cands.items():
+            if len(found) < 2:
+                continue
             named = [c for c in found if c.replace("_", " ") == " ".join(phrases[role].whole)]
-            if len(found) > 1 and len(named) == 1:
-                found[:] = named
-                changed = True
+            spoken_of = [c for c in found if c in self.mentioned]
+            for preferred in (named, spoken_of):
+                if len(preferred) == 1:
+                    found[:] = preferred
+                    changed = True
+                    break
         return changed
 
     def _same_place(self, state: st.State, obj: str, place: str) -> bool:
@@ -240,6 +247,8 @@ class Grounder:
             choice = self._ask_what(gt, role, self._unknown_text(gt, role, phrase), state)
         if not is_pronoun(phrase):  # "it" means something else in the next task
             self.memory[key] = choice
+        if choice not in self.mentioned:
+            self.mentioned.append(choice)
         return choice
 
     def _unknown_text(self, gt: GroundedTask, role: str, phrase: Phrase) -> str:

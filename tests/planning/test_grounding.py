@@ -162,3 +162,11 @@ def test_a_motion_without_destination_among_other_tasks_does_nothing_itself(apar
     alone = make_interpretation("Go over there.", [{"id": "t0", "type": "motion", "lu": "Go", "args": {}}])
     with pytest.raises(GroundingError, match=r"Where should I go\?"):
         plan_interpretation(alone, apartment)
+
+
+def test_a_thing_spoken_of_earlier_is_what_a_later_vague_mention_means(apartment) -> None:
+    interp = make_interpretation("Open the bedroom drawer and then close the drawer", [
+        {"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the bedroom drawer"}},
+        {"id": "t1", "type": "closing", "lu": "close", "args": {"theme": "the drawer"}}])
+    plan = plan_interpretation(interp, apartment, answerer=RefuseAnswerer())
+    assert plan.nodes[1].plan.grounded["theme"] == "bedroom_drawer"
