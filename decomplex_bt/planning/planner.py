@@ -17,10 +17,12 @@ scope.
 
 from __future__ import annotations
 
+import dataclasses
+import re
 import time
 
 from decomplex_bt.errors import GroundingError, PlanningError
-from decomplex_bt.interpretation import TASK_TYPES, GraphNode, Interpretation
+from decomplex_bt.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
@@ -71,6 +73,35 @@ def plan_interpretation(
     )
 
 
+_CONJUNCTION = re.compile(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+")
+
+
+def conjuncts(task: Task) -> list[Task]:
+    """The task once per thing of a coordinated theme ("the fan and the lamp"), else just the task.
+
+    Each copy keeps the task's id and its other arguments; the theme becomes
+    one conjunct with its own offsets.
+    """
+    theme = task.argument("theme")
+    if theme is None or theme.resolved is not None:
+        return [task]
+    pieces: list[tuple[str, int]] = []
+    pos = 0
+    for sep in _CONJUNCTION.finditer(theme.text):
+        pieces.append((theme.text[pos:sep.start()], pos))
+        pos = sep.end()
+    pieces.append((theme.text[pos:], pos))
+    pieces = [(text, at) for text, at in pieces if text.strip()]
+    if len(pieces) < 2:
+        return [task]
+    out = []
+    for text, at in pieces:
+        part = Argument("theme", text, theme.start + at, theme.start + at + len(text))
+        arguments = [part if a is theme else a for a in task.arguments]
+        out.append(dataclasses.replace(task, arguments=arguments))
+    return out
+
+
 class _Remembering:
     """An Answerer that asks each distinct question once and repeats the answer after that."""
 
@@ -110,14 +141,26 @@ class _Planner:
             return parent[0].roles.get(key)
         return self.last_theme if task_type == "searching" else None
 
-    def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None) -> tuple[list[PlanNode], st.State]:
-        """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state."""
+    def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None,
+             tasks: dict[str, Task] | None = None) -> tuple[list[PlanNode], st.State]:
+        """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state.
+
+        ``tasks`` supplies tasks that are not the interpretation's own (one
+        conjunct of a coordinated theme).
+        """
         out: list[PlanNode] = []
         for i, node in enumerate(nodes):
             try:
-                task = self.interp.task(node.task)
+                task = tasks[node.task] if tasks and node.task in tasks else self.interp.task(node.task)
             except KeyError:
                 raise GroundingError(f"the control flow graph names task {node.task!r}, which is not among the tasks") from None
+            if not node.is_conditional and len(parts := conjuncts(task)) > 1:
+                # "switch off the fan and the lamp": the same task for each thing, in order
+                for part in parts:
+                    done, state = self.walk([GraphNode(task=part.id, merged=list(node.merged))], state, parent,
+                                            tasks={part.id: part})
+                    out += done
+                continue
             gt = self.grounder.ground(task, state, self._implied_theme(task.type, parent))
             if gt.roles.get("theme") in self.world.objects:
                 self.last_theme = gt.roles["theme"]

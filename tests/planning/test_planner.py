@@ -258,3 +258,12 @@ def test_taking_something_to_someone_delivers_it(apartment, check_plan) -> None:
     plan = plan_interpretation(interp, apartment)
     check_plan(plan, apartment)
     assert [str(a) for a in plan.nodes[0].plan.actions][-1] == "hand_over(apple, anna)"
+
+
+def test_a_coordinated_theme_plans_the_task_for_each_thing(apartment, check_plan) -> None:
+    interp = make_interpretation("Bring me my phone and my keys", [
+        {"id": "t0", "type": "bringing", "lu": "Bring", "args": {"beneficiary": "me", "theme": "my phone and my keys"}}])
+    plan = plan_interpretation(interp, apartment)
+    check_plan(plan, apartment)
+    assert [n.plan.grounded["theme"] for n in plan.nodes] == ["phone", "keys"]
+    assert [str(n.plan.actions[-1]) for n in plan.nodes] == ["hand_over(phone, user)", "hand_over(keys, user)"]
