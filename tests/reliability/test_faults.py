@@ -163,14 +163,15 @@ def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_
 
 
 ASKER = textwrap.dedent("""
-    import json, queue, sys, zenoh
-    from decomplex_bt.transport.keys import RobotKeys
+    import queue, sys
+    from decomplex_bt.service.client import InstructionClient
     from decomplex_bt.transport.session import SessionOptions, open_session
-    keys = RobotKeys()
     with open_session(SessionOptions(connect=[sys.argv[1]])) as session:
+        client = InstructionClient(session)
         inbox = queue.SimpleQueue()
-        sub = session.declare_subscriber(keys.question("gone-1"), lambda s: inbox.put(s.payload.to_bytes()))
-        session.put(keys.instruction, json.dumps({"id": "gone-1", "text": "bring me the mug"}))
+        sub = session.declare_subscriber(client.keys.question("gone-1"), lambda s: inbox.put(s.payload.to_bytes()))
+        assert client.robot_present(30.0)  # a put before the link is up reaches nobody
+        client.submit("open the drawer", "gone-1")
         inbox.get(timeout=60)
         print("asked", flush=True)
         sys.stdin.readline()  # killed here, question open
@@ -198,7 +199,7 @@ def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_t
             asker.stdin.close()
             asker.stdout.close()
             log.close()
-        assert final["state"] == "rejected" and "mug" in final["error"], final
+        assert final["state"] == "rejected" and "Which drawer" in final["error"], final
         assert options.question_timeout_s - 0.5 < took < options.question_timeout_s + 5
         after = stack.client.run("turn on the tv", instruction_id="next-one", timeout_s=60)
         assert after["state"] == "success", after
@@ -227,6 +228,8 @@ FROZEN_LISTENER = textwrap.dedent("""
     from decomplex_bt.transport.session import SessionOptions, open_session
     with open_session(SessionOptions(connect=[sys.argv[1]])) as session:
         sub = session.declare_subscriber(RobotKeys().status("*"), lambda s: None)
+        while not any(r.ok is not None for r in session.liveliness().get(RobotKeys().alive, timeout=1.0)):
+            pass  # linked to the service before saying so
         print("listening", flush=True)
         sys.stdin.readline()
 """)
