@@ -10,6 +10,8 @@ from __future__ import annotations
 import itertools
 import json
 import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -207,6 +209,26 @@ def test_world_yaml_text_builds_a_world_or_names_the_problem(text: str) -> None:
     assert time.monotonic() - t0 < BOUND_S
 
 
+def alias_bomb(where: str) -> str:
+    """A world whose ``where`` holds 9**9 pens through nested YAML aliases ("billion laughs")."""
+    levels = ["- &l0 [pen, pen, pen, pen, pen, pen, pen, pen, pen]"]
+    levels += [f"- &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, 9)]
+    head = ("name: w\nrobot: {at: hall}\npeople: [{name: user, at: hall}]\nplaces: [{name: hall, type: room}]\n"
+            "objects: [{name: pen, type: pen, in: hall}]\n")
+    if where == "synonyms":
+        return head + "synonyms:\n  pen:\n" + "\n".join("    " + line for line in levels) + "\n"
+    return head.replace("objects: [{name: pen, type: pen, in: hall}]",
+                        "objects:\n  - {name: pen, type: pen, in: hall}\n" + "\n".join("  " + line for line in levels))
+
+
+@pytest.mark.parametrize("where", ["synonyms", "objects"])
+def test_an_alias_bomb_in_a_world_file_is_refused_at_once(where: str) -> None:
+    t0 = time.monotonic()
+    with pytest.raises(WorldError):
+        world_from_yaml(alias_bomb(where), source="bomb.yaml")
+    assert time.monotonic() - t0 < 1.0
+
+
 # Slow only because it fails today (RecursionError out of ruamel's parser, not a WorldError;
 # reported to the lead): the default run stays green while the bug is open.
 @pytest.mark.slow
@@ -221,6 +243,9 @@ def test_a_deeply_nested_world_file_is_a_world_error(depth: int, tmp_path: Path)
     path.write_text(text, encoding="utf-8")
     with pytest.raises(WorldError):
         load_world(path)
+    cli = subprocess.run([sys.executable, "-m", "decomplex_bt", "world", "--world", str(path)],
+                         capture_output=True, text=True, timeout=60)
+    assert cli.returncode == 2 and "Traceback" not in cli.stderr, cli.stderr[-500:]
 
 
 # -- the service ---------------------------------------------------------------------------------
