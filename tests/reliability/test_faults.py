@@ -263,3 +263,32 @@ def test_a_frozen_client_does_not_stall_the_service(tmp_path: Path, make_stack, 
             log.close()
     assert after["state"] == "success"
     assert took < 60
+
+
+def test_service_stopped_with_sigterm_mid_run_ends_every_instruction_and_closes_its_recording(
+        tmp_path: Path, spawn, status_log) -> None:
+    recordings = tmp_path / "recordings"
+    world_ep, service_ep = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
+    spawn(world_args(listen=world_ep), "ready")
+    service = spawn(["serve", "--world", APARTMENT, "--no-world", "-e", world_ep, "-l", service_ep,
+                     "--recordings", str(recordings)], "serving")
+    with open_session(SessionOptions(connect=[service_ep])) as session:
+        log = status_log(session)
+        try:
+            client = InstructionClient(session)
+            assert client.robot_present(10.0)
+            client.submit(LONG_WALK, "interrupted")
+            client.submit("turn on the tv", "queued-behind")
+            wait_running(log, "interrupted")
+            service.send_signal(signal.SIGTERM)
+            assert log.wait_terminal(["interrupted", "queued-behind"], timeout_s=30)
+            assert service.wait(timeout=30) == 0
+        finally:
+            log.close()
+    assert log.terminal("interrupted")["state"] == "failure" and log.terminal("interrupted")["cancelled"] is True
+    assert log.terminal("queued-behind")["state"] == "rejected"
+    assert "shut down" in log.terminal("queued-behind")["error"]
+    (path,) = recordings.glob("*.mcap")
+    recording = read_recording(path)
+    assert recording.complete  # closed with its summary, not cut short
+    assert recording.on("status/interrupted")[-1].data["state"] == "failure"
