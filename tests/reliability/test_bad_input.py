@@ -166,6 +166,53 @@ def test_the_planner_gives_a_plan_or_a_clear_rejection(interpreter, apartment: W
     assert planned <= {t.id for t in interpretation.tasks}
 
 
+TASK_TYPES = ["motion", "bringing", "taking", "placing", "searching", "check_state", "switching", "opening",
+              "closing", "dancing"]
+ROLES = ["theme", "goal", "source", "beneficiary", "location", "state", "manner"]
+ARGUMENT_TEXT = st.one_of(st.sampled_from(["the mug", "me", "it", "the kitchen", "on", "hot", "the drawer", "Anna",
+                                           "the unicorn", "", "   ", "the the the", "table table"]),
+                          st.text(max_size=30), st.text(alphabet=SCRIPTS + EMOJI, max_size=10))
+
+
+@st.composite
+def interpretations(draw) -> Interpretation:
+    """Interpretations the NLU would never produce: any type, any roles, any words, any dependency."""
+    from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
+
+    tasks = []
+    for i in range(draw(st.integers(1, 6))):
+        arguments = [Argument(role, text, 0, 0, resolved=draw(st.none() | ARGUMENT_TEXT))
+                     for role, text in draw(st.lists(st.tuples(st.sampled_from(ROLES), ARGUMENT_TEXT), max_size=4))]
+        tasks.append(Task(f"t{i}", draw(st.sampled_from(TASK_TYPES)), Span("x", 0, 1), arguments,
+                          draw(st.sampled_from(["sequential", "conditional", "dependent_positive",
+                                                "dependent_negative"]))))
+    nodes = []
+    for task in tasks:
+        if task.dependency == "conditional" and nodes:
+            nodes.append(GraphNode(task.id, then=[], else_=[]))
+        elif task.dependency.startswith("dependent") and nodes and nodes[-1].is_conditional:
+            branch = nodes[-1].then if task.dependency == "dependent_positive" else nodes[-1].else_
+            branch.append(GraphNode(task.id))
+        else:
+            nodes.append(GraphNode(task.id))
+    return Interpretation("generated", tasks, ControlFlowGraph(nodes))
+
+
+@SETTINGS
+@given(interpretation=interpretations())
+def test_the_planner_takes_any_interpretation_and_plans_it_or_says_why_not(apartment: WorldModel,
+                                                                           interpretation: Interpretation) -> None:
+    t0 = time.monotonic()
+    try:
+        plan = plan_for(interpretation, apartment)
+    except (GroundingError, PlanningError) as exc:
+        assert str(exc)
+        return
+    finally:
+        assert time.monotonic() - t0 < BOUND_S
+    json.dumps(plan.to_dict())
+
+
 # -- the world loader ----------------------------------------------------------------------------
 
 SCALARS = st.one_of(st.none(), st.booleans(), st.integers(), st.floats(allow_nan=True), st.text(max_size=20),
