@@ -102,8 +102,13 @@ def parse_task_line(line: str) -> TaskLine:
 
 
 def word_occurrences(text: str, word: str) -> list[int]:
-    """Start offsets of ``word`` in ``text`` where it stands as whole words (case as written)."""
-    pattern = (r"(?<!\w)" if word[:1].isalnum() else "") + re.escape(word) + (r"(?!\w)" if word[-1:].isalnum() else "")
+    """Start offsets of ``word`` in ``text`` where it stands as whole words (case as written).
+
+    A word right before a contracted "n't" counts as whole: spaCy makes "is"
+    and "n't" two tokens of "isn't", so "is" can be a lexical unit there.
+    """
+    end = r"(?:(?!\w)|(?=n['’]t(?!\w)))" if word[-1:].isalnum() else ""
+    pattern = (r"(?<!\w)" if word[:1].isalnum() else "") + re.escape(word) + end
     return [m.start() for m in re.finditer(pattern, text)]
 
 
