@@ -169,7 +169,7 @@ def test_script_passes_a_clean_file_and_reports_broken_yaml(tmp_path: Path, caps
 def test_a_lexical_unit_may_stand_before_a_contracted_not(nlp):
     text = "If the door isn't open, open it."
     ex = example_from_entry(
-        entry(text, "check_state is c | theme=the door | state=open", "opening open dn | theme=it->the door"), nlp
+        entry(text, "check_state is c | theme=the door | state=open", "opening open@2 dn | theme=it->the door"), nlp
     )
     lu = ex.tasks[0].lexical_unit
     assert (lu.text, lu.start, lu.end) == ("is", 12, 14)
