@@ -137,8 +137,51 @@ class Task:
         )
 
 
+class Branching:
+    """What every node with branches shares: a ``then`` list, an ``else_`` list and ``merged`` ids.
+
+    Used by :class:`GraphNode` and by planning's ``PlanNode``, which add what
+    the node is about (a task id, a task's plan). A node is conditional when it
+    has branches (either may be empty); its JSON then has ``then`` and ``else``.
+    """
+
+    then: list[Any] | None
+    else_: list[Any] | None
+    merged: list[str]
+
+    @property
+    def is_conditional(self) -> bool:
+        return self.then is not None or self.else_ is not None
+
+    def walk(self) -> list[Any]:
+        """This node and every node under it, depth first, then before else."""
+        out = [self]
+        for child in (self.then or []) + (self.else_ or []):
+            out.extend(child.walk())
+        return out
+
+    def branches_to_dict(self, d: dict[str, Any]) -> dict[str, Any]:
+        """``d`` with this node's ``then``/``else`` (when conditional) and ``merged`` (when any) added."""
+        if self.is_conditional:
+            d["then"] = [n.to_dict() for n in (self.then or [])]
+            d["else"] = [n.to_dict() for n in (self.else_ or [])]
+        if self.merged:
+            d["merged"] = list(self.merged)
+        return d
+
+    @classmethod
+    def branches_from_dict(cls, d: dict[str, Any]) -> dict[str, Any]:
+        """The ``then``/``else_``/``merged`` constructor arguments read from ``d``."""
+        conditional = "then" in d or "else" in d
+        return {
+            "then": [cls.from_dict(n) for n in d.get("then", [])] if conditional else None,  # type: ignore[attr-defined]
+            "else_": [cls.from_dict(n) for n in d.get("else", [])] if conditional else None,  # type: ignore[attr-defined]
+            "merged": list(d.get("merged", [])),
+        }
+
+
 @dataclass
-class GraphNode:
+class GraphNode(Branching):
     """One node of the control flow graph.
 
     A plain node only names its task. A conditional node also has ``then``
@@ -152,35 +195,12 @@ class GraphNode:
     else_: list["GraphNode"] | None = None
     merged: list[str] = field(default_factory=list)
 
-    @property
-    def is_conditional(self) -> bool:
-        return self.then is not None or self.else_ is not None
-
     def to_dict(self) -> dict[str, Any]:
-        d: dict[str, Any] = {"task": self.task}
-        if self.is_conditional:
-            d["then"] = [n.to_dict() for n in (self.then or [])]
-            d["else"] = [n.to_dict() for n in (self.else_ or [])]
-        if self.merged:
-            d["merged"] = list(self.merged)
-        return d
+        return self.branches_to_dict({"task": self.task})
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "GraphNode":
-        conditional = "then" in d or "else" in d
-        return cls(
-            task=d["task"],
-            then=[cls.from_dict(n) for n in d.get("then", [])] if conditional else None,
-            else_=[cls.from_dict(n) for n in d.get("else", [])] if conditional else None,
-            merged=list(d.get("merged", [])),
-        )
-
-    def walk(self) -> "list[GraphNode]":
-        """This node and every node under it, depth first, then before else."""
-        out = [self]
-        for child in (self.then or []) + (self.else_ or []):
-            out.extend(child.walk())
-        return out
+        return cls(task=d["task"], **cls.branches_from_dict(d))
 
 
 @dataclass

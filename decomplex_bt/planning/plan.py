@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from decomplex_bt.interpretation import Branching
+
 #: skills whose reply carries an outcome (found / true) instead of only success
 CONDITION_SKILLS: tuple[str, ...] = ("search", "check")
 
@@ -74,7 +76,7 @@ class TaskPlan:
 
 
 @dataclass
-class PlanNode:
+class PlanNode(Branching):
     """A node of the ExecutionPlan: a task's plan, and for a conditional its two branches.
 
     Branches are planned separately: ``then`` from the state that assumes the
@@ -87,34 +89,12 @@ class PlanNode:
     else_: list["PlanNode"] | None = None
     merged: list[str] = field(default_factory=list)
 
-    @property
-    def is_conditional(self) -> bool:
-        return self.then is not None or self.else_ is not None
-
     def to_dict(self) -> dict[str, Any]:
-        d: dict[str, Any] = self.plan.to_dict()
-        if self.is_conditional:
-            d["then"] = [n.to_dict() for n in (self.then or [])]
-            d["else"] = [n.to_dict() for n in (self.else_ or [])]
-        if self.merged:
-            d["merged"] = list(self.merged)
-        return d
+        return self.branches_to_dict(self.plan.to_dict())
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "PlanNode":
-        conditional = "then" in d or "else" in d
-        return cls(
-            plan=TaskPlan.from_dict(d),
-            then=[cls.from_dict(n) for n in d.get("then", [])] if conditional else None,
-            else_=[cls.from_dict(n) for n in d.get("else", [])] if conditional else None,
-            merged=list(d.get("merged", [])),
-        )
-
-    def walk(self) -> list["PlanNode"]:
-        out = [self]
-        for child in (self.then or []) + (self.else_ or []):
-            out.extend(child.walk())
-        return out
+        return cls(plan=TaskPlan.from_dict(d), **cls.branches_from_dict(d))
 
 
 @dataclass
