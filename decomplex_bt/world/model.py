@@ -250,27 +250,31 @@ def resolve_world_path(name_or_path: str | Path) -> Path:
     raise WorldError(f"world {str(name_or_path)!r} not found (looked at {looked})")
 
 
+def _parse_yaml(text: str, source: str) -> Any:
+    """The YAML document in ``text``; WorldError saying where it is not valid YAML."""
+    try:
+        return _yaml().load(io.StringIO(text))
+    except YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise WorldError(f"{source}: not valid YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
+    except RecursionError:  # ruamel's scanner recurses once per nesting level
+        raise WorldError(f"{source}: nested too deeply to be a world file") from None
+
+
 def load_world(path: str | Path) -> WorldModel:
     """Read, validate and build the world in a YAML file (or named ``worlds/<name>.yaml``)."""
     file = resolve_world_path(path)
     try:
-        data = _yaml().load(file.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise WorldError(f"{file}: cannot read world file: {exc.strerror or exc}") from None
-    except YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise WorldError(f"{file}: not valid YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
-    return world_from_dict(data, source=file)
+        text = file.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise WorldError(f"{file}: cannot read world file: {getattr(exc, 'strerror', None) or exc}") from None
+    return world_from_dict(_parse_yaml(text, str(file)), source=file)
 
 
 def world_from_yaml(text: str, source: str = "<string>") -> WorldModel:
     """Build a world from YAML text (for tests and generated worlds)."""
-    try:
-        data = _yaml().load(io.StringIO(text))
-    except YAMLError as exc:
-        raise WorldError(f"{source}: not valid YAML: {exc}") from None
-    return world_from_dict(data, source=Path(source))
+    return world_from_dict(_parse_yaml(text, source), source=Path(source))
 
 
 class _Checker:

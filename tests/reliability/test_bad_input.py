@@ -276,9 +276,6 @@ def test_an_alias_bomb_in_a_world_file_is_refused_at_once(where: str) -> None:
     assert time.monotonic() - t0 < 1.0
 
 
-# Slow only because it fails today (RecursionError out of ruamel's parser, not a WorldError;
-# reported to the lead): the default run stays green while the bug is open.
-@pytest.mark.slow
 @pytest.mark.parametrize("depth", [1000, 5000])
 def test_a_deeply_nested_world_file_is_a_world_error(depth: int, tmp_path: Path) -> None:
     from decomplex_bt.world.model import load_world
