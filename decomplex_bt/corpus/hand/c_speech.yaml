@@ -106,12 +106,11 @@
   tasks:
     - "check_state Is s | theme=the light in the hallway | state=on"
 - id: hc-0021
-  text: "If the milk isn't in the fridge, it's probably on the counter, bring it to me either way."
+  text: "If the milk isn't in the fridge, look on the counter, it's usually there."
   tasks:
     - "check_state is c | theme=the milk | location=in the fridge"
-    - "check_state 's c | theme=it->the milk | location=on the counter"
-    - "bringing bring s | theme=it->the milk | beneficiary=to me"
-  note: "hedge in the negative branch is a conditional of its own; 'either way' makes the bring unconditional"
+    - "searching look dn | location=on the counter"
+  note: "isn't at the copula; the closing remark is context"
 - id: hc-0022
   text: "oh and switch on the fan in the bedroom"
   tasks:
@@ -130,3 +129,142 @@
   text: "grab the apple off the counter real quick"
   tasks:
     - "taking grab s | theme=the apple | source=off the counter"
+- id: hc-0026
+  text: "ugh tom's left the light on in the hallway again, turn the hallway light off pls"
+  tasks:
+    - "switching turn s | theme=the hallway light | state=off"
+  note: "the first clause is context (tom's = tom has, not a copula), no task"
+- id: hc-0027
+  text: "if the coffee's hot bring me a cup, if it isn't switch the kettle on"
+  tasks:
+    - "check_state 's c | theme=the coffee | state=hot"
+    - "bringing bring dp | beneficiary=me | theme=a cup"
+    - "check_state is c | theme=it->the coffee"
+    - "switching switch dn | theme=the kettle | state=on"
+  note: "restated negative condition merges"
+- id: hc-0028
+  text: "my notebook should be on the desk, bring it pls"
+  tasks:
+    - "check_state be c | theme=my notebook | location=on the desk"
+    - "bringing bring dp | theme=it->my notebook"
+  note: "'should be' hedge"
+- id: hc-0029
+  text: "Go to the kitchen, grab the juice from the fridge and bring it to grandma."
+  tasks:
+    - "motion Go s | goal=to the kitchen"
+    - "taking grab s | theme=the juice | source=from the fridge"
+    - "bringing bring s | theme=it->the juice | beneficiary=to grandma"
+- id: hc-0030
+  text: "look for my keys on the shoe rack, if u can't find them they're prob on the desk, bring them"
+  tasks:
+    - "searching look c | theme=my keys | location=on the shoe rack"
+    - "searching find c | theme=them->my keys"
+    - "check_state 're c | theme=they->my keys | location=on the desk"
+    - "bringing bring dp | theme=them->my keys"
+  note: "restated failure merges; hedge with they're in the else branch"
+- id: hc-0031
+  text: "Open the fridge and check if there's any milk left."
+  tasks:
+    - "opening Open s | theme=the fridge"
+    - "check_state check s | theme=any milk"
+- id: hc-0032
+  text: "if the bedroom drawer's open, shut it, and also turn off the fan"
+  tasks:
+    - "check_state 's c | theme=the bedroom drawer | state=open"
+    - "closing shut dp | theme=it->the bedroom drawer"
+    - "switching turn s | state=off | theme=the fan"
+  note: "'and also' starts an unconditional task"
+- id: hc-0033
+  text: "can you see if anna's in the living room? if she is, bring her the remote"
+  tasks:
+    - "check_state see c | theme=anna | location=in the living room"
+    - "check_state is c | theme=she->anna"
+    - "bringing bring dp | beneficiary=her->anna | theme=the remote"
+  note: "restated positive condition 'if she is' merges into the see check"
+- id: hc-0034
+  text: "Turn the radio on if it isn't already."
+  tasks:
+    - "switching Turn dn | theme=the radio | state=on"
+    - "check_state is c | theme=it->the radio"
+  note: "the condition after its dependent; 'on' is understood"
+- id: hc-0035
+  text: "bring me a towel from the bathroom, oh and the pills too"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=a towel | source=from the bathroom"
+  note: "elided second object is not a task of its own"
+- id: hc-0036
+  text: "lamp's still on in the bedroom i think, could u switch it off"
+  tasks:
+    - "check_state 's c | theme=lamp | state=on"
+    - "switching switch dp | theme=it->lamp | state=off"
+  note: "dropped determiner, chat style"
+- id: hc-0037
+  text: "Take the laptop off the desk and put it on the coffee table, it's for Tom."
+  tasks:
+    - "taking Take s | theme=the laptop | source=off the desk"
+    - "placing put s | theme=it->the laptop | goal=on the coffee table"
+- id: hc-0038
+  text: "if grandma's asleep don't turn on the tv, otherwise put the tv on for her"
+  tasks:
+    - "check_state 's c | theme=grandma | state=asleep"
+    - "switching put dn | theme=the tv | state=on | beneficiary=for her->grandma"
+  note: "'don't turn on' is not a task; the request is the else branch"
+- id: hc-0039
+  text: "come here for a sec"
+  tasks:
+    - "motion come s | goal=here"
+- id: hc-0040
+  text: "search the wardrobe for my glasses pls, if they aren't there try the nightstand"
+  tasks:
+    - "searching search c | location=the wardrobe | theme=my glasses"
+    - "check_state are c | theme=they->my glasses | location=there->the wardrobe"
+    - "searching try dn | location=the nightstand"
+- id: hc-0041
+  text: "the bottle's empty i think, bring me the juice instead"
+  tasks:
+    - "check_state 's c | theme=the bottle | state=empty"
+    - "bringing bring dp | beneficiary=me | theme=the juice"
+  note: "hedge with i think after the contracted copula"
+- id: hc-0042
+  text: "Can you close the front door? It's freezing in here."
+  tasks:
+    - "closing close s | theme=the front door"
+- id: hc-0043
+  text: "pick up the mug from the kitchen table"
+  tasks:
+    - "taking pick s | theme=the mug | source=from the kitchen table"
+- id: hc-0044
+  text: "if you're in the kitchen anyway, bring me an apple"
+  tasks:
+    - "check_state 're c | theme=you | location=in the kitchen"
+    - "bringing bring dp | beneficiary=me | theme=an apple"
+- id: hc-0045
+  text: "check the cabinet for my medicine, if it's not there it's probably in the kitchen drawer, bring it to me"
+  tasks:
+    - "searching check c | location=the cabinet | theme=my medicine"
+    - "check_state 's c | theme=it->my medicine | location=there->the cabinet"
+    - "check_state 's c | theme=it->my medicine | location=in the kitchen drawer"
+    - "bringing bring dp | theme=it->my medicine | beneficiary=to me"
+  note: "it's twice: the restated negative condition and a hedge"
+- id: hc-0046
+  text: "turn the kettle on, i'll be down in 5"
+  tasks:
+    - "switching turn s | theme=the kettle | state=on"
+- id: hc-0047
+  text: "move to the hallway"
+  tasks:
+    - "motion move s | goal=to the hallway"
+- id: hc-0048
+  text: "bring the red mug from my desk to the kitchen, it's the one with the chip"
+  tasks:
+    - "bringing bring s | theme=the red mug | source=from my desk | goal=to the kitchen"
+- id: hc-0049
+  text: "if the tv isn't on, switch it on and leave the remote on the sofa for Anna"
+  tasks:
+    - "check_state is c | theme=the tv | state=on"
+    - "switching switch dn | theme=it->the tv | state=on@2"
+    - "placing leave dn | theme=the remote | goal=on the sofa | beneficiary=for Anna"
+- id: hc-0050
+  text: "look in the fridge for the juice"
+  tasks:
+    - "searching look s | location=in the fridge | theme=the juice"
