@@ -268,3 +268,143 @@
   text: "look in the fridge for the juice"
   tasks:
     - "searching look s | location=in the fridge | theme=the juice"
+- id: hc-0051
+  text: "if the front door's open can u shut it? tom's always leaving it open"
+  tasks:
+    - "check_state 's c | theme=the front door | state=open"
+    - "closing shut dp | theme=it->the front door"
+  note: "tom's = tom is, but the second sentence is context only"
+- id: hc-0052
+  text: "Grandma's glasses aren't on her nightstand, could you look for them in the bathroom?"
+  tasks:
+    - "check_state are c | theme=Grandma's glasses | location=on her nightstand"
+    - "searching look dn | theme=them->Grandma's glasses | location=in the bathroom"
+  note: "possessive 's inside the theme; aren't makes the search the else branch"
+- id: hc-0053
+  text: "u there? come to the living room pls"
+  tasks:
+    - "motion come s | goal=to the living room"
+- id: hc-0054
+  text: "open the cupboard, take out a mug and put it on the counter, thx"
+  tasks:
+    - "opening open s | theme=the cupboard"
+    - "taking take s | theme=a mug"
+    - "placing put s | theme=it->a mug | goal=on the counter"
+- id: hc-0055
+  text: "If Tom's in the bedroom, don't go in. Otherwise turn off his fan."
+  tasks:
+    - "check_state 's c | theme=Tom | location=in the bedroom"
+    - "switching turn dn | state=off | theme=his fan"
+  note: "'don't go in' is no task"
+- id: hc-0056
+  text: "i'm in the bathroom, bring me a towel"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=a towel"
+  note: "I'm gives context only"
+- id: hc-0057
+  text: "is the kettle on? if it isn't, turn it on, if it is, bring me a coffee"
+  tasks:
+    - "check_state is c | theme=the kettle | state=on"
+    - "check_state is c | theme=it->the kettle"
+    - "switching turn dn | theme=it->the kettle | state=on"
+    - "check_state is c | theme=it->the kettle"
+    - "bringing bring dp | beneficiary=me | theme=a coffee"
+  note: "two restatements merge into the question"
+- id: hc-0058
+  text: "the remote's not on the coffee table? then it's gotta be on the sofa, bring it here"
+  tasks:
+    - "check_state 's c | theme=the remote | location=on the coffee table"
+    - "check_state 's c | theme=it->the remote | location=on the sofa"
+    - "bringing bring dp | theme=it->the remote | goal=here"
+  note: "question as condition, 'gotta be' hedge"
+- id: hc-0059
+  text: "shut the fridge, someone's left it open again"
+  tasks:
+    - "closing shut s | theme=the fridge"
+- id: hc-0060
+  text: "take the pills out of the cabinet and give them to grandma"
+  tasks:
+    - "taking take s | theme=the pills | source=out of the cabinet"
+    - "bringing give s | theme=them->the pills | beneficiary=to grandma"
+- id: hc-0061
+  text: "see whether the lamp's on in the bedroom, if it is switch it off, if it isn't don't touch it"
+  tasks:
+    - "check_state see c | theme=the lamp | state=on | location=in the bedroom"
+    - "check_state is c | theme=it->the lamp"
+    - "switching switch dp | theme=it->the lamp | state=off"
+    - "check_state is c | theme=it->the lamp"
+  note: "see governs the test; both restatements merge"
+- id: hc-0062
+  text: "can you take Anna her book? it's on the bookshelf"
+  tasks:
+    - "bringing take dp | beneficiary=Anna | theme=her book"
+    - "check_state 's c | theme=it->her book | location=on the bookshelf"
+  note: "hedge-like location statement in the next sentence"
+- id: hc-0063
+  text: "go to the hallway and check if the light's off"
+  tasks:
+    - "motion go s | goal=to the hallway"
+    - "check_state check s | theme=the light | state=off"
+- id: hc-0064
+  text: "bring me my phone, actually nvm, bring me my laptop"
+  tasks:
+    - "bringing bring@2 s | beneficiary=me | theme=my laptop"
+  note: "self-correction: only the corrected request"
+- id: hc-0065
+  text: "Put the milk back in the fridge if it's still on the table."
+  tasks:
+    - "placing Put dp | theme=the milk | goal=in the fridge"
+    - "check_state 's c | theme=it->the milk | location=on the table"
+- id: hc-0066
+  text: "you'll probably find my keys on the shoe rack, if they aren't there they're in the bedroom drawer, get them for me"
+  tasks:
+    - "searching find c | theme=my keys | location=on the shoe rack"
+    - "check_state are c | theme=they->my keys | location=there->on the shoe rack"
+    - "check_state 're c | theme=they->my keys | location=in the bedroom drawer"
+    - "bringing get dp | theme=them->my keys | beneficiary=for me"
+- id: hc-0067
+  text: "hey, turn the radio on"
+  tasks:
+    - "switching turn s | theme=the radio | state=on"
+- id: hc-0068
+  text: "can u open the front door for tom"
+  tasks:
+    - "opening open s | theme=the front door | beneficiary=for tom"
+- id: hc-0069
+  text: "if the juice isn't in the fridge look in the cupboard and if it's not there either just bring me water"
+  tasks:
+    - "check_state is c | theme=the juice | location=in the fridge"
+    - "searching look dn | location=in the cupboard"
+    - "check_state 's c | theme=it->the juice | location=there->in the cupboard"
+    - "bringing bring dn | beneficiary=me | theme=water"
+- id: hc-0070
+  text: "Close the wardrobe, and the bedroom drawer's open too, close that as well."
+  tasks:
+    - "closing Close s | theme=the wardrobe"
+    - "check_state 's c | theme=the bedroom drawer | state=open"
+    - "closing close dp | theme=that->the bedroom drawer"
+  note: "a stated state right before its dependent"
+- id: hc-0071
+  text: "walk over to the desk"
+  tasks:
+    - "motion walk s | goal=to the desk"
+- id: hc-0072
+  text: "don't forget to switch the light off in the hallway when u leave"
+  tasks:
+    - "switching switch s | theme=the light | state=off | location=in the hallway"
+- id: hc-0073
+  text: "could you find the pen? maybe it's in the kitchen drawer"
+  tasks:
+    - "searching find dp | theme=the pen"
+    - "check_state 's c | theme=it->the pen | location=in the kitchen drawer"
+  note: "maybe it's: hedge as condition of the request before it"
+- id: hc-0074
+  text: "place the notebook on the bedside table pls"
+  tasks:
+    - "placing place s | theme=the notebook | goal=on the bedside table"
+- id: hc-0075
+  text: "if there's no coffee on the counter, turn the kettle on and tell me"
+  tasks:
+    - "check_state 's c | theme=coffee | location=on the counter"
+    - "switching turn dn | theme=the kettle | state=on"
+  note: "'no coffee' is negation: the dependent is dependent_negative; telling is no task"
