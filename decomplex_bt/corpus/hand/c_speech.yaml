@@ -408,3 +408,129 @@
     - "check_state 's c | theme=coffee | location=on the counter"
     - "switching turn dn | theme=the kettle | state=on"
   note: "'no coffee' is negation: the dependent is dependent_negative; telling is no task"
+- id: hc-0076
+  text: "yo robot grab my phone off the sofa"
+  tasks:
+    - "taking grab s | theme=my phone | source=off the sofa"
+- id: hc-0077
+  text: "bring Tom his laptop, it's on the desk i think"
+  tasks:
+    - "bringing bring dp | beneficiary=Tom | theme=his laptop"
+    - "check_state 's c | theme=it->his laptop | location=on the desk"
+  note: "trailing 'i think' hedge"
+- id: hc-0078
+  text: "pls look for grandma's pills, they aren't in the cabinet"
+  tasks:
+    - "searching look s | theme=grandma's pills"
+  note: "a negative statement of fact is context, not a condition"
+- id: hc-0079
+  text: "if the fan's still on in the bedroom switch it off, tom's out"
+  tasks:
+    - "check_state 's c | theme=the fan | state=on | location=in the bedroom"
+    - "switching switch dp | theme=it->the fan | state=off"
+  note: "the second 's is context"
+- id: hc-0080
+  text: "head to the kitchen and open the fridge, then take out the milk"
+  tasks:
+    - "motion head s | goal=to the kitchen"
+    - "opening open s | theme=the fridge"
+    - "taking take s | theme=the milk"
+- id: hc-0081
+  text: "is the bathroom light on? it isn't? ok then nvm"
+  tasks:
+    - "check_state is s | theme=the bathroom light | state=on"
+  note: "the echo question 'it isn't?' is talk, not a restated condition with a branch"
+- id: hc-0082
+  text: "drop the towel in the bathroom"
+  tasks:
+    - "placing drop s | theme=the towel | goal=in the bathroom"
+- id: hc-0083
+  text: "if anna's asleep turn the tv off, if she's not, ask her first lol"
+  tasks:
+    - "check_state 's c | theme=anna | state=asleep"
+    - "switching turn dp | theme=the tv | state=off"
+    - "check_state 's c | theme=she->anna"
+  note: "restatement with she's not merges; asking is no task"
+- id: hc-0084
+  text: "Could you bring the apple and the water bottle to me? They're both on the counter."
+  tasks:
+    - "bringing bring dp | theme=the apple and the water bottle | beneficiary=to me"
+    - "check_state 're c | theme=They->the apple and the water bottle | location=on the counter"
+- id: hc-0085
+  text: "go to the bedroom, open the wardrobe and see if my jacket's in there"
+  tasks:
+    - "motion go s | goal=to the bedroom"
+    - "opening open s | theme=the wardrobe"
+    - "check_state see s | theme=my jacket | location=in there"
+- id: hc-0086
+  text: "switch off the radio, and if the kettle's on switch that off too"
+  tasks:
+    - "switching switch s | state=off | theme=the radio"
+    - "check_state 's c | theme=the kettle | state=on"
+    - "switching switch dp | theme=that->the kettle | state=off"
+  note: "pro-form that; state word after the theme"
+- id: hc-0087
+  text: "bring grandma her glasses from the nightstand"
+  tasks:
+    - "bringing bring s | beneficiary=grandma | theme=her glasses | source=from the nightstand"
+- id: hc-0088
+  text: "find the red mug. if it's not on my desk it's in the kitchen, bring it here anyway"
+  tasks:
+    - "searching find c | theme=the red mug"
+    - "check_state 's c | theme=it->the red mug | location=on my desk"
+    - "check_state 's c | theme=it->the red mug | location=in the kitchen"
+    - "bringing bring s | theme=it->the red mug | goal=here"
+  note: "'anyway' makes the bring unconditional"
+- id: hc-0089
+  text: "close the kitchen drawer pls, it's sticking out"
+  tasks:
+    - "closing close s | theme=the kitchen drawer"
+- id: hc-0090
+  text: "if u see my keys anywhere put them on the shoe rack"
+  tasks:
+    - "searching see c | theme=my keys | location=anywhere"
+    - "placing put dp | theme=them->my keys | goal=on the shoe rack"
+  note: "'if you see' as a search condition"
+- id: hc-0091
+  text: "turn on the tv for grandma, she's in the living room"
+  tasks:
+    - "switching turn s | state=on | theme=the tv | beneficiary=for grandma"
+  note: "she's gives context"
+- id: hc-0092
+  text: "Take the book from the shelf in the living room and put it on Anna's bedside table, she's asked for it twice."
+  tasks:
+    - "taking Take s | theme=the book | source=from the shelf in the living room"
+    - "placing put s | theme=it->the book | goal=on Anna's bedside table"
+- id: hc-0093
+  text: "can u come here and then go back to the hallway"
+  tasks:
+    - "motion come s | goal=here"
+    - "motion go s | goal=to the hallway"
+- id: hc-0094
+  text: "if the cabinet isn't closed close it and bring the medicine to grandma"
+  tasks:
+    - "check_state is c | theme=the cabinet | state=closed"
+    - "closing close dn | theme=it->the cabinet"
+    - "bringing bring dn | theme=the medicine | beneficiary=to grandma"
+- id: hc-0095
+  text: "open the cupboard"
+  tasks:
+    - "opening open s | theme=the cupboard"
+- id: hc-0096
+  text: "the lamp's on and tom's trying to sleep, turn it off would u"
+  tasks:
+    - "check_state 's c | theme=the lamp | state=on"
+    - "switching turn dp | theme=it->the lamp | state=off"
+  note: "first 's is the lamp's state, second is context"
+- id: hc-0097
+  text: "Search the living room for the remote; if it isn't there, it's gotta be in the bedroom, and if you still can't find it, don't worry about it."
+  tasks:
+    - "searching Search c | location=the living room | theme=the remote"
+    - "check_state is c | theme=it->the remote | location=there->the living room"
+    - "check_state 's c | theme=it->the remote | location=in the bedroom"
+    - "searching find c | theme=it->the remote"
+  note: "the last restated failure merges into the search; no else task"
+- id: hc-0098
+  text: "put my glasses on the nightstand"
+  tasks:
+    - "placing put s | theme=my glasses | goal=on the nightstand"
