@@ -474,13 +474,12 @@
   tasks:
     - "bringing bring s | beneficiary=grandma | theme=her glasses | source=from the nightstand"
 - id: hc-0088
-  text: "find the red mug. if it's not on my desk it's in the kitchen, bring it here anyway"
+  text: "if the red mug's not on my desk it's in the kitchen, bring it here"
   tasks:
-    - "searching find c | theme=the red mug"
-    - "check_state 's c | theme=it->the red mug | location=on my desk"
+    - "check_state 's c | theme=the red mug | location=on my desk"
     - "check_state 's c | theme=it->the red mug | location=in the kitchen"
-    - "bringing bring s | theme=it->the red mug | goal=here"
-  note: "'anyway' makes the bring unconditional"
+    - "bringing bring dp | theme=it->the red mug | goal=here"
+  note: "mug's not: contracted copula with a separate not; hedge-like assertion in the else branch"
 - id: hc-0089
   text: "close the kitchen drawer pls, it's sticking out"
   tasks:
@@ -523,13 +522,14 @@
     - "switching turn dp | theme=it->the lamp | state=off"
   note: "first 's is the lamp's state, second is context"
 - id: hc-0097
-  text: "Search the living room for the remote; if it isn't there, it's gotta be in the bedroom, and if you still can't find it, don't worry about it."
+  text: "Search the living room for the remote; if it isn't there, it's gotta be in the bedroom, and if you still can't find it, check the sofa."
   tasks:
     - "searching Search c | location=the living room | theme=the remote"
     - "check_state is c | theme=it->the remote | location=there->the living room"
     - "check_state 's c | theme=it->the remote | location=in the bedroom"
     - "searching find c | theme=it->the remote"
-  note: "the last restated failure merges into the search; no else task"
+    - "searching check dn | location=the sofa"
+  note: "the last restated failure merges into the search"
 - id: hc-0098
   text: "put my glasses on the nightstand"
   tasks:
