@@ -534,3 +534,81 @@
   text: "put my glasses on the nightstand"
   tasks:
     - "placing put s | theme=my glasses | goal=on the nightstand"
+- id: hc-0099
+  text: "if the wardrobe's closed open it, grab my blue sweater and take it to the bathroom"
+  tasks:
+    - "check_state 's c | theme=the wardrobe | state=closed"
+    - "opening open dp | theme=it->the wardrobe"
+    - "taking grab dp | theme=my blue sweater"
+    - "bringing take dp | theme=it->my blue sweater | goal=to the bathroom"
+  note: "run-on commas keep the chain in the then branch"
+- id: hc-0100
+  text: "Anna, I mean the robot, go to the kitchen and put the apple in the fridge"
+  tasks:
+    - "motion go s | goal=to the kitchen"
+    - "placing put s | theme=the apple | goal=in the fridge"
+  note: "self-correction of the addressee is not a task"
+- id: hc-0101
+  text: "is grandma's door open? if it isn't, knock and then open it"
+  tasks:
+    - "check_state is c | theme=grandma's door | state=open"
+    - "check_state is c | theme=it->grandma's door"
+    - "opening open dn | theme=it->grandma's door"
+  note: "restated negative merges; knocking is no task"
+- id: hc-0102
+  text: "we're out of juice i think, if there isn't any in the fridge take the water bottle to tom"
+  tasks:
+    - "check_state is c | theme=any | location=in the fridge"
+    - "bringing take dn | theme=the water bottle | beneficiary=to tom"
+  note: "we're out of: context; there isn't: existential condition with is"
+- id: hc-0103
+  text: "take the mug off the kitchen table, oh and if there's coffee in it bring it to me"
+  tasks:
+    - "taking take s | theme=the mug | source=off the kitchen table"
+    - "check_state 's c | theme=coffee | location=in it->the mug"
+    - "bringing bring dp | theme=it->the mug | beneficiary=to me"
+  note: "'oh and' adds a conditional afterthought"
+- id: hc-0104
+  text: "could ya go check if the front door's locked and if it isn't just close it properly"
+  tasks:
+    - "check_state check c | theme=the front door | state=locked"
+    - "check_state is c | theme=it->the front door"
+    - "closing close dn | theme=it->the front door"
+  note: "'go check': go is a light verb here; isn't restates and merges"
+- id: hc-0105
+  text: "grab the pen and the notebook from my desk and leave them on the coffee table for anna"
+  tasks:
+    - "taking grab s | theme=the pen and the notebook | source=from my desk"
+    - "placing leave s | theme=them->the pen and the notebook | goal=on the coffee table | beneficiary=for anna"
+- id: hc-0106
+  text: "if my phone's ringing on the sofa bring it to me, if it's not ringing don't bother"
+  tasks:
+    - "check_state 's c | theme=my phone | state=ringing | location=on the sofa"
+    - "bringing bring dp | theme=it->my phone | beneficiary=to me"
+    - "check_state 's c | theme=it->my phone | state=ringing"
+  note: "restatement with a repeated state merges"
+- id: hc-0107
+  text: "go into the bathroom and see if the towel's dry, if it is bring it to the bedroom"
+  tasks:
+    - "motion go s | goal=into the bathroom"
+    - "check_state see c | theme=the towel | state=dry"
+    - "check_state is c | theme=it->the towel"
+    - "bringing bring dp | theme=it->the towel | goal=to the bedroom"
+- id: hc-0108
+  text: "tom, if you're listening robot, turn on the lamp in the bedroom"
+  tasks:
+    - "switching turn s | state=on | theme=the lamp | location=in the bedroom"
+  note: "'if you're listening' is talk, not a condition"
+- id: hc-0109
+  text: "you'll see the keys on the shoe rack, can u bring them to grandma? if they're not there look in the kitchen drawer"
+  tasks:
+    - "searching see c | theme=the keys | location=on the shoe rack"
+    - "bringing bring dp | theme=them->the keys | beneficiary=to grandma"
+    - "check_state 're c | theme=they->the keys | location=there->on the shoe rack"
+    - "searching look dn | location=in the kitchen drawer"
+- id: hc-0110
+  text: "close the fridge and the cupboard, they're both open"
+  tasks:
+    - "closing close dp | theme=the fridge and the cupboard"
+    - "check_state 're c | theme=they->the fridge and the cupboard | state=open"
+  note: "a stated state after the request is its condition, as with it's in hc-0065"
