@@ -195,7 +195,7 @@
 - id: hc-0036
   text: "lamp's still on in the bedroom i think, could u switch it off"
   tasks:
-    - "check_state 's c | theme=lamp | state=on"
+    - "check_state 's c | theme=lamp | state=on | location=in the bedroom"
     - "switching switch dp | theme=it->lamp | state=off"
   note: "dropped determiner, chat style"
 - id: hc-0037
@@ -612,3 +612,32 @@
     - "closing close dp | theme=the fridge and the cupboard"
     - "check_state 're c | theme=they->the fridge and the cupboard | state=open"
   note: "a stated state after the request is its condition, as with it's in hc-0065"
+- id: hc-0111
+  text: "thx for earlier! now can u take grandma's towel to the bathroom and hang it up"
+  tasks:
+    - "bringing take s | theme=grandma's towel | goal=to the bathroom"
+  note: "hanging up is not a task type"
+- id: hc-0112
+  text: "if anna's phone isn't charging on the desk, find it and put it on the bedside table"
+  tasks:
+    - "check_state is c | theme=anna's phone | state=charging | location=on the desk"
+    - "searching find dn | theme=it->anna's phone"
+    - "placing put dn | theme=it->anna's phone | goal=on the bedside table"
+- id: hc-0113
+  text: "Don't open the fridge yet. Actually, go ahead, open the fridge and take out the juice."
+  tasks:
+    - "opening open@2 s | theme=the fridge"
+    - "taking take s | theme=the juice"
+  note: "self-correction: the prohibition is withdrawn; only the second open is a task"
+- id: hc-0114
+  text: "the kettle's boiling, switch it off when it's done and bring tom a cup of tea"
+  tasks:
+    - "check_state 's c | theme=the kettle | state=boiling"
+    - "switching switch dp | theme=it->the kettle | state=off"
+    - "bringing bring dp | beneficiary=tom | theme=a cup of tea"
+  note: "'when it's done' is a time clause, not a second condition task"
+- id: hc-0115
+  text: "can u check whether the milk's gone off, it smells weird"
+  tasks:
+    - "check_state check s | theme=the milk | state=off"
+  note: "milk's = milk has; check governs the test; gone off = spoiled"
