@@ -32,6 +32,8 @@ class ActionRecord:
     message: str = ""
     outcome: bool | None = None
     task: str | None = None
+    sim_start_s: float | None = None
+    sim_end_s: float | None = None
 
 
 @dataclass
@@ -109,6 +111,9 @@ def summarize(recording: Recording) -> RunSummary:
                 action.result = str(data.get("result", "?"))
                 action.message = str(data.get("message", "") or "")
                 action.outcome = data.get("outcome")
+                if isinstance(data.get("sim_time"), (int, float)) and isinstance(data.get("duration_sim"), (int, float)):
+                    action.sim_end_s = float(data["sim_time"])
+                    action.sim_start_s = action.sim_end_s - float(data["duration_sim"])
             if isinstance(data.get("sim_time"), (int, float)):
                 summary.sim_time_s = float(data["sim_time"])
         elif "/question/" in topic or "/answer/" in topic:
@@ -199,16 +204,22 @@ def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     if not summary.actions:
         raise RecordingError(f"{summary.path} has no actions to plot")
     colours = {"success": "#4caf50", "failure": "#e53935", "no reply": "#9e9e9e"}
+    # The robot's own (simulated) time when every reply says it; the world runs
+    # far faster than real time, so wall time would squeeze the picture flat.
+    simulated = all(a.sim_start_s is not None for a in summary.actions)
     fig, ax = plt.subplots(figsize=(10, 0.45 * len(summary.actions) + 1.6))
     labels = []
     for i, a in enumerate(summary.actions):
-        end = a.end_s if a.end_s is not None else summary.duration_s
-        ax.barh(i, max(end - a.start_s, 0.002), left=a.start_s, color=colours.get(a.result, "#2196f3"))
+        if simulated:
+            start, end = a.sim_start_s, a.sim_end_s
+        else:
+            start, end = a.start_s, a.end_s if a.end_s is not None else summary.duration_s
+        ax.barh(i, max(end - start, 0.002 * (1 + 99 * simulated)), left=start, color=colours.get(a.result, "#2196f3"))
         mark = "" if a.outcome is None else (" ✓" if a.outcome else " ✗")
         labels.append(f"{a.task + ': ' if a.task else ''}{a.skill}({', '.join(a.args)}){mark}")
     ax.set_yticks(range(len(labels)), labels, fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("seconds since the instruction (wall clock)")
+    ax.set_xlabel("simulated seconds (the robot's time)" if simulated else "seconds since the instruction (wall clock)")
     title = summary.instruction if len(summary.instruction) < 90 else summary.instruction[:87] + "..."
     ax.set_title(f"{title}\noutcome: {summary.outcome}", fontsize=9)
     fig.tight_layout()
