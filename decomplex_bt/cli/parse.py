@@ -15,8 +15,7 @@ from pathlib import Path
 
 from decomplex_bt.errors import InputError
 from decomplex_bt.interpretation import GraphNode, Interpretation, Task
-from decomplex_bt.nlu.argument_tagger import ASSOCIATIONS
-from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS
+from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 
 def register(sub: argparse._SubParsersAction) -> None:

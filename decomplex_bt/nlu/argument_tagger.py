@@ -33,8 +33,8 @@ from decomplex_bt.errors import InputError
 from decomplex_bt.interpretation import Argument, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
+from decomplex_bt.nlu.variants import ASSOCIATIONS
 
-ASSOCIATIONS: tuple[str, ...] = ("none", "naive", "max_joint")
 OUTSIDE = "O"
 
 

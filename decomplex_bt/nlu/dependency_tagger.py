@@ -15,8 +15,8 @@ from pathlib import Path
 from decomplex_bt.errors import InputError
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, dependency_items
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
-DEPENDENCY_MODELS: tuple[str, ...] = ("full", "tf")
 
 
 def model_file(variant: str) -> str:
