@@ -214,9 +214,10 @@ def _branch_tasks(doc: Doc, tasks: list[Task]) -> set[str]:
     """Ids of tasks that open a branch ("otherwise switch it off", "if you do, bring it")."""
     ordered = sorted(tasks, key=lambda t: t.lexical_unit.start)
     found = set()
+    text = doc.text  # spaCy joins the tokens anew on every access
     for before, task in zip([None, *ordered], ordered):
         start = before.lexical_unit.end if before is not None else 0
-        if _BRANCH_OPENER.search(doc.text[start:task.lexical_unit.start]):
+        if _BRANCH_OPENER.search(text[start:task.lexical_unit.start]):
             found.add(task.id)
     return found
 
