@@ -1,8 +1,211 @@
-"""Shared test options: slow tests (soak, load, faults) run only with --runslow."""
+"""What the tests share.
+
+Slow tests (soak, load, faults) run only with --runslow. The shipped models,
+the apartment, a service stack on loopback (what three processes would have:
+the service's session listening on a free port, the world's and a client's
+connected to it, with a real WorldServer and a real ExecutorService), a log
+of status messages, and ``decomplex-bt`` child processes are handed out as
+fixtures (test files cannot import a conftest under --import-mode=importlib).
+"""
 
 from __future__ import annotations
 
+import contextlib
+import json
+import queue
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
 import pytest
+import zenoh
+
+from decomplex_bt.nlu.interpreter import Interpreter
+from decomplex_bt.runner import free_port
+from decomplex_bt.service.client import InstructionClient, latest_status
+from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.service.messages import TERMINAL_STATES
+from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.world.model import WorldModel, load_world
+from decomplex_bt.world.server import WorldServer
+
+REPO = Path(__file__).resolve().parents[1]
+APARTMENT = REPO / "worlds" / "apartment.yaml"
+CLI = [sys.executable, "-m", "decomplex_bt"]
+
+
+@pytest.fixture(scope="session")
+def interpreter() -> Interpreter:
+    return Interpreter.load()
+
+
+@pytest.fixture(scope="session")
+def apartment() -> WorldModel:
+    return load_world(APARTMENT)
+
+
+class StatusLog:
+    """Every status message a session sees on ``status/*``, grouped by instruction id."""
+
+    def __init__(self, session: zenoh.Session, keys: RobotKeys = RobotKeys()) -> None:
+        self.session, self.keys = session, keys
+        self.inbox: queue.SimpleQueue[bytes] = queue.SimpleQueue()
+        self.by_id: dict[str, list[dict]] = {}
+        self.terminal_order: list[str] = []
+        self._sub = session.declare_subscriber(keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
+        time.sleep(0.2)  # let the subscription reach the service before anything is sent
+
+    def pump(self, timeout_s: float = 0.1) -> None:
+        try:
+            msg = json.loads(self.inbox.get(timeout=timeout_s))
+        except queue.Empty:
+            return
+        self.by_id.setdefault(msg["id"], []).append(msg)
+        if msg["state"] in TERMINAL_STATES:
+            self.terminal_order.append(msg["id"])
+
+    def wait_terminal(self, ids: list[str], timeout_s: float) -> bool:
+        end = time.monotonic() + timeout_s
+        asked = time.monotonic()
+        while time.monotonic() < end and not all(self.terminal(i) for i in ids):
+            self.pump()
+            if time.monotonic() - asked > 2.0:  # a status published before the subscription arrived
+                asked = time.monotonic()
+                for i in ids:
+                    if not self.terminal(i):
+                        self._ask(i)
+        return all(self.terminal(i) for i in ids)
+
+    def _ask(self, instruction_id: str) -> None:
+        msg = latest_status(self.session, self.keys, instruction_id, timeout_s=1.0)
+        if msg is not None and msg["state"] in TERMINAL_STATES and not self.terminal(instruction_id):
+            self.by_id.setdefault(instruction_id, []).append(msg)
+            self.terminal_order.append(instruction_id)
+
+    def terminals(self, instruction_id: str) -> list[dict]:
+        return [m for m in self.by_id.get(instruction_id, []) if m["state"] in TERMINAL_STATES]
+
+    def terminal(self, instruction_id: str) -> dict | None:
+        ends = self.terminals(instruction_id)
+        return ends[0] if ends else None
+
+    def close(self) -> None:
+        self._sub.undeclare()
+
+
+@dataclass
+class Stack:
+    """A running service with its world, and a client, on loopback."""
+
+    service: ExecutorService
+    client: InstructionClient
+    session: zenoh.Session  # the client's
+    service_session: zenoh.Session
+    endpoint: str
+    recordings: Path
+
+
+@contextmanager
+def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path, *,
+                  options: ServiceOptions | None = None, with_world: bool = True) -> Iterator[Stack]:
+    """Service, world and client sessions on a free loopback port; all closed on exit."""
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    options = options or ServiceOptions(recordings_dir=recordings, question_timeout_s=2.0, world_wait_s=2.0)
+    with open_session(SessionOptions(listen=[endpoint])) as service_session, \
+            open_session(SessionOptions(connect=[endpoint])) as world_session, \
+            open_session(SessionOptions(connect=[endpoint])) as client_session:
+        world_ctx = WorldServer(world_session, world) if with_world else None
+        if world_ctx is not None:
+            world_ctx.start()
+        try:
+            with ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
+                client = InstructionClient(client_session)
+                assert client.robot_present(10.0), "the service did not come up"
+                yield Stack(service, client, client_session, service_session, endpoint, recordings)
+        finally:
+            if world_ctx is not None:
+                world_ctx.close()
+
+
+def start_process(args: list[str], ready: str, *, cwd: Path = REPO, timeout_s: float = 60.0) -> subprocess.Popen[str]:
+    """Start ``decomplex-bt ARGS`` and wait for the line that says it is ready."""
+    proc = subprocess.Popen(CLI + args, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    end = time.monotonic() + timeout_s
+    seen: list[str] = []
+    while time.monotonic() < end:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        seen.append(line)
+        if ready in line:
+            return proc
+    proc.kill()
+    proc.wait(timeout=10)
+    raise AssertionError(f"{args[0]} did not become ready: {''.join(seen)[-2000:]}")
+
+
+def stop_process(proc: subprocess.Popen[str]) -> int:
+    """Stop a child process (SIGTERM, then SIGKILL), close its pipe, and return its exit code."""
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=10)
+    if proc.stdout is not None:
+        proc.stdout.close()
+    return proc.returncode
+
+
+# Test files cannot import this module (--import-mode=importlib), so its helpers are handed out as fixtures.
+
+@pytest.fixture
+def make_stack(interpreter: Interpreter, apartment: WorldModel, tmp_path: Path):
+    """``make_stack(options=..., with_world=...)``: :func:`service_stack` with the shared models, recording under tmp_path."""
+    def make(*, recordings: Path | None = None, **kwargs) -> contextlib.AbstractContextManager[Stack]:
+        return service_stack(kwargs.pop("world", apartment), interpreter, recordings or tmp_path / "recordings", **kwargs)
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def open_stack():
+    """:func:`service_stack` itself, for fixtures wider than one test."""
+    return service_stack
+
+
+@pytest.fixture
+def status_log() -> type[StatusLog]:
+    """The :class:`StatusLog` class (construct it on a session; close it in ``finally``)."""
+    return StatusLog
+
+
+@pytest.fixture(scope="session")
+def processes() -> tuple:
+    """``(start_process, stop_process)``, for fixtures that manage child processes themselves."""
+    return start_process, stop_process
+
+
+@pytest.fixture
+def spawn() -> Iterator:
+    """``spawn(args, ready)`` starts ``decomplex-bt ARGS``; every process still running is stopped afterwards."""
+    started: list[subprocess.Popen[str]] = []
+
+    def start(args: list[str], ready: str, **kwargs) -> subprocess.Popen[str]:
+        proc = start_process(args, ready, **kwargs)
+        started.append(proc)
+        return proc
+
+    yield start
+    for proc in started:
+        stop_process(proc)
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

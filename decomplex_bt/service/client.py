@@ -19,8 +19,27 @@ from decomplex_bt.errors import TransportError
 from decomplex_bt.service.messages import TERMINAL_STATES, new_id, put_reliably
 from decomplex_bt.transport.keys import RobotKeys
 
+#: seconds without a status message after which the client asks for the latest one
+QUIET_BEFORE_ASKING_S = 2.0
+
 #: what ``follow`` calls for each question: the question's JSON in, an answer (or None) out
 QuestionHandler = Callable[[dict[str, Any]], "str | None"]
+
+
+def latest_status(session: zenoh.Session, keys: RobotKeys, instruction_id: str,
+                  timeout_s: float = 2.0) -> dict[str, Any] | None:
+    """Ask the service for an instruction's latest status (None if it does not know the id).
+
+    A subscription declared just before an instruction is sent can miss the
+    first statuses while it travels to the service; asking closes that gap.
+    """
+    for reply in session.get(keys.status(instruction_id), timeout=timeout_s):
+        if reply.ok is not None:
+            try:
+                return json.loads(reply.ok.payload.to_bytes())
+            except ValueError:
+                return None
+    return None
 
 
 class InstructionClient:
@@ -70,15 +89,22 @@ class InstructionClient:
         try:
             self.submit(text, instruction_id)
             end = time.monotonic() + timeout_s
+            quiet_since = time.monotonic()
             while (left := end - time.monotonic()) > 0:
                 try:
                     kind, payload = inbox.get(timeout=min(left, 0.25))
-                except queue.Empty:
-                    continue
-                try:
                     msg = json.loads(payload)
+                except queue.Empty:
+                    if time.monotonic() - quiet_since < QUIET_BEFORE_ASKING_S:
+                        continue
+                    quiet_since = time.monotonic()
+                    asked = latest_status(self.session, self.keys, instruction_id)
+                    if asked is None or asked.get("state") not in TERMINAL_STATES:
+                        continue  # still running (or not yet received): keep listening
+                    kind, msg = "status", asked
                 except ValueError:
                     continue
+                quiet_since = time.monotonic()
                 if kind == "question":
                     answer = on_question(msg) if on_question else None
                     if answer is not None:

@@ -57,6 +57,10 @@ EARLY_CANCEL_TTL_S = 30.0
 EARLY_CANCELS_KEPT = 1024
 
 
+#: how many instructions' latest statuses the ``status/<id>`` queryable remembers
+LATEST_STATUSES_KEPT = 4096
+
+
 @dataclass
 class ServiceOptions:
     """How the service runs instructions; every default works on one machine."""
@@ -103,6 +107,10 @@ class ExecutorService:
         self._active: dict[str, _Job] = {}  # queued or running, by id
         self._early_cancels: collections.OrderedDict[str, float] = collections.OrderedDict()  # dispatch thread only
         self._running: _Job | None = None
+        # The latest status of recent instructions, for clients that ask rather than listen
+        # (a subscription declared just before an instruction may miss its first statuses).
+        self._latest: collections.OrderedDict[str, str] = collections.OrderedDict()
+        self._latest_lock = threading.Lock()
         self._stop = threading.Event()
         self._router = AnswerRouter()
         self._declared: list[Any] = []
@@ -126,6 +134,7 @@ class ExecutorService:
             s.declare_subscriber(self.keys.cancel, lambda smp: self._inbox.put(("cancel", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.answer("*"), self._router.on_sample),
             s.declare_queryable(self.keys.interpret, self._queries.put),
+            s.declare_queryable(self.keys.status("*"), lambda q: self._inbox.put(("status", q))),
             s.liveliness().declare_token(self.keys.alive),
         ]
         for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop),
@@ -187,8 +196,14 @@ class ExecutorService:
         topic = self.keys.status(instruction_id)
         if sink is not None:
             sink.record(topic, msg)
+        payload = json.dumps(msg, default=str)
+        with self._latest_lock:
+            self._latest[instruction_id] = payload
+            self._latest.move_to_end(instruction_id)
+            while len(self._latest) > LATEST_STATUSES_KEPT:
+                self._latest.popitem(last=False)
         try:
-            put_reliably(self.session, topic, json.dumps(msg, default=str))
+            put_reliably(self.session, topic, payload)
         except Exception as exc:  # the session is closing; the recording still has it
             log.warning("could not publish %s for %s: %s", state, instruction_id, exc)
 
@@ -207,8 +222,19 @@ class ExecutorService:
                     request = parse_cancel_payload(item)
                     if request is not None:
                         self._cancel(request.id)
+                elif kind == "status":
+                    self._on_status_query(item)
             except Exception:  # a bug must not stop the service
                 log.exception("error while handling a %s message", kind)
+
+    def _on_status_query(self, query: zenoh.Query) -> None:
+        """Answer ``get status/<id>`` with the instruction's latest status (nothing if unknown)."""
+        instruction_id = str(query.key_expr).rsplit("/", 1)[-1]
+        with self._latest_lock:
+            payload = self._latest.get(instruction_id)
+        if payload is not None:
+            query.reply(self.keys.status(instruction_id), payload)
+        query.drop()
 
     def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> None:
         if isinstance(request, CancelRequest):

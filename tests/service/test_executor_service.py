@@ -7,9 +7,7 @@ service (listening), the world (connected to it) and a client (connected).
 from __future__ import annotations
 
 import json
-import queue
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -17,75 +15,28 @@ import zenoh
 
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
-from decomplex_bt.runner import free_port
-from decomplex_bt.service.client import InstructionClient
+from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES
 from decomplex_bt.transport.keys import RobotKeys
-from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.world.model import load_world
+from decomplex_bt.world.model import WorldModel
 from decomplex_bt.world.server import WorldServer
 
-REPO = Path(__file__).resolve().parents[2]
 KEYS = RobotKeys("robot")
 
 
 @pytest.fixture(scope="module")
-def interpreter() -> Interpreter:
-    return Interpreter.load()
-
-
-@pytest.fixture(scope="module")
-def stack(interpreter: Interpreter, tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict]:
-    """A running service with its world, and a client session, for the whole module."""
-    world = load_world(REPO / "worlds" / "apartment.yaml")
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
+def stack(open_stack, interpreter: Interpreter, apartment: WorldModel, tmp_path_factory: pytest.TempPathFactory):
+    """A running service with its world, and a client session, for the whole module (shared conftest)."""
     recordings = tmp_path_factory.mktemp("recordings")
     options = ServiceOptions(recordings_dir=recordings, question_timeout_s=3.0, world_wait_s=2.0)
-    with open_session(SessionOptions(listen=[endpoint])) as service_session, \
-            open_session(SessionOptions(connect=[endpoint])) as world_session, \
-            open_session(SessionOptions(connect=[endpoint])) as client_session, \
-            WorldServer(world_session, world), \
-            ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
-        client = InstructionClient(client_session)
-        assert client.robot_present(10.0)
-        yield {"service": service, "client": client, "session": client_session, "recordings": recordings}
+    with open_stack(apartment, interpreter, recordings, options=options) as running:
+        yield running
 
 
-
-
-class StatusLog:
-    """Collects every status message on ``status/*`` from a client session."""
-
-    def __init__(self, session: zenoh.Session) -> None:
-        self.inbox: queue.Queue[dict] = queue.Queue()
-        self.by_id: dict[str, list[dict]] = {}
-        self.order: list[str] = []
-        self._sub = session.declare_subscriber(KEYS.status("*"), lambda s: self.inbox.put(json.loads(s.payload.to_bytes())))
-        time.sleep(0.2)  # let the subscription reach the service before anything is sent
-
-    def wait_terminal(self, ids: list[str], timeout_s: float) -> None:
-        end = time.monotonic() + timeout_s
-        while time.monotonic() < end and not all(self.terminal(i) for i in ids):
-            try:
-                msg = self.inbox.get(timeout=0.1)
-            except queue.Empty:
-                continue
-            self.by_id.setdefault(msg["id"], []).append(msg)
-            if msg["state"] in ("success", "failure", "rejected"):
-                self.order.append(msg["id"])
-
-    def terminal(self, instruction_id: str) -> dict | None:
-        ends = [m for m in self.by_id.get(instruction_id, []) if m["state"] in ("success", "failure", "rejected")]
-        return ends[0] if ends else None
-
-    def close(self) -> None:
-        self._sub.undeclare()
-
-
-def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack: dict) -> None:
+def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack) -> None:
     seen: list[dict] = []
-    final = stack["client"].run("turn on the tv", on_status=seen.append, timeout_s=60)
+    final = stack.client.run("turn on the tv", on_status=seen.append, timeout_s=60)
     assert final["state"] == "success", final
     states = [m["state"] for m in seen]
     assert states[0] == "received"
@@ -97,9 +48,9 @@ def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack: d
     assert recording.on("world/skill/switch_on/reply")[0].data["result"] == "success"
 
 
-def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack: dict) -> None:
-    session: zenoh.Session = stack["session"]
-    log = StatusLog(session)
+def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, status_log) -> None:
+    session: zenoh.Session = stack.session
+    log = status_log(session)
     try:
         bad = {
             "not-json": b'{"id": "not-json", "text": ',
@@ -128,10 +79,10 @@ def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack: 
         log.close()
 
 
-def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(stack: dict) -> None:
-    session: zenoh.Session = stack["session"]
-    client: InstructionClient = stack["client"]
-    log = StatusLog(session)
+def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(stack, status_log) -> None:
+    session: zenoh.Session = stack.session
+    client: InstructionClient = stack.client
+    log = status_log(session)
     try:
         ids = [f"q{i}" for i in range(6)]
         texts = ["go to the kitchen", "go to the bedroom", "go to the bathroom",
@@ -144,7 +95,7 @@ def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(s
         log.wait_terminal(ids, timeout_s=120)
         assert all(log.terminal(i) for i in ids)
         assert log.terminal("q4")["state"] == "failure" and log.terminal("q4")["cancelled"] is True
-        finished = [i for i in log.order if i in ids and i != "q4"]
+        finished = [i for i in log.terminal_order if i in ids and i != "q4"]
         assert finished == ["q0", "q1", "q2", "q3", "q5"]
         assert all(log.terminal(i)["state"] == "success" for i in finished)
         assert all(len([m for m in log.by_id[i] if m["state"] in ("success", "failure", "rejected")]) == 1 for i in ids)
@@ -152,14 +103,14 @@ def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(s
         log.close()
 
 
-def test_a_running_instruction_can_be_cancelled(stack: dict, interpreter: Interpreter) -> None:
+def test_a_running_instruction_can_be_cancelled(stack, interpreter: Interpreter, apartment: WorldModel) -> None:
     """A second robot on the same network, its world paced at 20x real time so the run lasts."""
-    world = load_world(REPO / "worlds" / "apartment.yaml")
-    service_session: zenoh.Session = stack["service"].session
+    world = apartment
+    service_session: zenoh.Session = stack.service_session
     options = ServiceOptions(robot="paced", record=False, world_wait_s=5.0)
     with WorldServer(service_session, world, robot="paced", pace=20.0), \
             ExecutorService(service_session, world, interpreter=interpreter, options=options):
-        client = InstructionClient(stack["session"], robot="paced")
+        client = InstructionClient(stack.session, robot="paced")
         assert client.robot_present(10.0)
         seen: list[dict] = []
 
@@ -178,14 +129,14 @@ def test_a_running_instruction_can_be_cancelled(stack: dict, interpreter: Interp
         assert final["final_state"]["robot"]["at"] != "bedroom"
 
 
-def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack: dict) -> None:
+def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack) -> None:
     asked: list[dict] = []
 
     def answer(question: dict) -> str:
         asked.append(question)
         return "the one in the bedroom"
 
-    final = stack["client"].run("open the drawer", on_question=answer, timeout_s=60)
+    final = stack.client.run("open the drawer", on_question=answer, timeout_s=60)
     assert asked and asked[0]["text"] == "Which drawer do you mean: the kitchen drawer or the bedroom drawer?"
     assert set(asked[0]["candidates"]) == {"kitchen_drawer", "bedroom_drawer"}
     assert final["state"] == "success", final
@@ -194,19 +145,19 @@ def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack: dict) -> None
     assert recording.on(f"question/{final['id']}")[0].data["text"] == asked[0]["text"]
     assert recording.on(f"answer/{final['id']}")[0].data["answer"] == "the one in the bedroom"
     # Leave the apartment as the other tests expect it.
-    assert stack["client"].run("close the bedroom drawer", timeout_s=60)["state"] == "success"
+    assert stack.client.run("close the bedroom drawer", timeout_s=60)["state"] == "success"
 
 
-def test_an_unanswered_question_rejects_the_instruction_after_the_timeout(stack: dict) -> None:
+def test_an_unanswered_question_rejects_the_instruction_after_the_timeout(stack) -> None:
     t0 = time.monotonic()
-    final = stack["client"].run("open the drawer", on_question=lambda q: None, timeout_s=60)
+    final = stack.client.run("open the drawer", on_question=lambda q: None, timeout_s=60)
     assert final["state"] == "rejected"
     assert "Which drawer do you mean" in final["error"]
     assert time.monotonic() - t0 < 30
 
 
-def test_the_interpret_queryable_answers_with_the_interpretation(stack: dict) -> None:
-    session: zenoh.Session = stack["session"]
+def test_the_interpret_queryable_answers_with_the_interpretation(stack) -> None:
+    session: zenoh.Session = stack.session
     replies = list(session.get(KEYS.interpret, payload="Bring me some coffee if it is hot", timeout=10))
     assert replies and replies[0].ok is not None
     body = json.loads(replies[0].ok.payload.to_bytes())
@@ -214,22 +165,34 @@ def test_the_interpret_queryable_answers_with_the_interpretation(stack: dict) ->
     assert {t["type"] for t in body["tasks"]} == {"bringing", "check_state"}
 
 
-def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack: dict) -> None:
-    session: zenoh.Session = stack["session"]
-    log = StatusLog(session)
+def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack, status_log) -> None:
+    session: zenoh.Session = stack.session
+    log = status_log(session)
     try:
-        before = set(Path(stack["recordings"]).glob("*.mcap"))
+        before = set(Path(stack.recordings).glob("*.mcap"))
         ids = [f"burst{i:03d}" for i in range(100)]
         for n, i in enumerate(ids):
             text = "turn on the tv" if n % 2 == 0 else "turn off the tv"
             session.put(KEYS.instruction, json.dumps({"id": i, "text": text}))
         log.wait_terminal(ids, timeout_s=300)
-        assert [i for i in log.order if i in ids] == ids
+        assert [i for i in log.terminal_order if i in ids] == ids
         for i in ids:
             ends = [m for m in log.by_id[i] if m["state"] in ("success", "failure", "rejected")]
             assert len(ends) == 1 and ends[0]["state"] == "success", ends
-        new = set(Path(stack["recordings"]).glob("*.mcap")) - before
+        new = set(Path(stack.recordings).glob("*.mcap")) - before
         assert len(new) == 100
         assert {log.terminal(i)["recording"] for i in ids} == {str(p) for p in new}
     finally:
         log.close()
+
+
+def test_a_client_that_was_not_listening_can_ask_for_the_latest_status(stack) -> None:
+    session: zenoh.Session = stack.session
+    # Nobody subscribed to this one's statuses: the rejection goes out unheard.
+    session.put(KEYS.instruction, json.dumps({"id": "unheard", "text": 7}))
+    end = time.monotonic() + 30
+    asked = None
+    while asked is None and time.monotonic() < end:
+        asked = latest_status(session, KEYS, "unheard", timeout_s=1.0)
+    assert asked is not None and asked["state"] == "rejected" and "'text' must be a string" in asked["error"]
+    assert latest_status(session, KEYS, "never-sent", timeout_s=1.0) is None

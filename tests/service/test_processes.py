@@ -3,10 +3,8 @@
 from __future__ import annotations
 
 import json
-import signal
 import subprocess
 import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -19,34 +17,9 @@ REPO = Path(__file__).resolve().parents[2]
 CLI = [sys.executable, "-m", "decomplex_bt"]
 
 
-def start(args: list[str], ready: str, timeout_s: float = 60.0) -> subprocess.Popen[str]:
-    """Start ``decomplex-bt ARGS`` and wait for the line that says it is ready."""
-    proc = subprocess.Popen(CLI + args, cwd=REPO, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    end = time.monotonic() + timeout_s
-    seen = []
-    while time.monotonic() < end:
-        line = proc.stdout.readline()
-        if not line:
-            break
-        seen.append(line)
-        if ready in line:
-            return proc
-    proc.kill()
-    raise AssertionError(f"{args[0]} did not become ready: {''.join(seen)[-2000:]}")
-
-
-def stop(proc: subprocess.Popen[str]) -> int:
-    proc.send_signal(signal.SIGTERM)
-    try:
-        return proc.wait(timeout=30)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        raise
-
-
 @pytest.fixture
-def deployment(tmp_path: Path) -> Iterator[dict]:
+def deployment(tmp_path: Path, processes) -> Iterator[dict]:
+    start, stop = processes
     world_port, service_port = free_port(), free_port()
     world = start(["world", "--world", "worlds/apartment.yaml", "-l", f"tcp/127.0.0.1:{world_port}"], "ready")
     service = start(["serve", "--world", "worlds/apartment.yaml", "--no-world",
@@ -57,7 +30,7 @@ def deployment(tmp_path: Path) -> Iterator[dict]:
                "recordings": tmp_path}
     finally:
         codes = [stop(service), stop(world)]
-        assert codes == [0, 0], codes
+        assert codes == [0, 0], codes  # both shut down cleanly on SIGTERM
 
 
 def test_a_client_process_gets_an_instruction_carried_out_by_two_other_processes(deployment: dict) -> None:
