@@ -29,11 +29,10 @@ from pathlib import Path
 import numpy as np
 from spacy.tokens import Doc
 
-from decomplex_bt.errors import InputError
 from decomplex_bt.interpretation import Argument, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
-from decomplex_bt.nlu.variants import ASSOCIATIONS
+from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association
 
 OUTSIDE = "O"
 
@@ -41,13 +40,6 @@ OUTSIDE = "O"
 def model_file(association: str) -> str:
     """File name of the argument model of one association variant."""
     return f"arguments_{association}.crfsuite"
-
-
-def check_association(association: str) -> str:
-    """``association`` itself, or InputError naming the choices."""
-    if association not in ASSOCIATIONS:
-        raise InputError(f"unknown association {association!r}; choose one of {', '.join(ASSOCIATIONS)}")
-    return association
 
 
 # -- gold labels and regions -------------------------------------------------

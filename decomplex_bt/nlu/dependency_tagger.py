@@ -12,23 +12,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from decomplex_bt.errors import InputError
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, dependency_items
-from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant
 
 
 
 def model_file(variant: str) -> str:
     """File name of the dependency model ``full`` or ``tf``."""
     return f"dependency_{variant}.crfsuite"
-
-
-def check_variant(variant: str) -> str:
-    """``variant`` itself, or InputError naming the choices."""
-    if variant not in DEPENDENCY_MODELS:
-        raise InputError(f"unknown dependency model {variant!r}; choose one of {', '.join(DEPENDENCY_MODELS)}")
-    return variant
 
 
 class DependencyTagger:
