@@ -60,22 +60,32 @@ class StatusLog:
         self._sub = session.declare_subscriber(keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
         time.sleep(0.2)  # let the subscription reach the service before anything is sent
 
-    def pump(self, timeout_s: float = 0.1) -> None:
+    def pump(self, timeout_s: float = 0.1) -> bool:
+        """Take one message if one comes within ``timeout_s``; False when none came."""
         try:
             msg = json.loads(self.inbox.get(timeout=timeout_s))
         except queue.Empty:
+            return False
+        self._add(msg)
+        return True
+
+    def _add(self, msg: dict) -> None:
+        seen = self.by_id.setdefault(msg["id"], [])
+        if msg in seen:  # the same message, once heard and once asked for
             return
-        self.by_id.setdefault(msg["id"], []).append(msg)
+        seen.append(msg)
         if msg["state"] in TERMINAL_STATES:
             self.terminal_order.append(msg["id"])
 
     def wait_terminal(self, ids: list[str], timeout_s: float) -> bool:
         end = time.monotonic() + timeout_s
-        asked = time.monotonic()
+        quiet_since = time.monotonic()
         while time.monotonic() < end and not all(self.terminal(i) for i in ids):
-            self.pump()
-            if time.monotonic() - asked > 2.0:  # a status published before the subscription arrived
-                asked = time.monotonic()
+            if self.pump():
+                quiet_since = time.monotonic()
+            elif time.monotonic() - quiet_since > 2.0:
+                # Nothing more is coming: ask for what a late subscription may have missed.
+                quiet_since = time.monotonic()
                 for i in ids:
                     if not self.terminal(i):
                         self._ask(i)
@@ -83,9 +93,8 @@ class StatusLog:
 
     def _ask(self, instruction_id: str) -> None:
         msg = latest_status(self.session, self.keys, instruction_id, timeout_s=1.0)
-        if msg is not None and msg["state"] in TERMINAL_STATES and not self.terminal(instruction_id):
-            self.by_id.setdefault(instruction_id, []).append(msg)
-            self.terminal_order.append(instruction_id)
+        if msg is not None and msg["state"] in TERMINAL_STATES:
+            self._add(msg)
 
     def terminals(self, instruction_id: str) -> list[dict]:
         return [m for m in self.by_id.get(instruction_id, []) if m["state"] in TERMINAL_STATES]
