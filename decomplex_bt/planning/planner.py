@@ -131,6 +131,7 @@ class _Planner:
         self.answerer = _Remembering(answerer)  # the rest after a conditional may be planned twice
         self.grounder = Grounder(world, self.answerer, interp.instruction, among_others=len(interp.tasks) > 1)
         self.last_theme: str | None = None
+        self.sent_to: str | None = None  # the place the previous task sent the robot to
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
         """What a task without a theme is about: for a branch task its conditional's theme ("if
@@ -140,6 +141,21 @@ class _Planner:
             key = "location" if task_type in ("opening", "closing") else "theme"
             return parent[0].roles.get(key)
         return self.last_theme if task_type == "searching" else None
+
+    def _look_where_sent(self, gt: GroundedTask, state: st.State) -> None:
+        """"Go to the bedroom and look for my phone": a search with no place of its own, right
+        after the robot was sent somewhere, looks there, unless where the thing is believed to
+        be lies in that room anyway (then the more precise place: "go to the kitchen and find
+        the milk" still looks in the fridge)."""
+        sent, self.sent_to = self.sent_to, None
+        if gt.type == "motion" and gt.roles.get("goal") in self.world.places:
+            self.sent_to = gt.roles["goal"]
+        theme = gt.roles.get("theme")
+        if gt.type != "searching" or sent is None or "location" in gt.roles or theme not in self.world.objects:
+            return
+        believed = st.place_of(state, theme) or self.world.location_of(theme)
+        if self.world.room_of(believed) != self.world.room_of(sent):
+            gt.roles["location"] = sent
 
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None,
              tasks: dict[str, Task] | None = None) -> tuple[list[PlanNode], st.State]:
@@ -164,6 +180,7 @@ class _Planner:
             gt = self.grounder.ground(task, state, self._implied_theme(task.type, parent))
             if gt.roles.get("theme") in self.world.objects:
                 self.last_theme = gt.roles["theme"]
+            self._look_where_sent(gt, state)
             if needs_confirmation(task, self.threshold):
                 confirm(self.answerer, self.world, gt, parent, node.is_conditional)
             plan, after = self.plan_task(gt, state, node.is_conditional)

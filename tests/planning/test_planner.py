@@ -267,3 +267,18 @@ def test_a_coordinated_theme_plans_the_task_for_each_thing(apartment, check_plan
     check_plan(plan, apartment)
     assert [n.plan.grounded["theme"] for n in plan.nodes] == ["phone", "keys"]
     assert [str(n.plan.actions[-1]) for n in plan.nodes] == ["hand_over(phone, user)", "hand_over(keys, user)"]
+
+
+def test_a_search_right_after_being_sent_somewhere_looks_there(apartment, check_plan) -> None:
+    interp = make_interpretation("Go to the bedroom and look for my phone", [
+        {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the bedroom"}},
+        {"id": "t1", "type": "searching", "lu": "look", "args": {"theme": "my phone"}}])
+    plan = plan_interpretation(interp, apartment)
+    check_plan(plan, apartment)
+    assert plan.nodes[1].plan.actions[-1] == Action("search", ("phone", "bedroom"))
+    # where the thing is believed to be lies in the room anyway: the more precise place
+    interp = make_interpretation("Go to the kitchen and find the milk", [
+        {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the kitchen"}},
+        {"id": "t1", "type": "searching", "lu": "find", "args": {"theme": "the milk"}}])
+    plan = plan_interpretation(interp, apartment)
+    assert plan.nodes[1].plan.actions[-1] == Action("search", ("milk", "fridge"))
