@@ -143,6 +143,21 @@ def test_a_megabyte_is_refused_at_once(interpreter) -> None:
 
 # -- the planner ---------------------------------------------------------------------------------
 
+def plan_or_reject(interpretation: Interpretation, world: WorldModel) -> ExecutionPlan | None:
+    """The plan (JSON-able) or None after a clear rejection; either way within the time bound."""
+    t0 = time.monotonic()
+    try:
+        plan = plan_for(interpretation, world)
+    except (GroundingError, PlanningError) as exc:
+        assert str(exc)
+        return None
+    finally:
+        assert time.monotonic() - t0 < BOUND_S
+    assert isinstance(plan, ExecutionPlan)
+    json.dumps(plan.to_dict())
+    return plan
+
+
 @SETTINGS
 @given(text=TEXT)
 @example(text=many_tasks(50))
@@ -152,16 +167,9 @@ def test_the_planner_gives_a_plan_or_a_clear_rejection(interpreter, apartment: W
     interpretation = interpret_or_reject(interpreter, text)
     if interpretation is None:
         return
-    t0 = time.monotonic()
-    try:
-        plan = plan_for(interpretation, apartment)
-    except (GroundingError, PlanningError) as exc:
-        assert str(exc)
+    plan = plan_or_reject(interpretation, apartment)
+    if plan is None:
         return
-    finally:
-        assert time.monotonic() - t0 < BOUND_S
-    assert isinstance(plan, ExecutionPlan)
-    json.dumps(plan.to_dict())
     planned = {n.plan.task_id for n in plan.walk()}
     assert planned <= {t.id for t in interpretation.tasks}
 
@@ -202,15 +210,7 @@ def interpretations(draw) -> Interpretation:
 @given(interpretation=interpretations())
 def test_the_planner_takes_any_interpretation_and_plans_it_or_says_why_not(apartment: WorldModel,
                                                                            interpretation: Interpretation) -> None:
-    t0 = time.monotonic()
-    try:
-        plan = plan_for(interpretation, apartment)
-    except (GroundingError, PlanningError) as exc:
-        assert str(exc)
-        return
-    finally:
-        assert time.monotonic() - t0 < BOUND_S
-    json.dumps(plan.to_dict())
+    plan_or_reject(interpretation, apartment)
 
 
 # -- the world loader ----------------------------------------------------------------------------

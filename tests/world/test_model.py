@@ -12,9 +12,6 @@ from decomplex_bt.world.model import generate_world, load_world, resolve_world_p
 
 BROKEN = Path(__file__).resolve().parents[1] / "data" / "worlds"
 
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
 
 def test_bare_name_resolves_to_the_repository_world() -> None:
     path = resolve_world_path("apartment")

@@ -14,16 +14,10 @@ from decomplex_bt.errors import TransportError
 from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.world.client import call_skill, cancel_skill, wait_for_world, world_alive, world_state
 from decomplex_bt.world.loopback import loopback_pair
-from decomplex_bt.world.model import load_world
 from decomplex_bt.world.server import WorldServer
 from decomplex_bt.world.simulation import strip_poses
 
 KEYS = RobotKeys("robot")
-
-
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
 
 
 @pytest.fixture

@@ -10,20 +10,9 @@ import pytest
 
 from decomplex_bt.errors import WorldError
 from decomplex_bt.world.layout import plan_floor
-from decomplex_bt.world.model import generate_world, load_world
+from decomplex_bt.world.model import generate_world
 from decomplex_bt.world.scene import OBJECT_HALF
 from decomplex_bt.world.simulation import WorldSimulation, strip_poses
-
-
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
-
-
-@pytest.fixture
-def sim(apartment):
-    with WorldSimulation(apartment) as simulation:
-        yield simulation
 
 
 def test_state_read_from_physics_matches_the_world_file(sim, apartment):

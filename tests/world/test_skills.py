@@ -6,19 +6,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from decomplex_bt.world.model import load_world, world_from_yaml
+from decomplex_bt.world.model import world_from_yaml
 from decomplex_bt.world.simulation import WorldSimulation
-
-
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
-
-
-@pytest.fixture
-def sim(apartment):
-    with WorldSimulation(apartment) as simulation:
-        yield simulation
 
 
 def run(sim, skill, *args):
