@@ -65,7 +65,7 @@ def bio_labels(n: int, spans: Sequence[tuple[str, int, int]], lo: int = 0, hi: i
     return labels
 
 
-def arguments_from_labels(doc: Doc, labels: Sequence[str], lo: int = 0) -> list[Argument]:
+def arguments_from_labels(df: DocFeatures, labels: Sequence[str], lo: int = 0) -> list[Argument]:
     """Arguments from BIO labels of tokens starting at ``lo`` (an I- without B- opens a span)."""
     args: list[Argument] = []
     current: tuple[str, int, int] | None = None
@@ -73,8 +73,8 @@ def arguments_from_labels(doc: Doc, labels: Sequence[str], lo: int = 0) -> list[
     def close() -> None:
         if current is not None:
             role, s, e = current
-            span = doc[s:e]
-            args.append(Argument(role=role, text=span.text, start=span.start_char, end=span.end_char))
+            text = df.span_text(s, e)
+            args.append(Argument(role=role, text=text, start=df.token_starts[s], end=df.token_ends[e - 1]))
 
     for k, label in enumerate(labels):
         i = lo + k
@@ -134,12 +134,11 @@ class ArgumentTagger:
         """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""
         if not lus:
             return []
-        model, doc = self.model, df.doc
+        model, n = self.model, len(df.words)
         if self.association == "none":
             labels, _ = model.tag(df.base_items)
-            shared = arguments_from_labels(doc, labels)
+            shared = arguments_from_labels(df, labels)
             return [list(shared) for _ in lus]
-        n = len(doc)
         # Task k's arguments can only come from between its neighbours' lexical
         # units: its window. Emissions are linear in the attributes, so the
         # task-independent part is scored once for the whole text.
@@ -163,7 +162,7 @@ class ArgumentTagger:
                 path, _ = model.viterbi(e[lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None)
             elif path is None:
                 path, _ = model.viterbi(e[lo - wlo : hi - wlo])
-            out.append(arguments_from_labels(doc, [model.labels[y] for y in path], lo))
+            out.append(arguments_from_labels(df, [model.labels[y] for y in path], lo))
         return out
 
     def _max_joint_splits(

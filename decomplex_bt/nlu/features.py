@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
-from spacy.tokens import Doc, Token
+from spacy.tokens import Doc
 
 from decomplex_bt.nlu.lexicon import ALTERNATIVES, CONDITION_MARKS, HEDGES, NEGATIONS, lexicon_features
 
@@ -25,59 +25,100 @@ NEIGHBOUR_OFFSETS: tuple[int, ...] = (-2, -1, 1, 2)
 _SUBJECT_DEPS = frozenset({"nsubj", "nsubjpass", "expl"})
 
 
-def _subject_class(child: Token) -> str:
-    w = child.lower_
-    if w in ("you", "i", "we", "it", "there", "he", "she", "they"):
-        return w
-    return "noun" if child.pos_ in ("NOUN", "PROPN") else "other"
+def _subject_class(word: str, pos: str) -> str:
+    if word in ("you", "i", "we", "it", "there", "he", "she", "they"):
+        return word
+    return "noun" if pos in ("NOUN", "PROPN") else "other"
 
 
-def _governing_preposition(token: Token) -> str | None:
-    """The preposition whose phrase ``token`` stands in ("the table" in "on the table": on)."""
-    node = token
+@dataclass(frozen=True)
+class _Columns:
+    """What the features read of each token, read out of the parse once (spaCy makes a new
+    Token object on every access, so the features work on these lists instead)."""
+
+    words: list[str]
+    """Lower-case forms."""
+    lemmas: list[str]
+    """Lower-case lemmas."""
+    pos: list[str]
+    tags: list[str]
+    deps: list[str]
+    heads: list[int]
+    sent_starts: list[bool]
+    titles: list[bool]
+    children: list[list[int]]
+    """Indices of each token's children, in textual order (as ``Token.children``)."""
+    starts: list[int]
+    """Character offset where each token starts."""
+    ends: list[int]
+    """Character offset where each token ends (its trailing whitespace excluded)."""
+
+    @classmethod
+    def of(cls, doc: Doc) -> "_Columns":
+        words, lemmas, pos, tags, deps, heads, sent_starts, titles, starts, ends = ([] for _ in range(10))
+        for t in doc:
+            words.append(t.lower_)
+            lemmas.append(t.lemma_.lower())
+            pos.append(t.pos_)
+            tags.append(t.tag_)
+            deps.append(t.dep_)
+            heads.append(t.head.i)
+            sent_starts.append(bool(t.is_sent_start))
+            titles.append(t.is_title)
+            starts.append(t.idx)
+            ends.append(t.idx + len(t))
+        children: list[list[int]] = [[] for _ in heads]
+        for i, h in enumerate(heads):
+            if h != i:
+                children[h].append(i)
+        return cls(words, lemmas, pos, tags, deps, heads, sent_starts, titles, children, starts, ends)
+
+
+def _governing_preposition(c: _Columns, i: int) -> str | None:
+    """The preposition whose phrase token ``i`` stands in ("the table" in "on the table": on)."""
     for _ in range(4):
-        if node.dep_ == "prep" or node.dep_ == "agent":
-            return node.lower_
-        if node.head.i == node.i or node.pos_ in ("VERB", "AUX"):
+        if c.deps[i] == "prep" or c.deps[i] == "agent":
+            return c.words[i]
+        if c.heads[i] == i or c.pos[i] in ("VERB", "AUX"):
             return None
-        node = node.head
+        i = c.heads[i]
     return None
 
 
-def token_attributes(token: Token) -> list[str]:
-    """One token's own attributes (the seed's word-level features plus lexicon classes)."""
-    lemma = token.lemma_.lower()
+def token_attributes(c: _Columns, i: int) -> list[str]:
+    """Token ``i``'s own attributes (the seed's word-level features plus lexicon classes)."""
+    word, lemma, dep, head = c.words[i], c.lemmas[i], c.deps[i], c.heads[i]
     attrs = [
-        "w=" + token.lower_,
+        "w=" + word,
         "l=" + lemma,
-        "p=" + token.pos_,
-        "t=" + token.tag_,
-        "d=" + token.dep_,
-        "hl=" + token.head.lemma_.lower(),
-        "hp=" + token.head.pos_,
-        "suf=" + token.lower_[-3:],
+        "p=" + c.pos[i],
+        "t=" + c.tags[i],
+        "d=" + dep,
+        "hl=" + c.lemmas[head],
+        "hp=" + c.pos[head],
+        "suf=" + word[-3:],
     ]
-    if token.dep_ == "ROOT":
+    if dep == "ROOT":
         attrs.append("root")
-    if token.is_sent_start:
+    if c.sent_starts[i]:
         attrs.append("sent_start")
-    if token.is_title:
+    if c.titles[i]:
         attrs.append("title")
-    for child in token.children:
-        dep = child.dep_
+    for child in c.children[i]:
+        dep = c.deps[child]
         if dep in ("aux", "auxpass"):
-            attrs.append("aux=" + child.lemma_.lower())
+            attrs.append("aux=" + c.lemmas[child])
         elif dep == "prt":
-            attrs.append("prt=" + child.lower_)
+            attrs.append("prt=" + c.words[child])
         elif dep == "neg":
             attrs.append("neg")
         elif dep == "mark":
-            attrs.append("mark=" + child.lower_)
+            attrs.append("mark=" + c.words[child])
         elif dep in _SUBJECT_DEPS:
-            attrs.append("subj=" + _subject_class(child))
+            attrs.append("subj=" + _subject_class(c.words[child], c.pos[child]))
         elif dep in ("dobj", "dative", "acomp", "attr", "prep", "advmod"):
             attrs.append("has_" + dep)
-    prep = _governing_preposition(token)
+    prep = _governing_preposition(c, i)
     if prep:
         attrs.append("pp=" + prep)
     attrs.extend(lexicon_features(lemma))
@@ -99,6 +140,8 @@ class DocFeatures:
     """The task-independent features of one parsed instruction, computed once."""
 
     doc: Doc
+    text: str
+    """``doc.text`` (spaCy joins the tokens anew on every access)."""
     own: list[list[str]]
     """Each token's own attributes."""
     task_items: list[list[str]]
@@ -123,6 +166,14 @@ class DocFeatures:
     """Indices of the sentences that contain a question mark."""
     char_to_token: dict[int, int]
     """Token index by the character offset where the token starts."""
+    token_starts: list[int]
+    """Character offset where each token starts."""
+    token_ends: list[int]
+    """Character offset where each token ends (its trailing whitespace excluded)."""
+
+    def span_text(self, start: int, end: int) -> str:
+        """The text of tokens [start, end), as ``doc[start:end].text``."""
+        return self.text[self.token_starts[start] : self.token_ends[end - 1]]
 
 
 def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
@@ -135,10 +186,10 @@ def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
 
 def doc_features(doc: Doc) -> DocFeatures:
     """Compute the task-independent features of ``doc`` once."""
-    tokens = list(doc)
-    own = [token_attributes(t) for t in tokens]
+    c = _Columns.of(doc)
+    n = len(c.words)
+    own = [token_attributes(c, i) for i in range(n)]
     short = [_neighbour_view(tuple(attrs)) for attrs in own]
-    n = len(own)
     task_items = []
     base_items = []
     for i in range(n):
@@ -164,29 +215,26 @@ def doc_features(doc: Doc) -> DocFeatures:
         sentence_ends.append(sent.end)
         for i in range(sent.start, sent.end):
             sentence_of[i] = k
-    heads = [t.head.i for t in tokens]
-    children: list[list[int]] = [[] for _ in range(n)]
-    for i, h in enumerate(heads):
-        if h != i:
-            children[h].append(i)
-    words = [t.lower_ for t in tokens]
     return DocFeatures(
         doc=doc,
+        text=doc.text,
         own=own,
         task_items=task_items,
         base_items=base_items,
-        words=words,
-        lemmas=[t.lemma_.lower() for t in tokens],
-        pos=[t.pos_ for t in tokens],
-        tags=[t.tag_ for t in tokens],
-        deps=[t.dep_ for t in tokens],
-        children=children,
-        ancestors=[_ancestors(heads, i) for i in range(n)],
+        words=c.words,
+        lemmas=c.lemmas,
+        pos=c.pos,
+        tags=c.tags,
+        deps=c.deps,
+        children=c.children,
+        ancestors=[_ancestors(c.heads, i) for i in range(n)],
         sentence_of=sentence_of,
         sentence_starts=sentence_starts,
         sentence_ends=sentence_ends,
-        questions={sentence_of[i] for i, w in enumerate(words) if w == "?"},
-        char_to_token={t.idx: t.i for t in tokens},
+        questions={sentence_of[i] for i, w in enumerate(c.words) if w == "?"},
+        char_to_token={start: i for i, start in enumerate(c.starts)},
+        token_starts=c.starts,
+        token_ends=c.ends,
     )
 
 

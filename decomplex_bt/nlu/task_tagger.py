@@ -40,15 +40,14 @@ def task_labels(doc: Doc, tasks: list[Task]) -> list[str]:
 
 def mention_tasks(df: DocFeatures, mentions: list[TaskMention]) -> list[Task]:
     """Tasks (ids t0.., textual order, no arguments yet) for the tagged mentions."""
-    doc = df.doc
     tasks = []
     for k, m in enumerate(mentions):
-        tok = doc[m.token]
+        i = m.token
         tasks.append(
             Task(
                 id=f"t{k}",
                 type=m.type,
-                lexical_unit=Span(tok.text, tok.idx, tok.idx + len(tok.text)),
+                lexical_unit=Span(df.span_text(i, i + 1), df.token_starts[i], df.token_ends[i]),
                 sentence=df.sentence_of[m.token],
                 confidence={"type": m.confidence, "dependency": 1.0},
             )

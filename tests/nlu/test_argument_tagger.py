@@ -39,16 +39,17 @@ def _args(tagger: ArgumentTagger, nlp, text: str, lus: list[int], types: list[st
 
 def test_bio_round_trip(nlp) -> None:
     doc = nlp("Put the red mug on the table")
+    df = doc_features(doc)
     labels = bio_labels(len(doc), [("theme", 1, 4), ("goal", 4, 7)])
     assert labels == ["O", "B-theme", "I-theme", "I-theme", "B-goal", "I-goal", "I-goal"]
-    args = arguments_from_labels(doc, labels)
+    args = arguments_from_labels(df, labels)
     assert [(a.role, a.text, a.start, a.end) for a in args] == [
         ("theme", "the red mug", 4, 15),
         ("goal", "on the table", 16, 28),
     ]
     # a slice of the labels, and an I- that opens a span
     assert bio_labels(len(doc), [("theme", 1, 4)], lo=2, hi=5) == ["B-theme", "I-theme", "O"]  # cut: starts anew
-    assert [a.text for a in arguments_from_labels(doc, ["I-theme", "I-theme"], lo=2)] == ["red mug"]
+    assert [a.text for a in arguments_from_labels(df, ["I-theme", "I-theme"], lo=2)] == ["red mug"]
 
 
 def test_naive_split_follows_the_clauses(nlp) -> None:
