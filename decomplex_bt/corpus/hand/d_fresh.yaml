@@ -122,7 +122,7 @@
   tasks:
     - "searching find c | theme=my wallet"
     - "bringing bring dp | theme=it->my wallet | beneficiary=to me"
-    - "motion come dn | direction=back"
+    - "motion come dn"
 - id: hd-0027
   text: "Could you see if there's any milk in the fridge and bring it to me if there is?"
   tasks:
@@ -259,7 +259,7 @@
     - "check_state check c | theme=the kids' bedroom light | state=on"
     - "check_state is@2 c | theme=it->the kids' bedroom light"
     - "switching switch dp | theme=it->the kids' bedroom light | state=off"
-    - "motion come dn | direction=back down"
+    - "motion come dn | direction=down"
 - id: hd-0052
   text: "Is there any coffee left? If there is, bring me a cup."
   tasks:
@@ -411,7 +411,7 @@
   text: "Switch the bathroom fan on, then come back to the living room."
   tasks:
     - "switching Switch s | theme=the bathroom fan | state=on"
-    - "motion come s | direction=back | goal=to the living room"
+    - "motion come s | goal=to the living room"
 - id: hd-0081
   text: "Can you see if Emma's door is open?"
   tasks:
@@ -586,7 +586,7 @@
   tasks:
     - "closing close s | theme=the back door"
     - "switching turn s | state=off | theme=the kitchen lights"
-    - "motion come s | direction=back | goal=here"
+    - "motion come s | goal=here"
 - id: hd-0113
   text: "Bring me the milk if there's some in the fridge, or else get me some juice."
   tasks:
@@ -620,7 +620,7 @@
     - "switching turn s | state=off | theme=the hallway light"
     - "check_state is c | theme=the front door | state=open"
     - "closing close dp | theme=it->the front door"
-    - "motion come s | direction=back | goal=to me"
+    - "motion come s | goal=to me"
 - id: hd-0118
   text: "I think there's a spare battery in the junk drawer. Grab one for me, and if there isn't one, check the garage."
   tasks:
