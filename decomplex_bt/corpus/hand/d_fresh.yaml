@@ -524,7 +524,7 @@
   text: "Check the mailbox for letters, and if there are any, bring them to me."
   tasks:
     - "searching Check s | location=the mailbox | theme=letters"
-    - "check_state are c"
+    - "check_state are c | theme=any->letters"
     - "bringing bring dp | theme=them->letters | beneficiary=to me"
 - id: hd-0102
   text: "Open the dishwasher, take out the clean cups and put them on the shelf above the sink."
