@@ -49,6 +49,12 @@ def apartment() -> WorldModel:
     return load_world(APARTMENT)
 
 
+@pytest.fixture(scope="session")
+def apartment_moved() -> WorldModel:
+    """The apartment with things moved: the mug in the cupboard, the remote on the sofa."""
+    return load_world("apartment_moved")
+
+
 class StatusLog:
     """Every status message a session sees on ``status/*``, grouped by instruction id."""
 

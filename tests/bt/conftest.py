@@ -7,12 +7,6 @@ import contextlib
 import pytest
 
 from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode, TaskPlan
-from decomplex_bt.world.model import WorldModel, load_world, resolve_world_path
-
-
-@pytest.fixture(scope="session")
-def apartment() -> WorldModel:
-    return load_world(resolve_world_path("apartment"))
 
 
 def _task(task_id: str, task_type: str, description: str, *actions: tuple[str, ...]) -> TaskPlan:
@@ -37,11 +31,6 @@ def pen_plan() -> ExecutionPlan:
                    ("open", "bedroom_drawer"), ("search", "pen", "bedroom_drawer"))
     return ExecutionPlan("Bring me a pen if you can find it on the desk, otherwise search the drawer",
                          "apartment", [PlanNode(find, then=[PlanNode(bring)], else_=[PlanNode(search)])])
-
-
-@pytest.fixture(scope="session")
-def apartment_moved() -> WorldModel:
-    return load_world(resolve_world_path("apartment_moved"))
 
 
 @pytest.fixture

@@ -10,12 +10,6 @@ from decomplex_bt.planning.phrases import parse_phrase
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.questions import FixedAnswerer, RefuseAnswerer
 from decomplex_bt.planning.samples import make_interpretation
-from decomplex_bt.world.model import load_world
-
-
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
 
 
 def ground(world, text: str, task: dict, answers=None):

@@ -14,12 +14,7 @@ from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.problem import Scope, problem_text
 from decomplex_bt.planning.questions import FixedAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
-from decomplex_bt.world.model import generate_world, load_world
-
-
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
+from decomplex_bt.world.model import generate_world
 
 
 def test_search_stops_at_its_deadline_on_a_large_problem() -> None:

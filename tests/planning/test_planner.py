@@ -12,16 +12,6 @@ from decomplex_bt.planning.samples import make_interpretation
 from decomplex_bt.world.model import load_world
 
 
-@pytest.fixture(scope="module")
-def apartment():
-    return load_world("apartment")
-
-
-@pytest.fixture(scope="module")
-def moved():
-    return load_world("apartment_moved")
-
-
 def actions(plan: ExecutionPlan, task_id: str) -> list[str]:
     return [str(a) for n in plan.walk() if n.plan.task_id == task_id for a in n.plan.actions]
 
@@ -67,9 +57,9 @@ def test_both_branches_are_planned_from_their_outcome(apartment) -> None:
     assert [str(a) for a in plan.nodes[1].plan.actions] == ["navigate(bedroom)", "switch_off(lamp)"]
 
 
-def test_search_where_told_even_when_the_world_knows_better(moved, check_plan) -> None:
+def test_search_where_told_even_when_the_world_knows_better(apartment_moved, check_plan) -> None:
     # in the moved apartment the mug is in the cupboard, but the instruction says the kitchen table
-    plan = plan_interpretation(samples.mug_from_kitchen_table(), moved)
+    plan = plan_interpretation(samples.mug_from_kitchen_table(), apartment_moved)
     first = plan.nodes[0]
     assert first.plan.condition == Action("check", ("mug", "on", "kitchen_table"))
     assert actions(plan, "t0")[:2] == ["navigate(kitchen_table)", "pick(mug, kitchen_table)"]
@@ -82,10 +72,10 @@ def test_search_where_told_even_when_the_world_knows_better(moved, check_plan) -
             {"id": "t1", "type": "bringing", "lu": "bring", "args": {"theme": ("it", "the remote"), "beneficiary": "me"}},
         ],
     )
-    plan = plan_interpretation(interp, moved)  # the world model has the remote on the sofa
+    plan = plan_interpretation(interp, apartment_moved)  # the world model has the remote on the sofa
     assert actions(plan, "t0") == ["navigate(coffee_table)", "search(remote, coffee_table)"]
     assert actions(plan, "t1")[0] == "pick(remote, coffee_table)"  # found there: taken from there
-    check_plan(plan, moved)
+    check_plan(plan, apartment_moved)
 
 
 def test_else_branch_that_needs_the_lost_object_is_a_planning_error(apartment) -> None:
@@ -193,7 +183,7 @@ def test_office_world_plans(check_plan) -> None:
     check_plan(plan, office)
 
 
-def test_after_a_conditional_the_next_plan_runs_after_either_branch(moved, check_plan) -> None:
+def test_after_a_conditional_the_next_plan_runs_after_either_branch(apartment_moved, check_plan) -> None:
     text = "Open the cupboard if it is closed and get me a mug."
     interp = make_interpretation(
         text,
@@ -204,10 +194,10 @@ def test_after_a_conditional_the_next_plan_runs_after_either_branch(moved, check
         ],
         [{"task": "t1", "then": [{"task": "t0"}], "else": []}, {"task": "t2"}],
     )
-    plan = plan_interpretation(interp, moved)
+    plan = plan_interpretation(interp, apartment_moved)
     # the then-branch leaves the robot at the cupboard, the else-branch where it was: move first
     assert actions(plan, "t2")[:2] == ["navigate(cupboard)", "pick(mug, cupboard)"]
-    assert len(check_plan(plan, moved)) == 2
+    assert len(check_plan(plan, apartment_moved)) == 2
 
 
 def test_rest_is_planned_per_branch_when_the_branches_leave_different_beliefs(apartment, check_plan) -> None:
