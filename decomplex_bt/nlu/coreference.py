@@ -85,9 +85,8 @@ def _tokens(doc: Doc, start: int, end: int) -> DocSpan | None:
     return doc.char_span(start, end, alignment_mode="expand")
 
 
-def _pronoun(doc: Doc, arg: Argument) -> Token | None:
-    """The pronoun that makes ``arg`` pronoun-like, or None (a span with a noun is not)."""
-    span = _tokens(doc, arg.start, arg.end)
+def _pronoun(span: DocSpan | None) -> Token | None:
+    """The pronoun that makes an argument (its tokens ``span``) pronoun-like, or None (a span with a noun is not)."""
     if span is None or any(t.pos_ in _CONTENT and t.lower_ not in PRONOUNS for t in span):
         return None  # "the red one", "that cup": a description of its own
     return next((t for t in span if t.lower_ in PRONOUNS), None)
@@ -131,7 +130,7 @@ def _pick(candidates: list[_Mention], number: str | None) -> _Mention | None:
     return (agreeing or candidates or [None])[-1]
 
 
-def _chunk_antecedent(doc: Doc, before: int, word: str) -> str | None:
+def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None:
     """An earlier noun chunk of the doc as the antecedent of ``word`` (the context fallback)."""
     chunks = [c for c in doc.noun_chunks if c.end_char <= before and c.root.pos_ != "PRON"]
     if word in _PLACE:
@@ -140,7 +139,7 @@ def _chunk_antecedent(doc: Doc, before: int, word: str) -> str | None:
         if not places:
             return None
         chunk = places[-1]
-        return doc.text[chunk.root.head.idx:chunk.end_char]
+        return text[chunk.root.head.idx:chunk.end_char]
     # Objects of prepositions are usually places ("on the sofa"), not the thing meant.
     things = [c for c in chunks if c.root.dep_ != "pobj"]
     if word in _PERSON:
@@ -160,10 +159,11 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
     the first antecedent. Arguments that already have ``resolved`` are kept.
     With ``context=False`` only other tasks' arguments serve as antecedents.
     """
+    text = doc.text  # spaCy joins the tokens anew on every access
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
     type_of = {task.id: task.type for task in tasks}
     host_of = _condition_hosts(doc, tasks)
-    branches = _branch_tasks(doc, tasks)
+    branches = _branch_tasks(text, tasks)
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
 
     seen: list[_Mention] = []
@@ -172,13 +172,13 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
         arg = owner[key]
         task_id = key[0]
         span = _tokens(doc, arg.start, arg.end)
-        pronoun = _pronoun(doc, arg)
+        pronoun = _pronoun(span)
         if pronoun is not None and arg.resolved is None and pronoun.lower_ not in _SPEAKER_PLACE:
             earlier = [m for m in seen if m.task_id != task_id]
             value = _antecedent(pronoun.lower_, earlier, _preferences(type_of[task_id], host_of.get(task_id),
                                                                      task_id in branches))
             if value is None and context:
-                value = _chunk_antecedent(doc, arg.start, pronoun.lower_)
+                value = _chunk_antecedent(doc, text, arg.start, pronoun.lower_)
             if value is not None:
                 arg = replace(arg, resolved=value)
         resolved[key] = arg
@@ -186,7 +186,7 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
             person = (pronoun is not None and pronoun.lower_ in _PERSON) or _is_person(span)
             value = arg.value
             if person and arg.resolved is None:
-                value = doc.text[_head(span).left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
+                value = text[_head(span).left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
             seen.append(_Mention(task_id, type_of[task_id], arg.role, value, _number(span), person))
 
     return [
@@ -210,11 +210,10 @@ def _condition_hosts(doc: Doc, tasks: list[Task]) -> dict[str, str]:
     return hosts
 
 
-def _branch_tasks(doc: Doc, tasks: list[Task]) -> set[str]:
+def _branch_tasks(text: str, tasks: list[Task]) -> set[str]:
     """Ids of tasks that open a branch ("otherwise switch it off", "if you do, bring it")."""
     ordered = sorted(tasks, key=lambda t: t.lexical_unit.start)
     found = set()
-    text = doc.text  # spaCy joins the tokens anew on every access
     for before, task in zip([None, *ordered], ordered):
         start = before.lexical_unit.end if before is not None else 0
         if _BRANCH_OPENER.search(text[start:task.lexical_unit.start]):

@@ -166,15 +166,19 @@ class CRFModel:
 
     def _forward_max(self, emissions: np.ndarray, enter_from: int | None) -> tuple[np.ndarray, np.ndarray]:
         """Viterbi forward pass: best score of each prefix ending in each label, and back pointers."""
-        n = len(emissions)
+        n, k = emissions.shape
+        transition = self.transition
         deltas = np.empty_like(emissions)
-        back = np.zeros((n, emissions.shape[1]), dtype=np.int64)
-        delta = emissions[0] if enter_from is None else emissions[0] + self.transition[enter_from]
-        deltas[0] = delta
+        back = np.zeros((n, k), dtype=np.int64)
+        deltas[0] = emissions[0] if enter_from is None else emissions[0] + transition[enter_from]
+        # in place, with the ufuncs themselves: the arrays are small, numpy's call overhead dominates
+        m = np.empty((k, k))
+        add, best = np.add, np.maximum.reduce
         for t in range(1, n):
-            m = delta[:, None] + self.transition
-            back[t] = m.argmax(axis=0)
-            delta = deltas[t] = m.max(axis=0) + emissions[t]
+            add(deltas[t - 1][:, None], transition, out=m)  # [from, to]
+            m.argmax(axis=0, out=back[t])
+            best(m, axis=0, out=deltas[t])
+            deltas[t] += emissions[t]
         return deltas, back
 
     def viterbi(
@@ -221,16 +225,19 @@ class CRFModel:
 
         ``fixed_before``: the slice is preceded by items labelled ``fixed``.
         """
-        n = len(emissions)
+        n, k = emissions.shape
+        transition = self.transition
         phis = np.empty_like(emissions)
-        phi = emissions[-1] if exit_to is None else emissions[-1] + self.transition[:, exit_to]
-        phis[-1] = phi
+        phis[-1] = emissions[-1] if exit_to is None else emissions[-1] + transition[:, exit_to]
+        m = np.empty((k, k))
+        add, best = np.add, np.maximum.reduce
         for t in range(n - 2, -1, -1):
-            phi = (self.transition + phi[None, :]).max(axis=1) + emissions[t]
-            phis[t] = phi
-        stay = self.transition[fixed, fixed]
+            add(transition, phis[t + 1][None, :], out=m)  # [label at t, label at t + 1]
+            best(m, axis=1, out=phis[t])
+            phis[t] += emissions[t]
+        stay = transition[fixed, fixed]
         head = np.cumsum(emissions[:, fixed]) + stay * np.arange(n)  # score of [0, s) all fixed, index s-1
-        leave = self.transition[fixed]
+        leave = transition[fixed]
         out = np.empty(n)
         out[1:] = head[: n - 1] + (leave[None, :] + phis[1:]).max(axis=1)
         if fixed_before:

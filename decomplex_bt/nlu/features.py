@@ -267,6 +267,20 @@ def _distance_bucket(d: int) -> str:
     return str(d) if d <= 3 else ("4-6" if d <= 6 else "7+")
 
 
+_DISTANCE_ATTRIBUTES: dict[str, tuple[str, ...]] = {
+    rel: tuple(f"dist={rel}{_distance_bucket(d)}" for d in range(8)) for rel in ("LU", "B", "A")
+}
+"""``dist=`` attribute by relation and distance (distances from 7 on share one bucket)."""
+
+
+def _nearest_task_word(ancestors: tuple[int, ...], task_lus: set[int]) -> int | None:
+    """The first task word above a token in the parse, or None."""
+    for a in ancestors:
+        if a in task_lus:
+            return a
+    return None
+
+
 def association_features(
     df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int], lo: int = 0, hi: int | None = None
 ) -> list[list[str]]:
@@ -280,31 +294,41 @@ def association_features(
     is its base item plus these (:func:`association_items`).
     """
     lu_lemma = df.lemmas[lu]
-    others = [x for x in task_lus if x != lu]
     lu_set = set(task_lus)
+    # another task's word lies between token i and the lexical unit iff i is
+    # before the last one before the lexical unit, or after the first one after it
+    before = max((x for x in lu_set if x < lu), default=-1)
+    after = min((x for x in lu_set if x > lu), default=len(df.lemmas))
     tt = "tt=" + task_type
+    # the attributes that depend on the relation only (rel=, tt|rel=, lul=|rel=)
+    by_relation = {rel: ("rel=" + rel, f"{tt}|rel={rel}", f"lul={lu_lemma}|rel={rel}") for rel in ("LU", "B", "A")}
+    with_pos: dict[tuple[str, str], str] = {}  # tt|rel=|p= by relation and POS
     out = []
     for i in range(lo, len(df.lemmas) if hi is None else hi):
         rel = "LU" if i == lu else ("B" if i < lu else "A")
-        first, last = (i, lu) if i < lu else (lu, i)
+        rel_attr, tt_rel, lu_rel = by_relation[rel]
+        pos = df.pos[i]
+        tt_rel_pos = with_pos.get((rel, pos))
+        if tt_rel_pos is None:
+            tt_rel_pos = with_pos[rel, pos] = f"{tt_rel}|p={pos}"
         anc = df.ancestors[i]
         g = [
-            "rel=" + rel,
-            "dist=" + rel + _distance_bucket(last - first),
+            rel_attr,
+            _DISTANCE_ATTRIBUTES[rel][min(abs(i - lu), 7)],
             tt,
-            f"{tt}|rel={rel}",
-            f"{tt}|rel={rel}|p={df.pos[i]}",
+            tt_rel,
+            tt_rel_pos,
             f"{tt}|l={df.lemmas[i]}",
-            f"lul={lu_lemma}|rel={rel}",
+            lu_rel,
         ]
-        if any(first < o < last for o in others):
+        if i < before or i > after:
             g.append("other_task_between")
         if anc and anc[0] == lu:
             g.append("lu_child=" + df.deps[i])
             g.append(f"{tt}|lu_child={df.deps[i]}")
         if lu in anc:
             g.append("under_lu")
-        nearest = next((a for a in anc if a in lu_set), None)  # the first task word above the token
+        nearest = _nearest_task_word(anc, lu_set)
         if nearest is not None and i != lu:
             g.append("own_clause" if nearest == lu else "other_clause")
         out.append(g)
