@@ -833,3 +833,310 @@
   tasks:
     - "check_state is c | theme=the laptop | state=charged"
     - "placing put dp | theme=it->the laptop | goal=in my bag"
+- id: hcv-0173
+  text: "If the bread is sliced, put it in the basket."
+  tasks:
+    - "check_state is c | theme=the bread | state=sliced"
+    - "placing put dp | theme=it->the bread | goal=in the basket"
+- id: hcv-0174
+  text: "provided the floor is mopped, bring the chairs back in"
+  tasks:
+    - "check_state is c | theme=the floor | state=mopped"
+    - "bringing bring dp | theme=the chairs"
+- id: hcv-0175
+  text: "If the car is parked in the garage, close the garage door."
+  tasks:
+    - "check_state is c | theme=the car | state=parked | location=in the garage"
+    - "closing close dp | theme=the garage door"
+- id: hcv-0176
+  text: "When the laundry is folded, carry it to the bedroom."
+  tasks:
+    - "check_state is c | theme=the laundry | state=folded"
+    - "bringing carry dp | theme=it->the laundry | goal=to the bedroom"
+- id: hcv-0177
+  text: "If the microwave is beeping, open it and take the soup out."
+  tasks:
+    - "check_state is c | theme=the microwave | state=beeping"
+    - "opening open dp | theme=it->the microwave"
+    - "taking take dp | theme=the soup"
+- id: hcv-0178
+  text: "in case the bath is overflowing turn the taps off"
+  tasks:
+    - "check_state is c | theme=the bath | state=overflowing"
+    - "switching turn dp | theme=the taps | state=off"
+- id: hcv-0179
+  text: "Provided the parcel is wrapped, give it to Hannah."
+  tasks:
+    - "check_state is c | theme=the parcel | state=wrapped"
+    - "bringing give dp | theme=it->the parcel | beneficiary=to Hannah"
+- id: hcv-0180
+  text: "If the printer is switched off, turn it on."
+  tasks:
+    - "check_state is c | theme=the printer | state=off"
+    - "switching turn dp | theme=it->the printer | state=on"
+- id: hcv-0181
+  text: "If the windows are fogged up, open the bathroom door."
+  tasks:
+    - "check_state are c | theme=the windows | state=fogged up"
+    - "opening open dp | theme=the bathroom door"
+- id: hcv-0182
+  text: "If the water is boiling, switch off the hob and bring me the teapot."
+  tasks:
+    - "check_state is c | theme=the water | state=boiling"
+    - "switching switch dp | state=off | theme=the hob"
+    - "bringing bring dp | beneficiary=me | theme=the teapot"
+- id: hcv-0183
+  text: "Provided the baby is sleeping, switch the radio off."
+  tasks:
+    - "check_state is c | theme=the baby | state=sleeping"
+    - "switching switch dp | theme=the radio | state=off"
+- id: hcv-0184
+  text: "Providing the door is unlocked, go into the garage and grab the drill."
+  tasks:
+    - "check_state is c | theme=the door | state=unlocked"
+    - "motion go dp | goal=into the garage"
+    - "taking grab dp | theme=the drill"
+- id: hcv-0185
+  text: "Assuming the oven is heated, put the bread in."
+  tasks:
+    - "check_state is c | theme=the oven | state=heated"
+    - "placing put dp | theme=the bread"
+- id: hcv-0186
+  text: "In case the lights are dimmed, switch them back on."
+  tasks:
+    - "check_state are c | theme=the lights | state=dimmed"
+    - "switching switch dp | theme=them->the lights | state=on"
+- id: hcv-0187
+  text: "When the potatoes are cooked, switch the stove off."
+  tasks:
+    - "check_state are c | theme=the potatoes | state=cooked"
+    - "switching switch dp | theme=the stove | state=off"
+- id: hcv-0188
+  text: "The mug is on the counter. Put it in the sink."
+  tasks:
+    - "placing Put s | theme=it | goal=in the sink"
+  note: "a plain statement only gives context"
+- id: hcv-0189
+  text: "Your lunch is in the fridge."
+  tasks: []
+- id: hcv-0190
+  text: "The remote control is under the cushion, by the way."
+  tasks: []
+- id: hcv-0191
+  text: "The dog is in the garden again. Close the back door."
+  tasks:
+    - "closing Close s | theme=the back door"
+- id: hcv-0192
+  text: "It's cold in here, close the bedroom window."
+  tasks:
+    - "closing close s | theme=the bedroom window"
+- id: hcv-0193
+  text: "The problem is that the charger is broken."
+  tasks: []
+- id: hcv-0194
+  text: "The good news is that the package is here. Bring it to the kitchen."
+  tasks:
+    - "bringing Bring s | theme=it | goal=to the kitchen"
+- id: hcv-0195
+  text: "The towels are in the dryer. Take them out and put them on my bed."
+  tasks:
+    - "taking Take s | theme=them"
+    - "placing put s | theme=them | goal=on my bed"
+- id: hcv-0196
+  text: "the light in the garage is on, i saw it earlier. switch it off"
+  tasks:
+    - "switching switch s | theme=it | state=off"
+  note: "a plain statement of fact is context, not a test"
+- id: hcv-0197
+  text: "Mum is in the shower. Bring her a towel."
+  tasks:
+    - "bringing Bring s | beneficiary=her | theme=a towel"
+- id: hcv-0198
+  text: "Jack's shoes are by the door. Put them in the closet."
+  tasks:
+    - "placing Put s | theme=them | goal=in the closet"
+- id: hcv-0199
+  text: "the thing is i'm really tired, could you close the curtains"
+  tasks:
+    - "closing close s | theme=the curtains"
+- id: hcv-0200
+  text: "The point is the kitchen is a mess. Pick up the cups from the floor."
+  tasks:
+    - "taking Pick s | theme=the cups | source=from the floor"
+- id: hcv-0201
+  text: "The remote is probably under the cushion. Bring it to me."
+  tasks:
+    - "check_state is c | theme=The remote | location=under the cushion"
+    - "bringing Bring dp | theme=it->The remote | beneficiary=to me"
+  note: "hedged ('probably'), unlike a plain statement"
+- id: hcv-0202
+  text: "I reckon the scissors are in the sewing box, get them for me."
+  tasks:
+    - "check_state are c | theme=the scissors | location=in the sewing box"
+    - "bringing get dp | theme=them->the scissors | beneficiary=for me"
+- id: hcv-0203
+  text: "Perhaps the gate is still open; if so, close it."
+  tasks:
+    - "check_state is c | theme=the gate | state=open"
+    - "closing close dp | theme=it->the gate"
+- id: hcv-0204
+  text: "I suspect the bathroom window is open. Shut it if it is."
+  tasks:
+    - "check_state is c | theme=the bathroom window | state=open"
+    - "closing Shut dp | theme=it->the bathroom window"
+    - "check_state is c | theme=it->the bathroom window"
+- id: hcv-0205
+  text: "Open the front door, and if the courier is there, take the parcel from him; either way, close the door afterwards."
+  tasks:
+    - "opening Open s | theme=the front door"
+    - "check_state is c | theme=the courier | location=there"
+    - "taking take dp | theme=the parcel | source=from him"
+    - "closing close s | theme=the door"
+- id: hcv-0206
+  text: "Switch off the tv and, if the lamp is on, switch it off as well; after that, go to the kitchen."
+  tasks:
+    - "switching Switch s | state=off | theme=the tv"
+    - "check_state is c | theme=the lamp | state=on"
+    - "switching switch dp | theme=it->the lamp | state=off"
+    - "motion go s | goal=to the kitchen"
+- id: hcv-0207
+  text: "First grab my keys from the bowl, then check if the car is locked, and if it isn't, lock it."
+  tasks:
+    - "taking grab s | theme=my keys | source=from the bowl"
+    - "check_state check c | theme=the car | state=locked"
+    - "check_state is@2 c | theme=it->the car"
+    - "closing lock dn | theme=it->the car"
+- id: hcv-0208
+  text: "Put the shopping away, and in case the freezer is open, close it; then come and sit with me."
+  tasks:
+    - "placing Put s | theme=the shopping"
+    - "check_state is c | theme=the freezer | state=open"
+    - "closing close dp | theme=it->the freezer"
+    - "motion come s"
+- id: hcv-0209
+  text: "Bring me a cushion and a blanket, and if the heater is off, turn it on, and after that close the door."
+  tasks:
+    - "bringing Bring s | beneficiary=me | theme=a cushion and a blanket"
+    - "check_state is c | theme=the heater | state=off"
+    - "switching turn dp | theme=it->the heater | state=on"
+    - "closing close s | theme=the door"
+- id: hcv-0210
+  text: "go to the garage, and if the lights are on switch them off, then head back to the living room"
+  tasks:
+    - "motion go s | goal=to the garage"
+    - "check_state are c | theme=the lights | state=on"
+    - "switching switch dp | theme=them->the lights | state=off"
+    - "motion head s | goal=to the living room"
+- id: hcv-0211
+  text: "go and see whether the baby is asleep"
+  tasks:
+    - "motion go s"
+    - "check_state see s | theme=the baby | state=asleep"
+- id: hcv-0212
+  text: "head to the bathroom and check if the tap is dripping"
+  tasks:
+    - "motion head s | goal=to the bathroom"
+    - "check_state check s | theme=the tap | state=dripping"
+- id: hcv-0213
+  text: "Could you nip into the kitchen and see if the oven is off?"
+  tasks:
+    - "motion nip s | goal=into the kitchen"
+    - "check_state see s | theme=the oven | state=off"
+- id: hcv-0214
+  text: "walk to the front door check if it's locked then come back"
+  tasks:
+    - "motion walk s | goal=to the front door"
+    - "check_state check s | theme=it | state=locked"
+    - "motion come s"
+- id: hcv-0215
+  text: "go to the kitchen and find out if the kettle is boiled"
+  tasks:
+    - "motion go s | goal=to the kitchen"
+    - "check_state find s | theme=the kettle | state=boiled"
+- id: hcv-0216
+  text: "Should the dog be outside, open the back door for him."
+  tasks:
+    - "check_state be c | theme=the dog | location=outside"
+    - "opening open dp | theme=the back door | beneficiary=for him"
+- id: hcv-0217
+  text: "Should you spot my earring on the floor, pick it up."
+  tasks:
+    - "searching spot c | theme=my earring | location=on the floor"
+    - "taking pick dp | theme=it->my earring"
+- id: hcv-0218
+  text: "Should you not find the tape, bring me the glue instead."
+  tasks:
+    - "searching find c | theme=the tape"
+    - "bringing bring dn | beneficiary=me | theme=the glue"
+- id: hcv-0219
+  text: "Should the milk be sour, pour... no, just put it in the sink."
+  tasks:
+    - "check_state be c | theme=the milk | state=sour"
+    - "placing put dp | theme=it->the milk | goal=in the sink"
+- id: hcv-0220
+  text: "Turn the router off, and if that doesn't help, bring me my laptop."
+  tasks:
+    - "switching Turn c | theme=the router | state=off"
+    - "bringing bring dn | beneficiary=me | theme=my laptop"
+- id: hcv-0221
+  text: "Open the jar, and if that fails, bring it to me."
+  tasks:
+    - "opening Open c | theme=the jar"
+    - "bringing bring dn | theme=it->the jar | beneficiary=to me"
+- id: hcv-0222
+  text: "Look in the car for my phone and if that doesn't work check the garden"
+  tasks:
+    - "searching Look c | location=in the car | theme=my phone"
+    - "searching check dn | location=the garden"
+- id: hcv-0223
+  text: "Give the keys to Mr Brown."
+  tasks:
+    - "bringing Give s | theme=the keys | beneficiary=to Mr Brown"
+- id: hcv-0224
+  text: "Take the mail to Mrs Garcia."
+  tasks:
+    - "bringing Take s | theme=the mail | beneficiary=to Mrs Garcia"
+- id: hcv-0225
+  text: "Bring Uncle Tom his coffee."
+  tasks:
+    - "bringing Bring s | beneficiary=Uncle Tom | theme=his coffee"
+- id: hcv-0226
+  text: "Hand Ms Wong the folder."
+  tasks:
+    - "bringing Hand s | beneficiary=Ms Wong | theme=the folder"
+- id: hcv-0227
+  text: "Could you deliver this note to Dr Singh in the study?"
+  tasks:
+    - "bringing deliver s | theme=this note | beneficiary=to Dr Singh | goal=in the study"
+- id: hcv-0228
+  text: "Check the fridge for eggs."
+  tasks:
+    - "searching Check s | location=the fridge | theme=eggs"
+- id: hcv-0229
+  text: "search the sofa for loose coins"
+  tasks:
+    - "searching search s | location=the sofa | theme=loose coins"
+- id: hcv-0230
+  text: "Check the hallway drawer for the torch, and if you find it, bring it to me."
+  tasks:
+    - "searching Check c | location=the hallway drawer | theme=the torch"
+    - "searching find c | theme=it->the torch"
+    - "bringing bring dp | theme=it->the torch | beneficiary=to me"
+- id: hcv-0231
+  text: "take the cake out of the oven"
+  tasks:
+    - "taking take s | theme=the cake | source=out of the oven"
+- id: hcv-0232
+  text: "Take the clothes out of the dryer and put them in the basket."
+  tasks:
+    - "taking Take s | theme=the clothes | source=out of the dryer"
+    - "placing put s | theme=them->the clothes | goal=in the basket"
+- id: hcv-0233
+  text: "take the cups out and stack them on the shelf"
+  tasks:
+    - "taking take s | theme=the cups"
+    - "placing stack s | theme=them->the cups | goal=on the shelf"
+- id: hcv-0234
+  text: "Take the rug out to the balcony."
+  tasks:
+    - "bringing Take s | theme=the rug | goal=to the balcony"
