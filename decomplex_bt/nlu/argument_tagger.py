@@ -194,20 +194,18 @@ class ArgumentTagger:
             left_window = lus[j - 1] + 1 if j else 0
             hi = splits[j + 1] if j + 1 < len(splits) else n
             # left task: items [lo, right), free up to s, O from s on; index s - lo - 1
-            free_left, prefixes = model.free_then_fixed(
-                emissions[j][lo - left_window : right - left_window], outside,
-                outside if lo > 0 else None, fixed_after=True,
-            )
             # right task: items [left + 1, hi), O before s, free from s on; index s - left - 1
-            free_right = model.fixed_then_free(
-                emissions[j + 1][: hi - left - 1], outside, outside if hi < n else None, fixed_before=True
+            free_left, prefixes, free_right = model.split_scores(
+                emissions[j][lo - left_window : right - left_window], outside if lo > 0 else None,
+                emissions[j + 1][: hi - left - 1], outside if hi < n else None, outside,
             )
-            candidates = np.arange(left + 1, right + 1)
-            joint = free_left[candidates - lo - 1] + free_right[candidates - left - 1]
+            # the candidate splits s = left + 1 .. right
+            joint = (free_left[left - lo : right - lo] + free_right[: right - left]).tolist()
             # Splits that only move O-labelled tokens from one task to the other tie;
-            # of those, keep the one nearest the parse-based split.
-            best = candidates[joint >= joint.max() - 1e-6]
-            split = int(best[np.argmin(np.abs(best - provisional[j]))])
+            # of those, keep the (first) one nearest the parse-based split.
+            top = max(joint) - 1e-6
+            best = [s for s, score in enumerate(joint, left + 1) if score >= top]
+            split = min(best, key=lambda s: abs(s - provisional[j]))
             paths[j] = prefixes.path(split - lo, outside)
             splits[j] = lo = split
         return splits, paths

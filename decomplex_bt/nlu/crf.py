@@ -60,7 +60,7 @@ class Prefixes:
     """A Viterbi forward pass over a sequence: the best path of any of its prefixes."""
 
     deltas: np.ndarray
-    back: np.ndarray
+    """Best score of items [0, t] ending in each label, one row per item t."""
     transition: np.ndarray
 
     def _last(self, end: int, exit_to: int | None) -> np.ndarray:
@@ -73,11 +73,38 @@ class Prefixes:
 
     def path(self, end: int, exit_to: int | None = None) -> list[int]:
         """Best label path of items [0, end), followed by label ``exit_to`` if given."""
+        # back pointers of items 1 .. end-1, all in one numpy call: back[t-1][y] is the
+        # best label of item t-1 before label y at item t (the first on ties)
+        back = (self.deltas[: end - 1, :, None] + self.transition).argmax(axis=1).tolist()
         path = [int(self._last(end, exit_to).argmax())]
-        for t in range(end - 1, 0, -1):
-            path.append(int(self.back[t, path[-1]]))
+        for t in range(end - 2, -1, -1):
+            path.append(back[t][path[-1]])
         path.reverse()
         return path
+
+
+def _free_then_fixed_scores(
+    emissions: np.ndarray, deltas: np.ndarray, transition: np.ndarray, fixed: int, fixed_after: bool
+) -> np.ndarray:
+    """:meth:`CRFModel.free_then_fixed` from the forward pass ``deltas`` over ``emissions``.
+
+    With the sequence reversed and ``transition`` transposed, it is
+    :meth:`CRFModel.fixed_then_free` from a backward pass (the same sums).
+    """
+    n = len(emissions)
+    stay = transition[fixed, fixed]
+    # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded), s = 1 .. n-1
+    tail = (np.cumsum(emissions[:0:-1, fixed]) + stay * np.arange(n - 1))[::-1]
+    # best score of items [0, s) followed by ``fixed``, s = 1 .. n
+    into = np.maximum.reduce(deltas + transition[:, fixed], axis=1)
+    out = np.empty(n)
+    np.add(into[:-1], tail, out=out[: n - 1])
+    if fixed_after:
+        out[: n - 1] += stay
+        out[n - 1] = into[-1]
+    else:
+        out[n - 1] = deltas[-1].max()
+    return out
 
 
 class CRFModel:
@@ -85,8 +112,9 @@ class CRFModel:
 
     :meth:`tag` runs CRFsuite's own Viterbi and marginals (fastest for one
     labelling of a whole sequence). The numpy side (:meth:`emissions`,
-    :meth:`viterbi`, :meth:`free_then_fixed`, :meth:`fixed_then_free`) reads the
-    weights out of the model on first use.
+    :meth:`viterbi`, :meth:`free_then_fixed`, :meth:`fixed_then_free` and both
+    of those at once, :meth:`split_scores`) reads the weights out of the model
+    on first use.
     """
 
     def __init__(self, path: Path, tagger: pycrfsuite.Tagger):
@@ -159,27 +187,61 @@ class CRFModel:
             starts.append(len(flat))
             flat.append(pad)
             # unknown attributes map to the all-zero row
-            flat.extend(map(get, item, repeat(pad, len(item))))
+            flat += map(get, item, repeat(pad))
         if not starts:
             return np.zeros((0, len(w.labels)))
-        return np.add.reduceat(w.state[flat], starts, axis=0)
+        rows = w.state.take(np.fromiter(flat, dtype=np.intp, count=len(flat)), axis=0)
+        return np.add.reduceat(rows, starts, axis=0)
 
-    def _forward_max(self, emissions: np.ndarray, enter_from: int | None) -> tuple[np.ndarray, np.ndarray]:
-        """Viterbi forward pass: best score of each prefix ending in each label, and back pointers."""
-        n, k = emissions.shape
-        transition = self.transition
-        deltas = np.empty_like(emissions)
-        back = np.zeros((n, k), dtype=np.int64)
-        deltas[0] = emissions[0] if enter_from is None else emissions[0] + transition[enter_from]
-        # in place, with the ufuncs themselves: the arrays are small, numpy's call overhead dominates
-        m = np.empty((k, k))
+    @cached_property
+    def _both_ways(self) -> np.ndarray:
+        """The transitions of a forward and of a backward pass, [pass, label before, label after]."""
+        return np.stack([self.transition, self.transition.T])
+
+    def _sweeps(
+        self, forward: np.ndarray | None, enter_from: int | None, backward: np.ndarray | None, exit_to: int | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Max-product passes over two sequences at once: forward over ``forward``, backward over ``backward``.
+
+        Returns ``deltas`` (row t: best score of items [0, t] ending in each
+        label, entered from ``enter_from`` if given) and ``phis`` (row t: best
+        score of items [t, n) starting in each label, followed by ``exit_to``
+        if given). The two passes run side by side in one loop (the backward one
+        as a forward pass over the reversed sequence with the transitions
+        transposed; the same sums, so the same scores): the arrays are tiny and
+        numpy's per-call overhead dominates. A missing sequence gives an empty
+        result.
+        """
+        # pass p runs over sequences[p], with transitions[p]: the forward one, the backward one or both
+        first = 0 if forward is not None else 1
+        last = 2 if backward is not None else 1
+        sequences = [forward, None if backward is None else backward[::-1]][first:last]
+        edges = [
+            None if enter_from is None else self.transition[enter_from],
+            None if exit_to is None else self.transition[:, exit_to],
+        ][first:last]
+        transitions = self._both_ways[first:last]
+        passes, k = len(sequences), len(self.labels)
+        lengths = [len(seq) for seq in sequences]
+        steps = max(lengths, default=0)
+        rows = np.zeros((steps, passes, k))  # the emissions of each step, padded with zeros
+        for p, (seq, edge) in enumerate(zip(sequences, edges)):
+            rows[: lengths[p], p] = seq
+            if edge is not None:
+                rows[0, p] += edge
+        scores = np.empty((steps, passes, k))
+        if steps:
+            scores[0] = rows[0]
+        m = np.empty((passes, k, k))
         add, best = np.add, np.maximum.reduce
-        for t in range(1, n):
-            add(deltas[t - 1][:, None], transition, out=m)  # [from, to]
-            m.argmax(axis=0, out=back[t])
-            best(m, axis=0, out=deltas[t])
-            deltas[t] += emissions[t]
-        return deltas, back
+        for t in range(1, steps):
+            add(scores[t - 1][:, :, None], transitions, out=m)  # [pass, label before, label after]
+            best(m, axis=1, out=scores[t])
+            scores[t] += rows[t]
+        empty = np.zeros((0, k))
+        deltas = scores[: lengths[0], 0] if forward is not None else empty
+        phis = scores[: lengths[-1], -1][::-1] if backward is not None else empty
+        return deltas, phis
 
     def viterbi(
         self, emissions: np.ndarray, enter_from: int | None = None, exit_to: int | None = None
@@ -191,8 +253,24 @@ class CRFModel:
         """
         if len(emissions) == 0:
             return [], 0.0
-        prefixes = Prefixes(*self._forward_max(emissions, enter_from), self.transition)
+        prefixes = Prefixes(self._sweeps(emissions, enter_from, None, None)[0], self.transition)
         return prefixes.path(len(emissions), exit_to), prefixes.score(len(emissions), exit_to)
+
+    def split_scores(
+        self, left: np.ndarray, enter_from: int | None, right: np.ndarray, exit_to: int | None, fixed: int
+    ) -> tuple[np.ndarray, Prefixes, np.ndarray]:
+        """Both sides of the split points between two sequences that overlap, in one pass each way.
+
+        ``left``: ``free_then_fixed(left, fixed, enter_from, fixed_after=True)``;
+        ``right``: ``fixed_then_free(right, fixed, exit_to, fixed_before=True)``.
+        Returns the left scores, the left forward pass and the right scores.
+        """
+        deltas, phis = self._sweeps(left, enter_from, right, exit_to)
+        return (
+            _free_then_fixed_scores(left, deltas, self.transition, fixed, True),
+            Prefixes(deltas, self.transition),
+            _free_then_fixed_scores(right[::-1], phis[::-1], self.transition.T, fixed, True)[::-1],
+        )
 
     def free_then_fixed(
         self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
@@ -203,20 +281,9 @@ class CRFModel:
         labels. Also returns the forward pass, from which the best path of any
         free prefix can be read.
         """
-        n = len(emissions)
-        deltas, back = self._forward_max(emissions, enter_from)
-        stay = self.transition[fixed, fixed]
-        # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded)
-        tail = np.append(np.cumsum(emissions[::-1, fixed])[::-1] + stay * np.arange(n - 1, -1, -1), 0.0)
-        into = self.transition[:, fixed]
-        out = np.empty(n)
-        out[: n - 1] = (deltas[:-1] + into[None, :]).max(axis=1) + tail[1:n]
-        if fixed_after:
-            out[: n - 1] += stay
-            out[n - 1] = (deltas[-1] + into).max()
-        else:
-            out[n - 1] = deltas[-1].max()
-        return out, Prefixes(deltas, back, self.transition)
+        deltas = self._sweeps(emissions, enter_from, None, None)[0]
+        scores = _free_then_fixed_scores(emissions, deltas, self.transition, fixed, fixed_after)
+        return scores, Prefixes(deltas, self.transition)
 
     def fixed_then_free(
         self, emissions: np.ndarray, fixed: int, exit_to: int | None = None, fixed_before: bool = False
@@ -225,24 +292,5 @@ class CRFModel:
 
         ``fixed_before``: the slice is preceded by items labelled ``fixed``.
         """
-        n, k = emissions.shape
-        transition = self.transition
-        phis = np.empty_like(emissions)
-        phis[-1] = emissions[-1] if exit_to is None else emissions[-1] + transition[:, exit_to]
-        m = np.empty((k, k))
-        add, best = np.add, np.maximum.reduce
-        for t in range(n - 2, -1, -1):
-            add(transition, phis[t + 1][None, :], out=m)  # [label at t, label at t + 1]
-            best(m, axis=1, out=phis[t])
-            phis[t] += emissions[t]
-        stay = transition[fixed, fixed]
-        head = np.cumsum(emissions[:, fixed]) + stay * np.arange(n)  # score of [0, s) all fixed, index s-1
-        leave = transition[fixed]
-        out = np.empty(n)
-        out[1:] = head[: n - 1] + (leave[None, :] + phis[1:]).max(axis=1)
-        if fixed_before:
-            out[1:] += stay
-            out[0] = (leave + phis[0]).max()
-        else:
-            out[0] = phis[0].max()
-        return out
+        phis = self._sweeps(None, None, emissions, exit_to)[1]
+        return _free_then_fixed_scores(emissions[::-1], phis[::-1], self.transition.T, fixed, fixed_before)[::-1]

@@ -120,6 +120,23 @@ def test_constrained_scores_match_brute_force(taggers) -> None:
                 assert after[s - 1] == pytest.approx(_masked_best(model, e, 0, s, o))
 
 
+def test_split_scores_are_both_sides_run_together(taggers) -> None:
+    """The passes run side by side give exactly the scores and paths of the separate ones."""
+    model = taggers["max_joint"].model
+    rng = np.random.default_rng(4)
+    o = model.label_index["O"]
+    for n_left, n_right in ((1, 1), (2, 6), (7, 3), (5, 5)):
+        left = rng.normal(size=(n_left, len(model.labels))) * 3
+        right = rng.normal(size=(n_right, len(model.labels))) * 3
+        for enter, leave in ((None, None), (o, o), (None, o)):
+            free_left, prefixes, free_right = model.split_scores(left, enter, right, leave, o)
+            alone_left, alone_prefixes = model.free_then_fixed(left, o, enter, fixed_after=True)
+            assert free_left.tolist() == alone_left.tolist()
+            assert free_right.tolist() == model.fixed_then_free(right, o, leave, fixed_before=True).tolist()
+            assert all(prefixes.path(s, o) == alone_prefixes.path(s, o) for s in range(1, n_left + 1))
+            assert prefixes.path(n_left) == model.viterbi(left, enter)[0]
+
+
 def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
     """Every split the fast search picks is one of the best by masked Viterbi over the whole text."""
     from decomplex_bt.nlu.features import association_features, association_items
