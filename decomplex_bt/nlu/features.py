@@ -11,10 +11,13 @@ the dependency stage (:func:`dependency_items`) are built from it per task.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
+from spacy.attrs import DEP, HEAD, IDX, IS_TITLE, LEMMA, LENGTH, LOWER, POS, SENT_START, TAG
+from spacy.strings import StringStore
 from spacy.tokens import Doc
 
 from decomplex_bt.nlu.lexicon import ALTERNATIVES, CONDITION_MARKS, HEDGES, NEGATIONS, lexicon_features
@@ -29,6 +32,40 @@ def _subject_class(word: str, pos: str) -> str:
     if word in ("you", "i", "we", "it", "there", "he", "she", "they"):
         return word
     return "noun" if pos in ("NOUN", "PROPN") else "other"
+
+
+class _Strings:
+    """spaCy string ids to Python strings, kept across docs (bounded: cleared at ``limit`` entries).
+
+    spaCy's StringStore decodes a new ``str`` on every lookup; this hands out
+    the same objects every time, whose hashes Python has already computed
+    (the features are looked up in dicts many times). The ids are hashes of the
+    strings, so they mean the same in every vocabulary. ``transform`` is
+    applied once to each new string (lower-casing lemmas).
+    """
+
+    def __init__(self, transform: Callable[[str], str] | None = None, limit: int = 1 << 16):
+        self._by_id: dict[int, str] = {}
+        self._transform = transform
+        self._limit = limit
+
+    def _add(self, key: int, store: StringStore) -> str:
+        text = store[key & 0xFFFF_FFFF_FFFF_FFFF]  # the id as spaCy's unsigned 64-bit hash
+        if self._transform is not None:
+            text = self._transform(text)
+        if len(self._by_id) >= self._limit:
+            self._by_id.clear()
+        self._by_id[key] = text
+        return text
+
+    def __call__(self, keys: list[int], store: StringStore) -> list[str]:
+        get = self._by_id.get
+        return [text if (text := get(key)) is not None else self._add(key, store) for key in keys]
+
+
+_STRINGS = _Strings()
+_LEMMAS = _Strings(str.lower)
+_ARRAY_ATTRIBUTES = [LOWER, LEMMA, POS, TAG, DEP, HEAD, SENT_START, IS_TITLE, IDX, LENGTH]
 
 
 @dataclass(frozen=True)
@@ -55,23 +92,28 @@ class _Columns:
 
     @classmethod
     def of(cls, doc: Doc) -> "_Columns":
-        words, lemmas, pos, tags, deps, heads, sent_starts, titles, starts, ends = ([] for _ in range(10))
-        for t in doc:
-            words.append(t.lower_)
-            lemmas.append(t.lemma_.lower())
-            pos.append(t.pos_)
-            tags.append(t.tag_)
-            deps.append(t.dep_)
-            heads.append(t.head.i)
-            sent_starts.append(bool(t.is_sent_start))
-            titles.append(t.is_title)
-            starts.append(t.idx)
-            ends.append(t.idx + len(t))
+        # one numpy array of all the attributes, signed so that the head offsets come out negative
+        columns = doc.to_array(_ARRAY_ATTRIBUTES).astype(np.int64).T.tolist() if len(doc) else [[]] * 10
+        lower, lemma, pos, tag, dep, head_offsets, sent_start, title, idx, length = columns
+        store = doc.vocab.strings
+        heads = [i + offset for i, offset in enumerate(head_offsets)]
         children: list[list[int]] = [[] for _ in heads]
         for i, h in enumerate(heads):
             if h != i:
                 children[h].append(i)
-        return cls(words, lemmas, pos, tags, deps, heads, sent_starts, titles, children, starts, ends)
+        return cls(
+            words=_STRINGS(lower, store),
+            lemmas=_LEMMAS(lemma, store),
+            pos=_STRINGS(pos, store),
+            tags=_STRINGS(tag, store),
+            deps=_STRINGS(dep, store),
+            heads=heads,
+            sent_starts=[flag > 0 for flag in sent_start],  # 1 starts a sentence, -1 does not, 0 unknown
+            titles=[flag != 0 for flag in title],
+            children=children,
+            starts=idx,
+            ends=[start + n for start, n in zip(idx, length)],
+        )
 
 
 def _governing_preposition(c: _Columns, i: int) -> str | None:

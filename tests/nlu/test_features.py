@@ -92,3 +92,18 @@ def test_token_span_maps_characters_to_tokens(nlp) -> None:
     assert token_span(doc, 4, 15) == (1, 4)  # "the red mug"
     assert token_span(doc, 5, 9) == (1, 3)  # partial words expand to whole tokens
     assert token_span(doc, 3, 3) is None
+
+
+def test_columns_read_from_the_array_match_the_tokens(nlp) -> None:
+    """The per-token lists (read with one ``to_array`` and cached strings) are the Token attributes."""
+    from decomplex_bt.nlu.features import _Columns
+
+    for text in ("Switch off the lamp. Then bring Anna's Mug here!", "  two  spaces ", "Ünïcödé wörds", ""):
+        doc = nlp(text)
+        c = _Columns.of(doc)
+        assert c.words == [t.lower_ for t in doc] and c.lemmas == [t.lemma_.lower() for t in doc]
+        assert (c.pos, c.tags, c.deps) == ([t.pos_ for t in doc], [t.tag_ for t in doc], [t.dep_ for t in doc])
+        assert c.heads == [t.head.i for t in doc]
+        assert c.children == [[x.i for x in t.children] for t in doc]
+        assert c.sent_starts == [bool(t.is_sent_start) for t in doc] and c.titles == [t.is_title for t in doc]
+        assert (c.starts, c.ends) == ([t.idx for t in doc], [t.idx + len(t) for t in doc])
