@@ -102,16 +102,16 @@ def _head(span: DocSpan) -> Token:
     return root
 
 
-def _number(span: DocSpan) -> str | None:
-    head = _head(span)
+def _number(span: DocSpan, head: Token) -> str | None:
+    """Grammatical number of ``span`` (its :func:`_head` ``head``), None if unknown."""
     if any(t.dep_ == "conj" and t.head == head for t in span):
         return "Plur"  # "the cup and the plate" is plural whatever its root says
     found = head.morph.get("Number")
     return found[0] if found else None
 
 
-def _is_person(span: DocSpan) -> bool:
-    head = _head(span)
+def _is_person(head: Token) -> bool:
+    """Whether a span whose :func:`_head` is ``head`` names a person."""
     # The small model tags many lower-case nouns as PROPN or even PERSON ("oven",
     # "red mug"): only a capitalised name counts.
     name = head.pos_ == "PROPN" or head.ent_type_ == "PERSON"
@@ -143,11 +143,11 @@ def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None
     # Objects of prepositions are usually places ("on the sofa"), not the thing meant.
     things = [c for c in chunks if c.root.dep_ != "pobj"]
     if word in _PERSON:
-        things = [c for c in things if _is_person(c)]
+        things = [c for c in things if _is_person(_head(c))]
     else:
-        things = [c for c in things if not _is_person(c)]
+        things = [c for c in things if not _is_person(_head(c))]
         wanted = _THING[word]
-        things = [c for c in things if wanted is None or _number(c) in (None, wanted)] or things
+        things = [c for c in things if wanted is None or _number(c, _head(c)) in (None, wanted)] or things
     return things[-1].text if things else None
 
 
@@ -183,11 +183,12 @@ def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> lis
                 arg = replace(arg, resolved=value)
         resolved[key] = arg
         if span is not None and (arg.resolved is not None or (pronoun is None and span.root.pos_ != "PRON")):
-            person = (pronoun is not None and pronoun.lower_ in _PERSON) or _is_person(span)
+            head = _head(span)
+            person = (pronoun is not None and pronoun.lower_ in _PERSON) or _is_person(head)
             value = arg.value
             if person and arg.resolved is None:
-                value = text[_head(span).left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
-            seen.append(_Mention(task_id, type_of[task_id], arg.role, value, _number(span), person))
+                value = text[head.left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
+            seen.append(_Mention(task_id, type_of[task_id], arg.role, value, _number(span, head), person))
 
     return [
         replace(task, arguments=[resolved[(task.id, i)] for i in range(len(task.arguments))])

@@ -160,5 +160,13 @@ class Interpreter:
                 checked.append(check_text(text))
             except InputError as exc:
                 raise InputError(f"instruction {k}: {exc}") from None
-        docs = self.nlp.pipe(checked)
-        return [self.interpret_doc(text, doc) for text, doc in zip(checked, docs)]
+        # One spaCy batch at a time, parsed whole before any of it is interpreted:
+        # consuming nlp.pipe's docs one by one interleaves its last components with
+        # the CRFs doc by doc, which thrashes the CPU caches (measured ~10-20% slower).
+        size = self.nlp.batch_size
+        out: list[Interpretation] = []
+        for lo in range(0, len(checked), size):
+            chunk = checked[lo : lo + size]
+            docs = list(self.nlp.pipe(chunk))
+            out.extend(self.interpret_doc(text, doc) for text, doc in zip(chunk, docs))
+        return out
