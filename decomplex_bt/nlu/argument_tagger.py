@@ -200,7 +200,7 @@ class ArgumentTagger:
                 emissions[j + 1][: hi - left - 1], outside if hi < n else None, outside,
             )
             # the candidate splits s = left + 1 .. right
-            joint = (free_left[left - lo : right - lo] + free_right[: right - left]).tolist()
+            joint = [a + b for a, b in zip(free_left[left - lo : right - lo], free_right[: right - left])]
             # Splits that only move O-labelled tokens from one task to the other tie;
             # of those, keep the (first) one nearest the parse-based split.
             top = max(joint) - 1e-6

@@ -85,25 +85,29 @@ class Prefixes:
 
 def _free_then_fixed_scores(
     emissions: np.ndarray, deltas: np.ndarray, transition: np.ndarray, fixed: int, fixed_after: bool
-) -> np.ndarray:
+) -> list[float]:
     """:meth:`CRFModel.free_then_fixed` from the forward pass ``deltas`` over ``emissions``.
 
     With the sequence reversed and ``transition`` transposed, it is
-    :meth:`CRFModel.fixed_then_free` from a backward pass (the same sums).
+    :meth:`CRFModel.fixed_then_free` from a backward pass (the same sums). The
+    few sums per split are done on Python floats (the same IEEE arithmetic as
+    numpy's, cheaper than numpy calls on arrays this small).
     """
     n = len(emissions)
-    stay = transition[fixed, fixed]
-    # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded), s = 1 .. n-1
-    tail = (np.cumsum(emissions[:0:-1, fixed]) + stay * np.arange(n - 1))[::-1]
+    stay = float(transition[fixed, fixed])
     # best score of items [0, s) followed by ``fixed``, s = 1 .. n
-    into = np.maximum.reduce(deltas + transition[:, fixed], axis=1)
-    out = np.empty(n)
-    np.add(into[:-1], tail, out=out[: n - 1])
-    if fixed_after:
-        out[: n - 1] += stay
-        out[n - 1] = into[-1]
-    else:
-        out[n - 1] = deltas[-1].max()
+    into = np.maximum.reduce(deltas + transition[:, fixed], axis=1).tolist()
+    column = emissions[:, fixed].tolist()
+    out = [0.0] * n
+    tail = 0.0
+    for k, s in enumerate(range(n - 1, 0, -1)):
+        # score of labelling items [s, n) with ``fixed`` (entered from it at s-1 excluded),
+        # summed from the last item on
+        tail = column[s] if k == 0 else tail + column[s]
+        out[s - 1] = into[s - 1] + (tail + stay * k)
+        if fixed_after:
+            out[s - 1] += stay
+    out[n - 1] = into[n - 1] if fixed_after else float(deltas[-1].max())
     return out
 
 
@@ -224,14 +228,18 @@ class CRFModel:
         passes, k = len(sequences), len(self.labels)
         lengths = [len(seq) for seq in sequences]
         steps = max(lengths, default=0)
-        rows = np.zeros((steps, passes, k))  # the emissions of each step, padded with zeros
-        for p, (seq, edge) in enumerate(zip(sequences, edges)):
-            rows[: lengths[p], p] = seq
-            if edge is not None:
-                rows[0, p] += edge
+        if passes == 1:
+            rows = sequences[0][:, None, :]  # the emissions of each step
+        else:
+            rows = np.zeros((steps, passes, k))  # padded with zeros
+            for p, seq in enumerate(sequences):
+                rows[: lengths[p], p] = seq
         scores = np.empty((steps, passes, k))
         if steps:
             scores[0] = rows[0]
+            for p, edge in enumerate(edges):
+                if edge is not None:
+                    scores[0, p] += edge
         m = np.empty((passes, k, k))
         add, best = np.add, np.maximum.reduce
         for t in range(1, steps):
@@ -258,7 +266,7 @@ class CRFModel:
 
     def split_scores(
         self, left: np.ndarray, enter_from: int | None, right: np.ndarray, exit_to: int | None, fixed: int
-    ) -> tuple[np.ndarray, Prefixes, np.ndarray]:
+    ) -> tuple[list[float], Prefixes, list[float]]:
         """Both sides of the split points between two sequences that overlap, in one pass each way.
 
         ``left``: ``free_then_fixed(left, fixed, enter_from, fixed_after=True)``;
@@ -283,7 +291,7 @@ class CRFModel:
         """
         deltas = self._sweeps(emissions, enter_from, None, None)[0]
         scores = _free_then_fixed_scores(emissions, deltas, self.transition, fixed, fixed_after)
-        return scores, Prefixes(deltas, self.transition)
+        return np.array(scores), Prefixes(deltas, self.transition)
 
     def fixed_then_free(
         self, emissions: np.ndarray, fixed: int, exit_to: int | None = None, fixed_before: bool = False
@@ -293,4 +301,5 @@ class CRFModel:
         ``fixed_before``: the slice is preceded by items labelled ``fixed``.
         """
         phis = self._sweeps(None, None, emissions, exit_to)[1]
-        return _free_then_fixed_scores(emissions[::-1], phis[::-1], self.transition.T, fixed, fixed_before)[::-1]
+        scores = _free_then_fixed_scores(emissions[::-1], phis[::-1], self.transition.T, fixed, fixed_before)
+        return np.array(scores[::-1])

@@ -131,8 +131,8 @@ def test_split_scores_are_both_sides_run_together(taggers) -> None:
         for enter, leave in ((None, None), (o, o), (None, o)):
             free_left, prefixes, free_right = model.split_scores(left, enter, right, leave, o)
             alone_left, alone_prefixes = model.free_then_fixed(left, o, enter, fixed_after=True)
-            assert free_left.tolist() == alone_left.tolist()
-            assert free_right.tolist() == model.fixed_then_free(right, o, leave, fixed_before=True).tolist()
+            assert free_left == alone_left.tolist()
+            assert free_right == model.fixed_then_free(right, o, leave, fixed_before=True).tolist()
             assert all(prefixes.path(s, o) == alone_prefixes.path(s, o) for s in range(1, n_left + 1))
             assert prefixes.path(n_left) == model.viterbi(left, enter)[0]
 
