@@ -9,7 +9,7 @@ the evaluation can feed a stage gold input.
 
 from __future__ import annotations
 
-import unicodedata
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -31,6 +31,17 @@ from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
 MAX_INSTRUCTION_CHARS = 10_000
 """Longest instruction accepted (characters); longer text is an InputError."""
 
+REFUSED_CATEGORIES: tuple[str, ...] = ("Cc", "Cs", "Co")
+"""Unicode categories an instruction may not contain (tab, newline and carriage return aside)."""
+
+_REFUSED_CHARACTERS = re.compile(
+    "[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f"  # Cc: the C0 and C1 controls
+    "\ud800-\udfff"  # Cs: surrogates
+    "\ue000-\uf8ff\U000f0000-\U000ffffd\U00100000-\U0010fffd]"  # Co: the private use areas
+)
+"""The characters of :data:`REFUSED_CATEGORIES` but tab, newline and carriage return (the
+Unicode stability policy fixes these ranges; a test checks them against ``unicodedata``)."""
+
 
 def check_text(text: object) -> str:
     """``text`` if it is an instruction the pipeline can read, else InputError saying why.
@@ -46,9 +57,9 @@ def check_text(text: object) -> str:
         raise InputError(
             f"the instruction is {len(text)} characters long; the limit is {MAX_INSTRUCTION_CHARS}: split it up"
         )
-    for ch in text:
-        if ch not in "\t\n\r" and unicodedata.category(ch) in ("Cc", "Cs", "Co"):
-            raise InputError(f"the instruction contains the control character U+{ord(ch):04X}; send plain text")
+    found = _REFUSED_CHARACTERS.search(text)
+    if found:
+        raise InputError(f"the instruction contains the control character U+{ord(found[0]):04X}; send plain text")
     return text
 
 

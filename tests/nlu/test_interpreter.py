@@ -141,3 +141,19 @@ def test_bad_options_are_input_errors() -> None:
 )
 def test_instructions_unlike_the_corpus(interpreter, text, types) -> None:
     assert [t.type for t in interpreter.interpret(text).tasks] == types
+
+
+def test_refused_characters_are_the_refused_categories() -> None:
+    """The regex of refused characters holds exactly the code points of the refused categories."""
+    import sys
+    import unicodedata
+
+    from decomplex_bt.nlu.interpreter import _REFUSED_CHARACTERS, REFUSED_CATEGORIES, check_text
+
+    for cp in range(sys.maxunicode + 1):
+        ch = chr(cp)
+        refused = ch not in "\t\n\r" and unicodedata.category(ch) in REFUSED_CATEGORIES
+        assert bool(_REFUSED_CHARACTERS.match(ch)) == refused, f"U+{cp:04X}"
+    with pytest.raises(InputError, match=r"U\+0007"):
+        check_text("ring \x07 the bell \x01")
+    assert check_text("tab\tnew\nline\r ok é 日本 🙂") == "tab\tnew\nline\r ok é 日本 🙂"
