@@ -147,14 +147,23 @@ class Interpreter:
     # -- whole instructions -------------------------------------------------
     def interpret_doc(self, text: str, doc: Doc) -> Interpretation:
         """Run every stage on an instruction already parsed by :attr:`nlp`."""
-        if not text.strip():
-            return Interpretation(instruction=text)
-        df = self.features(doc)
-        tasks = self.tag_tasks(df)
-        if not tasks:
-            return Interpretation(instruction=text)
-        tasks = self.label_dependencies(df, self.tag_arguments(df, tasks))
-        return Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks))
+        return self.interpret_docs([text], [doc])[0]
+
+    def interpret_docs(self, texts: Sequence[str], docs: Sequence[Doc]) -> list[Interpretation]:
+        """Run every stage on instructions already parsed by :attr:`nlp`, one stage over all of them at a time.
+
+        A stage's model and code stay warm in the CPU caches while it runs over
+        the whole batch (measured a few per cent faster than doc after doc).
+        """
+        dfs = [self.features(doc) if text.strip() else None for text, doc in zip(texts, docs)]
+        found = [self.tag_tasks(df) if df is not None else [] for df in dfs]
+        found = [self.tag_arguments(df, tasks) if tasks else tasks for df, tasks in zip(dfs, found)]
+        found = [self.label_dependencies(df, tasks) if tasks else tasks for df, tasks in zip(dfs, found)]
+        return [
+            Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
+            else Interpretation(instruction=text)
+            for text, tasks in zip(texts, found)
+        ]
 
     def interpret(self, text: str) -> Interpretation:
         """The Interpretation of one instruction (InputError for unusable text)."""
@@ -179,5 +188,5 @@ class Interpreter:
         for lo in range(0, len(checked), size):
             chunk = checked[lo : lo + size]
             docs = list(self.nlp.pipe(chunk))
-            out.extend(self.interpret_doc(text, doc) for text, doc in zip(chunk, docs))
+            out.extend(self.interpret_docs(chunk, docs))
         return out
