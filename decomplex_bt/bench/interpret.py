@@ -3,11 +3,14 @@
 The floor is the parse with the same pipeline the Interpreter uses (no
 ``ner``); the ratio says what the CRFs, co-reference and the graph add. Texts:
 the corpus' dev split (a few built-in instructions if the corpus is missing).
+The four are timed in turn, repeat after repeat, so that other load on the
+machine shifts a floor and its measurement alike.
 """
 
 from __future__ import annotations
 
-from decomplex_bt.bench import BenchRow, median_time
+from decomplex_bt.bench import BenchRow
+from decomplex_bt.bench.planning import interleaved_medians
 from decomplex_bt.errors import CorpusError
 
 _FALLBACK_TEXTS = [
@@ -40,13 +43,18 @@ def measure(quick: bool = False) -> list[BenchRow]:
     repeats = 3 if quick else 9
     note = f"{n} dev instructions"
 
-    def per_text(fn) -> float:
-        return median_time(fn, repeats=repeats, warmup=1) / n * 1000
-
-    parse = per_text(lambda: [nlp(t) for t in texts])
-    single = per_text(lambda: [interpreter.interpret(t) for t in texts])
-    pipe = per_text(lambda: list(nlp.pipe(texts)))
-    batch = per_text(lambda: interpreter.interpret_batch(texts))
+    # each floor and what is measured against it timed in turn, so load on the machine hits them alike
+    medians = interleaved_medians(
+        [
+            lambda: [nlp(t) for t in texts],
+            lambda: [interpreter.interpret(t) for t in texts],
+            lambda: list(nlp.pipe(texts)),
+            lambda: interpreter.interpret_batch(texts),
+        ],
+        repeats,
+        warmup=1,
+    )
+    parse, single, pipe, batch = (m / n * 1000 for m in medians)
     return [
         BenchRow("interpret", "spaCy parse, one by one", parse, "ms", note=note),
         BenchRow("interpret", "interpret, one by one", single, "ms", "spaCy parse", parse, note),
