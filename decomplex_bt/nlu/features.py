@@ -172,9 +172,16 @@ _NEIGHBOUR_KEYS = ("l=", "p=", "d=", "lex:", "prt=")
 
 @lru_cache(maxsize=16384)
 def _neighbour_view(attrs: tuple[str, ...]) -> dict[int, tuple[str, ...]]:
-    """What a token shows its neighbours, prefixed by their offset (cached: tokens repeat)."""
+    """What a token shows its neighbours, prefixed by their offset (cached: tokens repeat).
+
+    In the order of ``attrs``: its lemma and POS (the 2nd and 3rd attributes) come first.
+    """
     short = [a for a in attrs if a.startswith(_NEIGHBOUR_KEYS)]
     return {off: tuple(f"{off}:{a}" for a in short) for off in NEIGHBOUR_OFFSETS}
+
+
+_PAD_VIEW: dict[int, tuple[str, ...]] = {off: (f"{off}:pad",) for off in NEIGHBOUR_OFFSETS}
+"""What the task CRF sees of a neighbour beyond the edge of the text."""
 
 
 @dataclass
@@ -231,23 +238,22 @@ def doc_features(doc: Doc) -> DocFeatures:
     c = _Columns.of(doc)
     n = len(c.words)
     own = [token_attributes(c, i) for i in range(n)]
-    short = [_neighbour_view(tuple(attrs)) for attrs in own]
+    # what each token shows its neighbours, with the padding views beyond the edges
+    reach = max(map(abs, NEIGHBOUR_OFFSETS))
+    views = [_PAD_VIEW] * reach + [_neighbour_view(tuple(attrs)) for attrs in own] + [_PAD_VIEW] * reach
     task_items = []
     base_items = []
     for i in range(n):
-        item = list(own[i])
+        item = own[i].copy()
         for off in NEIGHBOUR_OFFSETS:
-            j = i + off
-            if 0 <= j < n:
-                item.extend(short[j][off])
-            else:
-                item.append(f"{off}:pad")
+            item += views[reach + i + off][off]
         task_items.append(item)
-        base = list(own[i])
+        # the argument CRF sees the neighbours' lemma and POS: the first two of their views
+        base = own[i].copy()
         if i > 0:
-            base += ["-1:" + own[i - 1][1], "-1:" + own[i - 1][2]]
+            base += views[reach + i - 1][-1][:2]
         if i + 1 < n:
-            base += ["1:" + own[i + 1][1], "1:" + own[i + 1][2]]
+            base += views[reach + i + 1][1][:2]
         base_items.append(base)
     sentence_of = [0] * n
     sentence_starts = []
