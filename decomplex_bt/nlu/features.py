@@ -50,6 +50,7 @@ class _Strings:
         self._limit = limit
 
     def _add(self, key: int, store: StringStore) -> str:
+        """Look ``key`` (a signed 64-bit id, as ``Doc.to_array`` reads as int64) up in ``store`` and keep it."""
         text = store[key & 0xFFFF_FFFF_FFFF_FFFF]  # the id as spaCy's unsigned 64-bit hash
         if self._transform is not None:
             text = self._transform(text)
@@ -59,6 +60,7 @@ class _Strings:
         return text
 
     def __call__(self, keys: list[int], store: StringStore) -> list[str]:
+        """The strings of ``keys`` (string ids of ``store``'s vocabulary), in order."""
         get = self._by_id.get
         return [text if (text := get(key)) is not None else self._add(key, store) for key in keys]
 
@@ -93,7 +95,10 @@ class _Columns:
     @classmethod
     def of(cls, doc: Doc) -> "_Columns":
         # one numpy array of all the attributes, signed so that the head offsets come out negative
-        columns = doc.to_array(_ARRAY_ATTRIBUTES).astype(np.int64).T.tolist() if len(doc) else [[]] * 10
+        if len(doc):
+            columns = doc.to_array(_ARRAY_ATTRIBUTES).astype(np.int64).T.tolist()
+        else:
+            columns = [[] for _ in _ARRAY_ATTRIBUTES]
         lower, lemma, pos, tag, dep, head_offsets, sent_start, title, idx, length = columns
         store = doc.vocab.strings
         heads = [i + offset for i, offset in enumerate(head_offsets)]
