@@ -101,13 +101,19 @@ def parse_task_line(line: str) -> TaskLine:
     return TaskLine(task_type, lu, occurrence or 1, dependency, tuple(arguments))
 
 
+_NOT_HOSTS = frozenset("is are was were do does did ca wo have has had could should would must need".split())
+"""Words that spaCy splits off a "not" written without its apostrophe ("isnt": "is" + "nt")."""
+
+
 def word_occurrences(text: str, word: str) -> list[int]:
     """Start offsets of ``word`` in ``text`` where it stands as whole words (case as written).
 
     A word right before a contracted "n't" counts as whole: spaCy makes "is"
-    and "n't" two tokens of "isn't", so "is" can be a lexical unit there.
+    and "n't" two tokens of "isn't" (and of the hurried "isnt"), so "is" can
+    be a lexical unit there.
     """
-    end = r"(?:(?!\w)|(?=n['’]t(?!\w)))" if word[-1:].isalnum() else ""
+    apostrophe = "['’]?" if word.lower() in _NOT_HOSTS else "['’]"
+    end = rf"(?:(?!\w)|(?=n{apostrophe}t(?!\w)))" if word[-1:].isalnum() else ""
     pattern = (r"(?<!\w)" if word[:1].isalnum() else "") + re.escape(word) + end
     return [m.start() for m in re.finditer(pattern, text)]
 

@@ -14,6 +14,7 @@ from spacy.language import Language
 from spacy.tokens import Doc
 
 from decomplex_bt.corpus import Example
+from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import parse, parse_all
 from decomplex_bt.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, Argument, Span
@@ -122,12 +123,18 @@ def _graph_problems(example: Example) -> list[str]:
 
 
 def validate_corpus(examples: Iterable[Example], nlp: Language, check_graph: bool = True) -> list[str]:
-    """Every problem of every example (as ``ID: message``) plus duplicate ids across the corpus."""
+    """Every problem of every example (as ``ID: message``) plus duplicate ids and wordings across the corpus."""
     examples = list(examples)
     problems = []
     for ident, n in Counter(e.id for e in examples).items():
         if n > 1:
             problems.append(f"{ident}: example id is used {n} times")
+    first_with: dict[str, str] = {}
+    for ex in examples:
+        wording = same_wording(ex.text)
+        if wording in first_with:
+            problems.append(f"{ex.id}: says the same as {first_with[wording]} (case and punctuation aside)")
+        first_with.setdefault(wording, ex.id)
     for ex, doc in zip(examples, parse_all(nlp, (e.text for e in examples))):
         if not ex.id:
             problems.append(f"example with text {ex.text!r} has no id")

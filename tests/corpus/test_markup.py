@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from decomplex_bt.corpus.language import load_nlp
-from decomplex_bt.corpus.markup import check_files, example_from_entry, main, parse_task_line
+from decomplex_bt.corpus.markup import check_files, example_from_entry, main, parse_task_line, word_occurrences
 from decomplex_bt.errors import CorpusError
 
 
@@ -166,11 +166,16 @@ def test_script_passes_a_clean_file_and_reports_broken_yaml(tmp_path: Path, caps
     assert "cannot read YAML" in capsys.readouterr().out
 
 
-def test_a_lexical_unit_may_stand_before_a_contracted_not(nlp):
-    text = "If the door isn't open, open it."
+@pytest.mark.parametrize("text", ["If the door isn't open, open it.", "If the door isnt open, open it."])
+def test_a_lexical_unit_may_stand_before_a_contracted_not(text: str, nlp):
     ex = example_from_entry(
         entry(text, "check_state is c | theme=the door | state=open", "opening open@2 dn | theme=it->the door"), nlp
     )
     lu = ex.tasks[0].lexical_unit
     assert (lu.text, lu.start, lu.end) == ("is", 12, 14)
     assert ex.tasks[1].lexical_unit.start == text.index(", open") + 2
+
+
+def test_only_a_verb_takes_a_not_without_apostrophe():
+    assert word_occurrences("the hunt isnt on, hu", "hu") == [18]
+    assert word_occurrences("the hunt isnt on", "is") == [9]

@@ -106,6 +106,12 @@ def test_stored_graph_must_equal_the_rules_and_name_each_task_once(sound, nlp):
 
 
 def test_corpus_ids_must_be_unique(sound, nlp):
-    twin = Example.from_dict(sound.to_dict())
+    twin = Example.from_dict({**sound.to_dict(), "instruction": sound.text.replace("drawer", "cupboard")})
+    problems = [p for p in validate_corpus([sound, twin], nlp) if "offset" not in p and "does not read" not in p]
+    assert problems[0] == "v-1: example id is used 2 times"
+
+
+def test_one_wording_only_once_whatever_its_punctuation(sound, nlp):
+    twin = Example.from_dict({**sound.to_dict(), "id": "v-2", "instruction": TEXT.replace(";", ",")})
     problems = validate_corpus([sound, twin], nlp)
-    assert problems == ["v-1: example id is used 2 times"]
+    assert problems == ["v-2: says the same as v-1 (case and punctuation aside)"]
