@@ -275,21 +275,26 @@ def sequence(c: Composer, n: int, opening: bool = True) -> Block:
     return Block(items)
 
 
-def dependents(c: Composer, cond: Condition, positive: bool, n: int) -> list[Item]:
-    """n dependent tasks of one branch, the first usually acting on the condition's thing."""
+def dependents(c: Composer, cond: Condition, positive: bool, n: int, suited: bool = False) -> list[Item]:
+    """n dependent tasks of one branch, the first usually acting on the condition's thing.
+
+    ``suited``: the first always does. A hedged statement followed by a request
+    on something else ("I think the tv is on. Close the gate.") reads as two
+    unrelated things, not as a condition and its branch.
+    """
     items: list[Item] = []
     for i in range(n):
         spec = TaskSpec("motion", "dependent_positive" if positive else "dependent_negative", host=cond.spec)
         if i > 0:
             items.extend(c.weighted(((("and",), 5), (("and", "then"), 3), ((",", "then"), 2), (("then",), 1))))
-        items.extend(_branch_clause(c, spec, cond, positive, i).items)
+        items.extend(_branch_clause(c, spec, cond, positive, i, suited=suited).items)
     return items
 
 
-def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool, i: int, form: str = "base") -> Clause:
+def _branch_clause(c: Composer, spec: TaskSpec, cond: Condition, positive: bool, i: int, form: str = "base", suited: bool = False) -> Clause:
     """A task that suits its branch: bring what was found, search elsewhere, switch off what is on."""
     m = cond.theme
-    if i > 0 or c.chance(0.1):
+    if i > 0 or (not suited and c.chance(0.1)):
         return c.action(spec, form)
     if cond.kind == "search":
         if positive:
@@ -537,7 +542,7 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     join = c.pick(((".",), (";",), (",", "so"), (".", "if", "so", ","), (",", "could", "you"), (".", "please")))
     if join[-1] == "you":
         join = (",", QUESTION, "could", "you")
-    return Block([*body, *join, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, n_neg, restate=0.5)], lead_ok=False)
+    return Block([*body, *join, *dependents(c, cond, True, n_pos, suited=True), *_negative_tail(c, cond, n_neg, restate=0.5)], lead_ok=False)
 
 
 def arrange_negated_first(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
