@@ -22,7 +22,7 @@
     - "motion Head s | goal=to the bathroom"
     - "taking grab s | theme=a clean towel | source=off the shelf"
     - "bringing give s | theme=it->a clean towel | beneficiary=to the kids"
-    - "switching turn s | theme=the light in the hallway | state=off"
+    - "switching turn s | theme=the light | location=in the hallway | state=off"
 - id: ha-0084
   text: "if you find the remote on the sofa give it to Tom if you dont find it there search under the coffee table and if that fails ask Anna"
   tasks:
@@ -93,7 +93,7 @@
   text: "The towel is in the bathroom. Bring it to me and then switch the fan in the bedroom off."
   tasks:
     - "bringing Bring s | theme=it | beneficiary=to me"
-    - "switching switch s | theme=the fan in the bedroom | state=off"
+    - "switching switch s | theme=the fan | location=in the bedroom | state=off"
   note: "plain statement, no test"
 - id: ha-0094
   text: "I think the radio is still on in the kitchen, can you go turn it off, and close the fridge while you're there."

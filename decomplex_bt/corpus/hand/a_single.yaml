@@ -85,7 +85,7 @@
 - id: ha-0195
   text: "Please power up the laptop on my desk."
   tasks:
-    - "switching power s | state=up | theme=the laptop on my desk"
+    - "switching power s | state=up | theme=the laptop | location=on my desk"
 - id: ha-0196
   text: "Can you grab the milk out of the fridge?"
   tasks:
@@ -157,7 +157,7 @@
 - id: ha-0212
   text: "would you switch on the lamp next to my bed"
   tasks:
-    - "switching switch s | state=on | theme=the lamp next to my bed"
+    - "switching switch s | state=on | theme=the lamp | location=next to my bed"
 - id: ha-0213
   text: "Please deliver these letters to dad in his study."
   tasks:

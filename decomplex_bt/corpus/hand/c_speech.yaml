@@ -571,6 +571,7 @@
 - id: hc-0104
   text: "could ya go check if the front door's locked and if it isn't just close it properly"
   tasks:
+    - "motion go s"
     - "check_state check c | theme=the front door | state=locked"
     - "check_state is c | theme=it->the front door"
     - "closing close dn | theme=it->the front door"

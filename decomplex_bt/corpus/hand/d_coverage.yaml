@@ -291,7 +291,7 @@
 - id: hcv-0061
   text: "The kids are at school so turn off the lights in their rooms."
   tasks:
-    - "switching turn s | state=off | theme=the lights in their rooms"
+    - "switching turn s | state=off | theme=the lights | location=in their rooms"
 - id: hcv-0062
   text: "It is really hot in here. Turn the fan on."
   tasks:
@@ -485,7 +485,7 @@
 - id: hcv-0105
   text: "Before anything else, open the windows in the lounge."
   tasks:
-    - "opening open s | theme=the windows in the lounge"
+    - "opening open s | theme=the windows | location=in the lounge"
 - id: hcv-0106
   text: "First of all, switch the dehumidifier off."
   tasks:
@@ -1140,3 +1140,67 @@
   text: "Take the rug out to the balcony."
   tasks:
     - "bringing Take s | theme=the rug | goal=to the balcony"
+# A search followed by what to do with the thing, with no failure branch, is a
+# plain sequence (CONTRACT 1b): the corpus had few of these next to many "if you
+# find X, bring it" conditionals.
+- id: hcv-0235
+  text: "Find my phone and bring it to me."
+  tasks:
+    - "searching Find s | theme=my phone"
+    - "bringing bring s | theme=it->my phone | beneficiary=to me"
+- id: hcv-0236
+  text: "find the sticky tape and put it back in the kitchen drawer"
+  tasks:
+    - "searching find s | theme=the sticky tape"
+    - "placing put s | theme=it->the sticky tape | goal=in the kitchen drawer"
+- id: hcv-0237
+  text: "Could you find Tom's keys and give them to him?"
+  tasks:
+    - "searching find s | theme=Tom's keys"
+    - "bringing give s | theme=them->Tom's keys | beneficiary=to him"
+- id: hcv-0238
+  text: "Please find a clean towel, then take it to the bathroom."
+  tasks:
+    - "searching find s | theme=a clean towel"
+    - "bringing take s | theme=it->a clean towel | goal=to the bathroom"
+- id: hcv-0239
+  text: "Locate the remote and hand it to Grandpa."
+  tasks:
+    - "searching Locate s | theme=the remote"
+    - "bringing hand s | theme=it->the remote | beneficiary=to Grandpa"
+- id: hcv-0240
+  text: "I need you to find my reading glasses and bring them over here."
+  tasks:
+    - "searching find s | theme=my reading glasses"
+    - "bringing bring s | theme=them->my reading glasses | goal=over here"
+- id: hcv-0241
+  text: "find the dog's ball in the garden and throw it in the basket"
+  tasks:
+    - "searching find s | theme=the dog's ball | location=in the garden"
+    - "placing throw s | theme=it->the dog's ball | goal=in the basket"
+- id: hcv-0242
+  text: "Can you find the charger for my laptop and plug it in by the sofa?"
+  tasks:
+    - "searching find s | theme=the charger for my laptop"
+    - "placing plug s | theme=it->the charger for my laptop | goal=by the sofa"
+- id: hcv-0243
+  text: "Go find Lily's hat and give it to her."
+  tasks:
+    - "motion Go s"
+    - "searching find s | theme=Lily's hat"
+    - "bringing give s | theme=it->Lily's hat | beneficiary=to her"
+- id: hcv-0244
+  text: "Find me a pen, and put it on the desk next to the notepad."
+  tasks:
+    - "searching Find s | beneficiary=me | theme=a pen"
+    - "placing put s | theme=it->a pen | goal=on the desk next to the notepad"
+- id: hcv-0245
+  text: "first find the tv remote, then bring it to the couch"
+  tasks:
+    - "searching find s | theme=the tv remote"
+    - "bringing bring s | theme=it->the tv remote | goal=to the couch"
+- id: hcv-0246
+  text: "Would you find my wallet and bring it to the front door, please?"
+  tasks:
+    - "searching find s | theme=my wallet"
+    - "bringing bring s | theme=it->my wallet | goal=to the front door"

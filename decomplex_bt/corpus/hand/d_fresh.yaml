@@ -419,7 +419,7 @@
 - id: hd-0082
   text: "I'm cold. Close the window in the bedroom, would you?"
   tasks:
-    - "closing Close s | theme=the window in the bedroom"
+    - "closing Close s | theme=the window | location=in the bedroom"
 - id: hd-0083
   text: "Turn off the stove if the soup is boiling."
   tasks:
