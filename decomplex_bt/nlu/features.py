@@ -20,7 +20,15 @@ from spacy.attrs import DEP, HEAD, IDX, IS_TITLE, LEMMA, LENGTH, LOWER, POS, SEN
 from spacy.strings import StringStore
 from spacy.tokens import Doc
 
-from decomplex_bt.nlu.lexicon import ALTERNATIVES, CONDITION_MARKS, HEDGES, NEGATIONS, lexicon_features
+from decomplex_bt.nlu.lexicon import (
+    ALTERNATIVES,
+    CONDITION_MARKS,
+    CONDITION_OPENERS,
+    CONDITION_PHRASES,
+    HEDGES,
+    NEGATIONS,
+    lexicon_features,
+)
 
 NEIGHBOUR_OFFSETS: tuple[int, ...] = (-2, -1, 1, 2)
 """Positions (relative to a token) whose attributes the task CRF also sees."""
@@ -238,6 +246,41 @@ def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
     return tuple(out)
 
 
+def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[str]) -> list[str]:
+    """What a verb's clause and sentence say about it being a condition or a plain statement.
+
+    A copula is a check_state task in "provided the kids are in bed" or "the
+    keys might be in the hall" but not in "the keys are in the hall"; the cue
+    opening the clause (:func:`condition_cue`) and the hedges, condition words
+    and question marks of the sentence tell these apart.
+    """
+    cue = condition_cue(words, sentence_start, i)
+    view = ["clause_cue=" + (cue or "none")]
+    if sentence & HEDGES:
+        view.append("sent_hedge")
+    if sentence & CONDITION_MARKS:
+        view.append("sent_cond")
+    if "?" in sentence:
+        view.append("sent_question")
+    return view
+
+
+def _verb_view(c: _Columns, i: int) -> list[str]:
+    """The prepositions and adverbs a verb governs.
+
+    "take the basket to the laundry room" is bringing but "take the basket out"
+    is taking: the destination ("to", "into") tells the two apart.
+    """
+    view = []
+    for child in c.children[i]:
+        dep = c.deps[child]
+        if dep == "prep":
+            view.append("cprep=" + c.words[child])
+        elif dep == "advmod":
+            view.append("cadv=" + c.words[child])
+    return view
+
+
 def doc_features(doc: Doc) -> DocFeatures:
     """Compute the task-independent features of ``doc`` once."""
     c = _Columns.of(doc)
@@ -246,20 +289,6 @@ def doc_features(doc: Doc) -> DocFeatures:
     # what each token shows its neighbours, with the padding views beyond the edges
     reach = max(map(abs, NEIGHBOUR_OFFSETS))
     views = [_PAD_VIEW] * reach + [_neighbour_view(tuple(attrs)) for attrs in own] + [_PAD_VIEW] * reach
-    task_items = []
-    base_items = []
-    for i in range(n):
-        item = own[i].copy()
-        for off in NEIGHBOUR_OFFSETS:
-            item += views[reach + i + off][off]
-        task_items.append(item)
-        # the argument CRF sees the neighbours' lemma and POS: the first two of their views
-        base = own[i].copy()
-        if i > 0:
-            base += views[reach + i - 1][-1][:2]
-        if i + 1 < n:
-            base += views[reach + i + 1][1][:2]
-        base_items.append(base)
     sentence_of = [0] * n
     sentence_starts = []
     sentence_ends = []
@@ -268,6 +297,24 @@ def doc_features(doc: Doc) -> DocFeatures:
         sentence_ends.append(sent.end)
         for i in range(sent.start, sent.end):
             sentence_of[i] = k
+    sentence_words = [set(c.words[lo:hi]) for lo, hi in zip(sentence_starts, sentence_ends)]
+    task_items = []
+    base_items = []
+    for i in range(n):
+        item = own[i].copy()
+        for off in NEIGHBOUR_OFFSETS:
+            item += views[reach + i + off][off]
+        if c.pos[i] in ("AUX", "VERB"):
+            item.extend(_clause_view(c.words, i, sentence_starts[sentence_of[i]], sentence_words[sentence_of[i]]))
+            item.extend(_verb_view(c, i))
+        task_items.append(item)
+        # the argument CRF sees the neighbours' lemma and POS: the first two of their views
+        base = own[i].copy()
+        if i > 0:
+            base += views[reach + i - 1][-1][:2]
+        if i + 1 < n:
+            base += views[reach + i + 1][1][:2]
+        base_items.append(base)
     return DocFeatures(
         doc=doc,
         text=doc.text,
@@ -399,6 +446,100 @@ def _clause(df: DocFeatures, lu: int, lo: int, hi: int) -> list[int]:
     return [i for i in range(lo, hi) if i == lu or lu in df.ancestors[i]]
 
 
+CLAUSE_BREAKS = frozenset({",", ";", ".", "and", "then", "but", "or", "so"})
+"""Words after which a new clause starts, for finding what opens a task's clause."""
+
+_INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this"})
+_INVERSION_FOLLOWERS = _INVERSION_SUBJECTS | {"the", "my", "your", "a", "an", "his", "her", "our", "their", "any"}
+
+WORDS_BEFORE = 10
+"""How many words before a lexical unit (back to the previous task) the dependency CRF sees."""
+WORDS_AFTER = 12
+"""How many words after a lexical unit (up to the next task) the dependency CRF sees."""
+
+
+def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
+    """What opens the clause of the lexical unit at ``lu`` as a condition (``lo``: where its text starts).
+
+    spaCy attaches "if" and "when" as ``mark``, but parses "provided", "in
+    case" and "as long as" as verbs, prepositions or nouns, and the inverted
+    "should you find it" has no subordinator at all; so the clause (the words
+    after its last break) is read as words. Returns the cue ("if", "in_case",
+    "should_inv", ...) or None.
+    """
+    start = lo
+    for i in range(lo, lu):
+        if words[i] in CLAUSE_BREAKS:
+            start = i + 1
+    window = words[start:lu]
+    for i, w in enumerate(window):
+        for phrase, cue in CONDITION_PHRASES.items():
+            if tuple(window[i : i + len(phrase)]) == phrase:
+                return cue
+        if w in CONDITION_OPENERS:
+            return w
+        if w == "should" and (i == 0 or window[i - 1] not in _INVERSION_SUBJECTS):
+            following = window[i + 1] if i + 1 < len(window) else words[lu]
+            if following in _INVERSION_FOLLOWERS:
+                return "should_inv"
+    return None
+
+
+def _add_condition_cues(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
+    """Each task's own cue and its neighbours', and the branch polarity they imply.
+
+    The polarity of the nearest cued condition before a task (flipped by
+    "otherwise") and of the first one after it in the same sentence ("switch
+    the lights on and shut the blinds, unless ...": both negative).
+    """
+    sent = df.sentence_of
+    cues = [
+        condition_cue(df.words, max(lus[k - 1] + 1 if k else 0, df.sentence_starts[sent[lu]]), lu)
+        for k, lu in enumerate(lus)
+    ]
+    negated = [("neg" in item or "gap_neg" in item) != (cue == "unless") for item, cue in zip(items, cues)]
+    opens = [cue is not None and cue != "whether" for cue in cues]
+    for k, item in enumerate(items):
+        item.append("cue=" + (cues[k] or "none"))
+        if k > 0:
+            item.append("-1:cue=" + (cues[k - 1] or "none"))
+        if k + 1 < len(items):
+            item.append("1:cue=" + (cues[k + 1] or "none"))
+    before: bool | None = None
+    flipped = False
+    for k, item in enumerate(items):
+        if before is not None:
+            flipped = flipped or "gap=otherwise" in item or "gap=else" in item
+            item.append("cue_branch=" + ("neg" if before != flipped else "pos"))
+        if opens[k]:
+            before, flipped = negated[k], False
+    for k, item in enumerate(items):
+        for j in range(k + 1, len(items)):
+            if sent[lus[j]] != sent[lus[k]]:
+                break
+            if opens[j]:
+                item.append("later_cue=" + ("neg" if negated[j] else "pos"))
+                break
+
+
+def _add_word_window(df: DocFeatures, lus: Sequence[int], items: list[list[str]], with_lemma: bool) -> None:
+    """The words just before and after each lexical unit, bounded by the neighbouring tasks.
+
+    They carry the connectives that decide a branch's scope (", and then" ends
+    a branch, "and" continues it) and the words of a condition stated after
+    its dependents. ``with_lemma`` adds the lexical unit's lemma (not in -TF:
+    it gives the task type away).
+    """
+    words, n = df.words, len(df.words)
+    for k, lu in enumerate(lus):
+        lo = lus[k - 1] + 1 if k else 0
+        hi = lus[k + 1] if k + 1 < len(lus) else n
+        items[k].extend(sorted({"gw=" + w for w in words[max(lo, lu - WORDS_BEFORE) : lu]}))
+        items[k].extend(sorted({"aw=" + w for w in words[lu + 1 : min(hi, lu + WORDS_AFTER)]}))
+        if with_lemma:
+            items[k].append("lu=" + df.lemmas[lu])
+
+
 def dependency_items(
     df: DocFeatures, lus: Sequence[int], task_types: Sequence[str], with_type: bool = True
 ) -> list[list[str]]:
@@ -407,8 +548,10 @@ def dependency_items(
     The seed's Table II features of the lexical unit (pos, dep, has_mark,
     advmod child, advcl child, conj length, task type) plus: negation in the
     clause, "otherwise"/"else" and condition words between the previous task
-    and this one, hedges ("might", "I think"), and sentence position relative
-    to the neighbouring tasks. ``with_type=False`` is the paper's "-TF" model.
+    and this one, hedges ("might", "I think"), sentence position relative
+    to the neighbouring tasks, the condition cue of the clause
+    (:func:`condition_cue`) and the words around the lexical unit.
+    ``with_type=False`` is the paper's "-TF" model.
     """
     words, lemmas, deps, sent = df.words, df.lemmas, df.deps, df.sentence_of
     lu_set = set(lus)
@@ -507,4 +650,6 @@ def dependency_items(
             item.extend("-1:" + a for a in marks_of[k - 1])
         if k + 1 < len(items):
             item.extend("1:" + a for a in marks_of[k + 1])
+    _add_condition_cues(df, lus, items)
+    _add_word_window(df, lus, items, with_lemma=with_type)
     return items

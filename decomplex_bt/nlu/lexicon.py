@@ -109,7 +109,10 @@ STATE_WORDS: frozenset[str] = frozenset(
     "on off open closed shut hot cold warm cool empty full clean dirty wet dry ready running "
     "locked unlocked broken working available lit dark bright charged plugged unplugged "
     "done cooked raw fresh boiling frozen melted spoiled tidy messy full half loud quiet "
-    "there here present missing free occupied busy asleep awake up down".split()
+    "there here present missing free occupied busy asleep awake up down "
+    # lemmas of participles that name a state ("is charged", "is finished"): features look words up by lemma
+    "charge finish preheat wrap slice fold wash fill load unload plug unplug lock unlock melt freeze spoil "
+    "break idle".split()
 )
 """Words that name a state to test or set."""
 
@@ -118,6 +121,20 @@ CONDITION_MARKS: frozenset[str] = frozenset(
     "whether incase case".split()
 )
 """Subordinators that can open a condition."""
+
+CONDITION_PHRASES: dict[tuple[str, ...], str] = {
+    ("in", "case"): "in_case",
+    ("in", "the", "event"): "in_case",
+    ("as", "long", "as"): "as_long_as",
+    ("as", "soon", "as"): "once",
+    ("on", "condition"): "provided",
+    ("only", "if"): "if",
+    ("even", "if"): "if",
+}
+"""Several-word openers of a condition, and the cue each one counts as."""
+
+CONDITION_OPENERS: frozenset[str] = frozenset("if when whenever once unless provided providing assuming supposing whether".split())
+"""Single words that open a conditional clause wherever the parser attaches them."""
 
 NEGATIONS: frozenset[str] = frozenset("not n't no never nothing nowhere none cannot neither nor unable fail".split())
 

@@ -7,6 +7,7 @@ import pytest
 from decomplex_bt.nlu.features import (
     association_features,
     association_items,
+    condition_cue,
     dependency_items,
     doc_features,
     token_span,
@@ -78,7 +79,35 @@ def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
     assert "gap=otherwise" in items[2] and "sent_prev=new" in items[2]
     assert "tt=check_state" in items[0] and "-1:mark=if" in items[1]
     tf = dependency_items(df, lus, ["check_state", "opening", "motion"], with_type=False)
-    assert not any(a.startswith(("tt=", "prev_tt=", "next_tt=")) for item in tf for a in item)
+    assert not any(a.startswith(("tt=", "prev_tt=", "next_tt=", "lu=")) for item in tf for a in item)
+
+
+@pytest.mark.parametrize(
+    "text, lu_word, cue",
+    [
+        ("provided the kids are in bed, switch off the tv", "are", "provided"),
+        ("in case the guests are here already, open the door", "are", "in_case"),
+        ("as long as the oven is off, go to bed", "is", "as_long_as"),
+        ("Should you find my earbuds, leave them on my desk", "find", "should_inv"),
+        ("bring me the keys should you see them", "see", "should_inv"),
+        ("you should find the keys in the hall", "find", None),
+        ("open the window and then close the door", "close", None),
+        ("If the tv is on, turn it off", "turn", None),
+    ],
+)
+def test_condition_cue_reads_the_words_the_parser_does_not_mark(nlp, text: str, lu_word: str, cue) -> None:
+    df = doc_features(nlp(text))
+    assert condition_cue(df.words, 0, df.words.index(lu_word.lower())) == cue
+
+
+def test_dependency_items_carry_the_polarity_of_a_condition_stated_after_its_tasks(nlp) -> None:
+    text = "Switch the lights on and shut the blinds, unless the charger is on the shelf."
+    df = doc_features(nlp(text))
+    lus = [df.words.index(w) for w in ("switch", "shut", "is")]
+    switch, shut, is_ = dependency_items(df, lus, ["switching", "closing", "check_state"])
+    assert "later_cue=neg" in switch and "later_cue=neg" in shut
+    assert "cue=unless" in is_ and "1:cue=unless" in shut
+    assert "aw=blinds" in shut and "gw=and" in shut and "lu=shut" in shut
 
 
 def test_hedge_is_a_feature(nlp) -> None:
@@ -107,3 +136,14 @@ def test_columns_read_from_the_array_match_the_tokens(nlp) -> None:
         assert c.children == [[x.i for x in t.children] for t in doc]
         assert c.sent_starts == [bool(t.is_sent_start) for t in doc] and c.titles == [t.is_title for t in doc]
         assert (c.starts, c.ends) == ([t.idx for t in doc], [t.idx + len(t) for t in doc])
+
+
+def test_task_items_of_a_verb_see_its_clause_cue_sentence_and_prepositions(nlp) -> None:
+    df = doc_features(nlp("Provided the kids are in bed, take the basket to the laundry room."))
+    are, take = df.words.index("are"), df.words.index("take")
+    assert "clause_cue=provided" in df.task_items[are] and "sent_cond" in df.task_items[are]
+    assert "cprep=to" in df.task_items[take] and "clause_cue=none" in df.task_items[take]
+    basket = df.words.index("basket")
+    assert not any(a.startswith(("clause_cue=", "cprep=")) for a in df.task_items[basket])
+    hedged = doc_features(nlp("The keys might be in the hall."))
+    assert "sent_hedge" in hedged.task_items[hedged.words.index("be")]
