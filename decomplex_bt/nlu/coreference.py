@@ -38,6 +38,7 @@ from dataclasses import dataclass, replace
 from spacy.tokens import Doc, Span as DocSpan, Token
 
 from decomplex_bt.interpretation import CONDITIONAL_TYPES, Argument, Task
+from decomplex_bt.nlu.features import DocFeatures
 
 # Pronoun → the number its antecedent should have (None: any).
 _THING: dict[str, str | None] = {
@@ -151,15 +152,15 @@ def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None
     return things[-1].text if things else None
 
 
-def resolve_references(doc: Doc, tasks: list[Task], context: bool = True) -> list[Task]:
+def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True) -> list[Task]:
     """Copies of ``tasks`` whose pronoun-like arguments carry ``resolved`` (see the module doc).
 
-    ``doc`` is the spaCy parse of the instruction the tasks' offsets point into.
+    ``df`` holds the spaCy parse of the instruction the tasks' offsets point into.
     Arguments are visited in textual order, so a chain "it ... it" resolves to
     the first antecedent. Arguments that already have ``resolved`` are kept.
     With ``context=False`` only other tasks' arguments serve as antecedents.
     """
-    text = doc.text  # spaCy joins the tokens anew on every access
+    doc, text = df.doc, df.text
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
     type_of = {task.id: task.type for task in tasks}
     host_of = _condition_hosts(doc, tasks)

@@ -167,7 +167,7 @@ def evaluate(
             )
         # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
         if predicted:
-            predicted = resolve_references(doc, _arguments(models.arguments["max_joint"], df, predicted))
+            predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
         for system in DEPENDENCY_SYSTEMS:
             labels = _dependencies(system, models, df, predicted)
             labelled = [replace(t, dependency=d) for t, d in zip(predicted, labels)]

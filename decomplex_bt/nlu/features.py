@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from spacy.attrs import DEP, HEAD, IDX, IS_TITLE, LEMMA, LENGTH, LOWER, POS, SENT_START, TAG
+from spacy.attrs import DEP, HEAD, IDX, IS_TITLE, LEMMA, LENGTH, LOWER, ORTH, POS, SENT_START, SPACY, TAG
+from spacy.errors import Errors
 from spacy.strings import StringStore
 from spacy.tokens import Doc
 
@@ -75,7 +76,7 @@ class _Strings:
 
 _STRINGS = _Strings()
 _LEMMAS = _Strings(str.lower)
-_ARRAY_ATTRIBUTES = [LOWER, LEMMA, POS, TAG, DEP, HEAD, SENT_START, IS_TITLE, IDX, LENGTH]
+_ARRAY_ATTRIBUTES = [ORTH, SPACY, LOWER, LEMMA, POS, TAG, DEP, HEAD, SENT_START, IS_TITLE, IDX, LENGTH]
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,8 @@ class _Columns:
     """What the features read of each token, read out of the parse once (spaCy makes a new
     Token object on every access, so the features work on these lists instead)."""
 
+    text: str
+    """The text of the doc, as ``doc.text`` (which makes a Token object per token to join them)."""
     words: list[str]
     """Lower-case forms."""
     lemmas: list[str]
@@ -107,14 +110,17 @@ class _Columns:
             columns = doc.to_array(_ARRAY_ATTRIBUTES).astype(np.int64).T.tolist()
         else:
             columns = [[] for _ in _ARRAY_ATTRIBUTES]
-        lower, lemma, pos, tag, dep, head_offsets, sent_start, title, idx, length = columns
+        orth, space, lower, lemma, pos, tag, dep, head_offsets, sent_start, title, idx, length = columns
         store = doc.vocab.strings
+        # each token's verbatim text and its trailing space, as Token.text_with_ws
+        text = "".join([word + " " if flag else word for word, flag in zip(_STRINGS(orth, store), space)])
         heads = [i + offset for i, offset in enumerate(head_offsets)]
         children: list[list[int]] = [[] for _ in heads]
         for i, h in enumerate(heads):
             if h != i:
                 children[h].append(i)
         return cls(
+            text=text,
             words=_STRINGS(lower, store),
             lemmas=_LEMMAS(lemma, store),
             pos=_STRINGS(pos, store),
@@ -281,6 +287,21 @@ def _verb_view(c: _Columns, i: int) -> list[str]:
     return view
 
 
+def _sentences(doc: Doc, c: _Columns) -> tuple[list[int], list[int]]:
+    """The first token and one past the last of each sentence, as ``doc.sents`` has them.
+
+    Read off the sentence-start column (``doc.sents`` makes a Span per sentence
+    from Token objects); ValueError, as ``doc.sents``, if the doc has no sentence boundaries.
+    """
+    if not doc.has_annotation("SENT_START"):
+        raise ValueError(Errors.E030)
+    n = len(c.words)
+    if not n:
+        return [], []
+    starts = [0, *(i for i in range(1, n) if c.sent_starts[i])]
+    return starts, [*starts[1:], n]
+
+
 def doc_features(doc: Doc) -> DocFeatures:
     """Compute the task-independent features of ``doc`` once."""
     c = _Columns.of(doc)
@@ -289,13 +310,10 @@ def doc_features(doc: Doc) -> DocFeatures:
     # what each token shows its neighbours, with the padding views beyond the edges
     reach = max(map(abs, NEIGHBOUR_OFFSETS))
     views = [_PAD_VIEW] * reach + [_neighbour_view(tuple(attrs)) for attrs in own] + [_PAD_VIEW] * reach
+    sentence_starts, sentence_ends = _sentences(doc, c)
     sentence_of = [0] * n
-    sentence_starts = []
-    sentence_ends = []
-    for k, sent in enumerate(doc.sents):
-        sentence_starts.append(sent.start)
-        sentence_ends.append(sent.end)
-        for i in range(sent.start, sent.end):
+    for k, (lo, hi) in enumerate(zip(sentence_starts, sentence_ends)):
+        for i in range(lo, hi):
             sentence_of[i] = k
     sentence_words = [set(c.words[lo:hi]) for lo, hi in zip(sentence_starts, sentence_ends)]
     task_items = []
@@ -317,7 +335,7 @@ def doc_features(doc: Doc) -> DocFeatures:
         base_items.append(base)
     return DocFeatures(
         doc=doc,
-        text=doc.text,
+        text=c.text,
         own=own,
         task_items=task_items,
         base_items=base_items,

@@ -129,7 +129,7 @@ class Interpreter:
         lus = lexical_unit_tokens(df, tasks)
         found = self.argument_tagger.tag(df, lus, [t.type for t in tasks])
         with_args = [replace(t, arguments=args) for t, args in zip(tasks, found)]
-        return resolve_references(df.doc, with_args)
+        return resolve_references(df, with_args)
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
