@@ -36,6 +36,9 @@ from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association
 
 OUTSIDE = "O"
 
+TaggingInput = tuple[DocFeatures, Sequence[int], Sequence[str]]
+"""One instruction to tag: its features, the lexical-unit token and the type of each task."""
+
 
 def model_file(association: str) -> str:
     """File name of the argument model of one association variant."""
@@ -118,6 +121,28 @@ def naive_splits(df: DocFeatures, lus: Sequence[int]) -> list[int]:
     return splits
 
 
+def _window_emissions(
+    model: CRFModel, df: DocFeatures, lus: Sequence[int], types: Sequence[str], windows: Sequence[tuple[int, int]]
+) -> list[np.ndarray]:
+    """The emissions of each task's window (base items plus the task's g), scored in one call.
+
+    Every item's score is its own sum, so scoring the base items and all
+    windows' g together gives the same numbers as one call each.
+    """
+    if not lus:
+        return []
+    n = len(df.words)
+    items = list(df.base_items)
+    for (lo, hi), lu, tt in zip(windows, lus, types):
+        items += association_features(df, lu, tt, lus, lo, hi)
+    scores = model.emissions(items)
+    out, at = [], n
+    for lo, hi in windows:
+        out.append(scores[lo:hi] + scores[at : at + hi - lo])
+        at += hi - lo
+    return out
+
+
 class ArgumentTagger:
     """The trained argument CRF of one association variant."""
 
@@ -132,45 +157,75 @@ class ArgumentTagger:
 
     def tag(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[list[Argument]]:
         """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""
-        if not lus:
-            return []
-        model, n = self.model, len(df.words)
+        return self.tag_batch([(df, lus, types)])[0]
+
+    def tag_batch(self, instructions: Sequence[TaggingInput]) -> list[list[list[Argument]]]:
+        """:meth:`tag` of each (features, lexical units, types), the Viterbi passes of all run together.
+
+        The passes over the tiny arrays of one instruction cost mostly numpy's
+        per-call overhead: side by side, one loop serves a whole batch.
+        """
+        model = self.model
         if self.association == "none":
-            labels, _ = model.tag(df.base_items)
-            shared = arguments_from_labels(df, labels)
-            return [list(shared) for _ in lus]
+            return [self._tag_unassociated(df, lus) for df, lus, _ in instructions]
         # Task k's arguments can only come from between its neighbours' lexical
         # units: its window. Emissions are linear in the attributes, so the
         # task-independent part is scored once for the whole text.
         windows = [
-            (lus[k - 1] + 1 if k else 0, lus[k + 1] if k + 1 < len(lus) else n) for k in range(len(lus))
+            [(lus[k - 1] + 1 if k else 0, lus[k + 1] if k + 1 < len(lus) else len(df.words)) for k in range(len(lus))]
+            for df, lus, _ in instructions
         ]
-        base = model.emissions(df.base_items)
         emissions = [
-            base[lo:hi] + model.emissions(association_features(df, lu, tt, lus, lo, hi))
-            for (lo, hi), lu, tt in zip(windows, lus, types)
+            _window_emissions(model, df, lus, types, window) for (df, lus, types), window in zip(instructions, windows)
         ]
-        splits = naive_splits(df, lus)
-        paths: list[list[int] | None] = [None] * len(lus)
+        splits = [naive_splits(df, lus) for df, lus, _ in instructions]
+        paths: list[list[list[int] | None]] = [[None] * len(lus) for _, lus, _ in instructions]
         if self.association == "max_joint":
-            splits, paths = self._max_joint_splits(emissions, lus, splits, n)
+            sizes = [len(df.words) for df, _, _ in instructions]
+            splits, paths = self._max_joint_splits(emissions, [lus for _, lus, _ in instructions], splits, sizes)
         outside = model.label_index[OUTSIDE]
-        out = []
-        for (lo, hi), (wlo, _), e, path in zip(regions_from_splits(lus, splits, n), windows, emissions, paths):
-            if path is None and self.association == "max_joint":
-                # labelled over the whole text: the tokens of other tasks' regions are fixed to O
-                path, _ = model.viterbi(e[lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None)
-            elif path is None:
-                path, _ = model.viterbi(e[lo - wlo : hi - wlo])
-            out.append(arguments_from_labels(df, [model.labels[y] for y in path], lo))
-        return out
+        # the labels of each task still without a path, in one batch of Viterbi passes
+        regions = [regions_from_splits(lus, sp, len(df.words)) for (df, lus, _), sp in zip(instructions, splits)]
+        pending = []
+        for (df, _, _), region, window, e, path in zip(instructions, regions, windows, emissions, paths):
+            n = len(df.words)
+            for k, ((lo, hi), (wlo, _)) in enumerate(zip(region, window)):
+                if path[k] is not None:
+                    continue
+                if self.association == "max_joint":
+                    # labelled over the whole text: the tokens of other tasks' regions are fixed to O
+                    pending.append((e[k][lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None))
+                else:
+                    pending.append((e[k][lo - wlo : hi - wlo], None, None))
+        found = iter(model.viterbi_batch(pending))
+        return [
+            [
+                arguments_from_labels(df, [model.labels[y] for y in (p if p is not None else next(found)[0])], lo)
+                for (lo, _), p in zip(region, path)
+            ]
+            for (df, _, _), region, path in zip(instructions, regions, paths)
+        ]
+
+    def _tag_unassociated(self, df: DocFeatures, lus: Sequence[int]) -> list[list[Argument]]:
+        """Association ``none``: one labelling over the whole text, shared by every task."""
+        if not lus:
+            return []
+        labels, _ = self.model.tag(df.base_items)
+        shared = arguments_from_labels(df, labels)
+        return [list(shared) for _ in lus]
 
     def _max_joint_splits(
-        self, emissions: list[np.ndarray], lus: Sequence[int], provisional: list[int], n: int
-    ) -> tuple[list[int], list[list[int] | None]]:
+        self,
+        emissions: Sequence[list[np.ndarray]],
+        lus: Sequence[Sequence[int]],
+        provisional: Sequence[list[int]],
+        sizes: Sequence[int],
+    ) -> tuple[list[list[int]], list[list[list[int] | None]]]:
         """Choose each gap's split by the joint probability of the two tasks' label sequences.
 
-        The model labels each task over the whole text (with the task's g
+        One entry per instruction (``sizes``: its number of tokens); the same
+        gap of every instruction is scored in one batch of passes. The model
+        labels each task over the whole text (with the task's g
         feature); a split s between task j and task j+1 fixes the gap tokens
         from s on to O for task j and those before s to O for task j+1. The
         input is the same for every hypothesis, so each task's partition
@@ -186,26 +241,32 @@ class ArgumentTagger:
         """
         model = self.model
         outside = model.label_index[OUTSIDE]
-        splits = list(provisional)
-        paths: list[list[int] | None] = [None] * len(lus)
-        lo = 0
-        for j in range(len(lus) - 1):
-            left, right = lus[j], lus[j + 1]
-            left_window = lus[j - 1] + 1 if j else 0
-            hi = splits[j + 1] if j + 1 < len(splits) else n
-            # left task: items [lo, right), free up to s, O from s on; index s - lo - 1
-            # right task: items [left + 1, hi), O before s, free from s on; index s - left - 1
-            free_left, prefixes, free_right = model.split_scores(
-                emissions[j][lo - left_window : right - left_window], outside if lo > 0 else None,
-                emissions[j + 1][: hi - left - 1], outside if hi < n else None, outside,
-            )
-            # the candidate splits s = left + 1 .. right
-            joint = [a + b for a, b in zip(free_left[left - lo : right - lo], free_right[: right - left])]
-            # Splits that only move O-labelled tokens from one task to the other tie;
-            # of those, keep the (first) one nearest the parse-based split.
-            top = max(joint) - 1e-6
-            best = [s for s, score in enumerate(joint, left + 1) if score >= top]
-            split = min(best, key=lambda s: abs(s - provisional[j]))
-            paths[j] = prefixes.path(split - lo, outside)
-            splits[j] = lo = split
+        splits = [list(p) for p in provisional]
+        paths: list[list[list[int] | None]] = [[None] * len(t) for t in lus]
+        starts = [0] * len(lus)  # the first token of each instruction's current left task
+        for j in range(max((len(t) - 1 for t in lus), default=0)):
+            batch = [d for d in range(len(lus)) if j < len(lus[d]) - 1]
+            inputs = []
+            for d in batch:
+                lo, n, e = starts[d], sizes[d], emissions[d]
+                left, right = lus[d][j], lus[d][j + 1]
+                left_window = lus[d][j - 1] + 1 if j else 0
+                hi = splits[d][j + 1] if j + 1 < len(splits[d]) else n
+                # left task: items [lo, right), free up to s, O from s on; index s - lo - 1
+                # right task: items [left + 1, hi), O before s, free from s on; index s - left - 1
+                inputs.append((
+                    e[j][lo - left_window : right - left_window], outside if lo > 0 else None,
+                    e[j + 1][: hi - left - 1], outside if hi < n else None, outside,
+                ))
+            for d, (free_left, prefixes, free_right) in zip(batch, model.split_scores_batch(inputs)):
+                lo, left, right = starts[d], lus[d][j], lus[d][j + 1]
+                # the candidate splits s = left + 1 .. right
+                joint = [a + b for a, b in zip(free_left[left - lo : right - lo], free_right[: right - left])]
+                # Splits that only move O-labelled tokens from one task to the other tie;
+                # of those, keep the (first) one nearest the parse-based split.
+                top = max(joint) - 1e-6
+                best = [s for s, score in enumerate(joint, left + 1) if score >= top]
+                split = min(best, key=lambda s: abs(s - provisional[d][j]))
+                paths[d][j] = prefixes.path(split - lo, outside)
+                splits[d][j] = starts[d] = split
         return splits, paths

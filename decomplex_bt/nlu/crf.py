@@ -29,6 +29,12 @@ from decomplex_bt.errors import ModelError
 ItemSeq = Sequence[Sequence[str]]
 """A sequence of items, each a list of attribute names (weight 1.0 each)."""
 
+Edged = tuple[np.ndarray, int | None]
+"""Emissions of a sequence and the label fixed next to it (before a forward pass, after a backward one), or None."""
+
+SplitInput = tuple[np.ndarray, int | None, np.ndarray, int | None, int]
+"""The arguments of :meth:`CRFModel.split_scores`: left, enter_from, right, exit_to, fixed."""
+
 
 def train_crf(
     xseqs: Sequence[ItemSeq], yseqs: Sequence[Sequence[str]], path: str | Path, params: dict[str, Any]
@@ -203,37 +209,32 @@ class CRFModel:
         return np.stack([self.transition, self.transition.T])
 
     def _sweeps(
-        self, forward: np.ndarray | None, enter_from: int | None, backward: np.ndarray | None, exit_to: int | None
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Max-product passes over two sequences at once: forward over ``forward``, backward over ``backward``.
+        self, forwards: Sequence[Edged], backwards: Sequence[Edged]
+    ) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Max-product passes over many sequences at once: forward over each of ``forwards``, backward over each of ``backwards``.
 
-        Returns ``deltas`` (row t: best score of items [0, t] ending in each
-        label, entered from ``enter_from`` if given) and ``phis`` (row t: best
-        score of items [t, n) starting in each label, followed by ``exit_to``
-        if given). The two passes run side by side in one loop (the backward one
-        as a forward pass over the reversed sequence with the transitions
-        transposed; the same sums, so the same scores): the arrays are tiny and
-        numpy's per-call overhead dominates. A missing sequence gives an empty
-        result.
+        ``forwards``: (emissions, the label entered from or None);
+        ``backwards``: (emissions, the label followed by or None). Returns the
+        ``deltas`` of each forward pass (row t: best score of items [0, t]
+        ending in each label, entered from the given label) and the ``phis`` of
+        each backward pass (row t: best score of items [t, n) starting in each
+        label, followed by the given label). All passes run side by side in one
+        loop (a backward one as a forward pass over the reversed sequence with
+        the transitions transposed; the same sums, so the same scores; shorter
+        sequences are padded with zeros past their end): the arrays are tiny and
+        numpy's per-call overhead dominates.
         """
-        # pass p runs over sequences[p], with transitions[p]: the forward one, the backward one or both
-        first = 0 if forward is not None else 1
-        last = 2 if backward is not None else 1
-        sequences = [forward, None if backward is None else backward[::-1]][first:last]
-        edges = [
-            None if enter_from is None else self.transition[enter_from],
-            None if exit_to is None else self.transition[:, exit_to],
-        ][first:last]
-        transitions = self._both_ways[first:last]
+        sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
+        edges = [None if y is None else self.transition[y] for _, y in forwards]
+        edges += [None if y is None else self.transition[:, y] for _, y in backwards]
         passes, k = len(sequences), len(self.labels)
         lengths = [len(seq) for seq in sequences]
         steps = max(lengths, default=0)
-        if passes == 1:
-            rows = sequences[0][:, None, :]  # the emissions of each step
-        else:
-            rows = np.zeros((steps, passes, k))  # padded with zeros
-            for p, seq in enumerate(sequences):
-                rows[: lengths[p], p] = seq
+        # pass p runs over sequences[p] with transitions[p]: the forward or the backward ones
+        transitions = self._both_ways[[0] * len(forwards) + [1] * len(backwards)]
+        rows = np.zeros((steps, passes, k))  # the emissions of each step
+        for p, seq in enumerate(sequences):
+            rows[: lengths[p], p] = seq
         scores = np.empty((steps, passes, k))
         if steps:
             scores[0] = rows[0]
@@ -246,10 +247,8 @@ class CRFModel:
             add(scores[t - 1][:, :, None], transitions, out=m)  # [pass, label before, label after]
             best(m, axis=1, out=scores[t])
             scores[t] += rows[t]
-        empty = np.zeros((0, k))
-        deltas = scores[: lengths[0], 0] if forward is not None else empty
-        phis = scores[: lengths[-1], -1][::-1] if backward is not None else empty
-        return deltas, phis
+        passes_of = [scores[: lengths[p], p] for p in range(passes)]
+        return passes_of[: len(forwards)], [phis[::-1] for phis in passes_of[len(forwards) :]]
 
     def viterbi(
         self, emissions: np.ndarray, enter_from: int | None = None, exit_to: int | None = None
@@ -259,10 +258,22 @@ class CRFModel:
         ``enter_from`` / ``exit_to``: the label fixed just before the first /
         just after the last item (the sequence is a slice of a longer one).
         """
-        if len(emissions) == 0:
-            return [], 0.0
-        prefixes = Prefixes(self._sweeps(emissions, enter_from, None, None)[0], self.transition)
-        return prefixes.path(len(emissions), exit_to), prefixes.score(len(emissions), exit_to)
+        return self.viterbi_batch([(emissions, enter_from, exit_to)])[0]
+
+    def viterbi_batch(
+        self, sequences: Sequence[tuple[np.ndarray, int | None, int | None]]
+    ) -> list[tuple[list[int], float]]:
+        """:meth:`viterbi` of each (emissions, enter_from, exit_to), all passes run together."""
+        nonempty = [(e, enter_from) for e, enter_from, _ in sequences if len(e)]
+        deltas = iter(self._sweeps(nonempty, [])[0])
+        out: list[tuple[list[int], float]] = []
+        for e, _, exit_to in sequences:
+            if not len(e):
+                out.append(([], 0.0))
+                continue
+            prefixes = Prefixes(next(deltas), self.transition)
+            out.append((prefixes.path(len(e), exit_to), prefixes.score(len(e), exit_to)))
+        return out
 
     def split_scores(
         self, left: np.ndarray, enter_from: int | None, right: np.ndarray, exit_to: int | None, fixed: int
@@ -273,12 +284,20 @@ class CRFModel:
         ``right``: ``fixed_then_free(right, fixed, exit_to, fixed_before=True)``.
         Returns the left scores, the left forward pass and the right scores.
         """
-        deltas, phis = self._sweeps(left, enter_from, right, exit_to)
-        return (
-            _free_then_fixed_scores(left, deltas, self.transition, fixed, True),
-            Prefixes(deltas, self.transition),
-            _free_then_fixed_scores(right[::-1], phis[::-1], self.transition.T, fixed, True)[::-1],
-        )
+        return self.split_scores_batch([(left, enter_from, right, exit_to, fixed)])[0]
+
+    def split_scores_batch(self, splits: Sequence[SplitInput]) -> list[tuple[list[float], Prefixes, list[float]]]:
+        """:meth:`split_scores` of each (left, enter_from, right, exit_to, fixed), all passes run together."""
+        deltas, phis = self._sweeps([(s[0], s[1]) for s in splits], [(s[2], s[3]) for s in splits])
+        t = self.transition
+        return [
+            (
+                _free_then_fixed_scores(left, d, t, fixed, True),
+                Prefixes(d, t),
+                _free_then_fixed_scores(right[::-1], phi[::-1], t.T, fixed, True)[::-1],
+            )
+            for (left, _, right, _, fixed), d, phi in zip(splits, deltas, phis)
+        ]
 
     def free_then_fixed(
         self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
@@ -289,7 +308,7 @@ class CRFModel:
         labels. Also returns the forward pass, from which the best path of any
         free prefix can be read.
         """
-        deltas = self._sweeps(emissions, enter_from, None, None)[0]
+        deltas = self._sweeps([(emissions, enter_from)], [])[0][0]
         scores = _free_then_fixed_scores(emissions, deltas, self.transition, fixed, fixed_after)
         return np.array(scores), Prefixes(deltas, self.transition)
 
@@ -300,6 +319,6 @@ class CRFModel:
 
         ``fixed_before``: the slice is preceded by items labelled ``fixed``.
         """
-        phis = self._sweeps(None, None, emissions, exit_to)[1]
+        phis = self._sweeps([], [(emissions, exit_to)])[1][0]
         scores = _free_then_fixed_scores(emissions[::-1], phis[::-1], self.transition.T, fixed, fixed_before)
         return np.array(scores[::-1])

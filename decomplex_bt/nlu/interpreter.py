@@ -126,10 +126,17 @@ class Interpreter:
 
     def tag_arguments(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 2 (+3): ``tasks`` with their arguments tagged and pronouns resolved."""
-        lus = lexical_unit_tokens(df, tasks)
-        found = self.argument_tagger.tag(df, lus, [t.type for t in tasks])
-        with_args = [replace(t, arguments=args) for t, args in zip(tasks, found)]
-        return resolve_references(df, with_args)
+        return self.tag_arguments_batch([df], [tasks])[0]
+
+    def tag_arguments_batch(self, dfs: Sequence[DocFeatures], tasks: Sequence[Sequence[Task]]) -> list[list[Task]]:
+        """:meth:`tag_arguments` of many instructions (``tasks[k]`` those of ``dfs[k]``), tagged as one batch."""
+        found = self.argument_tagger.tag_batch(
+            [(df, lexical_unit_tokens(df, ts), [t.type for t in ts]) for df, ts in zip(dfs, tasks)]
+        )
+        return [
+            resolve_references(df, [replace(t, arguments=args) for t, args in zip(ts, arguments)])
+            for df, ts, arguments in zip(dfs, tasks, found)
+        ]
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
@@ -157,7 +164,9 @@ class Interpreter:
         """
         dfs = [self.features(doc) if text.strip() else None for text, doc in zip(texts, docs)]
         found = [self.tag_tasks(df) if df is not None else [] for df in dfs]
-        found = [self.tag_arguments(df, tasks) if tasks else tasks for df, tasks in zip(dfs, found)]
+        tagged = [k for k, tasks in enumerate(found) if tasks]
+        for k, tasks in zip(tagged, self.tag_arguments_batch([dfs[k] for k in tagged], [found[k] for k in tagged])):
+            found[k] = tasks
         found = [self.label_dependencies(df, tasks) if tasks else tasks for df, tasks in zip(dfs, found)]
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
