@@ -162,19 +162,25 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     """
     doc, text = df.doc, df.text
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
-    type_of = {task.id: task.type for task in tasks}
-    host_of = _condition_hosts(doc, tasks)
-    branches = _branch_tasks(text, tasks)
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
+    spans = [_tokens(doc, owner[key].start, owner[key].end) for key in order]
+    pronouns = [_pronoun(span) for span in spans]
+    to_resolve = [
+        pronoun is not None and owner[key].resolved is None and pronoun.lower_ not in _SPEAKER_PLACE
+        for key, pronoun in zip(order, pronouns)
+    ]
+    # the arguments after the last pronoun to resolve are nobody's antecedent: kept as they are
+    end = max((k + 1 for k, wanted in enumerate(to_resolve) if wanted), default=0)
+    resolved: dict[tuple[str, int], Argument] = {key: owner[key] for key in order[end:]}
+    type_of = {task.id: task.type for task in tasks}
+    host_of = _condition_hosts(doc, tasks) if end else {}
+    branches = _branch_tasks(text, tasks) if end else set()
 
     seen: list[_Mention] = []
-    resolved: dict[tuple[str, int], Argument] = {}
-    for key in order:
+    for key, span, pronoun, wanted in zip(order[:end], spans, pronouns, to_resolve):
         arg = owner[key]
         task_id = key[0]
-        span = _tokens(doc, arg.start, arg.end)
-        pronoun = _pronoun(span)
-        if pronoun is not None and arg.resolved is None and pronoun.lower_ not in _SPEAKER_PLACE:
+        if wanted:
             earlier = [m for m in seen if m.task_id != task_id]
             value = _antecedent(pronoun.lower_, earlier, _preferences(type_of[task_id], host_of.get(task_id),
                                                                      task_id in branches))
