@@ -205,8 +205,8 @@ class CRFModel:
 
     @cached_property
     def _both_ways(self) -> np.ndarray:
-        """The transitions of a forward and of a backward pass, [pass, label before, label after]."""
-        return np.stack([self.transition, self.transition.T])
+        """The transitions of a forward and of a backward pass, [pass, label after, label before]."""
+        return np.stack([self.transition.T, self.transition])
 
     def _sweeps(
         self, forwards: Sequence[Edged], backwards: Sequence[Edged]
@@ -220,34 +220,44 @@ class CRFModel:
         each backward pass (row t: best score of items [t, n) starting in each
         label, followed by the given label). All passes run side by side in one
         loop (a backward one as a forward pass over the reversed sequence with
-        the transitions transposed; the same sums, so the same scores; shorter
-        sequences are padded with zeros past their end): the arrays are tiny and
-        numpy's per-call overhead dominates.
+        the transitions transposed; the same sums, so the same scores): the
+        arrays are tiny and numpy's per-call overhead dominates. The passes are
+        kept longest first, so that each step works on those still running only.
         """
         sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
         edges = [None if y is None else self.transition[y] for _, y in forwards]
         edges += [None if y is None else self.transition[:, y] for _, y in backwards]
-        passes, k = len(sequences), len(self.labels)
-        lengths = [len(seq) for seq in sequences]
-        steps = max(lengths, default=0)
-        # pass p runs over sequences[p] with transitions[p]: the forward or the backward ones
-        transitions = self._both_ways[[0] * len(forwards) + [1] * len(backwards)]
-        rows = np.zeros((steps, passes, k))  # the emissions of each step
-        for p, seq in enumerate(sequences):
-            rows[: lengths[p], p] = seq
-        scores = np.empty((steps, passes, k))
+        k = len(self.labels)
+        order = sorted(range(len(sequences)), key=lambda p: -len(sequences[p]))  # stable: ties keep their order
+        lengths = [len(sequences[p]) for p in order]
+        steps = lengths[0] if lengths else 0
+        # running[t]: how many passes (the first ones, in ``order``) still run at step t
+        running, a = [], len(lengths)
+        for t in range(steps):
+            while lengths[a - 1] <= t:
+                a -= 1
+            running.append(a)
+        # pass q runs over sequences[order[q]] with transitions[q] ([label after, label before])
+        transitions = self._both_ways[[0 if p < len(forwards) else 1 for p in order]]
+        rows = np.zeros((steps, len(order), k))  # the emissions of each step, zeros past a sequence's end
+        for q, p in enumerate(order):
+            rows[: lengths[q], q] = sequences[p]
+        scores = np.empty((steps, len(order), k))
         if steps:
             scores[0] = rows[0]
-            for p, edge in enumerate(edges):
-                if edge is not None:
-                    scores[0, p] += edge
-        m = np.empty((passes, k, k))
+            for q, p in enumerate(order):
+                if edges[p] is not None:
+                    scores[0, q] += edges[p]
+        m = np.empty((len(order), k, k))
         add, best = np.add, np.maximum.reduce
         for t in range(1, steps):
-            add(scores[t - 1][:, :, None], transitions, out=m)  # [pass, label before, label after]
-            best(m, axis=1, out=scores[t])
-            scores[t] += rows[t]
-        passes_of = [scores[: lengths[p], p] for p in range(passes)]
+            a = running[t]
+            add(scores[t - 1, :a, None, :], transitions[:a], out=m[:a])  # [pass, label after, label before]
+            best(m[:a], axis=2, out=scores[t, :a])
+            scores[t, :a] += rows[t, :a]
+        passes_of: list[np.ndarray] = [np.empty(0)] * len(order)
+        for q, p in enumerate(order):
+            passes_of[p] = scores[: lengths[q], q]
         return passes_of[: len(forwards)], [phis[::-1] for phis in passes_of[len(forwards) :]]
 
     def viterbi(
