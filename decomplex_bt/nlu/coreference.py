@@ -86,11 +86,19 @@ def _tokens(doc: Doc, start: int, end: int) -> DocSpan | None:
     return doc.char_span(start, end, alignment_mode="expand")
 
 
-def _pronoun(span: DocSpan | None) -> Token | None:
-    """The pronoun that makes an argument (its tokens ``span``) pronoun-like, or None (a span with a noun is not)."""
-    if span is None or any(t.pos_ in _CONTENT and t.lower_ not in PRONOUNS for t in span):
+def _pronoun(df: DocFeatures, span: DocSpan | None) -> str | None:
+    """The pronoun that makes an argument (its tokens ``span``) pronoun-like, lower-cased, or None.
+
+    A span with a noun is not pronoun-like. Read off the columns of ``df``
+    (no spaCy Token objects).
+    """
+    if span is None:
+        return None
+    words, pos = df.words, df.pos
+    tokens = range(span.start, span.end)
+    if any(pos[i] in _CONTENT and words[i] not in PRONOUNS for i in tokens):
         return None  # "the red one", "that cup": a description of its own
-    return next((t for t in span if t.lower_ in PRONOUNS), None)
+    return next((words[i] for i in tokens if words[i] in PRONOUNS), None)
 
 
 def _head(span: DocSpan) -> Token:
@@ -164,9 +172,9 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
     spans = [_tokens(doc, owner[key].start, owner[key].end) for key in order]
-    pronouns = [_pronoun(span) for span in spans]
+    pronouns = [_pronoun(df, span) for span in spans]
     to_resolve = [
-        pronoun is not None and owner[key].resolved is None and pronoun.lower_ not in _SPEAKER_PLACE
+        pronoun is not None and owner[key].resolved is None and pronoun not in _SPEAKER_PLACE
         for key, pronoun in zip(order, pronouns)
     ]
     # the arguments after the last pronoun to resolve are nobody's antecedent: kept as they are
@@ -182,16 +190,16 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
         task_id = key[0]
         if wanted:
             earlier = [m for m in seen if m.task_id != task_id]
-            value = _antecedent(pronoun.lower_, earlier, _preferences(type_of[task_id], host_of.get(task_id),
+            value = _antecedent(pronoun, earlier, _preferences(type_of[task_id], host_of.get(task_id),
                                                                      task_id in branches))
             if value is None and context:
-                value = _chunk_antecedent(doc, text, arg.start, pronoun.lower_)
+                value = _chunk_antecedent(doc, text, arg.start, pronoun)
             if value is not None:
                 arg = replace(arg, resolved=value)
         resolved[key] = arg
         if span is not None and (arg.resolved is not None or (pronoun is None and span.root.pos_ != "PRON")):
             head = _head(span)
-            person = (pronoun is not None and pronoun.lower_ in _PERSON) or _is_person(head)
+            person = (pronoun is not None and pronoun in _PERSON) or _is_person(head)
             value = arg.value
             if person and arg.resolved is None:
                 value = text[head.left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
