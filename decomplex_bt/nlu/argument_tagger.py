@@ -186,21 +186,21 @@ class ArgumentTagger:
         outside = model.label_index[OUTSIDE]
         # the labels of each task still without a path, in one batch of Viterbi passes
         regions = [regions_from_splits(lus, sp, len(df.words)) for (df, lus, _), sp in zip(instructions, splits)]
+        # max_joint labels each task over the whole text: the tokens of other tasks' regions are fixed to O
+        fixed_around = self.association == "max_joint"
         pending = []
         for (df, _, _), region, window, e, path in zip(instructions, regions, windows, emissions, paths):
             n = len(df.words)
             for k, ((lo, hi), (wlo, _)) in enumerate(zip(region, window)):
-                if path[k] is not None:
-                    continue
-                if self.association == "max_joint":
-                    # labelled over the whole text: the tokens of other tasks' regions are fixed to O
-                    pending.append((e[k][lo - wlo : hi - wlo], outside if lo > 0 else None, outside if hi < n else None))
-                else:
-                    pending.append((e[k][lo - wlo : hi - wlo], None, None))
+                if path[k] is None:
+                    enter = outside if fixed_around and lo > 0 else None
+                    leave = outside if fixed_around and hi < n else None
+                    pending.append((e[k][lo - wlo : hi - wlo], enter, leave))
         found = iter(model.viterbi_batch(pending))
+        labels = model.labels
         return [
             [
-                arguments_from_labels(df, [model.labels[y] for y in (p if p is not None else next(found)[0])], lo)
+                arguments_from_labels(df, [labels[y] for y in (p if p is not None else next(found)[0])], lo)
                 for (lo, _), p in zip(region, path)
             ]
             for (df, _, _), region, path in zip(instructions, regions, paths)

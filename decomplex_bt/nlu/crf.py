@@ -211,7 +211,7 @@ class CRFModel:
     def _sweeps(
         self, forwards: Sequence[Edged], backwards: Sequence[Edged]
     ) -> tuple[list[np.ndarray], list[np.ndarray]]:
-        """Max-product passes over many sequences at once: forward over each of ``forwards``, backward over each of ``backwards``.
+        """Max-product passes over many sequences at once: forward over ``forwards``, backward over ``backwards``.
 
         ``forwards``: (emissions, the label entered from or None);
         ``backwards``: (emissions, the label followed by or None). Returns the
