@@ -205,8 +205,8 @@ class CRFModel:
 
     @cached_property
     def _both_ways(self) -> np.ndarray:
-        """The transitions of a forward and of a backward pass, [pass, label after, label before]."""
-        return np.stack([self.transition.T, self.transition])
+        """The transitions of a forward and of a backward pass, [pass, label before, label after]."""
+        return np.stack([self.transition, self.transition.T])
 
     def _sweeps(
         self, forwards: Sequence[Edged], backwards: Sequence[Edged]
@@ -222,7 +222,7 @@ class CRFModel:
         loop (a backward one as a forward pass over the reversed sequence with
         the transitions transposed; the same sums, so the same scores): the
         arrays are tiny and numpy's per-call overhead dominates. The passes are
-        kept longest first, so that each step works on those still running only.
+        kept longest first, so that the steps past the end of most of them work on the longer ones only.
         """
         sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
         edges = [None if y is None else self.transition[y] for _, y in forwards]
@@ -231,13 +231,14 @@ class CRFModel:
         order = sorted(range(len(sequences)), key=lambda p: -len(sequences[p]))  # stable: ties keep their order
         lengths = [len(sequences[p]) for p in order]
         steps = lengths[0] if lengths else 0
-        # running[t]: how many passes (the first ones, in ``order``) still run at step t
-        running, a = [], len(lengths)
-        for t in range(steps):
-            while lengths[a - 1] <= t:
-                a -= 1
-            running.append(a)
-        # pass q runs over sequences[order[q]] with transitions[q] ([label after, label before])
+        # (a, end): the steps up to ``end`` run the first ``a`` passes (in ``order``). A segment lasts
+        # while at least half of its passes still run (a few passes are cheaper padded than sliced).
+        segments, a = [], len(lengths)
+        while a:
+            end = lengths[(a - 1) // 2]
+            segments.append((a, end))
+            a = sum(1 for n in lengths[:a] if n > end)
+        # pass q runs over sequences[order[q]] with transitions[q] ([label before, label after])
         transitions = self._both_ways[[0 if p < len(forwards) else 1 for p in order]]
         rows = np.zeros((steps, len(order), k))  # the emissions of each step, zeros past a sequence's end
         for q, p in enumerate(order):
@@ -250,11 +251,15 @@ class CRFModel:
                     scores[0, q] += edges[p]
         m = np.empty((len(order), k, k))
         add, best = np.add, np.maximum.reduce
-        for t in range(1, steps):
-            a = running[t]
-            add(scores[t - 1, :a, None, :], transitions[:a], out=m[:a])  # [pass, label after, label before]
-            best(m[:a], axis=2, out=scores[t, :a])
-            scores[t, :a] += rows[t, :a]
+        start = 1
+        for a, end in segments:
+            # views of the segment's passes made once (numpy's indexing costs as much as the sums)
+            running, within, scored, emitted = transitions[:a], m[:a], scores[:, :a], rows[:, :a]
+            for t in range(start, end):
+                add(scored[t - 1][:, :, None], running, out=within)  # [pass, label before, label after]
+                best(within, axis=1, out=scored[t])
+                scored[t] += emitted[t]
+            start = max(start, end)
         passes_of: list[np.ndarray] = [np.empty(0)] * len(order)
         for q, p in enumerate(order):
             passes_of[p] = scores[: lengths[q], q]
