@@ -228,8 +228,9 @@ class CRFModel:
         edges = [None if y is None else self.transition[y] for _, y in forwards]
         edges += [None if y is None else self.transition[:, y] for _, y in backwards]
         k = len(self.labels)
-        order = sorted(range(len(sequences)), key=lambda p: -len(sequences[p]))  # stable: ties keep their order
-        lengths = [len(sequences[p]) for p in order]
+        sizes = [len(seq) for seq in sequences]
+        order = sorted(range(len(sequences)), key=sizes.__getitem__, reverse=True)
+        lengths = [sizes[p] for p in order]
         steps = lengths[0] if lengths else 0
         # (a, end): the steps up to ``end`` run the first ``a`` passes (in ``order``). A segment lasts
         # while at least half of its passes still run (a few passes are cheaper padded than sliced).
