@@ -133,8 +133,9 @@ CONDITION_PHRASES: dict[tuple[str, ...], str] = {
 }
 """Several-word openers of a condition, and the cue each one counts as."""
 
-CONDITION_OPENERS: frozenset[str] = frozenset("if when whenever once unless provided providing assuming supposing whether".split())
-"""Single words that open a conditional clause wherever the parser attaches them."""
+CONDITION_OPENERS: frozenset[str] = CONDITION_MARKS - {"suppose", "until", "incase", "case"}
+"""Single words that open a conditional clause wherever the parser attaches them
+("case" counts only in "in case", a phrase of :data:`CONDITION_PHRASES`)."""
 
 NEGATIONS: frozenset[str] = frozenset("not n't no never nothing nowhere none cannot neither nor unable fail".split())
 
