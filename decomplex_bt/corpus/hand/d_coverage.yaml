@@ -1204,3 +1204,56 @@
   tasks:
     - "searching find s | theme=my wallet"
     - "bringing bring s | theme=it->my wallet | goal=to the front door"
+# A negated request ("don't open the blinds") asks the robot not to act: it is
+# no task, in a branch or outside one (as ha-0317, hc-0038 and hc-0055 have it).
+- id: hcv-0247
+  text: "In case the baby is asleep, don't turn on the tv, just bring me my book."
+  tasks:
+    - "check_state is c | theme=the baby | state=asleep"
+    - "bringing bring dp | beneficiary=me | theme=my book"
+- id: hcv-0248
+  text: "Please don't open the window, it's freezing. Close the curtains instead."
+  tasks:
+    - "closing Close s | theme=the curtains"
+- id: hcv-0249
+  text: "bring me the remote but don't turn the tv on"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=the remote"
+- id: hcv-0250
+  text: "If the dog is in the garden, do not open the back door, just go to the kitchen."
+  tasks:
+    - "check_state is c | theme=the dog | location=in the garden"
+    - "motion go dp | goal=to the kitchen"
+- id: hcv-0251
+  text: "Take the laundry out of the machine, and don't put it in the dryer, hang it on the rack."
+  tasks:
+    - "taking Take s | theme=the laundry | source=out of the machine"
+    - "placing hang s | theme=it->the laundry | goal=on the rack"
+- id: hcv-0252
+  text: "Never switch off the fridge. Switch off the kettle instead."
+  tasks:
+    - "switching Switch s | state=off | theme=the kettle"
+- id: hcv-0253
+  text: "Could you put the keys on the shelf? Don't give them to Tom."
+  tasks:
+    - "placing put s | theme=the keys | goal=on the shelf"
+- id: hcv-0254
+  text: "if the heater is on, don't switch it off, grandma is cold"
+  tasks:
+    - "check_state is c | theme=the heater | state=on"
+- id: hcv-0255
+  text: "Don't bring me coffee, I've had three already. Get me some water."
+  tasks:
+    - "bringing Get s | beneficiary=me | theme=some water"
+- id: hcv-0256
+  text: "Unless Anna is in the kitchen, don't unlock the back door."
+  tasks:
+    - "check_state is c | theme=Anna | location=in the kitchen"
+- id: hcv-0257
+  text: "Look for my glasses in the bedroom, but do not open the wardrobe."
+  tasks:
+    - "searching Look s | theme=my glasses | location=in the bedroom"
+- id: hcv-0258
+  text: "please don't move the papers on my desk, just close the laptop"
+  tasks:
+    - "closing close s | theme=the laptop"
