@@ -252,6 +252,45 @@ def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
     return tuple(out)
 
 
+CLAUSE_BREAKS = frozenset({",", ";", ".", "and", "then", "but", "or", "so"})
+"""Words after which a new clause starts, for finding what opens a task's clause."""
+
+_INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this"})
+_INVERSION_FOLLOWERS = _INVERSION_SUBJECTS | {"the", "my", "your", "a", "an", "his", "her", "our", "their", "any"}
+
+WORDS_BEFORE = 10
+"""How many words before a lexical unit (back to the previous task) the dependency CRF sees."""
+WORDS_AFTER = 12
+"""How many words after a lexical unit (up to the next task) the dependency CRF sees."""
+
+
+def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
+    """What opens the clause of the lexical unit at ``lu`` as a condition (``lo``: where its text starts).
+
+    spaCy attaches "if" and "when" as ``mark``, but parses "provided", "in
+    case" and "as long as" as verbs, prepositions or nouns, and the inverted
+    "should you find it" has no subordinator at all; so the clause (the words
+    after its last break) is read as words. Returns the cue ("if", "in_case",
+    "should_inv", ...) or None.
+    """
+    start = lo
+    for i in range(lo, lu):
+        if words[i] in CLAUSE_BREAKS:
+            start = i + 1
+    window = words[start:lu]
+    for i, w in enumerate(window):
+        for phrase, cue in CONDITION_PHRASES.items():
+            if tuple(window[i : i + len(phrase)]) == phrase:
+                return cue
+        if w in CONDITION_OPENERS:
+            return w
+        if w == "should" and (i == 0 or window[i - 1] not in _INVERSION_SUBJECTS):
+            following = window[i + 1] if i + 1 < len(window) else words[lu]
+            if following in _INVERSION_FOLLOWERS:
+                return "should_inv"
+    return None
+
+
 def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[str]) -> list[str]:
     """What a verb's clause and sentence say about it being a condition or a plain statement.
 
@@ -462,45 +501,6 @@ def association_items(df: DocFeatures, lu: int, task_type: str, task_lus: Sequen
 def _clause(df: DocFeatures, lu: int, lo: int, hi: int) -> list[int]:
     """Tokens in [lo, hi) that are the lexical unit ``lu`` or hang under it (its clause)."""
     return [i for i in range(lo, hi) if i == lu or lu in df.ancestors[i]]
-
-
-CLAUSE_BREAKS = frozenset({",", ";", ".", "and", "then", "but", "or", "so"})
-"""Words after which a new clause starts, for finding what opens a task's clause."""
-
-_INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this"})
-_INVERSION_FOLLOWERS = _INVERSION_SUBJECTS | {"the", "my", "your", "a", "an", "his", "her", "our", "their", "any"}
-
-WORDS_BEFORE = 10
-"""How many words before a lexical unit (back to the previous task) the dependency CRF sees."""
-WORDS_AFTER = 12
-"""How many words after a lexical unit (up to the next task) the dependency CRF sees."""
-
-
-def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
-    """What opens the clause of the lexical unit at ``lu`` as a condition (``lo``: where its text starts).
-
-    spaCy attaches "if" and "when" as ``mark``, but parses "provided", "in
-    case" and "as long as" as verbs, prepositions or nouns, and the inverted
-    "should you find it" has no subordinator at all; so the clause (the words
-    after its last break) is read as words. Returns the cue ("if", "in_case",
-    "should_inv", ...) or None.
-    """
-    start = lo
-    for i in range(lo, lu):
-        if words[i] in CLAUSE_BREAKS:
-            start = i + 1
-    window = words[start:lu]
-    for i, w in enumerate(window):
-        for phrase, cue in CONDITION_PHRASES.items():
-            if tuple(window[i : i + len(phrase)]) == phrase:
-                return cue
-        if w in CONDITION_OPENERS:
-            return w
-        if w == "should" and (i == 0 or window[i - 1] not in _INVERSION_SUBJECTS):
-            following = window[i + 1] if i + 1 < len(window) else words[lu]
-            if following in _INVERSION_FOLLOWERS:
-                return "should_inv"
-    return None
 
 
 def _add_condition_cues(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
