@@ -28,6 +28,7 @@ from decomplex_bt.nlu.lexicon import (
     CONDITION_PHRASES,
     HEDGES,
     NEGATIONS,
+    REQUEST_WORDS,
     lexicon_features,
 )
 
@@ -558,6 +559,29 @@ def _add_word_window(df: DocFeatures, lus: Sequence[int], items: list[list[str]]
             items[k].append("lu=" + df.lemmas[lu])
 
 
+def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
+    """The last one to three words before each task's request, in order, and its conjunction with the previous task.
+
+    The word window is a bag; here order counts: ", and then" ends a branch
+    where "and then" continues it. Request words ("could you please") between
+    the connective and the verb are skipped. ``conj_prev``: spaCy coordinates
+    the task's verb with the previous task's ("close it and switch ...").
+    """
+    words, deps = df.words, df.deps
+    for k, lu in enumerate(lus):
+        lo = lus[k - 1] + 1 if k else 0
+        if k and deps[lu] == "conj" and df.ancestors[lu][:1] == (lus[k - 1],):
+            items[k].append("conj_prev")
+        end = lu
+        while end > lo and words[end - 1] in REQUEST_WORDS:
+            end -= 1
+        lead = words[max(lo, end - 3) : end]
+        if not lead:
+            items[k].append("lead=" + ("none" if k else "start"))
+        for n in range(1, len(lead) + 1):
+            items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
+
+
 def dependency_items(
     df: DocFeatures, lus: Sequence[int], task_types: Sequence[str], with_type: bool = True
 ) -> list[list[str]]:
@@ -670,4 +694,5 @@ def dependency_items(
             item.extend("1:" + a for a in marks_of[k + 1])
     _add_condition_cues(df, lus, items)
     _add_word_window(df, lus, items, with_lemma=with_type)
+    _add_connective(df, lus, items)
     return items

@@ -149,6 +149,11 @@ HEDGES: frozenset[str] = frozenset(
 
 SEQUENCE_WORDS: frozenset[str] = frozenset("then after afterwards next finally later first before also".split())
 
+REQUEST_WORDS: frozenset[str] = frozenset(
+    "please you u ya i can could would will 'll 'd want need like just also kindly go come be sure to".split()
+)
+"""Words of a request that stand between a connective and its verb ("and then could you please close ...")."""
+
 
 @lru_cache(maxsize=8192)
 def lexicon_features(lemma: str) -> tuple[str, ...]:

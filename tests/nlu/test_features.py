@@ -110,6 +110,18 @@ def test_dependency_items_carry_the_polarity_of_a_condition_stated_after_its_tas
     assert "aw=blinds" in shut and "gw=and" in shut and "lu=shut" in shut
 
 
+def test_dependency_items_see_the_connective_before_a_task_in_order(nlp) -> None:
+    text = "If the tv is on, turn it off and then close the door, and then could you please open the window."
+    df = doc_features(nlp(text))
+    lus = [df.words.index(w) for w in ("is", "turn", "close", "open")]
+    is_, turn, close, open_ = dependency_items(df, lus, ["check_state", "switching", "closing", "opening"])
+    assert "lead3=if the tv" in is_ and "lead1=," in turn
+    # "and then" continues the branch, ", and then" ends it; the request words are skipped
+    assert "lead3=off and then" in close and "conj_prev" in close
+    assert "lead3=, and then" in open_ and "conj_prev" not in open_  # spaCy hangs "open" on "turn"
+    assert not any(a.startswith("lead") and "please" in a for a in open_)
+
+
 def test_hedge_is_a_feature(nlp) -> None:
     df = doc_features(nlp("I think the iron might still be on."))
     (item,) = dependency_items(df, [6], ["check_state"])
