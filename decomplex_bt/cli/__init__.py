@@ -3,14 +3,16 @@
 Each command lives in its own module here and exposes ``register(subparsers)``,
 which adds its sub-parser and sets ``func`` to a handler taking the parsed
 arguments and returning the exit code. Errors of the project's own types
-become one line on stderr and their exit code; nothing else reaches the user
-as a traceback unless ``--debug`` is given.
+become one line on stderr and their exit code; anything else is a bug and
+becomes one line too (exit 70). No traceback reaches the user unless
+``--debug`` is given.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -29,6 +31,10 @@ COMMANDS: tuple[str, ...] = (
     "send",
     "inspect",
 )
+
+
+INTERNAL_ERROR_EXIT = 70
+"""Exit code of an unexpected internal error (EX_SOFTWARE in sysexits.h)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -67,6 +73,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"decomplex-bt {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader of stdout went away (`... | head`): stop quietly; the interpreter's own
+        # flush at exit would raise again, so stdout goes to /dev/null (Python's signal docs)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    except Exception as exc:  # a bug: one line, the traceback only with --debug
+        if args.debug:
+            raise
+        print(
+            f"decomplex-bt {args.command}: internal error, {type(exc).__name__}: {exc} "
+            "(a bug in decomplex_bt; rerun with --debug for the traceback and report it)",
+            file=sys.stderr,
+        )
+        return INTERNAL_ERROR_EXIT
 
 
 if __name__ == "__main__":  # pragma: no cover
