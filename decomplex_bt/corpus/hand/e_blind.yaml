@@ -378,7 +378,7 @@
   text: "switch off the heater in Mia's room if she's asleep"
   tasks:
     - "switching switch dp | state=off | theme=the heater | location=in Mia's room"
-    - "check_state 's c | theme=she | state=asleep"
+    - "check_state 's@2 c | theme=she | state=asleep"
   note: "'she' is Mia, who is no argument (only 'Mia's room' is): no co-reference marked"
 - id: he-0079
   text: "Take the pizza out of the oven if it's ready and put it on the counter"
@@ -454,7 +454,7 @@
   text: "If Grandpa is awake, bring him his tea; if not, leave it on his nightstand."
   tasks:
     - "check_state is c | theme=Grandpa | state=awake"
-    - "bringing bring dp | beneficiary=him | theme=his tea"
+    - "bringing bring dp | beneficiary=him->Grandpa | theme=his tea"
     - "placing leave dn | theme=it->his tea | goal=on his nightstand"
 - id: he-0091
   text: "Find the cordless drill and bring it to me. If you can't find it, just bring the screwdriver."
@@ -528,10 +528,10 @@
   text: "Bring me the scissors from the craft drawer if they're there, and if they aren't, look in Ava's room."
   tasks:
     - "bringing Bring dp | beneficiary=me | theme=the scissors | source=from the craft drawer"
-    - "check_state 're c | theme=they->the scissors | location=there"
+    - "check_state 're c | theme=they->the scissors | location=there->from the craft drawer"
     - "check_state are c | theme=they->the scissors"
     - "searching look dn | location=in Ava's room"
-  note: "'there' is the craft drawer, but the antecedent is a source ('from the craft drawer'), so no co-reference is marked on the location; 'if they aren't' restates and merges"
+  note: "'there' resolves to the earlier source 'from the craft drawer' (the only argument naming the place); 'if they aren't' restates and merges"
 - id: he-0102
   text: "Is the oven on? If it is, turn it off."
   tasks:
@@ -816,7 +816,7 @@
   text: "search the car for my sunglasses and if they're not there check the hallway table"
   tasks:
     - "searching search s | location=the car | theme=my sunglasses"
-    - "check_state 're c | theme=they->my sunglasses | location=there"
+    - "check_state 're c | theme=they->my sunglasses | location=there->the car"
     - "searching check dn | location=the hallway table"
   note: "open case: 'if they're not there' after a search is a copula condition (check_state), which cannot merge into the search (different type); a person means 'if you don't find them'. Annotated as check_state conditional, the search sequential"
 - id: he-0150
