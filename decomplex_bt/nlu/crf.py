@@ -1,23 +1,28 @@
 """A trained linear-chain CRF (a CRFsuite model file) and the inference the stages need.
 
 Training and the model files are CRFsuite's (python-crfsuite). One labelling
-of a whole sequence (task and dependency stages) is CRFsuite's own Viterbi and
-marginals. The argument stage needs more: for every split point between two
+of a whole sequence with the marginal of each label (task and dependency
+stages) is CRFsuite's own Viterbi and forward-backward for a single sequence,
+and the same computed with numpy for a batch of them (CRFsuite's conversion
+of the attribute strings costs more than the numpy passes over a whole batch).
+The argument stage needs more: for every split point between two
 tasks, the best labelling with the tokens on one side fixed to ``O``. For that
-the weights are read out of the model once and scored with numpy; one pass
-over a slice yields the constrained best score of *every* split at once. The
-scores are exactly CRFsuite's: the sum of state-feature weights of an item's
-attributes plus the transition weight from the previous label (CRFsuite's
-CRF1d has no start/end transitions).
+the weights are read out of the model file once and scored with numpy; one
+pass over a slice yields the constrained best score of *every* split at once.
+The scores are CRFsuite's, but for the order of the sums (a difference in the
+last bits): the sum of state-feature weights of an item's attributes plus the
+transition weight from the previous label (CRFsuite's CRF1d has no start/end
+transitions).
 """
 
 from __future__ import annotations
 
+import struct
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from itertools import repeat
+from itertools import accumulate, chain, repeat
 from pathlib import Path
 from typing import Any
 
@@ -57,8 +62,50 @@ class _Weights:
     labels: tuple[str, ...]
     label_index: dict[str, int]
     attributes: dict[str, int]
-    state: np.ndarray  # one row per attribute, plus an all-zero row for unknown ones
+    state: np.ndarray  # [label, attribute], plus an all-zero column for unknown attributes
     transition: np.ndarray  # [from label, to label]
+
+
+_FEATURE = np.dtype([("type", "<u4"), ("source", "<u4"), ("target", "<u4"), ("weight", "<f8")])
+"""A feature record of a CRFsuite model file (20 bytes, packed): type 0 is attribute -> label, 1 label -> label."""
+
+
+def _quarks(data: bytes, at: int) -> list[str]:
+    """The strings of the CQDB chunk at offset ``at`` of a model file, by id (read through its backward links)."""
+    count, links_at = struct.unpack_from("<II", data, at + 16)
+    strings = []
+    for link in struct.unpack_from(f"<{count}I", data, at + links_at):
+        # a record: id, size of the key (its NUL included), the key
+        (size,) = struct.unpack_from("<I", data, at + link + 4)
+        strings.append(data[at + link + 8 : at + link + 7 + size].decode("utf-8"))
+    return strings
+
+
+def _read_weights(path: Path) -> _Weights:
+    """The labels, attributes and exact weights of a CRFsuite CRF1d model file (CRFsuite's ``crf1d_model.c`` layout)."""
+    data = path.read_bytes()
+    if data[:4] != b"lCRF" or data[8:12] != b"FOMC":
+        raise ModelError(f"{path} is not a CRFsuite CRF1d model; retrain with `decomplex-bt train`")
+    # the header after magic, size, type and version
+    _, n_labels, _, features_at, labels_at, attributes_at = struct.unpack_from("<6I", data, 16)
+    labels = tuple(_quarks(data, labels_at))
+    (n_features,) = struct.unpack_from("<I", data, features_at + 8)
+    features = np.frombuffer(data, dtype=_FEATURE, count=n_features, offset=features_at + 12)
+    state_features = features[features["type"] == 0]
+    # only the attributes with a weight get a row; any other one scores zero, as an unknown one
+    used = np.unique(state_features["source"])
+    names = _quarks(data, attributes_at)
+    row = np.zeros(len(names), dtype=np.intp)
+    row[used] = np.arange(len(used))
+    state = np.zeros((n_labels, len(used) + 1))  # the last column, all zero, for unknown attributes
+    state[state_features["target"], row[state_features["source"]]] = state_features["weight"]
+    transition = np.zeros((n_labels, n_labels))
+    moves = features[features["type"] == 1]
+    transition[moves["source"], moves["target"]] = moves["weight"]
+    return _Weights(
+        labels, {label: i for i, label in enumerate(labels)}, {names[a]: i for i, a in enumerate(used.tolist())},
+        state, transition,
+    )
 
 
 @dataclass(frozen=True)
@@ -77,13 +124,22 @@ class Prefixes:
         """Best score of items [0, end), followed by label ``exit_to`` if given."""
         return float(self._last(end, exit_to).max())
 
-    def path(self, end: int, exit_to: int | None = None) -> list[int]:
-        """Best label path of items [0, end), followed by label ``exit_to`` if given."""
-        # back pointers of items 1 .. end-1, all in one numpy call: back[t-1][y] is the
-        # best label of item t-1 before label y at item t (the first on ties)
-        back = (self.deltas[: end - 1, :, None] + self.transition).argmax(axis=1).tolist()
+    @cached_property
+    def _back(self) -> list[list[int]]:
+        # back pointers of all items at once: back[t][y] is the best label of item t
+        # before label y at item t+1 (the first on ties, as CRFsuite's Viterbi); the
+        # labels before on the last, contiguous axis (an argmax along it is twice as fast)
+        into = np.ascontiguousarray(self.transition.T)  # [label after, label before]
+        return (self.deltas[:-1, None, :] + into).argmax(axis=2).tolist()
+
+    def path(self, end: int, exit_to: int | None = None, start: int = 0) -> list[int]:
+        """Best label path of items [start, end), followed by label ``exit_to`` if given.
+
+        ``start`` > 0: ``deltas`` holds several passes end to end, one of them begins at ``start``.
+        """
+        back = self._back
         path = [int(self._last(end, exit_to).argmax())]
-        for t in range(end - 2, -1, -1):
+        for t in range(end - 2, start - 1, -1):
             path.append(back[t][path[-1]])
         path.reverse()
         return path
@@ -118,13 +174,14 @@ def _free_then_fixed_scores(
 
 
 class CRFModel:
-    """A CRFsuite model: whole-sequence tagging by CRFsuite, constrained scoring with numpy.
+    """A CRFsuite model: whole-sequence tagging by CRFsuite or numpy, constrained scoring with numpy.
 
     :meth:`tag` runs CRFsuite's own Viterbi and marginals (fastest for one
-    labelling of a whole sequence). The numpy side (:meth:`emissions`,
+    labelling of one sequence); :meth:`tag_numpy` gives the same for many
+    sequences at once. The numpy side (:meth:`tag_numpy`, :meth:`emissions`,
     :meth:`viterbi`, :meth:`free_then_fixed`, :meth:`fixed_then_free` and both
     of those at once, :meth:`split_scores`) reads the weights out of the model
-    on first use.
+    file on first use.
     """
 
     def __init__(self, path: Path, tagger: pycrfsuite.Tagger):
@@ -154,23 +211,53 @@ class CRFModel:
             labels = self._tagger.tag()
             return labels, [self._tagger.marginal(y, t) for t, y in enumerate(labels)]
 
+    NUMPY_FROM = 16
+    """:meth:`tag_batch` tags this many sequences or more with numpy, fewer with CRFsuite one by one
+    (numpy's per-call overhead outweighs CRFsuite's string conversion on small batches; measured)."""
+
+    def tag_batch(self, xseqs: Sequence[ItemSeq]) -> list[tuple[list[str], list[float]]]:
+        """:meth:`tag` of each sequence: by :meth:`tag_numpy` on a large enough batch, else by CRFsuite."""
+        if len(xseqs) >= self.NUMPY_FROM:
+            return self.tag_numpy(xseqs)
+        return [self.tag(x) for x in xseqs]
+
+    def tag_numpy(self, xseqs: Sequence[ItemSeq]) -> list[tuple[list[str], list[float]]]:
+        """:meth:`tag` of each sequence, computed from the weights with numpy, all sequences together.
+
+        The same labels as CRFsuite's Viterbi (the first label on ties, as
+        CRFsuite's) and the same marginals to rounding (~1e-14; both rescale
+        the forward-backward sums at every item). CRFsuite spends most of a
+        call converting the attribute strings; here one dictionary pass scores
+        them all, and one loop per kind of pass serves the whole batch.
+        """
+        sizes = [len(x) for x in xseqs]
+        emissions = self.emissions([item for x in xseqs for item in x])
+        if not len(emissions):
+            return [([], []) for _ in xseqs]
+        bounds = list(accumulate(sizes, initial=0))
+        spans = [(lo, hi) for lo, hi in zip(bounds, bounds[1:]) if hi > lo]
+        sequences: list[Edged] = [(emissions[lo:hi], None) for lo, hi in spans]
+        # the Viterbi passes end to end, their rows those of ``emissions``
+        viterbi = Prefixes(np.concatenate(self._sweeps(sequences, [])[0]), self.transition)
+        paths = [viterbi.path(hi, None, lo) for lo, hi in spans]
+        forward, backward = self._sweeps(sequences, sequences, total=True)
+        # P(label y at item t) is proportional to forward[t, y] * backward[t, y] / exp(emission[t, y]):
+        # both passes count the item's own emission
+        joint = np.concatenate(forward) * np.concatenate(backward) * np.exp(-emissions)
+        best = np.fromiter(chain.from_iterable(paths), dtype=np.intp, count=len(emissions))
+        marginals = (joint[np.arange(len(emissions)), best] / joint.sum(axis=1)).tolist()
+        labels = self.labels
+        found = iter(paths)
+        return [
+            ([labels[y] for y in next(found)], marginals[lo:hi]) if hi > lo else ([], [])
+            for lo, hi in zip(bounds, bounds[1:])
+        ]
+
     @cached_property
     def _weights(self) -> _Weights:
-        with self._lock:
-            info = self._tagger.info()
-        labels = tuple(sorted(info.labels, key=info.labels.get))
-        label_index = {label: i for i, label in enumerate(labels)}
-        attrs: dict[str, int] = {}
-        rows: list[tuple[int, int, float]] = []
-        for (attr, label), weight in info.state_features.items():
-            rows.append((attrs.setdefault(attr, len(attrs)), label_index[label], weight))
-        state = np.zeros((len(attrs) + 1, len(labels)))
-        for a, y, w in rows:
-            state[a, y] = w
-        transition = np.zeros((len(labels), len(labels)))
-        for (src, dst), weight in info.transitions.items():
-            transition[label_index[src], label_index[dst]] = weight
-        return _Weights(labels, label_index, attrs, state, transition)
+        # read from the file, not from Tagger.info(): that parses CRFsuite's text dump,
+        # whose weights are printed with six decimals
+        return _read_weights(self.path)
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -189,44 +276,56 @@ class CRFModel:
     def emissions(self, xseq: ItemSeq) -> np.ndarray:
         """State scores, one row per item and one column per label."""
         w = self._weights
-        get = w.attributes.get
-        pad = len(w.attributes)  # the all-zero row
-        flat: list[int] = []
-        starts: list[int] = []
-        for item in xseq:
-            starts.append(len(flat))
-            flat.append(pad)
-            # unknown attributes map to the all-zero row
-            flat += map(get, item, repeat(pad))
-        if not starts:
+        sizes = [len(item) for item in xseq]
+        if not sizes:
             return np.zeros((0, len(w.labels)))
-        rows = w.state.take(np.fromiter(flat, dtype=np.intp, count=len(flat)), axis=0)
-        return np.add.reduceat(rows, starts, axis=0)
+        pad = len(w.attributes)  # the all-zero column, also that of an unknown attribute
+        found = map(w.attributes.get, chain.from_iterable(xseq), repeat(pad))
+        columns = np.fromiter(found, dtype=np.intp, count=sum(sizes))
+        # each item's attributes after one all-zero column (an empty item sums to zero)
+        starts = np.fromiter(accumulate(sizes[:-1], initial=0), dtype=np.intp, count=len(sizes))
+        columns = np.insert(columns, starts, pad)
+        starts += np.arange(len(sizes))
+        # summed along the contiguous axis, a label's weights side by side (twice as fast as
+        # down the columns of the transpose)
+        return np.add.reduceat(w.state.take(columns, axis=1), starts, axis=1).T
 
     @cached_property
     def _both_ways(self) -> np.ndarray:
         """The transitions of a forward and of a backward pass, [pass, label before, label after]."""
         return np.stack([self.transition, self.transition.T])
 
+    @cached_property
+    def _both_ways_exp(self) -> np.ndarray:
+        """:attr:`_both_ways` exponentiated, for the sum-product passes."""
+        return np.exp(self._both_ways)
+
     def _sweeps(
-        self, forwards: Sequence[Edged], backwards: Sequence[Edged]
+        self, forwards: Sequence[Edged], backwards: Sequence[Edged], total: bool = False
     ) -> tuple[list[np.ndarray], list[np.ndarray]]:
-        """Max-product passes over many sequences at once: forward over ``forwards``, backward over ``backwards``.
+        """Max-product (or sum-product) passes over many sequences at once: forward over ``forwards``, backward over ``backwards``.
 
         ``forwards``: (emissions, the label entered from or None);
         ``backwards``: (emissions, the label followed by or None). Returns the
         ``deltas`` of each forward pass (row t: best score of items [0, t]
         ending in each label, entered from the given label) and the ``phis`` of
         each backward pass (row t: best score of items [t, n) starting in each
-        label, followed by the given label). All passes run side by side in one
+        label, followed by the given label). ``total``: sum-product instead
+        (the forward-backward algorithm), in probabilities: row t holds, for
+        each label, the sum of exp(score) over those paths, rescaled to sum to
+        1 over the labels (as CRFsuite does, against overflow; only the ratios
+        within a row count). All passes run side by side in one
         loop (a backward one as a forward pass over the reversed sequence with
         the transitions transposed; the same sums, so the same scores): the
         arrays are tiny and numpy's per-call overhead dominates. The passes are
         kept longest first, so that the steps past the end of most of them work on the longer ones only.
         """
+        # in probabilities the scores multiply and the paths add up
+        times, plus = (np.multiply, np.add) if total else (np.add, np.maximum)
+        weights = self._both_ways_exp if total else self._both_ways
         sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
-        edges = [None if y is None else self.transition[y] for _, y in forwards]
-        edges += [None if y is None else self.transition[:, y] for _, y in backwards]
+        edges = [None if y is None else weights[0, y] for _, y in forwards]
+        edges += [None if y is None else weights[1, y] for _, y in backwards]
         k = len(self.labels)
         sizes = [len(seq) for seq in sequences]
         order = sorted(range(len(sequences)), key=sizes.__getitem__, reverse=True)
@@ -239,27 +338,35 @@ class CRFModel:
             end = lengths[(a - 1) // 2]
             segments.append((a, end))
             a = sum(1 for n in lengths[:a] if n > end)
-        # pass q runs over sequences[order[q]] with transitions[q] ([label before, label after])
-        transitions = self._both_ways[[0 if p < len(forwards) else 1 for p in order]]
+        # pass q runs over sequences[order[q]] with transitions[:, q] ([label before, pass, label
+        # after]: the reduction over the labels before is then over whole slabs, three times as
+        # fast as over the middle axis of [pass, label before, label after])
+        directions = [0 if p < len(forwards) else 1 for p in order]
+        transitions = np.ascontiguousarray(weights[directions].transpose(1, 0, 2))
         rows = np.zeros((steps, len(order), k))  # the emissions of each step, zeros past a sequence's end
         for q, p in enumerate(order):
             rows[: lengths[q], q] = sequences[p]
+        if total:
+            np.exp(rows, out=rows)
         scores = np.empty((steps, len(order), k))
         if steps:
             scores[0] = rows[0]
             for q, p in enumerate(order):
                 if edges[p] is not None:
-                    scores[0, q] += edges[p]
-        m = np.empty((len(order), k, k))
-        add, best = np.add, np.maximum.reduce
+                    times(scores[0, q], edges[p], out=scores[0, q])
+            if total:
+                scores[0] /= scores[0].sum(axis=1, keepdims=True)
+        m = np.empty((k, len(order), k))
         start = 1
         for a, end in segments:
             # views of the segment's passes made once (numpy's indexing costs as much as the sums)
-            running, within, scored, emitted = transitions[:a], m[:a], scores[:, :a], rows[:, :a]
+            running, within, scored, emitted = transitions[:, :a], m[:, :a], scores[:, :a], rows[:, :a]
             for t in range(start, end):
-                add(scored[t - 1][:, :, None], running, out=within)  # [pass, label before, label after]
-                best(within, axis=1, out=scored[t])
-                scored[t] += emitted[t]
+                times(scored[t - 1].T[:, :, None], running, out=within)  # [label before, pass, label after]
+                plus.reduce(within, axis=0, out=scored[t])
+                times(scored[t], emitted[t], out=scored[t])
+                if total:
+                    scored[t] /= plus.reduce(scored[t], axis=1, keepdims=True)
             start = max(start, end)
         passes_of: list[np.ndarray] = [np.empty(0)] * len(order)
         for q, p in enumerate(order):

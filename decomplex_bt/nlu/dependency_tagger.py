@@ -37,8 +37,14 @@ class DependencyTagger:
 
     def label(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[tuple[str, float]]:
         """(dependency label, its marginal probability) for each task."""
-        if not lus:
-            return []
-        items = dependency_items(df, lus, types, with_type=self.variant == "full")
-        labels, confidence = self.model.tag(items)
-        return list(zip(labels, confidence))
+        return self.label_batch([(df, lus, types)])[0]
+
+    def label_batch(
+        self, instructions: Sequence[tuple[DocFeatures, Sequence[int], Sequence[str]]]
+    ) -> list[list[tuple[str, float]]]:
+        """:meth:`label` of each (features, lexical units, types), the CRF run over all at once."""
+        with_type = self.variant == "full"
+        tagged = self.model.tag_batch(
+            [dependency_items(df, lus, types, with_type=with_type) if lus else [] for df, lus, types in instructions]
+        )
+        return [list(zip(labels, confidence)) for labels, confidence in tagged]

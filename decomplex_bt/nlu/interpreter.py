@@ -124,6 +124,10 @@ class Interpreter:
         """Stage 1: the tasks (type, lexical unit, sentence, type confidence), no arguments."""
         return mention_tasks(df, self.task_tagger.tag(df))
 
+    def tag_tasks_batch(self, dfs: Sequence[DocFeatures]) -> list[list[Task]]:
+        """:meth:`tag_tasks` of many instructions, tagged as one batch."""
+        return [mention_tasks(df, mentions) for df, mentions in zip(dfs, self.task_tagger.tag_batch(dfs))]
+
     def tag_arguments(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 2 (+3): ``tasks`` with their arguments tagged and pronouns resolved."""
         return self.tag_arguments_batch([df], [tasks])[0]
@@ -140,11 +144,19 @@ class Interpreter:
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
-        lus = lexical_unit_tokens(df, tasks)
-        labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
+        return self.label_dependencies_batch([df], [tasks])[0]
+
+    def label_dependencies_batch(self, dfs: Sequence[DocFeatures], tasks: Sequence[Sequence[Task]]) -> list[list[Task]]:
+        """:meth:`label_dependencies` of many instructions (``tasks[k]`` those of ``dfs[k]``), labelled as one batch."""
+        found = self.dependency_tagger.label_batch(
+            [(df, lexical_unit_tokens(df, ts), [t.type for t in ts]) for df, ts in zip(dfs, tasks)]
+        )
         return [
-            replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
-            for t, (label, p) in zip(tasks, labels)
+            [
+                replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
+                for t, (label, p) in zip(ts, labels)
+            ]
+            for ts, labels in zip(tasks, found)
         ]
 
     def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
@@ -163,11 +175,14 @@ class Interpreter:
         the whole batch (measured a few per cent faster than doc after doc).
         """
         dfs = [self.features(doc) if text.strip() else None for text, doc in zip(texts, docs)]
-        found = [self.tag_tasks(df) if df is not None else [] for df in dfs]
-        tagged = [k for k, tasks in enumerate(found) if tasks]
-        for k, tasks in zip(tagged, self.tag_arguments_batch([dfs[k] for k in tagged], [found[k] for k in tagged])):
+        parsed = [k for k, df in enumerate(dfs) if df is not None]
+        found: list[list[Task]] = [[] for _ in texts]
+        for k, tasks in zip(parsed, self.tag_tasks_batch([dfs[k] for k in parsed])):
             found[k] = tasks
-        found = [self.label_dependencies(df, tasks) if tasks else tasks for df, tasks in zip(dfs, found)]
+        tagged = [k for k, tasks in enumerate(found) if tasks]
+        for stage in (self.tag_arguments_batch, self.label_dependencies_batch):
+            for k, tasks in zip(tagged, stage([dfs[k] for k in tagged], [found[k] for k in tagged])):
+                found[k] = tasks
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
             else Interpretation(instruction=text)

@@ -6,6 +6,7 @@ prefix: the token labelled with a type is the task's lexical unit.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -67,11 +68,16 @@ class TaskTagger:
 
     def tag(self, df: DocFeatures) -> list[TaskMention]:
         """The task-evoking tokens of one instruction, in textual order."""
-        if not df.task_items:
-            return []
-        labels, confidence = self.model.tag(df.task_items)
+        return self.tag_batch([df])[0]
+
+    def tag_batch(self, dfs: Sequence[DocFeatures]) -> list[list[TaskMention]]:
+        """:meth:`tag` of many instructions, the CRF run over all of them at once (:meth:`CRFModel.tag_batch`)."""
+        tagged = self.model.tag_batch([df.task_items for df in dfs])
         return [
-            TaskMention(token=i, type=label, confidence=confidence[i])
-            for i, label in enumerate(labels)
-            if label != OUTSIDE and df.pos[i] != "PUNCT"
+            [
+                TaskMention(token=i, type=label, confidence=confidence[i])
+                for i, label in enumerate(labels)
+                if label != OUTSIDE and df.pos[i] != "PUNCT"
+            ]
+            for df, (labels, confidence) in zip(dfs, tagged)
         ]

@@ -1,0 +1,155 @@
+"""The numpy CRF engine against CRFsuite itself, on the shipped models and real instructions.
+
+The task and dependency stages tag batches with :meth:`CRFModel.tag_numpy`;
+its labels must be CRFsuite's and its marginals CRFsuite's to rounding, one
+sequence at a time as well as in a batch.
+"""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import pycrfsuite
+import pytest
+
+from decomplex_bt.corpus import load_examples
+from decomplex_bt.nlu.crf import CRFModel, Prefixes, train_crf
+from decomplex_bt.nlu.dependency_tagger import DependencyTagger
+from decomplex_bt.nlu.features import dependency_items
+from decomplex_bt.nlu.interpreter import Interpreter, lexical_unit_tokens
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
+
+MARGINAL_TOLERANCE = 1e-9
+
+
+@pytest.fixture(scope="module")
+def real(interpreter: Interpreter):
+    """The features of the dev instructions and their gold tasks (the texts the benchmark times)."""
+    examples = [ex for ex in load_examples("dev") if ex.text.strip()]
+    dfs = [interpreter.features(doc) for doc in interpreter.nlp.pipe([ex.text for ex in examples])]
+    return dfs, [ex.tasks for ex in examples]
+
+
+def _assert_same_as_crfsuite(model: CRFModel, xseqs: list) -> None:
+    expected = [model.tag(x) for x in xseqs]
+    for found in (model.tag_numpy(xseqs), [model.tag_numpy([x])[0] for x in xseqs]):
+        assert len(found) == len(expected)
+        for (labels, marginals), (want_labels, want_marginals) in zip(found, expected):
+            assert labels == want_labels
+            assert marginals == pytest.approx(want_marginals, abs=MARGINAL_TOLERANCE, rel=0)
+
+
+def test_task_model_agrees_with_crfsuite(interpreter, real) -> None:
+    dfs, _ = real
+    xseqs = [df.task_items for df in dfs]
+    assert sum(map(len, xseqs)) > 1000
+    _assert_same_as_crfsuite(interpreter.task_tagger.model, xseqs)
+
+
+@pytest.mark.parametrize("variant", DEPENDENCY_MODELS)
+def test_dependency_models_agree_with_crfsuite(variant, real) -> None:
+    from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+
+    tagger = DependencyTagger.load(DEFAULT_MODELS_DIR, variant)
+    dfs, tasks = real
+    xseqs = [
+        dependency_items(df, lexical_unit_tokens(df, ts), [t.type for t in ts], with_type=variant == "full")
+        for df, ts in zip(dfs, tasks)
+        if ts
+    ]
+    assert len(xseqs) > 100 and any(len(x) > 2 for x in xseqs)
+    _assert_same_as_crfsuite(tagger.model, xseqs)
+
+
+def test_empty_sequences_keep_their_place(interpreter, real) -> None:
+    model = interpreter.task_tagger.model
+    dfs, _ = real
+    x = dfs[0].task_items
+    assert model.tag_numpy([]) == []
+    assert model.tag_numpy([[], []]) == [([], []), ([], [])]
+    both = model.tag_numpy([[], x, []])
+    assert both[0] == both[2] == ([], [])
+    assert both[1] == model.tag_numpy([x])[0]
+
+
+def test_the_batch_switches_engine_at_its_size(interpreter, real, monkeypatch) -> None:
+    model = interpreter.task_tagger.model
+    dfs, _ = real
+    xseqs = [df.task_items for df in dfs[: model.NUMPY_FROM]]
+    calls = []
+    monkeypatch.setattr(model, "tag_numpy", lambda xs: calls.append(len(xs)) or [model.tag(x) for x in xs])
+    model.tag_batch(xseqs[:-1])
+    assert calls == []
+    model.tag_batch(xseqs)
+    assert calls == [len(xseqs)]
+
+
+def test_weights_are_the_files_not_the_rounded_dump(interpreter) -> None:
+    """Tagger.info() parses CRFsuite's text dump (six decimals); the weights read from the file round to it."""
+    model = interpreter.task_tagger.model
+    info = model._tagger.info()
+    # the label ids of the dump are strings: "10" sorts before "2"
+    assert list(model.labels) == sorted(info.labels, key=lambda label: int(info.labels[label]))
+    e = {a: model.emissions([[a]])[0] for a, _ in info.state_features}
+    dumped = np.array([e[a][model.label_index[y]] for a, y in info.state_features])
+    assert np.abs(dumped - np.array(list(info.state_features.values()))).max() <= 5e-7
+    assert any(round(w, 6) != w for w in e[next(iter(e))])  # not the rounded numbers
+    for (src, dst), w in info.transitions.items():
+        assert model.transition[model.label_index[src], model.label_index[dst]] == pytest.approx(w, abs=5e-7)
+
+
+@pytest.fixture(scope="module")
+def toy(tmp_path_factory):
+    """A small CRF whose transitions only exist between labels seen next to each other."""
+    rng = random.Random(3)
+    xs, ys = [], []
+    for _ in range(120):
+        x = [[f"w={rng.randint(0, 9)}"] for _ in range(rng.randint(1, 7))]
+        ys.append(["A" if int(i[0][2:]) < 3 else ("B" if int(i[0][2:]) < 6 else "C") for i in x])
+        xs.append(x)
+    path = tmp_path_factory.mktemp("crf") / "toy.crfsuite"
+    train_crf(xs, ys, path, {"c2": 0.1, "max_iterations": 50})
+    return CRFModel.load(path), xs
+
+
+def test_ties_go_to_the_first_label_as_in_crfsuite(toy) -> None:
+    model, xs = toy
+    # unknown attributes score zero for every label: a lone item ties all of them
+    ties = [[["never-seen"]], [["never-seen"], ["unknown-too"]], [["w=1"], ["never-seen"]], *xs[:30]]
+    expected = [model.tag(x) for x in ties]
+    assert expected[0][0] == [model.labels[0]]
+    assert [labels for labels, _ in model.tag_numpy(ties)] == [labels for labels, _ in expected]
+
+
+def test_paths_of_passes_end_to_end_are_each_passs_own() -> None:
+    rng = np.random.default_rng(5)
+    transition = rng.normal(size=(3, 3))
+    a, b = rng.normal(size=(4, 3)), rng.normal(size=(3, 3))
+    # delta rows of two passes, run separately, end to end
+    deltas = []
+    for e in (a, b):
+        d = [e[0]]
+        for row in e[1:]:
+            d.append((d[-1][:, None] + transition).max(axis=0) + row)
+        deltas.append(np.array(d))
+    joined = Prefixes(np.concatenate(deltas), transition)
+    assert joined.path(7, None, 4) == Prefixes(deltas[1], transition).path(3)
+    assert joined.path(4) == Prefixes(deltas[0], transition).path(4)
+    # ties: the first label
+    flat = Prefixes(np.zeros((3, 3)), np.zeros((3, 3)))
+    assert flat.path(3) == [0, 0, 0]
+
+
+def test_toy_marginals_are_crfsuites(toy) -> None:
+    model, xs = toy
+    tagger = pycrfsuite.Tagger()
+    tagger.open(str(model.path))
+    try:
+        for (labels, marginals), x in zip(model.tag_numpy(xs), xs):
+            tagger.set(x)
+            assert labels == tagger.tag()
+            want = [tagger.marginal(y, t) for t, y in enumerate(labels)]
+            assert marginals == pytest.approx(want, abs=MARGINAL_TOLERANCE, rel=0)
+    finally:
+        tagger.close()
