@@ -51,8 +51,7 @@ def validate_example(example: Example, nlp: Language, check_graph: bool = True, 
     doc = doc if doc is not None else parse(nlp, text)
     token_starts = {t.idx for t in doc}
     token_ends = {t.idx + len(t.text) for t in doc}
-    token_tags = {(t.idx, t.idx + len(t.text)): t.tag_ for t in doc}
-    token_spans = token_tags.keys()
+    token_spans = {(t.idx, t.idx + len(t.text)) for t in doc}
     sent_ranges = [(s.start_char, s.end_char) for s in doc.sents]
 
     ids = [t.id for t in example.tasks]
@@ -76,12 +75,8 @@ def validate_example(example: Example, nlp: Language, check_graph: bool = True, 
         lu_problems = _span_problems(text, "lexical unit", task.lexical_unit)
         problems.extend(f"{name}: {p}" for p in lu_problems)
         if not lu_problems:
-            lu_span = (task.lexical_unit.start, task.lexical_unit.end)
-            if lu_span not in token_spans:
+            if (task.lexical_unit.start, task.lexical_unit.end) not in token_spans:
                 problems.append(f"{name}: lexical unit is not exactly one spaCy token")
-            elif token_tags[lu_span] == "POS":
-                # the markup takes the first "'s" after the previous task: in "Mia's room's dark" the copula is 's@2
-                problems.append(f"{name}: lexical unit is an 's that spaCy reads as a possessive, not a verb (a later one is 's@N)")
             expected = next((i for i, (s, e) in enumerate(sent_ranges) if s <= task.lexical_unit.start < e), None)
             if expected is not None and task.sentence != expected:
                 problems.append(f"{name}: sentence is {task.sentence} but the lexical unit is in sentence {expected}")

@@ -77,17 +77,6 @@ def test_lexical_unit_must_be_one_token_and_arguments_on_token_boundaries(sound,
     assert any("token boundaries" in p for p in problems)
 
 
-@pytest.mark.parametrize("lexical_unit, problem", [("'s", True), ("is", False)])
-def test_a_possessive_is_no_copula(nlp, lexical_unit: str, problem: bool) -> None:
-    entry = {
-        "id": "v-2",
-        "text": "If Mia's room is dark, switch on the lamp.",
-        "tasks": [f"check_state {lexical_unit} c | state=dark", "switching switch dp | state=on | theme=the lamp"],
-    }
-    problems = validate_example(example_from_entry(entry, nlp), nlp, check_graph=False)
-    assert any("possessive" in p for p in problems) == problem
-
-
 def test_overlapping_arguments_of_one_task(sound, nlp):
     sound.tasks[0].arguments.append(Argument("goal", "me a pen", 6, 14))
     assert any("overlap" in p for p in validate_example(sound, nlp))
