@@ -1257,3 +1257,211 @@
   text: "please don't move the papers on my desk, just close the laptop"
   tasks:
     - "closing close s | theme=the laptop"
+# --- Second round: the kinds that failed on e_blind.yaml (he-*) and in the lead's own
+# spot checks, in new wording: first-person context, "before you ...", "when you get a
+# chance", "hand me", questions after an interjection, "check if X is Y" as one task,
+# "leave it alone", hedges followed by a bare request, possessives, narrative verbs.
+- id: hcv-0259
+  text: "I can't find my reading glasses anywhere. Could you look in the study?"
+  tasks:
+    - "searching look s | location=in the study"
+  note: "first-person context with a task word: no task"
+- id: hcv-0260
+  text: "i lost my phone again, can you check under the couch"
+  tasks:
+    - "searching check s | location=under the couch"
+- id: hcv-0261
+  text: "I couldn't find the scissors in the kitchen drawer. Please look for the scissors in the study."
+  tasks:
+    - "searching look s | theme=the scissors | location=in the study"
+- id: hcv-0262
+  text: "I left my umbrella in the car, so could you open the garage door for me?"
+  tasks:
+    - "opening open s | theme=the garage door | beneficiary=for me"
+- id: hcv-0263
+  text: "I can't reach the top shelf. Get the blue jar down for me."
+  tasks:
+    - "bringing Get s | theme=the blue jar | beneficiary=for me"
+- id: hcv-0264
+  text: "I've looked everywhere for the remote. Try the couch cushions."
+  tasks:
+    - "searching Try s | location=the couch cushions"
+- id: hcv-0265
+  text: "I can't find the cat. Could you search the garden?"
+  tasks:
+    - "searching search s | location=the garden"
+- id: hcv-0266
+  text: "we ran out of milk, so take the empty bottle to the kitchen"
+  tasks:
+    - "bringing take s | theme=the empty bottle | goal=to the kitchen"
+- id: hcv-0267
+  text: "I've already turned off the oven, just close the kitchen window."
+  tasks:
+    - "closing close s | theme=the kitchen window"
+- id: hcv-0268
+  text: "Before you come back, turn the porch light on."
+  tasks:
+    - "switching turn s | theme=the porch light | state=on"
+  note: "a before-clause only says when: no task"
+- id: hcv-0269
+  text: "Close the oven door before you leave the kitchen."
+  tasks:
+    - "closing Close s | theme=the oven door"
+- id: hcv-0270
+  text: "before you come upstairs, bring me my slippers from the hallway"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=my slippers | source=from the hallway"
+- id: hcv-0271
+  text: "Please open the windows in the lounge before the guests arrive."
+  tasks:
+    - "opening open s | theme=the windows | location=in the lounge"
+- id: hcv-0272
+  text: "When you get a chance, take the recycling out to the garage."
+  tasks:
+    - "bringing take s | theme=the recycling | goal=to the garage"
+  note: "'when you get a chance' is politeness, not a condition"
+- id: hcv-0273
+  text: "when you have a sec close the bathroom window"
+  tasks:
+    - "closing close s | theme=the bathroom window"
+- id: hcv-0274
+  text: "If you get a minute, put the dishes in the sink."
+  tasks:
+    - "placing put s | theme=the dishes | goal=in the sink"
+- id: hcv-0275
+  text: "Whenever you're free, bring me the newspaper from the porch."
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=the newspaper | source=from the porch"
+- id: hcv-0276
+  text: "Hand me the remote."
+  tasks:
+    - "bringing Hand s | beneficiary=me | theme=the remote"
+- id: hcv-0277
+  text: "could you hand Grandma her glasses"
+  tasks:
+    - "bringing hand s | beneficiary=Grandma | theme=her glasses"
+- id: hcv-0278
+  text: "Hand the keys to Tom, he's waiting at the door."
+  tasks:
+    - "bringing Hand s | theme=the keys | beneficiary=to Tom"
+- id: hcv-0279
+  text: "hey is the porch light on? if it is turn it off"
+  tasks:
+    - "check_state is c | theme=the porch light | state=on"
+    - "check_state is c | theme=it->the porch light"
+    - "switching turn dp | theme=it->the porch light | state=off"
+- id: hcv-0280
+  text: "oh is the dryer done? if so take the clothes out"
+  tasks:
+    - "check_state is c | theme=the dryer | state=done"
+    - "taking take dp | theme=the clothes"
+- id: hcv-0281
+  text: "Robot, is the back door open? If it isn't, open it."
+  tasks:
+    - "check_state is c | theme=the back door | state=open"
+    - "check_state is c | theme=it->the back door"
+    - "opening open dn | theme=it->the back door"
+- id: hcv-0282
+  text: "um is anyone in the bathroom? if not, turn off the bathroom light"
+  tasks:
+    - "check_state is c | theme=anyone | location=in the bathroom"
+    - "switching turn dn | state=off | theme=the bathroom light"
+- id: hcv-0283
+  text: "check if the garage door is shut"
+  tasks:
+    - "check_state check s | theme=the garage door | state=shut"
+  note: "the verb that governs the test is the one check_state task; the inner copula is not"
+- id: hcv-0284
+  text: "can you see if the freezer is still running"
+  tasks:
+    - "check_state see s | theme=the freezer | state=running"
+- id: hcv-0285
+  text: "Go and see if the baby is asleep, and if she is, close her door."
+  tasks:
+    - "motion Go s"
+    - "check_state see c | theme=the baby | state=asleep"
+    - "check_state is@2 c | theme=she->the baby"
+    - "closing close dp | theme=her door"
+- id: hcv-0286
+  text: "verify that the front door is locked, then come back to me"
+  tasks:
+    - "check_state verify s | theme=the front door | state=locked"
+    - "motion come s | goal=to me"
+- id: hcv-0287
+  text: "The cake is cooling on the counter, leave it alone."
+  tasks: []
+  note: "leaving a thing alone asks the robot not to act"
+- id: hcv-0288
+  text: "Leave the window open, it's hot in here."
+  tasks: []
+- id: hcv-0289
+  text: "leave the cat alone and bring me my book"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=my book"
+- id: hcv-0290
+  text: "The front door is probably open. Please shut it."
+  tasks:
+    - "check_state is c | theme=The front door | state=open"
+    - "closing shut dp | theme=it->The front door"
+- id: hcv-0291
+  text: "The bathroom light might still be on. Switch it off."
+  tasks:
+    - "check_state be c | theme=The bathroom light | state=on"
+    - "switching Switch dp | theme=it->The bathroom light | state=off"
+- id: hcv-0292
+  text: "I think the garden gate is open, close it please"
+  tasks:
+    - "check_state is c | theme=the garden gate | state=open"
+    - "closing close dp | theme=it->the garden gate"
+- id: hcv-0293
+  text: "If Chloe's window is open, close it."
+  tasks:
+    - "check_state is c | theme=Chloe's window | state=open"
+    - "closing close dp | theme=it->Chloe's window"
+- id: hcv-0294
+  text: "Bring me Dad's reading glasses if they're on the nightstand."
+  tasks:
+    - "bringing Bring dp | beneficiary=me | theme=Dad's reading glasses"
+    - "check_state 're c | theme=they->Dad's reading glasses | location=on the nightstand"
+- id: hcv-0295
+  text: "Is Sam's bedroom door closed? If not, close it."
+  tasks:
+    - "check_state Is c | theme=Sam's bedroom door | state=closed"
+    - "closing close dn | theme=it->Sam's bedroom door"
+- id: hcv-0296
+  text: "put Lucy's shoes on the rack"
+  tasks:
+    - "placing put s | theme=Lucy's shoes | goal=on the rack"
+- id: hcv-0297
+  text: "Grandpa came in with muddy boots. Could you bring the mat to the hallway?"
+  tasks:
+    - "bringing bring s | theme=the mat | goal=to the hallway"
+- id: hcv-0298
+  text: "The kids went out and left the tv on. Turn the tv off."
+  tasks:
+    - "switching Turn s | theme=the tv@2 | state=off"
+- id: hcv-0299
+  text: "Someone opened the freezer and forgot to close it. Close the freezer, please."
+  tasks:
+    - "closing Close s | theme=the freezer@2"
+- id: hcv-0300
+  text: "Should you find my keys, leave them on the kitchen table."
+  tasks:
+    - "searching find c | theme=my keys"
+    - "placing leave dp | theme=them->my keys | goal=on the kitchen table"
+- id: hcv-0301
+  text: "should you see the remote put it on the shelf"
+  tasks:
+    - "searching see c | theme=the remote"
+    - "placing put dp | theme=it->the remote | goal=on the shelf"
+- id: hcv-0302
+  text: "Mum's coming over later. Could you open the front gate and switch on the porch light?"
+  tasks:
+    - "opening open s | theme=the front gate"
+    - "switching switch s | state=on | theme=the porch light"
+- id: hcv-0303
+  text: "I'm cold. Could you close the living room window, and if the heater is off, turn it on?"
+  tasks:
+    - "closing close s | theme=the living room window"
+    - "check_state is c | theme=the heater | state=off"
+    - "switching turn dp | theme=it->the heater | state=on"
