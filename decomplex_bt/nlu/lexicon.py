@@ -16,7 +16,7 @@ TASK_VERBS: dict[str, frozenset[str]] = {
     "motion": frozenset(
         "go move come head walk drive navigate proceed return run step travel enter approach "
         "follow turn back wander roll rush hurry advance reach visit exit leave drive steer "
-        "continue stroll pop nip dash race cross climb descend ascend".split()
+        "continue stroll pop nip dash race cross climb descend ascend meet join".split()
     ),
     "bringing": frozenset(
         "bring fetch get give hand deliver carry pass transport take serve return retrieve "

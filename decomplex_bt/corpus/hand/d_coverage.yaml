@@ -1465,3 +1465,30 @@
     - "closing close s | theme=the living room window"
     - "check_state is c | theme=the heater | state=off"
     - "switching turn dp | theme=it->the heater | state=on"
+- id: hcv-0304
+  text: "Turn the radio down and meet me in the garage."
+  tasks:
+    - "switching Turn s | theme=the radio | state=down"
+    - "motion meet s | goal=in the garage"
+  note: "'meet me somewhere' is going there"
+- id: hcv-0305
+  text: "come join me on the balcony"
+  tasks:
+    - "motion come s"
+    - "motion join s | goal=on the balcony"
+- id: hcv-0306
+  text: "If the kettle has boiled, pour... no, just switch it off and meet me in the study."
+  tasks:
+    - "check_state boiled c | theme=the kettle"
+    - "switching switch dp | theme=it->the kettle | state=off"
+    - "motion meet dp | goal=in the study"
+- id: hcv-0307
+  text: "Can you join us in the dining room once the oven is off?"
+  tasks:
+    - "motion join dp | goal=in the dining room"
+    - "check_state is c | theme=the oven | state=off"
+- id: hcv-0308
+  text: "Grab the umbrella from the hall and meet Tom at the front door."
+  tasks:
+    - "taking Grab s | theme=the umbrella | source=from the hall"
+    - "motion meet s | goal=at the front door"
