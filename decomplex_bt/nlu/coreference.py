@@ -17,6 +17,8 @@ phone. The rules are deliberately small and deterministic:
   with its preposition ("on the table");
 - here is the speaker's place ("come back here"), never an earlier argument:
   it stays unresolved;
+- "it" with a state of the weather or the time ("if it's dark outside", "when
+  it starts raining") is no pronoun of a thing: it stays unresolved;
 - him / her / he / she: the nearest earlier argument of another task that
   names a person (a capitalised proper noun, a PERSON entity or a word of
   :data:`PERSON_NOUNS`);
@@ -57,6 +59,12 @@ PERSON_NOUNS: frozenset[str] = frozenset(
     "child children baby brother sister wife husband guest guests friend neighbour neighbor boss".split()
 )
 """Common nouns that name people ("give grandma the book ... bring her tea")."""
+
+IMPERSONAL_STATES: frozenset[str] = frozenset(
+    "dark light sunny cloudy windy raining rainy snowing snowy foggy stormy late early night daytime "
+    "evening morning noon midnight".split()
+)
+"""States of the weather or the time: with one of them "it" is impersonal ("if it's dark")."""
 
 _PLACE_ROLES = ("location", "goal", "source")
 _CONTENT = frozenset({"NOUN", "PROPN", "ADJ", "NUM"})
@@ -170,11 +178,14 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     """
     doc, text = df.doc, df.text
     owner = {(task.id, i): arg for task in tasks for i, arg in enumerate(task.arguments)}
+    impersonal = {task.id for task in tasks if any(a.role == "state" and a.text.lower() in IMPERSONAL_STATES
+                                                   for a in task.arguments)}
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
     spans = [_tokens(doc, owner[key].start, owner[key].end) for key in order]
     pronouns = [_pronoun(df, span) for span in spans]
     to_resolve = [
         pronoun is not None and owner[key].resolved is None and pronoun not in _SPEAKER_PLACE
+        and not (pronoun == "it" and key[0] in impersonal)
         for key, pronoun in zip(order, pronouns)
     ]
     # the arguments after the last pronoun to resolve are nobody's antecedent: kept as they are

@@ -148,6 +148,17 @@ def test_here_is_the_speakers_place(parse: Parse) -> None:
     assert resolve_references(parse(text), tasks)[1].argument("goal").resolved is None
 
 
+def test_it_of_the_weather_or_the_time_is_no_thing(parse: Parse) -> None:
+    text = "turn the porch light on if it is dark outside"
+    tasks = [task(text, "t0", "switching", "turn", ("theme", "the porch light"), ("state", "on")),
+             task(text, "t1", "check_state", "is", ("theme", "it"), ("state", "dark"))]
+    assert resolve_references(parse(text), tasks)[1].argument("theme").resolved is None
+    text = "bring me the soup if it is cold"  # a thing can be cold: this "it" is the soup
+    tasks = [task(text, "t0", "bringing", "bring", ("beneficiary", "me"), ("theme", "the soup")),
+             task(text, "t1", "check_state", "is", ("theme", "it"), ("state", "cold"))]
+    assert resolve_references(parse(text), tasks)[1].argument("theme").resolved == "the soup"
+
+
 def test_context_sentence_noun_chunk_serves_when_no_argument_precedes(parse: Parse) -> None:
     text = "My phone is on the sofa. Bring it to me."
     tasks = [task(text, "t0", "bringing", "Bring", ("theme", "it"), ("beneficiary", "me"))]
