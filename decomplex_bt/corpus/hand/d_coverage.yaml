@@ -1321,7 +1321,7 @@
     - "bringing take s | theme=the recycling | goal=to the garage"
   note: "'when you get a chance' is politeness, not a condition"
 - id: hcv-0273
-  text: "when you have a sec close the bathroom window"
+  text: "when you have a moment close the bathroom window"
   tasks:
     - "closing close s | theme=the bathroom window"
 - id: hcv-0274
@@ -1345,11 +1345,11 @@
   tasks:
     - "bringing Hand s | theme=the keys | beneficiary=to Tom"
 - id: hcv-0279
-  text: "hey is the porch light on? if it is turn it off"
+  text: "hey is the bathroom fan on? if it is switch it off"
   tasks:
-    - "check_state is c | theme=the porch light | state=on"
-    - "check_state is c | theme=it->the porch light"
-    - "switching turn dp | theme=it->the porch light | state=off"
+    - "check_state is c | theme=the bathroom fan | state=on"
+    - "check_state is c | theme=it->the bathroom fan"
+    - "switching switch dp | theme=it->the bathroom fan | state=off"
 - id: hcv-0280
   text: "oh is the dryer done? if so take the clothes out"
   tasks:
@@ -1367,14 +1367,14 @@
     - "check_state is c | theme=anyone | location=in the bathroom"
     - "switching turn dn | state=off | theme=the bathroom light"
 - id: hcv-0283
-  text: "check if the garage door is shut"
+  text: "check whether the garage door is locked"
   tasks:
-    - "check_state check s | theme=the garage door | state=shut"
+    - "check_state check s | theme=the garage door | state=locked"
   note: "the verb that governs the test is the one check_state task; the inner copula is not"
 - id: hcv-0284
-  text: "can you see if the freezer is still running"
+  text: "can u see whether the washing machine is still going"
   tasks:
-    - "check_state see s | theme=the freezer | state=running"
+    - "check_state see s | theme=the washing machine | state=going"
 - id: hcv-0285
   text: "Go and see if the baby is asleep, and if she is, close her door."
   tasks:
@@ -1399,10 +1399,10 @@
   tasks:
     - "bringing bring s | beneficiary=me | theme=my book"
 - id: hcv-0290
-  text: "The front door is probably open. Please shut it."
+  text: "The back gate's probably open again. Please close it."
   tasks:
-    - "check_state is c | theme=The front door | state=open"
-    - "closing shut dp | theme=it->The front door"
+    - "check_state 's c | theme=The back gate | state=open"
+    - "closing close dp | theme=it->The back gate"
 - id: hcv-0291
   text: "The bathroom light might still be on. Switch it off."
   tasks:
@@ -1414,10 +1414,10 @@
     - "check_state is c | theme=the garden gate | state=open"
     - "closing close dp | theme=it->the garden gate"
 - id: hcv-0293
-  text: "If Chloe's window is open, close it."
+  text: "If Maya's window is open, close it."
   tasks:
-    - "check_state is c | theme=Chloe's window | state=open"
-    - "closing close dp | theme=it->Chloe's window"
+    - "check_state is c | theme=Maya's window | state=open"
+    - "closing close dp | theme=it->Maya's window"
 - id: hcv-0294
   text: "Bring me Dad's reading glasses if they're on the nightstand."
   tasks:
@@ -1445,10 +1445,10 @@
   tasks:
     - "closing Close s | theme=the freezer@2"
 - id: hcv-0300
-  text: "Should you find my keys, leave them on the kitchen table."
+  text: "Should you spot my keys anywhere, drop them in the bowl by the door."
   tasks:
-    - "searching find c | theme=my keys"
-    - "placing leave dp | theme=them->my keys | goal=on the kitchen table"
+    - "searching spot c | theme=my keys"
+    - "placing drop dp | theme=them->my keys | goal=in the bowl by the door"
 - id: hcv-0301
   text: "should you see the remote put it on the shelf"
   tasks:
