@@ -124,25 +124,45 @@ class Prefixes:
         """Best score of items [0, end), followed by label ``exit_to`` if given."""
         return float(self._last(end, exit_to).max())
 
-    @cached_property
-    def _back(self) -> list[list[int]]:
-        # back pointers of all items at once: back[t][y] is the best label of item t
-        # before label y at item t+1 (the first on ties, as CRFsuite's Viterbi); the
-        # labels before on the last, contiguous axis (an argmax along it is twice as fast)
+    def path(self, end: int, exit_to: int | None = None) -> list[int]:
+        """Best label path of items [0, end), followed by label ``exit_to`` if given."""
+        # back pointers of items 1 .. end-1, all in one numpy call: back[t-1][y] is the
+        # best label of item t-1 before label y at item t (the first on ties); the labels
+        # before on the last, contiguous axis (an argmax along it is twice as fast)
         into = np.ascontiguousarray(self.transition.T)  # [label after, label before]
-        return (self.deltas[:-1, None, :] + into).argmax(axis=2).tolist()
-
-    def path(self, end: int, exit_to: int | None = None, start: int = 0) -> list[int]:
-        """Best label path of items [start, end), followed by label ``exit_to`` if given.
-
-        ``start`` > 0: ``deltas`` holds several passes end to end, one of them begins at ``start``.
-        """
-        back = self._back
+        back = (self.deltas[: end - 1, None, :] + into).argmax(axis=2).tolist()
         path = [int(self._last(end, exit_to).argmax())]
-        for t in range(end - 2, start - 1, -1):
+        for t in range(end - 2, -1, -1):
             path.append(back[t][path[-1]])
         path.reverse()
         return path
+
+
+def _best_labels(deltas: np.ndarray, transition: np.ndarray, spans: Sequence[tuple[int, int]]) -> np.ndarray:
+    """The best label of every row of ``deltas``: Viterbi forward passes end to end, pass k over rows ``spans[k]``.
+
+    All paths are walked back together, item by item from their ends: the
+    back pointer of only the label on the path, for every pass at once (a
+    small numpy step per item of the longest pass, where :meth:`Prefixes.path`
+    reads the back pointers of every label of every item). The first label
+    on ties, as CRFsuite's Viterbi.
+    """
+    into = np.ascontiguousarray(transition.T)  # [label after, label before]
+    # longest first, so that the passes still walking back are the first ``a``
+    spans = sorted(spans, key=lambda span: span[0] - span[1])
+    lengths = [hi - lo for lo, hi in spans]
+    at = np.array([hi - 1 for _, hi in spans], dtype=np.intp)
+    best = np.empty(len(deltas), dtype=np.intp)
+    label = deltas[at].argmax(axis=1)
+    best[at] = label
+    a = len(spans)
+    for step in range(1, lengths[0] if spans else 0):
+        while lengths[a - 1] <= step:
+            a -= 1
+        at, label = at[:a] - 1, label[:a]
+        label = (deltas[at] + into[label]).argmax(axis=1)
+        best[at] = label
+    return best
 
 
 def _free_then_fixed_scores(
@@ -238,20 +258,14 @@ class CRFModel:
         spans = [(lo, hi) for lo, hi in zip(bounds, bounds[1:]) if hi > lo]
         sequences: list[Edged] = [(emissions[lo:hi], None) for lo, hi in spans]
         # the Viterbi passes end to end, their rows those of ``emissions``
-        viterbi = Prefixes(np.concatenate(self._sweeps(sequences, [])[0]), self.transition)
-        paths = [viterbi.path(hi, None, lo) for lo, hi in spans]
+        best = _best_labels(np.concatenate(self._sweeps(sequences, [])[0]), self.transition, spans)
         forward, backward = self._sweeps(sequences, sequences, total=True)
         # P(label y at item t) is proportional to forward[t, y] * backward[t, y] / exp(emission[t, y]):
         # both passes count the item's own emission
         joint = np.concatenate(forward) * np.concatenate(backward) * np.exp(-emissions)
-        best = np.fromiter(chain.from_iterable(paths), dtype=np.intp, count=len(emissions))
         marginals = (joint[np.arange(len(emissions)), best] / joint.sum(axis=1)).tolist()
-        labels = self.labels
-        found = iter(paths)
-        return [
-            ([labels[y] for y in next(found)], marginals[lo:hi]) if hi > lo else ([], [])
-            for lo, hi in zip(bounds, bounds[1:])
-        ]
+        labels = [self.labels[y] for y in best.tolist()]
+        return [(labels[lo:hi], marginals[lo:hi]) for lo, hi in zip(bounds, bounds[1:])]
 
     @cached_property
     def _weights(self) -> _Weights:
@@ -320,8 +334,8 @@ class CRFModel:
         arrays are tiny and numpy's per-call overhead dominates. The passes are
         kept longest first, so that the steps past the end of most of them work on the longer ones only.
         """
-        # in probabilities the scores multiply and the paths add up
-        times, plus = (np.multiply, np.add) if total else (np.add, np.maximum)
+        # in probabilities the scores multiply
+        times = np.multiply if total else np.add
         weights = self._both_ways_exp if total else self._both_ways
         sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
         edges = [None if y is None else weights[0, y] for _, y in forwards]
@@ -338,11 +352,8 @@ class CRFModel:
             end = lengths[(a - 1) // 2]
             segments.append((a, end))
             a = sum(1 for n in lengths[:a] if n > end)
-        # pass q runs over sequences[order[q]] with transitions[:, q] ([label before, pass, label
-        # after]: the reduction over the labels before is then over whole slabs, three times as
-        # fast as over the middle axis of [pass, label before, label after])
+        # pass q runs over sequences[order[q]] with the transitions of directions[q]
         directions = [0 if p < len(forwards) else 1 for p in order]
-        transitions = np.ascontiguousarray(weights[directions].transpose(1, 0, 2))
         rows = np.zeros((steps, len(order), k))  # the emissions of each step, zeros past a sequence's end
         for q, p in enumerate(order):
             rows[: lengths[q], q] = sequences[p]
@@ -356,17 +367,35 @@ class CRFModel:
                     times(scores[0, q], edges[p], out=scores[0, q])
             if total:
                 scores[0] /= scores[0].sum(axis=1, keepdims=True)
-        m = np.empty((k, len(order), k))
+        if total:
+            # in probabilities a step is a vector-matrix product: one matrix product of all passes
+            # with both directions' transitions side by side, each pass keeping its own half
+            side_by_side = np.concatenate(weights, axis=1)  # [label before, direction * k + label after]
+            backward = np.array(directions, dtype=bool)[:, None]
+            products = np.empty((len(order), 2 * k))
+        else:
+            # [label before, pass, label after]: the reduction over the labels before is then over
+            # whole slabs, three times as fast as over the middle axis of [pass, before, after]
+            transitions = np.ascontiguousarray(weights[directions].transpose(1, 0, 2))
+            m = np.empty((k, len(order), k))
         start = 1
         for a, end in segments:
             # views of the segment's passes made once (numpy's indexing costs as much as the sums)
-            running, within, scored, emitted = transitions[:, :a], m[:, :a], scores[:, :a], rows[:, :a]
-            for t in range(start, end):
-                times(scored[t - 1].T[:, :, None], running, out=within)  # [label before, pass, label after]
-                plus.reduce(within, axis=0, out=scored[t])
-                times(scored[t], emitted[t], out=scored[t])
-                if total:
-                    scored[t] /= plus.reduce(scored[t], axis=1, keepdims=True)
+            scored, emitted = scores[:, :a], rows[:, :a]
+            if total:
+                product, own = products[:a], backward[:a]
+                for t in range(start, end):
+                    np.matmul(scored[t - 1], side_by_side, out=product)
+                    np.copyto(scored[t], product[:, :k])
+                    np.copyto(scored[t], product[:, k:], where=own)
+                    scored[t] *= emitted[t]
+                    scored[t] /= scored[t].sum(axis=1, keepdims=True)
+            else:
+                running, within = transitions[:, :a], m[:, :a]
+                for t in range(start, end):
+                    np.add(scored[t - 1].T[:, :, None], running, out=within)  # [label before, pass, label after]
+                    np.maximum.reduce(within, axis=0, out=scored[t])
+                    scored[t] += emitted[t]
             start = max(start, end)
         passes_of: list[np.ndarray] = [np.empty(0)] * len(order)
         for q, p in enumerate(order):

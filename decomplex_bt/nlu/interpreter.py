@@ -180,9 +180,16 @@ class Interpreter:
         for k, tasks in zip(parsed, self.tag_tasks_batch([dfs[k] for k in parsed])):
             found[k] = tasks
         tagged = [k for k, tasks in enumerate(found) if tasks]
-        for stage in (self.tag_arguments_batch, self.label_dependencies_batch):
-            for k, tasks in zip(tagged, stage([dfs[k] for k in tagged], [found[k] for k in tagged])):
-                found[k] = tasks
+        # stages 2 and 4 both need only each task's lexical unit and type: each task is copied once,
+        # with its arguments and its dependency label (a dataclass copy costs as much as a tagging step)
+        inputs = [(dfs[k], lexical_unit_tokens(dfs[k], found[k]), [t.type for t in found[k]]) for k in tagged]
+        arguments = self.argument_tagger.tag_batch(inputs)
+        dependencies = self.dependency_tagger.label_batch(inputs)
+        for k, (df, _, _), args, labels in zip(tagged, inputs, arguments, dependencies):
+            found[k] = resolve_references(df, [
+                replace(t, arguments=a, dependency=label, confidence={**t.confidence, "dependency": p})
+                for t, a, (label, p) in zip(found[k], args, labels)
+            ])
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
             else Interpretation(instruction=text)

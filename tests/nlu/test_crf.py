@@ -14,7 +14,7 @@ import pycrfsuite
 import pytest
 
 from decomplex_bt.corpus import load_examples
-from decomplex_bt.nlu.crf import CRFModel, Prefixes, train_crf
+from decomplex_bt.nlu.crf import CRFModel, Prefixes, _best_labels, train_crf
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import dependency_items
 from decomplex_bt.nlu.interpreter import Interpreter, lexical_unit_tokens
@@ -122,23 +122,26 @@ def test_ties_go_to_the_first_label_as_in_crfsuite(toy) -> None:
     assert [labels for labels, _ in model.tag_numpy(ties)] == [labels for labels, _ in expected]
 
 
-def test_paths_of_passes_end_to_end_are_each_passs_own() -> None:
+def _deltas(emissions: np.ndarray, transition: np.ndarray) -> np.ndarray:
+    """A Viterbi forward pass, written out plainly."""
+    d = [emissions[0]]
+    for row in emissions[1:]:
+        d.append((d[-1][:, None] + transition).max(axis=0) + row)
+    return np.array(d)
+
+
+def test_batch_paths_are_each_passs_own_first_label_on_ties() -> None:
     rng = np.random.default_rng(5)
-    transition = rng.normal(size=(3, 3))
-    a, b = rng.normal(size=(4, 3)), rng.normal(size=(3, 3))
-    # delta rows of two passes, run separately, end to end
-    deltas = []
-    for e in (a, b):
-        d = [e[0]]
-        for row in e[1:]:
-            d.append((d[-1][:, None] + transition).max(axis=0) + row)
-        deltas.append(np.array(d))
-    joined = Prefixes(np.concatenate(deltas), transition)
-    assert joined.path(7, None, 4) == Prefixes(deltas[1], transition).path(3)
-    assert joined.path(4) == Prefixes(deltas[0], transition).path(4)
-    # ties: the first label
-    flat = Prefixes(np.zeros((3, 3)), np.zeros((3, 3)))
-    assert flat.path(3) == [0, 0, 0]
+    # scores on a coarse grid, so that paths tie
+    transition = rng.integers(-2, 3, size=(3, 3)).astype(float)
+    passes = [rng.integers(-2, 3, size=(n, 3)).astype(float) for n in (4, 1, 7, 3, 3)]
+    deltas = [_deltas(e, transition) for e in passes]
+    bounds = np.cumsum([0] + [len(e) for e in passes]).tolist()
+    best = _best_labels(np.concatenate(deltas), transition, list(zip(bounds, bounds[1:])))
+    for d, lo, hi in zip(deltas, bounds, bounds[1:]):
+        assert best[lo:hi].tolist() == Prefixes(d, transition).path(len(d))
+    assert Prefixes(np.zeros((3, 3)), np.zeros((3, 3))).path(3) == [0, 0, 0]
+    assert _best_labels(np.zeros((3, 3)), np.zeros((3, 3)), [(0, 2), (2, 3)]).tolist() == [0, 0, 0]
 
 
 def test_toy_marginals_are_crfsuites(toy) -> None:
