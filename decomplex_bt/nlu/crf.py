@@ -81,9 +81,11 @@ def _quarks(data: bytes, at: int) -> list[str]:
     return strings
 
 
-def _read_weights(path: Path) -> _Weights:
-    """The labels, attributes and exact weights of a CRFsuite CRF1d model file (CRFsuite's ``crf1d_model.c`` layout)."""
-    data = path.read_bytes()
+def _read_weights(data: bytes, path: Path) -> _Weights:
+    """The labels, attributes and exact weights in the bytes of the CRFsuite CRF1d model file ``path``.
+
+    The layout is CRFsuite's ``crf1d_model.c`` and ``cqdb.c`` (little-endian).
+    """
     if data[:4] != b"lCRF" or data[8:12] != b"FOMC":
         raise ModelError(f"{path} is not a CRFsuite CRF1d model; retrain with `decomplex-bt train`")
     # the header after magic, size, type and version
@@ -128,9 +130,9 @@ class Prefixes:
         """Best label path of items [0, end), followed by label ``exit_to`` if given."""
         # back pointers of items 1 .. end-1, all in one numpy call: back[t-1][y] is the
         # best label of item t-1 before label y at item t (the first on ties); the labels
-        # before on the last, contiguous axis (an argmax along it is twice as fast)
-        into = np.ascontiguousarray(self.transition.T)  # [label after, label before]
-        back = (self.deltas[: end - 1, None, :] + into).argmax(axis=2).tolist()
+        # before on the last axis, laid out contiguous (an argmax along it is twice as fast)
+        paths = np.add(self.deltas[: end - 1, None, :], self.transition.T, order="C")  # [item, after, before]
+        back = paths.argmax(axis=2).tolist()
         path = [int(self._last(end, exit_to).argmax())]
         for t in range(end - 2, -1, -1):
             path.append(back[t][path[-1]])
@@ -201,12 +203,18 @@ class CRFModel:
     sequences at once. The numpy side (:meth:`tag_numpy`, :meth:`emissions`,
     :meth:`viterbi`, :meth:`free_then_fixed`, :meth:`fixed_then_free` and both
     of those at once, :meth:`split_scores`) reads the weights out of the model
-    file on first use.
+    file's bytes on first use.
     """
 
-    def __init__(self, path: Path, tagger: pycrfsuite.Tagger):
+    def __init__(self, path: Path, tagger: pycrfsuite.Tagger, data: bytes):
+        """``data``: the model file's bytes, which ``tagger`` was opened from.
+
+        CRFsuite reads them in place, so they are kept; the numpy side reads
+        its weights from the same bytes (the file may be retrained meanwhile).
+        """
         self.path = path
         self._tagger = tagger
+        self._data = data
         self._lock = threading.Lock()  # a CRFsuite tagger holds the current sequence
 
     @classmethod
@@ -217,10 +225,11 @@ class CRFModel:
             raise ModelError(f"model file {path} not found; run `decomplex-bt train` or pass --models DIR")
         tagger = pycrfsuite.Tagger()
         try:
-            tagger.open(str(path))
+            data = path.read_bytes()
+            tagger.open_inmemory(data)
         except (OSError, ValueError, RuntimeError) as exc:
             raise ModelError(f"{path} is not a CRFsuite model ({exc}); retrain with `decomplex-bt train`") from exc
-        return cls(path, tagger)
+        return cls(path, tagger, data)
 
     def tag(self, xseq: ItemSeq) -> tuple[list[str], list[float]]:
         """The best labels of a sequence and the marginal probability of each chosen label."""
@@ -245,8 +254,10 @@ class CRFModel:
         """:meth:`tag` of each sequence, computed from the weights with numpy, all sequences together.
 
         The same labels as CRFsuite's Viterbi (the first label on ties, as
-        CRFsuite's) and the same marginals to rounding (~1e-14; both rescale
-        the forward-backward sums at every item). CRFsuite spends most of a
+        CRFsuite's; the scores are CRFsuite's but for the order of the sums, so
+        only a tie to the last bits could come out otherwise) and the same
+        marginals to rounding (~1e-14; both rescale the forward-backward sums
+        at every item). CRFsuite spends most of a
         call converting the attribute strings; here one dictionary pass scores
         them all, and one loop per kind of pass serves the whole batch.
         """
@@ -269,9 +280,9 @@ class CRFModel:
 
     @cached_property
     def _weights(self) -> _Weights:
-        # read from the file, not from Tagger.info(): that parses CRFsuite's text dump,
-        # whose weights are printed with six decimals
-        return _read_weights(self.path)
+        # read from the model's bytes, not from Tagger.info(): that parses CRFsuite's
+        # text dump, whose weights are printed with six decimals
+        return _read_weights(self._data, self.path)
 
     @property
     def labels(self) -> tuple[str, ...]:

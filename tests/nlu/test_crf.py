@@ -156,3 +156,16 @@ def test_toy_marginals_are_crfsuites(toy) -> None:
             assert marginals == pytest.approx(want, abs=MARGINAL_TOLERANCE, rel=0)
     finally:
         tagger.close()
+
+
+def test_a_model_retrained_on_disk_keeps_its_weights(toy, tmp_path) -> None:
+    """Both engines read the bytes loaded: a file trained anew meanwhile changes neither."""
+    model, xs = toy
+    path = tmp_path / "model.crfsuite"
+    path.write_bytes(model.path.read_bytes())
+    loaded = CRFModel.load(path)
+    ys = [["A" if item[0] < "w=5" else "C" for item in x] for x in xs]  # other labels, other weights
+    train_crf(xs, ys, path, {"c2": 0.1, "max_iterations": 20})
+    assert loaded.tag_numpy(xs[:20]) == model.tag_numpy(xs[:20])
+    assert [loaded.tag(x) for x in xs[:20]] == [model.tag(x) for x in xs[:20]]
+    assert CRFModel.load(path).tag_numpy(xs[:20]) != model.tag_numpy(xs[:20])
