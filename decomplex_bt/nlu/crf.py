@@ -305,15 +305,18 @@ class CRFModel:
         if not sizes:
             return np.zeros((0, len(w.labels)))
         pad = len(w.attributes)  # the all-zero column, also that of an unknown attribute
-        found = map(w.attributes.get, chain.from_iterable(xseq), repeat(pad))
-        columns = np.fromiter(found, dtype=np.intp, count=sum(sizes))
-        # each item's attributes after one all-zero column (an empty item sums to zero)
+        total = sum(sizes)
+        # one more all-zero column at the end: an empty last item still starts within the array
+        found = chain(map(w.attributes.get, chain.from_iterable(xseq), repeat(pad)), (pad,))
+        columns = np.fromiter(found, dtype=np.intp, count=total + 1)
         starts = np.fromiter(accumulate(sizes[:-1], initial=0), dtype=np.intp, count=len(sizes))
-        columns = np.insert(columns, starts, pad)
-        starts += np.arange(len(sizes))
         # summed along the contiguous axis, a label's weights side by side (twice as fast as
         # down the columns of the transpose)
-        return np.add.reduceat(w.state.take(columns, axis=1), starts, axis=1).T
+        scores = np.add.reduceat(w.state.take(columns, axis=1), starts, axis=1).T
+        if 0 in sizes:
+            # reduceat gives an empty item the weights of the next attribute
+            scores[[i for i, size in enumerate(sizes) if not size]] = 0.0
+        return scores
 
     @cached_property
     def _both_ways(self) -> np.ndarray:

@@ -169,3 +169,12 @@ def test_a_model_retrained_on_disk_keeps_its_weights(toy, tmp_path) -> None:
     assert loaded.tag_numpy(xs[:20]) == model.tag_numpy(xs[:20])
     assert [loaded.tag(x) for x in xs[:20]] == [model.tag(x) for x in xs[:20]]
     assert CRFModel.load(path).tag_numpy(xs[:20]) != model.tag_numpy(xs[:20])
+
+
+def test_an_empty_item_scores_zero_wherever_it_stands(toy) -> None:
+    model, _ = toy
+    e = model.emissions([[], ["w=3"], [], [], ["w=3", "w=7"], []])
+    assert np.array_equal(e[[0, 2, 3, 5]], np.zeros((4, len(model.labels))))
+    assert np.array_equal(e[1], model.emissions([["w=3"]])[0])
+    assert np.allclose(e[4], model.emissions([["w=3"]])[0] + model.emissions([["w=7"]])[0])
+    assert model.emissions([[]]).shape == (1, len(model.labels)) and not model.emissions([[]]).any()
