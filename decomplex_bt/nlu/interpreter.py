@@ -144,19 +144,11 @@ class Interpreter:
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
-        return self.label_dependencies_batch([df], [tasks])[0]
-
-    def label_dependencies_batch(self, dfs: Sequence[DocFeatures], tasks: Sequence[Sequence[Task]]) -> list[list[Task]]:
-        """:meth:`label_dependencies` of many instructions (``tasks[k]`` those of ``dfs[k]``), labelled as one batch."""
-        found = self.dependency_tagger.label_batch(
-            [(df, lexical_unit_tokens(df, ts), [t.type for t in ts]) for df, ts in zip(dfs, tasks)]
-        )
+        lus = lexical_unit_tokens(df, tasks)
+        labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
         return [
-            [
-                replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
-                for t, (label, p) in zip(ts, labels)
-            ]
-            for ts, labels in zip(tasks, found)
+            replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
+            for t, (label, p) in zip(tasks, labels)
         ]
 
     def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
