@@ -257,9 +257,9 @@ class CRFModel:
         CRFsuite's; the scores are CRFsuite's but for the order of the sums, so
         only a tie to the last bits could come out otherwise) and the same
         marginals to rounding (~1e-14; both rescale the forward-backward sums
-        at every item). CRFsuite spends most of a
-        call converting the attribute strings; here one dictionary pass scores
-        them all, and one loop per kind of pass serves the whole batch.
+        at every item). CRFsuite spends most of a call converting the attribute
+        strings; here one dictionary pass scores them all, and one loop per
+        kind of pass serves the whole batch.
         """
         sizes = [len(x) for x in xseqs]
         emissions = self.emissions([item for x in xseqs for item in x])
