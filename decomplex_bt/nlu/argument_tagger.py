@@ -122,24 +122,33 @@ def naive_splits(df: DocFeatures, lus: Sequence[int]) -> list[int]:
 
 
 def _window_emissions(
-    model: CRFModel, df: DocFeatures, lus: Sequence[int], types: Sequence[str], windows: Sequence[tuple[int, int]]
-) -> list[np.ndarray]:
-    """The emissions of each task's window (base items plus the task's g), scored in one call.
+    model: CRFModel, instructions: Sequence[TaggingInput], windows: Sequence[Sequence[tuple[int, int]]]
+) -> list[list[np.ndarray]]:
+    """The emissions of each task's window (base items plus the task's g), for a batch in one call.
 
     Every item's score is its own sum, so scoring the base items and all
-    windows' g together gives the same numbers as one call each.
+    windows' g of all instructions together gives the same numbers as one
+    call each (numpy's per-call overhead is most of the cost on one).
     """
-    if not lus:
-        return []
-    n = len(df.words)
-    items = list(df.base_items)
-    for (lo, hi), lu, tt in zip(windows, lus, types):
-        items += association_features(df, lu, tt, lus, lo, hi)
+    items: list[list[str]] = []
+    for (df, lus, types), window in zip(instructions, windows):
+        if lus:
+            items += df.base_items
+            for (lo, hi), lu, tt in zip(window, lus, types):
+                items += association_features(df, lu, tt, lus, lo, hi)
     scores = model.emissions(items)
-    out, at = [], n
-    for lo, hi in windows:
-        out.append(scores[lo:hi] + scores[at : at + hi - lo])
-        at += hi - lo
+    out: list[list[np.ndarray]] = []
+    at = 0
+    for (df, lus, _), window in zip(instructions, windows):
+        if not lus:
+            out.append([])
+            continue
+        base, at = at, at + len(df.words)
+        own = []
+        for lo, hi in window:
+            own.append(scores[base + lo : base + hi] + scores[at : at + hi - lo])
+            at += hi - lo
+        out.append(own)
     return out
 
 
@@ -175,9 +184,7 @@ class ArgumentTagger:
             [(lus[k - 1] + 1 if k else 0, lus[k + 1] if k + 1 < len(lus) else len(df.words)) for k in range(len(lus))]
             for df, lus, _ in instructions
         ]
-        emissions = [
-            _window_emissions(model, df, lus, types, window) for (df, lus, types), window in zip(instructions, windows)
-        ]
+        emissions = _window_emissions(model, instructions, windows)
         splits = [naive_splits(df, lus) for df, lus, _ in instructions]
         paths: list[list[list[int] | None]] = [[None] * len(lus) for _, lus, _ in instructions]
         if self.association == "max_joint":

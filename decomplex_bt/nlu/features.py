@@ -265,6 +265,11 @@ WORDS_AFTER = 12
 """How many words after a lexical unit (up to the next task) the dependency CRF sees."""
 
 
+_PHRASES_BY_FIRST_WORD: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+for _phrase, _cue in CONDITION_PHRASES.items():  # in the order of CONDITION_PHRASES
+    _PHRASES_BY_FIRST_WORD.setdefault(_phrase[0], []).append((_phrase, _cue))
+
+
 def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
     """What opens the clause of the lexical unit at ``lu`` as a condition (``lo``: where its text starts).
 
@@ -280,7 +285,7 @@ def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
             start = i + 1
     window = words[start:lu]
     for i, w in enumerate(window):
-        for phrase, cue in CONDITION_PHRASES.items():
+        for phrase, cue in _PHRASES_BY_FIRST_WORD.get(w, ()):
             if tuple(window[i : i + len(phrase)]) == phrase:
                 return cue
         if w in CONDITION_OPENERS:
@@ -582,6 +587,10 @@ def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]])
             items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
 
 
+_GAP_WORDS = ALTERNATIVES | CONDITION_MARKS
+"""Words between two tasks that the dependency CRF sees by name."""
+
+
 def dependency_items(
     df: DocFeatures, lus: Sequence[int], task_types: Sequence[str], with_type: bool = True
 ) -> list[list[str]]:
@@ -599,6 +608,10 @@ def dependency_items(
     lu_set = set(lus)
     heads = [a[0] if a else i for i, a in enumerate(df.ancestors)]
     n = len(words)
+    cond_words = [i for i, w in enumerate(words) if w in CONDITION_MARKS]
+    sentences = list(zip(df.sentence_starts, df.sentence_ends))
+    opens_cond = [bool(set(words[lo : min(lo + 3, hi)]) & CONDITION_MARKS) for lo, hi in sentences]
+    hedged = [bool(set(words[lo:hi]) & HEDGES) for lo, hi in sentences]
     items = []
     for k, lu in enumerate(lus):
         children = df.children[lu]
@@ -618,10 +631,10 @@ def dependency_items(
             if a in lu_set:
                 break
             item.extend("anc_mark=" + words[c] for c in df.children[a] if deps[c] == "mark")
-        sentence = range(df.sentence_starts[sent[lu]], df.sentence_ends[sent[lu]])
-        if any(words[i] in CONDITION_MARKS for i in sentence if i > lu):
+        sent_start, sent_end = sentences[sent[lu]]
+        if any(lu < i < sent_end for i in cond_words):
             item.append("cond_after")
-        if any(words[i] in CONDITION_MARKS for i in sentence if i < lu):
+        if any(sent_start <= i < lu for i in cond_words):
             item.append("cond_before")
         item += ["advmod=" + words[c] for c in children if deps[c] == "advmod"]
         if any(deps[c] == "advcl" for c in children):
@@ -629,7 +642,6 @@ def dependency_items(
         item.append("conj_len=" + str(min(sum(1 for c in children if deps[c] == "conj"), 2)))
         if deps[lu] == "advcl":
             item.append("advcl_of=" + df.pos[head])
-        sent_start = df.sentence_starts[sent[lu]]
         clause = _clause(df, lu, max(prev_lu + 1, sent_start), next_lu)
         clause_words = {words[i] for i in clause} | {lemmas[i] for i in clause}
         if clause_words & ALTERNATIVES:
@@ -637,7 +649,7 @@ def dependency_items(
         if clause_words & NEGATIONS or any(deps[c] == "neg" for i in clause for c in df.children[i]):
             item.append("neg")
         gap = set(words[prev_lu + 1 : lu])
-        item.extend("gap=" + w for w in sorted(gap & (ALTERNATIVES | CONDITION_MARKS)))
+        item.extend("gap=" + w for w in sorted(gap & _GAP_WORDS))
         if gap & NEGATIONS:
             item.append("gap_neg")
         if (clause_words | set(words[sent_start:lu])) & HEDGES:
@@ -652,11 +664,10 @@ def dependency_items(
         # on the shelf"): this task may be the one it depends on
         k_sent = sent[lu]
         for rel, other in (("next", k_sent + 1), ("prev", k_sent - 1)):
-            if 0 <= other < len(df.sentence_starts):
-                span = words[df.sentence_starts[other] : df.sentence_ends[other]]
-                if set(span[:3]) & CONDITION_MARKS:
+            if 0 <= other < len(sentences):
+                if opens_cond[other]:
                     item.append(rel + "_sent=cond")
-                if set(span) & HEDGES:
+                if hedged[other]:
                     item.append(rel + "_sent=hedge")
         if sent[lu] in df.questions:
             item.append("question")
