@@ -40,7 +40,7 @@ def measure(quick: bool = False) -> list[BenchRow]:
     nlp = interpreter.nlp
     texts = _texts(quick)
     n = len(texts)
-    repeats = 3 if quick else 9
+    repeats = 3 if quick else 21  # the shared machine's load swings a 9-repeat median by ±0.15 in the ratio
     note = f"{n} dev instructions"
 
     # each floor and what is measured against it timed in turn, so load on the machine hits them alike
