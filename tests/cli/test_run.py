@@ -89,7 +89,7 @@ def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tm
 def test_sigterm_cancels_the_running_tree_and_the_recording_says_so(tmp_path):
     record = tmp_path / "run.mcap"
     process = subprocess.Popen([sys.executable, "-m", "decomplex_bt", "run", "--world", "apartment", "--pace", "1",
-                                "--json", "--record", str(record), "Go to the bathroom"],
+                                "--json", "--recordings", str(tmp_path), "--record", str(record), "Go to the bathroom"],
                                stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         deadline = time.monotonic() + 60
