@@ -28,7 +28,6 @@ from typing import Any
 
 import numpy as np
 import pycrfsuite
-import scipy.sparse
 
 from decomplex_bt.errors import ModelError
 
@@ -196,11 +195,6 @@ def _free_then_fixed_scores(
     return out
 
 
-SPARSE_FROM = 1500
-"""From this many attributes in one :meth:`CRFModel.emissions` call on (a batch), the sparse
-product beats gathering rows (measured: 20% faster at 5,000, 40% slower at 260)."""
-
-
 class CRFModel:
     """A CRFsuite model: whole-sequence tagging by CRFsuite or numpy, constrained scoring with numpy.
 
@@ -308,30 +302,21 @@ class CRFModel:
         """State scores, one row per item and one column per label."""
         w = self._weights
         sizes = [len(item) for item in xseq]
-        pad = len(w.attributes)  # the all-zero row, also that of an unknown attribute
+        if not sizes:
+            return np.zeros((0, len(w.labels)))
+        pad = len(w.attributes)  # the all-zero column, also that of an unknown attribute
         total = sum(sizes)
-        columns = np.fromiter(
-            map(w.attributes.get, chain.from_iterable(xseq), repeat(pad)), dtype=np.intp, count=total
-        )
-        starts = np.fromiter(accumulate(sizes, initial=0), dtype=np.intp, count=len(sizes) + 1)
-        if total < SPARSE_FROM:
-            # gather the attributes' rows and sum each item's: one numpy call each, the
-            # cheapest for one instruction (the product below has a fixed cost of ~20 µs)
-            # (one all-zero row more at the end, so that an empty last item starts within the rows)
-            rows = self._state_by_attribute.take(np.append(columns, pad), axis=0)
-            scores = np.add.reduceat(rows, starts[:-1], axis=0)
-            if 0 in sizes:  # reduceat gives an empty item the row of the next attribute
-                scores[[i for i, size in enumerate(sizes) if not size]] = 0.0
-            return scores
-        # items x attributes (each present attribute 1.0) times the weights: scipy sums each
-        # item's rows in C without first gathering a copy of every row (a few MB for a batch)
-        items = scipy.sparse.csr_matrix((np.ones(total), columns, starts), shape=(len(sizes), pad + 1))
-        return np.asarray(items @ self._state_by_attribute)
-
-    @cached_property
-    def _state_by_attribute(self) -> np.ndarray:
-        """The state weights as [attribute, label], the layout the item-by-attribute product reads."""
-        return np.ascontiguousarray(self._weights.state.T)
+        # one more all-zero column at the end: an empty last item still starts within the array
+        found = chain(map(w.attributes.get, chain.from_iterable(xseq), repeat(pad)), (pad,))
+        columns = np.fromiter(found, dtype=np.intp, count=total + 1)
+        starts = np.fromiter(accumulate(sizes[:-1], initial=0), dtype=np.intp, count=len(sizes))
+        # summed along the contiguous axis, a label's weights side by side (twice as fast as
+        # down the columns of the transpose)
+        scores = np.add.reduceat(w.state.take(columns, axis=1), starts, axis=1).T
+        if 0 in sizes:
+            # reduceat gives an empty item the weights of the next attribute
+            scores[[i for i, size in enumerate(sizes) if not size]] = 0.0
+        return scores
 
     @cached_property
     def _both_ways(self) -> np.ndarray:

@@ -181,13 +181,10 @@ def test_an_empty_item_scores_zero_wherever_it_stands(toy) -> None:
 
 
 def test_a_large_call_scores_as_many_small_ones(interpreter, real) -> None:
-    """Past SPARSE_FROM attributes emissions takes the sparse product; the scores stay the item-by-item ones."""
-    from decomplex_bt.nlu.crf import SPARSE_FROM
-
+    """A batch's items scored in one call get the scores each has alone (an empty one at the end too)."""
     dfs, _ = real
     model = interpreter.argument_tagger.model
-    items = [item for df in dfs for item in df.base_items] + [[]]  # an empty item at the end too
-    assert sum(map(len, items)) > 10 * SPARSE_FROM
+    items = [item for df in dfs for item in df.base_items] + [[]]
     small = np.vstack([model.emissions([item]) for item in items])
-    assert np.allclose(model.emissions(items), small, rtol=0, atol=1e-12)
+    assert np.array_equal(model.emissions(items), small)
     assert not model.emissions(items)[-1].any()
