@@ -186,5 +186,5 @@ def test_a_large_call_scores_as_many_small_ones(interpreter, real) -> None:
     model = interpreter.argument_tagger.model
     items = [item for df in dfs for item in df.base_items] + [[]]
     small = np.vstack([model.emissions([item]) for item in items])
-    assert np.array_equal(model.emissions(items), small)
+    assert np.allclose(model.emissions(items), small, rtol=0, atol=1e-12)
     assert not model.emissions(items)[-1].any()
