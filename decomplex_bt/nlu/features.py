@@ -565,7 +565,7 @@ def _add_word_window(df: DocFeatures, lus: Sequence[int], items: list[list[str]]
 
 
 def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
-    """The last one to three words before each task's request, in order, and its conjunction with the previous task.
+    """The connective right before each task (its last one to three words, in order) and its coordination.
 
     The word window is a bag; here order counts: ", and then" ends a branch
     where "and then" continues it. Request words ("could you please") between
@@ -601,8 +601,8 @@ def dependency_items(
     clause, "otherwise"/"else" and condition words between the previous task
     and this one, hedges ("might", "I think"), sentence position relative
     to the neighbouring tasks, the condition cue of the clause
-    (:func:`condition_cue`) and the words around the lexical unit.
-    ``with_type=False`` is the paper's "-TF" model.
+    (:func:`condition_cue`), the words around the lexical unit and the
+    connective right before it. ``with_type=False`` is the paper's "-TF" model.
     """
     words, lemmas, deps, sent = df.words, df.lemmas, df.deps, df.sentence_of
     lu_set = set(lus)
