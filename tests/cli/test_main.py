@@ -11,12 +11,17 @@ from decomplex_bt.cli import INTERNAL_ERROR_EXIT, main
 from decomplex_bt.cli import parse as parse_command
 
 
-def test_a_bug_is_one_line_and_exit_70(capsys, monkeypatch) -> None:
-    # a bug cannot be caused on purpose in working code: the parse handler is replaced by one that fails
+@pytest.fixture
+def broken_parse(monkeypatch) -> None:
+    """A bug cannot be caused on purpose in working code: the parse handler is replaced by one that fails."""
+
     def broken(args):
         raise ZeroDivisionError("division by zero")
 
     monkeypatch.setattr(parse_command, "run", broken)
+
+
+def test_a_bug_is_one_line_and_exit_70(capsys, broken_parse) -> None:
     code = main(["parse", "Go to the kitchen"])
     err = capsys.readouterr().err
     assert code == INTERNAL_ERROR_EXIT
@@ -24,11 +29,7 @@ def test_a_bug_is_one_line_and_exit_70(capsys, monkeypatch) -> None:
     assert "--debug" in err and "Traceback" not in err
 
 
-def test_debug_shows_the_traceback_of_a_bug(monkeypatch) -> None:
-    def broken(args):
-        raise ZeroDivisionError("division by zero")
-
-    monkeypatch.setattr(parse_command, "run", broken)
+def test_debug_shows_the_traceback_of_a_bug(broken_parse) -> None:
     with pytest.raises(ZeroDivisionError):
         main(["--debug", "parse", "Go to the kitchen"])
 
