@@ -13,6 +13,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from spacy.language import Language
 from spacy.tokens import Doc
@@ -75,6 +76,11 @@ def lexical_unit_tokens(df: DocFeatures, tasks: Sequence[Task]) -> list[int]:
             i = span[0]
         out.append(i)
     return out
+
+
+def _with_dependency(task: Task, label: str, confidence: float, **changes: Any) -> Task:
+    """A copy of ``task`` with its dependency label and that label's confidence (and ``changes``)."""
+    return replace(task, dependency=label, confidence={**task.confidence, "dependency": confidence}, **changes)
 
 
 class Interpreter:
@@ -146,10 +152,7 @@ class Interpreter:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
         lus = lexical_unit_tokens(df, tasks)
         labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
-        return [
-            replace(t, dependency=label, confidence={**t.confidence, "dependency": p})
-            for t, (label, p) in zip(tasks, labels)
-        ]
+        return [_with_dependency(t, label, p) for t, (label, p) in zip(tasks, labels)]
 
     def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
         """Stage 5: the control flow graph (merging as configured)."""
@@ -179,8 +182,7 @@ class Interpreter:
         dependencies = self.dependency_tagger.label_batch(inputs)
         for k, (df, _, _), args, labels in zip(tagged, inputs, arguments, dependencies):
             found[k] = resolve_references(df, [
-                replace(t, arguments=a, dependency=label, confidence={**t.confidence, "dependency": p})
-                for t, a, (label, p) in zip(found[k], args, labels)
+                _with_dependency(t, label, p, arguments=a) for t, a, (label, p) in zip(found[k], args, labels)
             ])
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
