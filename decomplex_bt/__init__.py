@@ -14,7 +14,7 @@ from typing import Any
 
 __version__ = "0.1.0"
 
-__all__ = ["Interpreter", "Interpretation", "__version__"]
+__all__ = ["Interpretation", "Interpreter", "__version__"]
 
 
 def __getattr__(name: str) -> Any:
@@ -25,7 +25,7 @@ def __getattr__(name: str) -> Any:
 
         return Interpreter
     if name == "Interpretation":
-        from decomplex_bt.interpretation import Interpretation
+        from decomplex_bt.contract.interpretation import Interpretation
 
         return Interpretation
     raise AttributeError(name)

@@ -23,7 +23,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
-from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Task
+from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Task
 
 _DETERMINERS = frozenset(
     "the a an some any this that these those my your his her its our their one".split()

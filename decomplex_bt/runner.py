@@ -38,7 +38,7 @@ from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S, ActionLog, SkillCon
 from decomplex_bt.bt.executor import ExecutionResult, TickHook, execute
 from decomplex_bt.bt.snapshot import SnapshotPublisher, tree_snapshot
 from decomplex_bt.bt.xml import tree_to_xml
-from decomplex_bt.errors import (
+from decomplex_bt.contract.errors import (
     DecomplexError,
     GroundingError,
     InputError,
@@ -46,14 +46,14 @@ from decomplex_bt.errors import (
     TransportError,
     WorldError,
 )
-from decomplex_bt.recording.sink import EventSink, NullSink
-from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.transport.session import SessionOptions, open_session
 
 if TYPE_CHECKING:
-    from decomplex_bt.interpretation import Interpretation
-    from decomplex_bt.planning.plan import ExecutionPlan
-    from decomplex_bt.world.model import WorldModel
+    from decomplex_bt.contract.interpretation import Interpretation
+    from decomplex_bt.contract.plan import ExecutionPlan
+    from decomplex_bt.contract.world import WorldModel
 
 StatusHook = Callable[[str, dict[str, Any]], None]
 
@@ -102,7 +102,7 @@ class RunReport:
 def run_instruction(
     text: str,
     *,
-    world: "WorldModel",
+    world: WorldModel,
     session: zenoh.Session,
     robot: str = "robot",
     interpreter: Any = None,
@@ -146,7 +146,7 @@ class _Limits:
 class _Run:
     """The bookkeeping of one run: status messages, sink records, timings."""
 
-    def __init__(self, text: str, world: "WorldModel", session: zenoh.Session, keys: RobotKeys, sink: EventSink,
+    def __init__(self, text: str, world: WorldModel, session: zenoh.Session, keys: RobotKeys, sink: EventSink,
                  on_status: StatusHook | None, instruction_id: str, recording: str | None, limits: _Limits) -> None:
         self.report = RunReport(status="received", instruction=text if isinstance(text, str) else repr(text),
                                 id=instruction_id, recording=recording)
@@ -278,7 +278,7 @@ class _StateSamples:
         self.queue: deque[bytes] = deque(maxlen=1000)
         self.subscriber: Any = None
 
-    def __enter__(self) -> "_StateSamples":
+    def __enter__(self) -> _StateSamples:
         if not isinstance(self.sink, NullSink):
             self.subscriber = self.session.declare_subscriber(
                 self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
@@ -322,13 +322,13 @@ def load_interpreter() -> Any:
     return Interpreter.load()
 
 
-def interpret(text: str, interpreter: Any = None) -> "Interpretation":
+def interpret(text: str, interpreter: Any = None) -> Interpretation:
     """The Interpretation of ``text`` (``interpreter`` defaults to the shipped models)."""
     return (interpreter or load_interpreter()).interpret(check_text(text))
 
 
-def plan_for(interpretation: "Interpretation", world: "WorldModel", *, answerer: Any = None,
-             state: dict[str, Any] | None = None) -> "ExecutionPlan":
+def plan_for(interpretation: Interpretation, world: WorldModel, *, answerer: Any = None,
+             state: dict[str, Any] | None = None) -> ExecutionPlan:
     """The ExecutionPlan of an interpretation in ``world`` (from ``state``, else the world file's)."""
     from decomplex_bt.planning.planner import plan_interpretation
 
@@ -403,7 +403,7 @@ class EmbeddedRobot:
     answers; leaving stops the world and closes both sessions.
     """
 
-    def __init__(self, world: "WorldModel", *, robot: str = "robot", world_process: bool = False,
+    def __init__(self, world: WorldModel, *, robot: str = "robot", world_process: bool = False,
                  ready_timeout_s: float = 20.0, server_options: dict[str, Any] | None = None) -> None:
         self.world = world
         self.keys = RobotKeys(robot)
@@ -417,7 +417,7 @@ class EmbeddedRobot:
         self._stderr: Any = None
         self._contexts: list[Any] = []
 
-    def __enter__(self) -> "EmbeddedRobot":
+    def __enter__(self) -> EmbeddedRobot:
         try:
             self.session = self._enter(open_session(SessionOptions(listen=[self.endpoint])))
             if self.world_process:

@@ -24,14 +24,14 @@ from pathlib import Path
 import pytest
 import zenoh
 
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.world import WorldModel, load_world
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import TERMINAL_STATES
-from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.world.model import WorldModel, load_world
 from decomplex_bt.world.server import WorldServer
 
 REPO = Path(__file__).resolve().parents[1]

@@ -7,6 +7,7 @@ import re
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, Span, Task
 from decomplex_bt.graph import (
     build_graph,
     graph_exact_match,
@@ -15,7 +16,6 @@ from decomplex_bt.graph import (
     ordering_error_rate,
     same_condition,
 )
-from decomplex_bt.interpretation import Argument, ControlFlowGraph, Span, Task
 
 CONTRACT_TEXT = (
     "Bring me a pen if you can find it on the table, if you cannot find one then search in the drawer"

@@ -7,10 +7,10 @@ import time
 
 import pytest
 
-from decomplex_bt.recording.sink import MemorySink
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import MemorySink
+from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
 from decomplex_bt.runner import EmbeddedRobot, run_instruction
-from decomplex_bt.transport.keys import RobotKeys
-from decomplex_bt.world.model import WorldModel, load_world, resolve_world_path
 
 MUG = "If the mug is on the table bring it to me, otherwise look for it in the kitchen"
 

@@ -22,11 +22,11 @@ from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.bt.context import SkillContext
 from decomplex_bt.bt.snapshot import SnapshotPublisher
-from decomplex_bt.errors import ExecutionError
-from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode, TaskPlan
-from decomplex_bt.recording.sink import MemorySink
+from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.contract.sink import MemorySink
+from decomplex_bt.contract.world import load_world, resolve_world_path
 from decomplex_bt.runner import EmbeddedRobot, fetch_world_state, load_interpreter, run_instruction
-from decomplex_bt.world.model import load_world, resolve_world_path
 
 FIVE_TASKS = ("Go to the kitchen and bring me the milk. Then switch on the radio, "
               "bring me the apple and switch off the lamp.")

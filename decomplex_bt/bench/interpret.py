@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from decomplex_bt.bench import BenchRow
 from decomplex_bt.bench.planning import interleaved_medians
-from decomplex_bt.errors import CorpusError
+from decomplex_bt.contract.errors import CorpusError
 
 _FALLBACK_TEXTS = [
     "Bring me a pen if you can find it on the table; if you cannot, search the drawer.",

@@ -31,9 +31,9 @@ def interleaved_medians(fns: list[Callable[[], object]], repeats: int, warmup: i
 
 def measure(quick: bool = False) -> list[BenchRow]:
     """Median planning ms per instruction in both worlds, and over all instructions."""
+    from decomplex_bt.contract.world import generate_world, load_world
     from decomplex_bt.planning import samples
     from decomplex_bt.planning.planner import plan_interpretation
-    from decomplex_bt.world.model import generate_world, load_world
 
     apartment = load_world("apartment")
     large = generate_world(20, 200, seed=0, base=apartment)

@@ -21,10 +21,10 @@ from pathlib import Path
 from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bench.bt import FIVE_TASKS
 from decomplex_bt.bench.service import run_through, service_stack, sim_seconds
+from decomplex_bt.contract.world import load_world, resolve_world_path
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.recording.recorder import McapRecorder
 from decomplex_bt.runner import load_interpreter
-from decomplex_bt.world.model import load_world, resolve_world_path
 
 #: simulated seconds per wall second of the paced runs: a brisk robot, not a simulation flat out
 PACE = 20.0

@@ -31,7 +31,8 @@ import zenoh
 from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bench.bt import FIVE_TASKS
 from decomplex_bt.bt.compiler import compile_plan
-from decomplex_bt.errors import ExecutionError, TransportError
+from decomplex_bt.contract.errors import ExecutionError, TransportError
+from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
 from decomplex_bt.recording.recorder import McapRecorder
 from decomplex_bt.runner import (
     EmbeddedRobot,
@@ -46,7 +47,6 @@ from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import TERMINAL_STATES
 from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.world.model import WorldModel, load_world, resolve_world_path
 from decomplex_bt.world.server import WorldServer
 
 #: alternated so that every run has to move the robot
@@ -72,7 +72,7 @@ class ServiceStack:
     service: ExecutorService
     world: TimedWorldServer
     client: InstructionClient
-    statuses: "StatusInbox"
+    statuses: StatusInbox
 
 
 class StatusInbox:

@@ -18,10 +18,10 @@ import uuid
 from collections.abc import Callable
 
 from decomplex_bt.bench import BenchRow
-from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.world import load_world
 from decomplex_bt.world.client import call_skill, wait_for_world
 from decomplex_bt.world.loopback import loopback_pair
-from decomplex_bt.world.model import load_world
 from decomplex_bt.world.server import WorldServer
 from decomplex_bt.world.simulation import WorldSimulation
 

@@ -21,8 +21,8 @@ import zenoh
 from decomplex_bt.bt.blackboard import attach_outcome_client
 from decomplex_bt.bt.context import ActionRecord, SkillContext
 from decomplex_bt.bt.names import action_label
-from decomplex_bt.errors import ExecutionError
-from decomplex_bt.planning.plan import Action
+from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.plan import Action
 
 Status = py_trees.common.Status
 _GRACE_S = 1.0

@@ -11,7 +11,6 @@ import uuid
 
 import py_trees
 
-
 DEFAULT_NAMESPACE = "/decomplex/shared"
 """The namespace of behaviours built outside a compiled tree (one tree at a time)."""
 

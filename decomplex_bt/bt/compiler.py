@@ -25,16 +25,16 @@ from decomplex_bt.bt.behaviours import SkillAction
 from decomplex_bt.bt.blackboard import new_namespace, outcome_key
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.names import Preposition, condition_question, outcome_labels, task_label
-from decomplex_bt.errors import ExecutionError
-from decomplex_bt.planning.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode
+from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode
 
 if TYPE_CHECKING:
-    from decomplex_bt.world.model import WorldModel
+    from decomplex_bt.contract.world import WorldModel
 
 Behaviour = py_trees.behaviour.Behaviour
 
 
-def compile_plan(plan: ExecutionPlan, *, world: "WorldModel | None" = None,
+def compile_plan(plan: ExecutionPlan, *, world: WorldModel | None = None,
                  namespace: str | None = None) -> py_trees.trees.BehaviourTree:
     """The behaviour tree that carries out ``plan`` (an empty plan gives a tree that succeeds at once).
 
@@ -86,7 +86,7 @@ def _root_name(instruction: str) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _preposition(world: "WorldModel | None") -> Preposition | None:
+def _preposition(world: WorldModel | None) -> Preposition | None:
     if world is None:
         return None
 

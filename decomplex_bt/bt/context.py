@@ -13,8 +13,8 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.recording.sink import EventSink, NullSink
-from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import EventSink, NullSink
 
 DEFAULT_SKILL_TIMEOUT_S = 30.0
 """Wall seconds a skill behaviour waits for the world's reply before it fails."""

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import py_trees
 
-from decomplex_bt.errors import ExecutionError
+from decomplex_bt.contract.errors import ExecutionError
 
 Behaviour = py_trees.behaviour.Behaviour
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from decomplex_bt.planning.plan import Action, TaskPlan
+from decomplex_bt.contract.plan import Action, TaskPlan
 
 #: how a place relates to what is found there: "on" a surface, "in" a room or container
 Preposition = Callable[[str], str]

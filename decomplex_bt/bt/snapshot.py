@@ -16,8 +16,8 @@ import zenoh
 
 from decomplex_bt.bt.behaviours import SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
-from decomplex_bt.recording.sink import EventSink, NullSink
-from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import EventSink, NullSink
 
 Behaviour = py_trees.behaviour.Behaviour
 

@@ -18,7 +18,7 @@ import py_trees
 from decomplex_bt.bt.behaviours import SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.snapshot import node_kind
-from decomplex_bt.errors import ExecutionError
+from decomplex_bt.contract.errors import ExecutionError
 
 Behaviour = py_trees.behaviour.Behaviour
 MAIN_TREE = "MainTree"

@@ -16,7 +16,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from decomplex_bt.errors import DecomplexError
+from decomplex_bt.contract.errors import DecomplexError
 
 #: command modules, in the order ``--help`` lists them
 COMMANDS: tuple[str, ...] = (

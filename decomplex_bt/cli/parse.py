@@ -13,8 +13,8 @@ import argparse
 import json
 from pathlib import Path
 
-from decomplex_bt.errors import InputError
-from decomplex_bt.interpretation import GraphNode, Interpretation, Task
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.interpretation import GraphNode, Interpretation, Task
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 

@@ -12,8 +12,8 @@ import argparse
 import json
 from pathlib import Path
 
-from decomplex_bt.errors import InputError
-from decomplex_bt.interpretation import Interpretation
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.interpretation import Interpretation
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -47,10 +47,10 @@ def _load_interpretation(path: str) -> Interpretation:
 
 
 def run(args: argparse.Namespace) -> int:
+    from decomplex_bt.contract.world import load_world
     from decomplex_bt.planning.display import format_plan
     from decomplex_bt.planning.planner import plan_interpretation
     from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
-    from decomplex_bt.world.model import load_world
 
     if (args.text is None) == (args.interpretation is None):
         raise InputError("give either TEXT or --interpretation FILE")

@@ -18,10 +18,10 @@ from pathlib import Path
 from typing import Any
 
 from decomplex_bt.cli.signals import interrupt_on_sigterm
-from decomplex_bt.errors import InputError
-from decomplex_bt.recording.sink import EventSink, NullSink
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
+from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.runner import RunReport, run_instruction
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 
@@ -58,7 +58,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run one instruction; the exit code is the run's status."""
-    from decomplex_bt.world.model import load_world, resolve_world_path
+    from decomplex_bt.contract.world import load_world, resolve_world_path
 
     if not valid_robot_name(args.robot):
         raise InputError(f"robot name {args.robot!r} must be 1-64 letters, digits, '_' or '-'")
@@ -175,7 +175,7 @@ class _LiveTree:
         self.unicode = stdout_is_utf8()
         self.tree = ""
 
-    def __enter__(self) -> "_LiveTree":
+    def __enter__(self) -> _LiveTree:
         from rich.live import Live
 
         self.live = Live(console=self.console, refresh_per_second=8, auto_refresh=self.console.is_terminal,

@@ -7,9 +7,9 @@ import json
 import sys
 from typing import Any
 
-from decomplex_bt.errors import TransportError
+from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT
 from decomplex_bt.service.client import InstructionClient
-from decomplex_bt.transport.keys import DEFAULT_ROBOT
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
 
 EXIT_CODES = {"success": 0, "failure": 1, "rejected": 2}

@@ -9,10 +9,10 @@ import threading
 from pathlib import Path
 
 from decomplex_bt.cli.signals import interrupt_on_sigterm
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, valid_robot_name
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, valid_robot_name
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
-from decomplex_bt.errors import InputError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -46,8 +46,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from decomplex_bt.contract.world import load_world, resolve_world_path
     from decomplex_bt.nlu.interpreter import Interpreter
-    from decomplex_bt.world.model import load_world, resolve_world_path
 
     if not valid_robot_name(args.robot):
         raise InputError(f"robot name {args.robot!r} must be 1-64 letters, digits, '_' or '-'")

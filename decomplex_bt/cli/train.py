@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from decomplex_bt.errors import InputError
+from decomplex_bt.contract.errors import InputError
 
 
 def register(sub: argparse._SubParsersAction) -> None:

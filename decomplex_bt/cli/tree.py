@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from decomplex_bt.errors import ExecutionError
+from decomplex_bt.contract.errors import ExecutionError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -30,9 +30,9 @@ def run(args: argparse.Namespace) -> int:
     from decomplex_bt.bt.compiler import compile_plan
     from decomplex_bt.bt.display import stdout_is_utf8, text_tree, write_dot, write_png
     from decomplex_bt.bt.xml import tree_to_xml
+    from decomplex_bt.contract.world import load_world, resolve_world_path
     from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
     from decomplex_bt.runner import interpret, plan_for
-    from decomplex_bt.world.model import load_world, resolve_world_path
 
     world = load_world(resolve_world_path(args.world))
     answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()

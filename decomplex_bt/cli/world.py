@@ -5,8 +5,8 @@ from __future__ import annotations
 import signal
 import threading
 
-from decomplex_bt.errors import InputError
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 DEFAULT_WORLD_ENDPOINT = "tcp/127.0.0.1:7448"
@@ -29,7 +29,7 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     """Serve the world until SIGINT or SIGTERM; exit code 0 on a clean shutdown."""
-    from decomplex_bt.world.model import load_world
+    from decomplex_bt.contract.world import load_world
     from decomplex_bt.world.server import WorldServer
 
     if not valid_robot_name(args.robot):

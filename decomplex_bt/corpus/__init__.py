@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from decomplex_bt.errors import CorpusError
-from decomplex_bt.interpretation import ControlFlowGraph, Interpretation, Task
+from decomplex_bt.contract.errors import CorpusError
+from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
 
 DATA_DIR = Path(__file__).parent / "data"
 HAND_DIR = Path(__file__).parent / "hand"
@@ -58,7 +58,7 @@ class Example:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Example":
+    def from_dict(cls, d: dict[str, Any]) -> Example:
         interp = Interpretation.from_dict(d)
         return cls(
             id=d["id"],

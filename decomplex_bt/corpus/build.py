@@ -15,13 +15,13 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.corpus import CORPUS_FILE, HAND_DIR, Example
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.generator import generate
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files
 from decomplex_bt.corpus.validate import validate_corpus
-from decomplex_bt.errors import CorpusError, DecomplexError
 
 
 def hand_files(hand_dir: Path = HAND_DIR) -> list[Path]:

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 from spacy.tokens import Doc
 
+from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.language import sentence_index
-from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 
 
 @dataclass(eq=False)
@@ -29,8 +29,8 @@ class TaskSpec:
 
     type: str
     dependency: str = "sequential"
-    host: "TaskSpec | None" = None  # the conditional a dependent task belongs to
-    merges_into: "TaskSpec | None" = None  # the conditional a restatement folds into
+    host: TaskSpec | None = None  # the conditional a dependent task belongs to
+    merges_into: TaskSpec | None = None  # the conditional a restatement folds into
 
 
 @dataclass(eq=False)
@@ -40,7 +40,7 @@ class Piece:
     text: str
     task: TaskSpec
     role: str | None = None
-    antecedent: "Piece | None" = None
+    antecedent: Piece | None = None
 
 
 @dataclass(eq=False)

@@ -17,6 +17,7 @@ import sys
 
 from spacy.language import Language
 
+from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
 from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tasks, join_blocks, sequence
@@ -25,8 +26,6 @@ from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, rende
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp, parse
 from decomplex_bt.corpus.validate import validate_example
-from decomplex_bt.errors import CorpusError, DecomplexError
-
 
 SEED = 20261213
 

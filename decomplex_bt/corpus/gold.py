@@ -7,8 +7,8 @@ the corpus tools call it from.
 
 from __future__ import annotations
 
+from decomplex_bt.contract.interpretation import ControlFlowGraph, Task
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import ControlFlowGraph, Task
 
 
 def gold_graph(tasks: list[Task]) -> ControlFlowGraph:

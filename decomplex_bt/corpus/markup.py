@@ -24,12 +24,12 @@ from ruamel.yaml.error import YAMLError
 from spacy.language import Language
 from spacy.tokens import Doc
 
+from decomplex_bt.contract.errors import CorpusError, DecomplexError
+from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
 from decomplex_bt.corpus.validate import validate_example
-from decomplex_bt.errors import CorpusError, DecomplexError
-from decomplex_bt.interpretation import Argument, Span, Task
 
 DEPENDENCY_CODES: dict[str, str] = {
     "c": "conditional",

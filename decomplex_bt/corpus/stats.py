@@ -14,10 +14,10 @@ import sys
 from collections import Counter
 from collections.abc import Callable, Iterable
 
+from decomplex_bt.contract.errors import DecomplexError
+from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, GraphNode, Task
 from decomplex_bt.corpus import SPLITS, Example, load_examples
 from decomplex_bt.corpus.vocabulary import PEOPLE
-from decomplex_bt.errors import DecomplexError
-from decomplex_bt.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, GraphNode, Task
 
 _SUBORDINATORS = frozenset("if when whether unless case provided long once that".split())
 _COPULAS = frozenset("is are be 's 're am was were".split())

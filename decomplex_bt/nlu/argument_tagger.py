@@ -29,10 +29,10 @@ from pathlib import Path
 import numpy as np
 from spacy.tokens import Doc
 
-from decomplex_bt.interpretation import Argument, Task
+from decomplex_bt.contract.interpretation import Argument, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
-from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association
+from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association  # noqa: F401  (ASSOCIATIONS re-exported)
 
 OUTSIDE = "O"
 
@@ -160,7 +160,7 @@ class ArgumentTagger:
         self.association = check_association(association)
 
     @classmethod
-    def load(cls, models_dir: Path, association: str = "max_joint") -> "ArgumentTagger":
+    def load(cls, models_dir: Path, association: str = "max_joint") -> ArgumentTagger:
         check_association(association)
         return cls(CRFModel.load(models_dir / model_file(association)), association)
 

@@ -33,7 +33,7 @@ import re
 
 from spacy.tokens import Doc, Token
 
-from decomplex_bt.interpretation import Task
+from decomplex_bt.contract.interpretation import Task
 
 CONDITION_CUES: frozenset[str] = frozenset({"if", "when", "whenever", "whether", "once", "unless"})
 """Single-word cues that make a clause a condition (as a mark/advmod child)."""

@@ -37,9 +37,10 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from spacy.tokens import Doc, Span as DocSpan, Token
+from spacy.tokens import Doc, Token
+from spacy.tokens import Span as DocSpan
 
-from decomplex_bt.interpretation import CONDITIONAL_TYPES, Argument, Task
+from decomplex_bt.contract.interpretation import CONDITIONAL_TYPES, Argument, Task
 from decomplex_bt.nlu.features import DocFeatures
 
 # Pronoun → the number its antecedent should have (None: any).

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 import pycrfsuite
 
-from decomplex_bt.errors import ModelError
+from decomplex_bt.contract.errors import ModelError
 
 ItemSeq = Sequence[Sequence[str]]
 """A sequence of items, each a list of attribute names (weight 1.0 each)."""
@@ -218,7 +218,7 @@ class CRFModel:
         self._lock = threading.Lock()  # a CRFsuite tagger holds the current sequence
 
     @classmethod
-    def load(cls, path: str | Path) -> "CRFModel":
+    def load(cls, path: str | Path) -> CRFModel:
         """Open a CRFsuite model file (ModelError if it is missing or not a model)."""
         path = Path(path)
         if not path.is_file():
@@ -467,7 +467,7 @@ class CRFModel:
 
     def free_then_fixed(
         self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
-    ) -> tuple[np.ndarray, "Prefixes"]:
+    ) -> tuple[np.ndarray, Prefixes]:
         """out[s-1], s = 1..n: best score when items [0, s) are free and items [s, n) get label ``fixed``.
 
         ``fixed_after``: the sequence goes on past the slice with ``fixed``

@@ -14,8 +14,7 @@ from pathlib import Path
 
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, dependency_items
-from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant
-
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant  # noqa: F401  (DEPENDENCY_MODELS re-exported)
 
 
 def model_file(variant: str) -> str:
@@ -31,7 +30,7 @@ class DependencyTagger:
         self.variant = check_variant(variant)
 
     @classmethod
-    def load(cls, models_dir: Path, variant: str = "full") -> "DependencyTagger":
+    def load(cls, models_dir: Path, variant: str = "full") -> DependencyTagger:
         check_variant(variant)
         return cls(CRFModel.load(models_dir / model_file(variant)), variant)
 

@@ -23,13 +23,14 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
-from decomplex_bt.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
-from decomplex_bt.nlu.argument_tagger import ASSOCIATIONS, ArgumentTagger
+from decomplex_bt.nlu.argument_tagger import ArgumentTagger
+from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
-from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, DependencyTagger
+from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.interpreter import lexical_unit_tokens
 from decomplex_bt.nlu.language import load_language
@@ -90,7 +91,7 @@ class Models:
     dependencies: dict[str, DependencyTagger]
 
     @classmethod
-    def load(cls, models_dir: str | Path | None = None) -> "Models":
+    def load(cls, models_dir: str | Path | None = None) -> Models:
         root = Path(models_dir) if models_dir is not None else DEFAULT_MODELS_DIR
         return cls(
             tasks=TaskTagger.load(root),

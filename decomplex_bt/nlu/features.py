@@ -105,7 +105,7 @@ class _Columns:
     """Character offset where each token ends (its trailing whitespace excluded)."""
 
     @classmethod
-    def of(cls, doc: Doc) -> "_Columns":
+    def of(cls, doc: Doc) -> _Columns:
         # one numpy array of all the attributes, signed so that the head offsets come out negative
         if len(doc):
             columns = doc.to_array(_ARRAY_ATTRIBUTES).astype(np.int64).T.tolist()

@@ -71,10 +71,10 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from decomplex_bt.contract.errors import CorpusError
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, Argument, Span, Task
 from decomplex_bt.corpus import Example
-from decomplex_bt.errors import CorpusError
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import DEPENDENCY_LABELS, Argument, Span, Task
 
 log = logging.getLogger(__name__)
 

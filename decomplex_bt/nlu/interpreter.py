@@ -18,9 +18,9 @@ from typing import Any
 from spacy.language import Language
 from spacy.tokens import Doc
 
-from decomplex_bt.errors import InputError
+from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import ControlFlowGraph, Interpretation, Task
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
@@ -108,7 +108,7 @@ class Interpreter:
         association: str = "max_joint",
         dependency_model: str = "full",
         merge: bool = True,
-    ) -> "Interpreter":
+    ) -> Interpreter:
         """Load the spaCy model and the trained models (the shipped ones by default)."""
         check_association(association)
         check_variant(dependency_model)

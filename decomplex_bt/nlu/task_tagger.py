@@ -12,7 +12,7 @@ from pathlib import Path
 
 from spacy.tokens import Doc
 
-from decomplex_bt.interpretation import Span, Task
+from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, token_span
 
@@ -63,7 +63,7 @@ class TaskTagger:
         self.model = model
 
     @classmethod
-    def load(cls, models_dir: Path) -> "TaskTagger":
+    def load(cls, models_dir: Path) -> TaskTagger:
         return cls(CRFModel.load(models_dir / MODEL_FILE))
 
     def tag(self, df: DocFeatures) -> list[TaskMention]:

@@ -17,18 +17,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from decomplex_bt.contract.errors import CorpusError, ModelError
 from decomplex_bt.corpus import Example
-from decomplex_bt.errors import CorpusError, ModelError
 from decomplex_bt.nlu.argument_tagger import (
     ASSOCIATIONS,
     argument_token_spans,
     bio_labels,
-    model_file as argument_model_file,
     naive_splits,
     regions_from_splits,
 )
+from decomplex_bt.nlu.argument_tagger import model_file as argument_model_file
 from decomplex_bt.nlu.crf import train_crf
-from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, model_file as dependency_model_file
+from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS
+from decomplex_bt.nlu.dependency_tagger import model_file as dependency_model_file
 from decomplex_bt.nlu.features import (
     association_items,
     dependency_items,
@@ -37,7 +38,8 @@ from decomplex_bt.nlu.features import (
     without_word_identity,
 )
 from decomplex_bt.nlu.language import load_language
-from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE, task_labels
+from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE
+from decomplex_bt.nlu.task_tagger import task_labels
 
 DEFAULT_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 MANIFEST_FILE = "manifest.json"

@@ -6,7 +6,7 @@ Kept apart from the taggers so that listing them (``--association``,
 
 from __future__ import annotations
 
-from decomplex_bt.errors import InputError
+from decomplex_bt.contract.errors import InputError
 
 #: argument association: none (no task-association feature), naive (nearest task's
 #: clause), max_joint (the seed's choice by maximum joint probability)

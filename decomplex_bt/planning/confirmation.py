@@ -8,12 +8,12 @@ does silence: the robot does not act on a guess.
 
 from __future__ import annotations
 
-from decomplex_bt.errors import GroundingError
-from decomplex_bt.interpretation import Task
+from decomplex_bt.contract.errors import GroundingError
+from decomplex_bt.contract.interpretation import Task
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning.grounding import GroundedTask
 from decomplex_bt.planning.questions import Answerer, Question, is_yes
 from decomplex_bt.planning.wording import outcome_phrase, task_phrase
-from decomplex_bt.world.model import WorldModel
 
 #: the conditional a task depends on, and the outcome (True = positive) its branch needs
 Parent = tuple[GroundedTask, bool]

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from decomplex_bt.planning.plan import ExecutionPlan, PlanNode
+from decomplex_bt.contract.plan import ExecutionPlan, PlanNode
 
 
 def format_plan(plan: ExecutionPlan) -> str:

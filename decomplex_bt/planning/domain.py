@@ -11,7 +11,7 @@ from importlib import resources
 
 from pyperplan.pddl.parser import Parser
 
-from decomplex_bt.planning.plan import Action
+from decomplex_bt.contract.plan import Action
 
 #: for each operator, the positions of its PDDL parameters that are the skill's arguments
 SKILL_ARGS: dict[str, tuple[int, ...]] = {

@@ -10,12 +10,12 @@ opening/closing → open/closed. check_state has no goal: it is one ``check``.
 
 from __future__ import annotations
 
-from decomplex_bt.errors import PlanningError
+from decomplex_bt.contract.errors import PlanningError
+from decomplex_bt.contract.plan import Action
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.grounding import GroundedTask
-from decomplex_bt.planning.plan import Action
 from decomplex_bt.planning.wording import human
-from decomplex_bt.world.model import WorldModel
 
 Fact = tuple[str, ...]
 

@@ -16,8 +16,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from decomplex_bt.errors import GroundingError
-from decomplex_bt.interpretation import Task
+from decomplex_bt.contract.errors import GroundingError
+from decomplex_bt.contract.interpretation import Task
+from decomplex_bt.contract.world import WorldModel, word_forms
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.phrases import (
     DETERMINERS,
@@ -34,7 +35,6 @@ from decomplex_bt.planning.phrases import (
 )
 from decomplex_bt.planning.questions import Answerer, Question
 from decomplex_bt.planning.wording import described, human
-from decomplex_bt.world.model import WorldModel, word_forms
 
 ON_WORDS = frozenset("on up start started running".split())
 OFF_WORDS = frozenset("off down out stop stopped".split())

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from decomplex_bt.world.model import WorldModel, word_forms
+from decomplex_bt.contract.world import WorldModel, word_forms
 
 DETERMINERS = frozenset(
     "the a an some any this that these those my your his her our their its another other".split()

@@ -21,19 +21,19 @@ import dataclasses
 import re
 import time
 
-from decomplex_bt.errors import GroundingError, PlanningError
-from decomplex_bt.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
+from decomplex_bt.contract.errors import GroundingError, PlanningError
+from decomplex_bt.contract.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
+from decomplex_bt.contract.plan import ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
 from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place
-from decomplex_bt.planning.grounding import ENTITY_ROLES, Grounder, GroundedTask
-from decomplex_bt.planning.plan import ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.planning.grounding import ENTITY_ROLES, GroundedTask, Grounder
 from decomplex_bt.planning.problem import problem_text, scope_of
 from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
 from decomplex_bt.planning.wording import entity, human, task_phrase
-from decomplex_bt.world.model import WorldModel
 
 #: task types that move their theme, so its place must be known
 MOVING_TYPES = ("bringing", "taking", "placing")

@@ -12,11 +12,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from decomplex_bt.errors import PlanningError
+from decomplex_bt.contract.errors import PlanningError
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.domain import DOMAIN_NAME
 from decomplex_bt.planning.goals import Fact
-from decomplex_bt.world.model import WorldModel
 
 
 @dataclass
@@ -128,6 +128,6 @@ def problem_text(world: WorldModel, state: st.State, scope: Scope, goal: list[Fa
     return (
         f"(define (problem {name}) (:domain {DOMAIN_NAME})\n"
         f"  (:objects\n" + "\n".join(objects) + ")\n"
-        f"  (:init\n    " + "\n    ".join(_fact(f) for f in init) + ")\n"
+        "  (:init\n    " + "\n    ".join(_fact(f) for f in init) + ")\n"
         f"  (:goal (and {goal_text})))\n"
     )

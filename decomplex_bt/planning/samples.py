@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from decomplex_bt.interpretation import Interpretation
+from decomplex_bt.contract.interpretation import Interpretation
 
 ArgSpec = str | tuple[str, str]  # text, or (text, resolved antecedent)
 

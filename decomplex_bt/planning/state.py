@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from decomplex_bt.planning.plan import Action
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.plan import Action
+from decomplex_bt.contract.world import WorldModel
 
 State = dict[str, Any]
 

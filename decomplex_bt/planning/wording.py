@@ -7,7 +7,7 @@
 
 from __future__ import annotations
 
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.world import WorldModel
 
 
 def human(name: str) -> str:

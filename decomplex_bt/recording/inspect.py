@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from decomplex_bt.errors import RecordingError
+from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.recording.reader import Recording
 
 TERMINAL_STATES = ("success", "failure", "rejected")

@@ -18,7 +18,7 @@ from mcap.reader import make_reader
 from mcap.records import Channel, Message, Metadata
 from mcap.stream_reader import StreamReader
 
-from decomplex_bt.errors import RecordingError
+from decomplex_bt.contract.errors import RecordingError
 
 
 @dataclass(frozen=True)

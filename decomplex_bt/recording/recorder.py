@@ -23,7 +23,7 @@ from typing import Any, BinaryIO
 from mcap.writer import Writer
 
 from decomplex_bt import __version__
-from decomplex_bt.errors import RecordingError
+from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.recording.schemas import schema_for
 
 DEFAULT_DIRECTORY = Path("recordings")
@@ -95,7 +95,7 @@ class McapRecorder:
         self._writer.start(profile="", library=f"decomplex_bt/{__version__}")
         self._file.flush()
 
-    def __enter__(self) -> "McapRecorder":
+    def __enter__(self) -> McapRecorder:
         return self
 
     def __exit__(self, *exc: object) -> None:

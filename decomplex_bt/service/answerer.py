@@ -18,9 +18,9 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.recording.sink import EventSink, NullSink
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.service.messages import put_reliably
-from decomplex_bt.transport.keys import RobotKeys
 
 DEFAULT_QUESTION_TIMEOUT_S = 60.0
 
@@ -35,7 +35,7 @@ class AnswerRouter:
         self._waiting: dict[str, queue.Queue[bytes]] = {}
         self._lock = threading.Lock()
 
-    def open(self, instruction_id: str) -> "queue.Queue[bytes]":
+    def open(self, instruction_id: str) -> queue.Queue[bytes]:
         with self._lock:
             return self._waiting.setdefault(instruction_id, queue.Queue())
 

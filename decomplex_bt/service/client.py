@@ -15,9 +15,9 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.errors import TransportError
+from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.service.messages import TERMINAL_STATES, new_id, put_reliably
-from decomplex_bt.transport.keys import RobotKeys
 
 #: seconds without a status message after which the client asks for the latest one
 QUIET_BEFORE_ASKING_S = 2.0

@@ -32,9 +32,11 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
-from decomplex_bt.errors import DecomplexError, InputError, RecordingError
+from decomplex_bt.contract.errors import DecomplexError, InputError, RecordingError
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.sink import EventSink, NullSink
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
-from decomplex_bt.recording.sink import EventSink, NullSink
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
 from decomplex_bt.service.messages import (
     MAX_PAYLOAD_BYTES,
@@ -47,8 +49,6 @@ from decomplex_bt.service.messages import (
     put_reliably,
     status_message,
 )
-from decomplex_bt.transport.keys import RobotKeys
-from decomplex_bt.world.model import WorldModel
 
 log = logging.getLogger(__name__)
 
@@ -119,7 +119,7 @@ class ExecutorService:
 
     # -- lifecycle -----------------------------------------------------------------
 
-    def __enter__(self) -> "ExecutorService":
+    def __enter__(self) -> ExecutorService:
         if self.interpreter is None:
             from decomplex_bt.nlu.interpreter import Interpreter
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import zenoh
 
-from decomplex_bt.errors import TransportError
+from decomplex_bt.contract.errors import TransportError
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 #: where a session listens when no endpoint is given: loopback, a port the kernel picks

@@ -1,25 +1,6 @@
-"""The robot's world: the symbolic model read from YAML (:mod:`.model`) and its simulation."""
+"""The robot's simulated world: a headless PyBullet scene that serves the robot's skills over Zenoh.
 
-from decomplex_bt.world.model import (
-    Person,
-    Place,
-    WorldModel,
-    WorldObject,
-    generate_world,
-    load_world,
-    resolve_world_path,
-    world_from_dict,
-    world_from_yaml,
-)
-
-__all__ = [
-    "Person",
-    "Place",
-    "WorldModel",
-    "WorldObject",
-    "generate_world",
-    "load_world",
-    "resolve_world_path",
-    "world_from_dict",
-    "world_from_yaml",
-]
+The world *file* (what is where, what can be opened or switched) is part of
+the contract layer, :mod:`decomplex_bt.contract.world`: planning, the
+behaviour-tree compiler and this simulation all read it.
+"""

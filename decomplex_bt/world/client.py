@@ -3,7 +3,7 @@
 The behaviour-tree executor may speak the protocol itself (it is plain
 ``get``/``put`` with JSON); these helpers serve scripts, benchmarks and tests.
 Every call has a wall-clock timeout, so a dead world raises
-:class:`~decomplex_bt.errors.TransportError` instead of hanging.
+:class:`~decomplex_bt.contract.errors.TransportError` instead of hanging.
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.errors import TransportError
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 
 DEFAULT_TIMEOUT_S = 30.0
 REPLY_GRACE_S = 2.0  # the world stops a skill at its timeout_s; its "timed out" reply needs a moment to arrive

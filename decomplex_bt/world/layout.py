@@ -15,8 +15,8 @@ import math
 from collections import deque
 from dataclasses import dataclass, field
 
-from decomplex_bt.errors import WorldError
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.errors import WorldError
+from decomplex_bt.contract.world import WorldModel
 
 WALL_THICKNESS = 0.1
 WALL_HEIGHT = 1.0

@@ -18,7 +18,7 @@ import sys
 from dataclasses import dataclass
 from types import ModuleType
 
-from decomplex_bt.errors import WorldError
+from decomplex_bt.contract.errors import WorldError
 
 
 def _import_pybullet() -> ModuleType:
@@ -45,8 +45,8 @@ def _import_pybullet() -> ModuleType:
 
 
 p = _import_pybullet()
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.layout import WALL_HEIGHT, WALL_THICKNESS, FloorPlan, Footprint, Pose2D, plan_floor
-from decomplex_bt.world.model import WorldModel
 
 OBJECT_HALF = (0.035, 0.035, 0.05)
 OBJECT_MASS = 0.2

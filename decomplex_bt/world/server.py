@@ -9,7 +9,7 @@ stops the running skill on a cancel, publishes the world state at a steady
 wall-clock rate and after each skill, and serves the state on a queryable.
 A liveliness token on ``world/alive`` says the world is up.
 
-Keys (:class:`~decomplex_bt.transport.keys.RobotKeys`): ``world/skill/<skill>``
+Keys (:class:`~decomplex_bt.contract.keys.RobotKeys`): ``world/skill/<skill>``
 (get, payload ``{"request_id", "args", "timeout_s"?}``, one reply), ``world/cancel``
 (put ``{"request_id"}``), ``world/state`` (put by the world, and queryable),
 ``world/alive`` (liveliness).
@@ -27,9 +27,9 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.errors import DecomplexError, WorldError
-from decomplex_bt.transport.keys import DEFAULT_ROBOT, RobotKeys
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.errors import DecomplexError, WorldError
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.simulation import SkillReply, WorldSimulation
 
 START_TIMEOUT_S = 30.0

@@ -15,8 +15,8 @@ import uuid
 from dataclasses import dataclass
 from typing import Any
 
-from decomplex_bt.errors import DecomplexError, WorldError
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.errors import DecomplexError, WorldError
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.scene import Scene
 from decomplex_bt.world.skills import SKILLS, Activity, SkillFailure
 

@@ -6,7 +6,7 @@ import contextlib
 
 import pytest
 
-from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
 
 
 def _task(task_id: str, task_type: str, description: str, *actions: tuple[str, ...]) -> TaskPlan:
@@ -46,7 +46,7 @@ def robot_in():
 def run_plan():
     """Compile and execute a plan on a robot: ``result, sink = run_plan(robot, plan, world=..., **execute_options)``."""
     from decomplex_bt.bt import SkillContext, SnapshotPublisher, compile_plan, execute
-    from decomplex_bt.recording.sink import MemorySink
+    from decomplex_bt.contract.sink import MemorySink
 
     def run(robot, plan, *, world=None, skill_timeout_s=30.0, **options):
         sink = MemorySink()

@@ -8,8 +8,8 @@ import pytest
 from decomplex_bt.bt.behaviours import SkillAction
 from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.bt.conditions import OutcomeIs
-from decomplex_bt.errors import ExecutionError
-from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode
+from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode
 
 Sequence, Selector = py_trees.composites.Sequence, py_trees.composites.Selector
 

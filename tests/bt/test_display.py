@@ -8,7 +8,7 @@ import pytest
 
 from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.bt.display import dot_source, text_tree, write_dot, write_png
-from decomplex_bt.errors import ExecutionError
+from decomplex_bt.contract.errors import ExecutionError
 
 
 def test_text_tree_lists_every_node_with_statuses(pen_plan):

@@ -14,8 +14,8 @@ import time
 import pytest
 
 from decomplex_bt.bt import SkillContext, compile_plan, execute
-from decomplex_bt.planning.plan import ExecutionPlan, PlanNode
-from decomplex_bt.recording.sink import MemorySink
+from decomplex_bt.contract.plan import ExecutionPlan, PlanNode
+from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.runner import fetch_world_state, without_poses
 
 

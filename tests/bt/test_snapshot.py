@@ -7,10 +7,10 @@ import threading
 
 from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.bt.snapshot import SnapshotPublisher, tree_snapshot
-from decomplex_bt.planning.plan import ExecutionPlan
-from decomplex_bt.recording.sink import MemorySink
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.plan import ExecutionPlan
+from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.runner import free_port
-from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.transport.session import SessionOptions, open_session
 
 

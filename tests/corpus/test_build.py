@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
+from decomplex_bt.contract.errors import CorpusError
 from decomplex_bt.corpus import CORPUS_FILE, load_examples
 from decomplex_bt.corpus.build import compile_corpus, main, write_corpus
-from decomplex_bt.errors import CorpusError
 
 
 def test_writing_the_loaded_corpus_gives_back_the_shipped_bytes(tmp_path: Path):

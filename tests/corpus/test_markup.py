@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
+from decomplex_bt.contract.errors import CorpusError
 from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files, example_from_entry, main, parse_task_line, word_occurrences
-from decomplex_bt.errors import CorpusError
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ import random
 import numpy as np
 import pytest
 
-from decomplex_bt.errors import InputError
+from decomplex_bt.contract.errors import InputError
 from decomplex_bt.nlu.argument_tagger import (
     ASSOCIATIONS,
     ArgumentTagger,

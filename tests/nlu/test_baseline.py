@@ -8,8 +8,8 @@ import pytest
 import spacy
 from spacy.language import Language
 
+from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import Span, Task
 from decomplex_bt.nlu.baseline import baseline_dependencies
 
 

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import pytest
 import spacy
 
-from decomplex_bt.interpretation import Argument, Span, Task
+from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.features import DocFeatures, doc_features
 

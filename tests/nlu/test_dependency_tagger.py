@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.errors import InputError
+from decomplex_bt.contract.errors import InputError
 from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS, DependencyTagger
 from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language

@@ -8,10 +8,10 @@ import json
 import pytest
 from rich.console import Console
 
+from decomplex_bt.contract.errors import CorpusError
+from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
-from decomplex_bt.errors import CorpusError
 from decomplex_bt.graph import build_graph
-from decomplex_bt.interpretation import Argument, Span, Task
 from decomplex_bt.nlu.evaluation import PRF, evaluate, render
 from decomplex_bt.nlu.training import MANIFEST_FILE, model_files, train_models
 

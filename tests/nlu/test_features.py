@@ -28,7 +28,7 @@ def test_pipeline_has_no_ner_and_parses(nlp) -> None:
 
 
 def test_unknown_spacy_model_is_a_model_error() -> None:
-    from decomplex_bt.errors import ModelError
+    from decomplex_bt.contract.errors import ModelError
 
     with pytest.raises(ModelError, match="pip install"):
         load_language("no_such_spacy_model_xyz")

@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from decomplex_bt import Interpreter
-from decomplex_bt.errors import InputError, ModelError
-from decomplex_bt.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Interpretation
+from decomplex_bt.contract.errors import InputError, ModelError
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Interpretation
 from decomplex_bt.nlu.interpreter import MAX_INSTRUCTION_CHARS
 
 CONTRACT_TEXT = "Bring me some coffee if it is hot"

@@ -8,8 +8,8 @@ import numpy as np
 import pycrfsuite
 import pytest
 
-from decomplex_bt.errors import ModelError
-from decomplex_bt.interpretation import TASK_TYPES, Span, Task
+from decomplex_bt.contract.errors import ModelError
+from decomplex_bt.contract.interpretation import TASK_TYPES, Span, Task
 from decomplex_bt.nlu.crf import CRFModel, train_crf
 from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language

@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 
 import pytest
 
-from decomplex_bt.planning.plan import Action, ExecutionPlan, PlanNode
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode
+from decomplex_bt.contract.world import WorldModel
 
 
 class ObjectLost(Exception):
@@ -38,7 +38,7 @@ class Sim:
     lost: set[str] = field(default_factory=set)
 
     @classmethod
-    def of(cls, world: WorldModel) -> "Sim":
+    def of(cls, world: WorldModel) -> Sim:
         where = {}
         for o in world.objects.values():
             where[o.name] = ("on", o.on) if o.on else ("in", o.inside or o.room)
@@ -50,7 +50,7 @@ class Sim:
             powered={o.name: bool(o.powered) for o in world.objects.values() if o.switchable},
         )
 
-    def copy(self) -> "Sim":
+    def copy(self) -> Sim:
         return Sim(
             self.world, self.at, self.holding, dict(self.where), dict(self.opened), dict(self.powered),
             list(self.trace), set(self.lost),

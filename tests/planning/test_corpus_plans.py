@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import pytest
 
+from decomplex_bt.contract.errors import GroundingError
+from decomplex_bt.contract.world import load_world
 from decomplex_bt.corpus import load_examples
-from decomplex_bt.errors import GroundingError
 from decomplex_bt.planning.planner import plan_interpretation
-from decomplex_bt.world.model import load_world
 
 
 @pytest.mark.parametrize("world_name", ["apartment", "apartment_moved"])

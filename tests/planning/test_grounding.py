@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.errors import GroundingError
+from decomplex_bt.contract.errors import GroundingError
 from decomplex_bt.planning.grounding import Grounder
 from decomplex_bt.planning.phrases import parse_phrase
 from decomplex_bt.planning.planner import plan_interpretation

@@ -7,14 +7,14 @@ import time
 import pytest
 
 from decomplex_bt.bench.planning import interleaved_medians
-from decomplex_bt.errors import GroundingError, PlanningError
+from decomplex_bt.contract.errors import GroundingError, PlanningError
+from decomplex_bt.contract.plan import Action
+from decomplex_bt.contract.world import generate_world
 from decomplex_bt.planning import samples
-from decomplex_bt.planning.plan import Action
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.problem import Scope, problem_text
 from decomplex_bt.planning.questions import FixedAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
-from decomplex_bt.world.model import generate_world
 
 
 def test_search_stops_at_its_deadline_on_a_large_problem() -> None:

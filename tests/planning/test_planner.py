@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.errors import PlanningError
+from decomplex_bt.contract.errors import PlanningError
+from decomplex_bt.contract.plan import Action, ExecutionPlan
+from decomplex_bt.contract.world import load_world
 from decomplex_bt.planning import samples
-from decomplex_bt.planning.plan import Action, ExecutionPlan
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.samples import make_interpretation
-from decomplex_bt.world.model import load_world
 
 
 def actions(plan: ExecutionPlan, task_id: str) -> list[str]:

@@ -7,11 +7,11 @@ import re
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as hs
 
-from decomplex_bt.errors import PlanningError
+from decomplex_bt.contract.errors import PlanningError
+from decomplex_bt.contract.world import load_world
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.samples import make_interpretation
 from decomplex_bt.planning.wording import human
-from decomplex_bt.world.model import load_world
 
 WORLD = load_world("apartment")
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 
-from decomplex_bt.errors import RecordingError
+from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.recording.recorder import McapRecorder, default_recording_path, safe_recording_path
 from decomplex_bt.recording.schemas import log_message

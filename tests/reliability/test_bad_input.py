@@ -19,9 +19,11 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from decomplex_bt.errors import GroundingError, InputError, PlanningError, WorldError
-from decomplex_bt.interpretation import Interpretation
-from decomplex_bt.planning.plan import ExecutionPlan
+from decomplex_bt.contract.errors import GroundingError, InputError, PlanningError, WorldError
+from decomplex_bt.contract.interpretation import Interpretation
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.plan import ExecutionPlan
+from decomplex_bt.contract.world import WorldModel, world_from_dict, world_from_yaml
 from decomplex_bt.runner import plan_for
 from decomplex_bt.service.messages import (
     MAX_PAYLOAD_BYTES,
@@ -30,8 +32,6 @@ from decomplex_bt.service.messages import (
     InstructionRequest,
     parse_instruction_payload,
 )
-from decomplex_bt.transport.keys import RobotKeys
-from decomplex_bt.world.model import WorldModel, world_from_dict, world_from_yaml
 
 pytestmark = pytest.mark.timeout(900)  # no input may hang the suite (soak runs raise BAD_INPUT_EXAMPLES)
 
@@ -185,7 +185,7 @@ ARGUMENT_TEXT = st.one_of(st.sampled_from(["the mug", "me", "it", "the kitchen",
 @st.composite
 def interpretations(draw) -> Interpretation:
     """Interpretations the NLU would never produce: any type, any roles, any words, any dependency."""
-    from decomplex_bt.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
+    from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 
     tasks = []
     for i in range(draw(st.integers(1, 6))):
@@ -278,7 +278,7 @@ def test_an_alias_bomb_in_a_world_file_is_refused_at_once(where: str) -> None:
 
 @pytest.mark.parametrize("depth", [1000, 5000])
 def test_a_deeply_nested_world_file_is_a_world_error(depth: int, tmp_path: Path) -> None:
-    from decomplex_bt.world.model import load_world
+    from decomplex_bt.contract.world import load_world
 
     text = "name: w\nobjects: " + "[" * depth + "]" * depth + "\n"
     with pytest.raises(WorldError):
@@ -390,7 +390,7 @@ def real_recording(interpreter, apartment, tmp_path_factory) -> bytes:
 @given(data=st.data())
 def test_a_damaged_recording_reads_back_as_far_as_it_goes_or_is_named_unreadable(real_recording: bytes, tmp_path_factory,
                                                                                  data) -> None:
-    from decomplex_bt.errors import RecordingError
+    from decomplex_bt.contract.errors import RecordingError
     from decomplex_bt.recording.inspect import format_summary, replay_tree, summarize
     from decomplex_bt.recording.reader import read_recording
 

@@ -18,11 +18,11 @@ from pathlib import Path
 
 import pytest
 
+from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ServiceOptions
-from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import cancel_skill
 
@@ -224,7 +224,7 @@ def test_a_recordings_folder_that_cannot_be_written_fails_the_instruction_by_nam
 
 FROZEN_LISTENER = textwrap.dedent("""
     import sys, threading
-    from decomplex_bt.transport.keys import RobotKeys
+    from decomplex_bt.contract.keys import RobotKeys
     from decomplex_bt.transport.session import SessionOptions, open_session
     with open_session(SessionOptions(connect=[sys.argv[1]])) as session:
         sub = session.declare_subscriber(RobotKeys().status("*"), lambda s: None)

@@ -14,15 +14,15 @@ import psutil
 import pytest
 
 from decomplex_bt.cli import build_parser
-from decomplex_bt.errors import InputError, TransportError, WorldError
+from decomplex_bt.contract.errors import InputError, TransportError, WorldError
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.world import world_from_yaml
 from decomplex_bt.runner import EmbeddedRobot, free_port, run_instruction
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload
-from decomplex_bt.transport.keys import RobotKeys
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
 from decomplex_bt.world.client import call_skill, world_state
-from decomplex_bt.world.model import world_from_yaml
 from decomplex_bt.world.server import WorldServer
 
 pytestmark = pytest.mark.timeout(120)  # a refused link must not hang the suite

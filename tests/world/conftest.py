@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 import pytest
 
-from decomplex_bt.world.model import WorldModel
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.simulation import WorldSimulation
 
 

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from decomplex_bt.errors import WorldError
-from decomplex_bt.world.model import generate_world, load_world, resolve_world_path, world_from_dict, world_from_yaml
+from decomplex_bt.contract.errors import WorldError
+from decomplex_bt.contract.world import generate_world, load_world, resolve_world_path, world_from_dict, world_from_yaml
 
 BROKEN = Path(__file__).resolve().parents[1] / "data" / "worlds"
 

@@ -10,8 +10,8 @@ from contextlib import contextmanager
 
 import pytest
 
-from decomplex_bt.errors import TransportError
-from decomplex_bt.transport.keys import RobotKeys
+from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.world.client import call_skill, cancel_skill, wait_for_world, world_alive, world_state
 from decomplex_bt.world.loopback import loopback_pair
 from decomplex_bt.world.server import WorldServer

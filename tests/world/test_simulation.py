@@ -8,9 +8,9 @@ import time
 import pybullet as p
 import pytest
 
-from decomplex_bt.errors import WorldError
+from decomplex_bt.contract.errors import WorldError
+from decomplex_bt.contract.world import generate_world
 from decomplex_bt.world.layout import plan_floor
-from decomplex_bt.world.model import generate_world
 from decomplex_bt.world.scene import OBJECT_HALF
 from decomplex_bt.world.simulation import WorldSimulation, strip_poses
 

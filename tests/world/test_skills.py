@@ -6,7 +6,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from decomplex_bt.world.model import world_from_yaml
+from decomplex_bt.contract.world import world_from_yaml
 from decomplex_bt.world.simulation import WorldSimulation
 
 

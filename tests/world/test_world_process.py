@@ -15,7 +15,7 @@ from contextlib import contextmanager
 import pytest
 
 from decomplex_bt.cli import main
-from decomplex_bt.errors import TransportError
+from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import call_skill, wait_for_world
 from decomplex_bt.world.loopback import free_endpoint

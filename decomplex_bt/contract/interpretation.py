@@ -52,7 +52,7 @@ class Span:
         return {"text": self.text, "start": self.start, "end": self.end}
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Span":
+    def from_dict(cls, d: dict[str, Any]) -> Span:
         return cls(text=d["text"], start=int(d["start"]), end=int(d["end"]))
 
 
@@ -78,7 +78,7 @@ class Argument:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Argument":
+    def from_dict(cls, d: dict[str, Any]) -> Argument:
         return cls(
             role=d["role"],
             text=d["text"],
@@ -125,7 +125,7 @@ class Task:
         }
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Task":
+    def from_dict(cls, d: dict[str, Any]) -> Task:
         return cls(
             id=d["id"],
             type=d["type"],
@@ -191,15 +191,15 @@ class GraphNode(Branching):
     """
 
     task: str
-    then: list["GraphNode"] | None = None
-    else_: list["GraphNode"] | None = None
+    then: list[GraphNode] | None = None
+    else_: list[GraphNode] | None = None
     merged: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         return self.branches_to_dict({"task": self.task})
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "GraphNode":
+    def from_dict(cls, d: dict[str, Any]) -> GraphNode:
         return cls(task=d["task"], **cls.branches_from_dict(d))
 
 
@@ -213,7 +213,7 @@ class ControlFlowGraph:
         return [n.to_dict() for n in self.nodes]
 
     @classmethod
-    def from_list(cls, items: list[dict[str, Any]]) -> "ControlFlowGraph":
+    def from_list(cls, items: list[dict[str, Any]]) -> ControlFlowGraph:
         return cls(nodes=[GraphNode.from_dict(n) for n in items])
 
     def walk(self) -> list[GraphNode]:
@@ -248,7 +248,7 @@ class Interpretation:
         }
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Interpretation":
+    def from_dict(cls, d: dict[str, Any]) -> Interpretation:
         return cls(
             instruction=d["instruction"],
             tasks=[Task.from_dict(t) for t in d.get("tasks", [])],

@@ -20,7 +20,7 @@ from typing import Any
 from ruamel.yaml import YAML
 from ruamel.yaml.error import YAMLError
 
-from decomplex_bt.errors import WorldError
+from decomplex_bt.contract.errors import WorldError
 
 REPO_WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 """The world files shipped with the repository."""

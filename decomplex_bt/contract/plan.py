@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from decomplex_bt.interpretation import Branching
+from decomplex_bt.contract.interpretation import Branching
 
 #: skills whose reply carries an outcome (found / true) instead of only success
 CONDITION_SKILLS: tuple[str, ...] = ("search", "check")
@@ -31,7 +31,7 @@ class Action:
         return {"action": self.name, "args": list(self.args)}
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "Action":
+    def from_dict(cls, d: dict[str, Any]) -> Action:
         return cls(name=d["action"], args=tuple(d.get("args", ())))
 
 
@@ -64,7 +64,7 @@ class TaskPlan:
         }
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "TaskPlan":
+    def from_dict(cls, d: dict[str, Any]) -> TaskPlan:
         return cls(
             task_id=d["task"],
             task_type=d["type"],
@@ -85,15 +85,15 @@ class PlanNode(Branching):
     """
 
     plan: TaskPlan
-    then: list["PlanNode"] | None = None
-    else_: list["PlanNode"] | None = None
+    then: list[PlanNode] | None = None
+    else_: list[PlanNode] | None = None
     merged: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         return self.branches_to_dict(self.plan.to_dict())
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "PlanNode":
+    def from_dict(cls, d: dict[str, Any]) -> PlanNode:
         return cls(plan=TaskPlan.from_dict(d), **cls.branches_from_dict(d))
 
 
@@ -115,7 +115,7 @@ class ExecutionPlan:
         }
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "ExecutionPlan":
+    def from_dict(cls, d: dict[str, Any]) -> ExecutionPlan:
         return cls(
             instruction=d["instruction"],
             world=d.get("world", ""),
