@@ -55,6 +55,12 @@ def apartment_moved() -> WorldModel:
     return load_world("apartment_moved")
 
 
+@pytest.fixture(scope="session")
+def office() -> WorldModel:
+    """The office: desks for the user, shared use and colleagues, a supply cupboard, a kitchenette."""
+    return load_world("office")
+
+
 class StatusLog:
     """Every status message a session sees on ``status/*``, grouped by instruction id."""
 

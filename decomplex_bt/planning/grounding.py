@@ -141,7 +141,7 @@ class Grounder:
                 phrases["theme"] = parse_phrase(human(implied_theme))
                 candidates["theme"] = fitting
         self._narrow(gt, candidates, phrases, state)
-        if self._prefer(candidates, phrases):
+        if self._prefer(candidates, phrases, state):
             self._narrow(gt, candidates, phrases, state)
         for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
@@ -162,8 +162,11 @@ class Grounder:
         if is_pronoun(phrase):
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
-        remembered = self.memory.get((role_class(role, task.type), " ".join(phrase.whole)))
-        matches = [remembered] if remembered else match_words(self.world, phrase.whole) or match_words(self.world, phrase.head)
+        remembered = self.memory.get(_memory_key(role, task.type, phrase))
+        # "my desk" first as the world says it (a synonym of one desk), then as "desk"
+        owned = self.world.entities_matching(" ".join(phrase.owned)) if phrase.owned else []
+        matches = ([remembered] if remembered else owned or match_words(self.world, phrase.whole)
+                   or match_words(self.world, phrase.head))
         return self._fitting(task, role, matches, state) or self._fitting(task, role, match_words(self.world, phrase.head), state)
 
     def _fitting(self, task: Task, role: str, matches: list[str], state: st.State) -> list[str]:
@@ -201,26 +204,45 @@ class Grounder:
                         place_list[:] = list(dict.fromkeys(p for _, p in pairs))
                     break
 
-    def _prefer(self, cands: dict[str, list[str]], phrases: dict[str, Phrase]) -> bool:
+    def _prefer(self, cands: dict[str, list[str]], phrases: dict[str, Phrase], state: st.State) -> bool:
         """Where the words still fit several entities, keep the one the speaker most likely means.
 
         That is the one whose own name the words are ("the mug" when there are a
         `mug` and a `red_mug`: the world's author named it so people could say
         it), else the one this instruction already spoke of ("put it in the
-        bedroom drawer and close the drawer").
+        bedroom drawer and close the drawer"), else the one in the room the
+        instruction has just sent the robot to ("go to the bedroom and open the
+        drawer").
         """
         changed = False
+        here = self._room_sent_to(state)
         for role, found in cands.items():
             if len(found) < 2:
                 continue
             named = [c for c in found if c.replace("_", " ") == " ".join(phrases[role].whole)]
             spoken_of = [c for c in found if c in self.mentioned]
-            for preferred in (named, spoken_of):
+            in_room = [c for c in found if here is not None and self._room(state, c) == here]
+            for preferred in (named, spoken_of, in_room):
                 if len(preferred) == 1:
                     found[:] = preferred
                     changed = True
                     break
         return changed
+
+    def _room_sent_to(self, state: st.State) -> str | None:
+        """The room the robot is in when this instruction's words sent it there, else None."""
+        at = state["robot"].get("at")
+        if at not in self.world.places:
+            return None
+        room = self.world.room_of(at)
+        return room if room in self.mentioned or at in self.mentioned else None
+
+    def _room(self, state: st.State, entity: str) -> str | None:
+        """The room an entity is in now (an object where it is believed to be)."""
+        if entity in self.world.objects:
+            where = st.place_of(state, entity) or self.world.location_of(entity)
+            return self.world.room_of(where)
+        return self.world.room_of(entity) if entity in self.world.places else None
 
     def _same_place(self, state: st.State, obj: str, place: str) -> bool:
         return st.place_of(state, obj) == place
@@ -234,7 +256,7 @@ class Grounder:
     # ------------------------------------------------------------------ choosing and asking
 
     def _choose(self, gt: GroundedTask, role: str, phrase: Phrase, cands: list[str], state: st.State) -> str:
-        key = (role_class(role, gt.type), " ".join(phrase.whole))
+        key = _memory_key(role, gt.type, phrase)
         if len(cands) == 1:
             choice = cands[0]
         elif len(cands) > 1 and phrase.indefinite:
@@ -364,6 +386,11 @@ def role_class(role: str, task_type: str) -> str:
     if role in ("goal", *PLACE_ROLES) or (role == "theme" and task_type in ("motion", "opening", "closing")):
         return "place"
     return "thing"
+
+
+def _memory_key(role: str, task_type: str, phrase: Phrase) -> tuple[str, str]:
+    """What a grounding is remembered under: the kind of entity and the words ("my desk" apart from "desk")."""
+    return role_class(role, task_type), " ".join(phrase.owned or phrase.whole)
 
 
 def _either(options: list[str]) -> str:

@@ -17,6 +17,8 @@ DETERMINERS = frozenset(
     "the a an some any this that these those my your his her our their its another other".split()
 )
 INDEFINITE = frozenset("a an some any another".split())
+#: determiners that say whose a thing is: a world may name "my desk" as a synonym of one desk
+POSSESSIVE_DETERMINERS = frozenset("my your his her our their".split())
 PREPOSITIONS = frozenset(
     "to on onto in into inside from at off out of near by under over towards toward for with up down top back".split()
 )
@@ -37,6 +39,7 @@ class Phrase:
     whole: tuple[str, ...]  # head with possessives kept ("maria's office")
     place: tuple[str, ...] = ()
     indefinite: bool = False
+    owned: tuple[str, ...] = ()  # whole with its possessive determiner ("my desk"), when it has one
 
     @property
     def noun(self) -> str:
@@ -60,7 +63,9 @@ def parse_phrase(text: str) -> Phrase:
             rest, place = rest[:j], _strip_leading(rest[j + 1 :])
             break
     whole = tuple(w for w in words[whole_start : i + len(rest)] if w not in DETERMINERS)
-    return Phrase(text=text, head=tuple(rest), whole=whole, place=tuple(place), indefinite=indefinite)
+    owner = words[whole_start - 1] if whole_start > 0 and words[whole_start - 1] in POSSESSIVE_DETERMINERS else None
+    return Phrase(text=text, head=tuple(rest), whole=whole, place=tuple(place), indefinite=indefinite,
+                  owned=(owner, *whole) if owner and whole else ())
 
 
 def _strip_leading(words: list[str]) -> list[str]:

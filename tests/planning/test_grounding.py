@@ -164,3 +164,29 @@ def test_a_thing_spoken_of_earlier_is_what_a_later_vague_mention_means(apartment
         {"id": "t1", "type": "closing", "lu": "close", "args": {"theme": "the drawer"}}])
     plan = plan_interpretation(interp, apartment, answerer=RefuseAnswerer())
     assert plan.nodes[1].plan.grounded["theme"] == "bedroom_drawer"
+
+
+def test_a_possessive_the_world_names_grounds_to_that_entity(office) -> None:
+    # office.yaml: user_desk has the synonym "my desk", among four other desks
+    gt, answerer = ground(office, "Take the stapler to my desk",
+                          {"id": "t0", "type": "bringing", "lu": "Take", "args": {"theme": "the stapler", "goal": "to my desk"}})
+    assert gt.roles["goal"] == "user_desk"
+    assert answerer.asked == []
+
+
+def test_after_being_sent_to_a_room_the_thing_there_is_meant(apartment) -> None:
+    interp = make_interpretation("Go to the bedroom and open the drawer", [
+        {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the bedroom"}},
+        {"id": "t1", "type": "opening", "lu": "open", "args": {"theme": "the drawer"}},
+    ])
+    answerer = RefuseAnswerer()
+    plan = plan_interpretation(interp, apartment, answerer=answerer)
+    opening = next(n.plan for n in plan.walk() if n.plan.task_id == "t1")
+    assert opening.grounded["theme"] == "bedroom_drawer"
+    assert [str(a) for a in opening.actions] == ["navigate(bedroom_drawer)", "open(bedroom_drawer)"]
+
+
+def test_without_being_sent_anywhere_an_ambiguous_drawer_is_still_asked_about(apartment) -> None:
+    interp = make_interpretation("Open the drawer", [{"id": "t0", "type": "opening", "lu": "Open", "args": {"theme": "the drawer"}}])
+    with pytest.raises(GroundingError, match="Which drawer"):
+        plan_interpretation(interp, apartment, answerer=RefuseAnswerer())
