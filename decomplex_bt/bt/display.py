@@ -31,9 +31,10 @@ def dot_source(root: Behaviour) -> str:
     memory = py_trees.display.unicode_symbols["memory"]
     for node in graph.get_nodes():
         # Every composite here has memory; the circled M has no glyph in Graphviz's default fonts.
-        label = node.get_label()
+        label = node.get_label()  # type: ignore[attr-defined]  # pydot makes its get_/set_ methods at run time
         if label and memory in label:
-            node.set_label(label.replace(memory + " ", "").replace(memory, ""))
+            node.set_label(  # type: ignore[attr-defined]
+                label.replace(memory + " ", "").replace(memory, ""))
     return str(graph.to_string())
 
 

@@ -232,8 +232,8 @@ def plan_floor(world: WorldModel) -> FloorPlan:
     standing: dict[str, list[tuple[str, tuple[float, float, float]]]] = {r: [] for r in room_names}
     for place in world.places.values():
         if not place.is_room:
-            size = footprint_size(place.type, surface=place.surface, container=place.container)
-            standing[place.room].append((place.name, size))  # type: ignore[index]
+            dimensions = footprint_size(place.type, surface=place.surface, container=place.container)
+            standing[place.room].append((place.name, dimensions))  # type: ignore[index]
     floor_items: dict[str, list[str]] = {r: [] for r in room_names}
     for obj in world.objects.values():
         if obj.on is None and obj.inside is None:
@@ -254,10 +254,10 @@ def plan_floor(world: WorldModel) -> FloorPlan:
 
     footprints: dict[str, Footprint] = {}
     offsets = _slot_offsets(per_wall)
-    for name, items in standing.items():
+    for name, standing_items in standing.items():
         room = rooms[name]
         cx, cy = room.centre
-        for i, (item, (w, d, h)) in enumerate(items):
+        for i, (item, (w, d, h)) in enumerate(standing_items):
             wall, along = i % 4, offsets[i // 4]
             yaw = _WALL_YAWS[wall]
             inset = size / 2 - WALL_THICKNESS / 2 - d / 2 - 0.05
