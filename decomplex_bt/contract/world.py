@@ -250,9 +250,31 @@ def resolve_world_path(name_or_path: str | Path) -> Path:
     raise WorldError(f"world {str(name_or_path)!r} not found (looked at {looked})")
 
 
+def _shown(value: Any, limit: int = 60) -> str:
+    """A value as an error message shows it: its repr, cut to a readable length."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _refuse_aliases(text: str, source: str) -> None:
+    """WorldError when the YAML uses anchors or aliases.
+
+    A world file has no need of them, and aliases nested a few levels deep
+    expand to gigabytes ("billion laughs"); the event stream shows them
+    before anything is expanded.
+    """
+    for event in _yaml().parse(io.StringIO(text)):
+        if getattr(event, "anchor", None) is not None:
+            kind = "alias *" if type(event).__name__ == "AliasEvent" else "anchor &"
+            line = event.start_mark.line + 1 if event.start_mark is not None else "?"
+            raise WorldError(f"{source}: line {line}: YAML {kind}{str(event.anchor)[:40]} is not allowed in a "
+                             "world file; write each entry out in full")
+
+
 def _parse_yaml(text: str, source: str) -> Any:
     """The YAML document in ``text``; WorldError saying where it is not valid YAML."""
     try:
+        _refuse_aliases(text, source)
         return _yaml().load(io.StringIO(text))
     except YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
@@ -310,15 +332,15 @@ class _Checker:
 
     def word(self, value: Any, where: str, key: str, identifier: bool = False) -> str:
         if not isinstance(value, str) or not value.strip():
-            raise self.fail(where, f"'{key}' must be a non-empty string, got {value!r}")
+            raise self.fail(where, f"'{key}' must be a non-empty string, got {_shown(value)}")
         if identifier and not _NAME.match(value):
-            raise self.fail(where, f"'{key}' {value!r} must be lower case letters, digits and underscores")
+            raise self.fail(where, f"'{key}' {_shown(value)} must be lower case letters, digits and underscores")
         return value
 
     def flag(self, entry: dict[str, Any], key: str, where: str) -> bool | None:
         value = entry.get(key)
         if value is not None and not isinstance(value, bool):
-            raise self.fail(where, f"'{key}' must be true or false, got {value!r}")
+            raise self.fail(where, f"'{key}' must be true or false, got {_shown(value)}")
         return value
 
     def words(self, value: Any, where: str, key: str) -> tuple[str, ...]:
@@ -461,7 +483,7 @@ def _add_synonyms(check: _Checker, extra: Any, places: dict, objects: dict, peop
         more = check.words(words, where, "synonyms")
         table = next((t for t in (places, objects, people) if entity in t), None)
         if table is None:
-            raise check.fail(where, f"{entity!r} is not a place, object or person of this world")
+            raise check.fail(where, f"{_shown(entity)} is not a place, object or person of this world")
         table[entity] = replace(table[entity], synonyms=table[entity].synonyms + more)
 
 

@@ -132,3 +132,29 @@ def test_contract_example_with_top_level_synonyms() -> None:
 def test_synonyms_of_an_unknown_entity_are_an_error() -> None:
     with pytest.raises(WorldError, match=r"synonyms \(spoon\): 'spoon' is not a place, object or person"):
         world_from_yaml(CONTRACT_EXAMPLE + "  spoon: [teaspoon]\n", source="example.yaml")
+
+
+def _laughs(levels: int) -> str:
+    """A world whose synonyms are a "billion laughs": each level an alias list of ten of the one below."""
+    lines = ["name: laughs", "robot: {at: hall}", "places:", "  - {name: hall, type: room}",
+             "objects:", "  - {name: ball, type: ball, in: hall}", "anchors:", '  - &l0 "ha"']
+    for level in range(1, levels + 1):
+        lines.append(f"  - &l{level} [" + ", ".join([f"*l{level - 1}"] * 10) + "]")
+    lines += ["synonyms:", f"  ball: *l{levels}"]
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("levels", [1, 10])
+def test_yaml_aliases_are_refused_before_anything_is_expanded(levels: int) -> None:
+    with pytest.raises(WorldError, match=r"line 8: YAML anchor &l0 is not allowed in a world file") as caught:
+        world_from_yaml(_laughs(levels), "laughs.yaml")
+    assert len(str(caught.value)) < 200
+
+
+def test_a_long_wrong_value_is_shown_cut_short() -> None:
+    text = "name: w\nrobot: {at: hall}\nplaces:\n  - {name: hall, type: room, open: '" + "x" * 5000 + "'}\n"
+    with pytest.raises(WorldError) as caught:
+        world_from_yaml(text, "long.yaml")
+    message = str(caught.value)
+    assert "'open'" in message or "open" in message
+    assert len(message) < 300 and "xxx..." in message
