@@ -49,6 +49,7 @@ from decomplex_bt.contract.errors import (
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.transport.skill_client import ZenohSkillClient
 
 if TYPE_CHECKING:
     from decomplex_bt.contract.interpretation import Interpretation
@@ -193,7 +194,7 @@ class _Run:
 
         if cancel.is_set():
             return self.end("failure", error="cancelled before it started")
-        context = SkillContext(self.session, keys, sink, skill_timeout_s=limits.skill_timeout_s)
+        context = SkillContext(ZenohSkillClient(self.session, keys), sink, skill_timeout_s=limits.skill_timeout_s)
         tracker = _NodeTracker(self, context.log, on_tick)
         self.status("running", {"node": None, "plan": report.plan})
         with _StateSamples(self.session, keys, sink) as samples:

@@ -27,6 +27,7 @@ from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.contract.world import load_world, resolve_world_path
 from decomplex_bt.runner import EmbeddedRobot, fetch_world_state, load_interpreter, run_instruction
+from decomplex_bt.transport.skill_client import ZenohSkillClient
 
 FIVE_TASKS = ("Go to the kitchen and bring me the milk. Then switch on the radio, "
               "bring me the apple and switch off the lamp.")
@@ -83,7 +84,7 @@ def _tick_row(quick: bool) -> BenchRow:
     # A slow world keeps the first navigate RUNNING while we tick.
     with EmbeddedRobot(world, robot="benchbt", server_options={"pace": 0.05}) as robot:
         tree = compile_plan(_plans()["5 tasks"])
-        context = SkillContext(robot.session, robot.keys, MemorySink())
+        context = SkillContext(ZenohSkillClient(robot.session, robot.keys), MemorySink())
         publish = SnapshotPublisher(robot.keys, session=robot.session)
         tree.setup(context=context)
         tree.tick()

@@ -1,8 +1,11 @@
-"""What every skill behaviour of one run shares: the Zenoh session, the keys, the sink and the action log.
+"""What every skill behaviour of one run shares: the skill client, the sink and the action log.
 
-A compiled tree carries no session: the executor hands a :class:`SkillContext`
+A compiled tree carries no client: the executor hands a :class:`SkillContext`
 to every behaviour through py_trees' ``tree.setup(context=...)``, so the same
-tree can be displayed, exported or run.
+tree can be displayed, exported or run. The client is any
+:class:`~decomplex_bt.contract.skills.SkillClient`; over Zenoh it is
+``SkillContext(ZenohSkillClient(session, keys), sink)``
+(:mod:`decomplex_bt.transport.skill_client`).
 """
 
 from __future__ import annotations
@@ -11,10 +14,9 @@ import threading
 from dataclasses import dataclass, field
 from typing import Any
 
-import zenoh
-
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import EventSink, NullSink
+from decomplex_bt.contract.skills import SkillClient
 
 DEFAULT_SKILL_TIMEOUT_S = 30.0
 """Wall seconds a skill behaviour waits for the world's reply before it fails."""
@@ -36,7 +38,7 @@ class ActionRecord:
     node: str = ""  # the behaviour's name, e.g. "Pick mug"
 
     def to_dict(self) -> dict[str, Any]:
-        """The action-log entry of CONTRACT §4 (``action``, ``args``, ``result``) with the extra keys."""
+        """The action-log entry of the run report (docs/run-report.md): ``action``, ``args``, ``result`` and more."""
         d: dict[str, Any] = {"action": self.action, "args": list(self.args), "result": self.result,
                              "message": self.message}
         if self.outcome is not None:
@@ -67,8 +69,12 @@ class ActionLog:
 class SkillContext:
     """The run-wide things a :class:`~decomplex_bt.bt.behaviours.SkillAction` needs."""
 
-    session: zenoh.Session
-    keys: RobotKeys = field(default_factory=RobotKeys)
+    client: SkillClient
     sink: EventSink = field(default_factory=NullSink)
     skill_timeout_s: float = DEFAULT_SKILL_TIMEOUT_S
     log: ActionLog = field(default_factory=ActionLog)
+
+    @property
+    def keys(self) -> RobotKeys:
+        """The robot's keys (the client's), which name the recorded request, reply and cancel topics."""
+        return self.client.keys

@@ -1,18 +1,18 @@
 """Snapshots of a running tree: every node's status, parent, children and blackboard keys, as JSON.
 
 A snapshot is built after every tick; :class:`SnapshotPublisher` publishes it
-on ``bt/snapshot`` (Zenoh) and records it to the run's sink only when it
-differs from the last one, so a tree waiting on a long navigate costs nothing.
+on ``bt/snapshot`` (through any :class:`Publisher`, e.g. a Zenoh session) and
+records it to the run's sink only when it differs from the last one, so a
+tree waiting on a long navigate costs nothing.
 """
 
 from __future__ import annotations
 
 import json
 import time
-from typing import Any
+from typing import Any, Protocol
 
 import py_trees
-import zenoh
 
 from decomplex_bt.bt.behaviours import SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
@@ -20,6 +20,14 @@ from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import EventSink, NullSink
 
 Behaviour = py_trees.behaviour.Behaviour
+
+
+class Publisher(Protocol):
+    """Anything that puts a text payload on a key (a ``zenoh.Session`` is one)."""
+
+    def put(self, key_expr: Any, payload: Any, /) -> Any:
+        """Publish ``payload`` on ``key_expr``."""
+        ...
 
 
 def node_kind(node: Behaviour) -> str:
@@ -71,7 +79,7 @@ def tree_snapshot(root: Behaviour, *, tick: int = 0) -> dict[str, Any]:
 class SnapshotPublisher:
     """Publishes a tree's snapshot on ``keys.bt_snapshot`` and the sink whenever it changed."""
 
-    def __init__(self, keys: RobotKeys, *, session: zenoh.Session | None = None,
+    def __init__(self, keys: RobotKeys, *, session: Publisher | None = None,
                  sink: EventSink | None = None, extra: dict[str, Any] | None = None) -> None:
         self.keys = keys
         self.extra = dict(extra or {})  # e.g. the instruction id, so viewers tell runs apart

@@ -1,8 +1,8 @@
 """The ExecutionPlan: the control flow graph with every task's grounded action sequence.
 
 This is the hand-off from planning to the behaviour-tree compiler
-(:mod:`decomplex_bt.bt`). Action names are the robot's skill names (the PDDL
-operator names of :mod:`decomplex_bt.planning.domain`), their ``args`` are
+(:mod:`decomplex_bt.bt`). Action names are the robot's skill names (the rows of
+:mod:`decomplex_bt.contract.skills`), their ``args`` are
 world entity names, so an action can be sent to the robot as it is.
 """
 
@@ -12,9 +12,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from decomplex_bt.contract.interpretation import Branching
+from decomplex_bt.contract.skills import SKILLS
 
-#: skills whose reply carries an outcome (found / true) instead of only success
-CONDITION_SKILLS: tuple[str, ...] = ("search", "check")
+#: skills whose reply carries an outcome (found / true) instead of only success: the table's
+#: condition rows, read live (``"search" in CONDITION_SKILLS``)
+CONDITION_SKILLS = SKILLS.conditions
 
 
 @dataclass(frozen=True)

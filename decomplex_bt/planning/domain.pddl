@@ -1,9 +1,10 @@
 ; The home robot's skills as typed STRIPS for pyperplan (no negative
 ; preconditions, no equality): "not open" is the positive fact (closed ?c),
-; an empty gripper is (handempty). Operator names are the robot's skill names;
-; parameters after the skill's own arguments (?from of navigate, the ?p of
-; switch_on/switch_off/hand_over) only tie the robot's place in and are
-; dropped when an operator becomes a skill call (decomplex_bt.planning.domain).
+; an empty gripper is (handempty). Operator names are the robot's skill names
+; (the table in decomplex_bt/contract/skills.py, checked against this file by a
+; test); parameters that are not the skill's own arguments (?from of navigate,
+; the ?p of switch_on/switch_off/hand_over) only tie the robot's place in and
+; are dropped when an operator becomes a skill call (the row's pddl_args).
 (define (domain home-robot)
   (:requirements :strips :typing)
   (:types

@@ -1,46 +1,99 @@
 """The PDDL domain of the robot's skills: its text, its parsed form (cached) and operator → Action.
 
-``domain.pddl`` ships as package data. pyperplan parses it once per process;
+``domain.pddl`` ships as package data and is the source of every operator's
+preconditions and effects; which operator parameters become the skill call's
+arguments is the skill table's (:mod:`decomplex_bt.contract.skills`), and a
+test checks the two agree. pyperplan parses the domain once per process;
 every task's problem is parsed against that same domain object.
+:func:`extra_operators` adds operators for a while (a skill added in a test
+or a plug-in, next to its row in ``SKILLS.extend``).
 """
 
 from __future__ import annotations
 
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import lru_cache
 from importlib import resources
 
 from pyperplan.pddl.parser import Parser
 
+from decomplex_bt.contract.errors import PlanningError
 from decomplex_bt.contract.plan import Action
-
-#: for each operator, the positions of its PDDL parameters that are the skill's arguments
-SKILL_ARGS: dict[str, tuple[int, ...]] = {
-    "navigate": (1,),
-    "pick": (0, 1),
-    "place_on": (0, 1),
-    "place_in": (0, 1),
-    "open": (0,),
-    "close": (0,),
-    "switch_on": (0,),
-    "switch_off": (0,),
-    "hand_over": (0, 1),
-    "search": (0, 1),
-}
+from decomplex_bt.contract.skills import skill
 
 DOMAIN_NAME = "home-robot"
 
-
-def domain_text() -> str:
-    """The PDDL text of the domain (package data)."""
-    return resources.files("decomplex_bt.planning").joinpath("domain.pddl").read_text(encoding="utf-8")
+_PREDICATES = "(:predicates"
+_extra: list[tuple[str, str]] = []  # (predicates, operators) added by extra_operators, in order
+_extra_lock = threading.Lock()
 
 
 @lru_cache(maxsize=1)
-def parsed_domain():  # -> pyperplan.pddl.pddl.Domain
-    """The domain parsed by pyperplan, once per process (parsing costs ~5 ms, problems reuse it)."""
+def _file_text() -> str:
+    return resources.files("decomplex_bt.planning").joinpath("domain.pddl").read_text(encoding="utf-8")
+
+
+def domain_text() -> str:
+    """The PDDL text of the domain (package data, with any operators added by :func:`extra_operators`)."""
+    text = _file_text()
+    with _extra_lock:
+        extra = list(_extra)
+    for predicates, operators in extra:
+        if predicates:
+            end = _closing_paren(text, text.index(_PREDICATES))
+            text = f"{text[:end]}\n    {predicates}{text[end:]}"
+        if operators:
+            end = text.rindex(")")
+            text = f"{text[:end]}\n\n  {operators.strip()}{text[end:]}"
+    return text
+
+
+def _closing_paren(text: str, start: int) -> int:
+    """The index of the parenthesis closing the one at ``start`` (``;`` comments skipped)."""
+    depth = 0
+    i = start
+    while i < len(text):
+        c = text[i]
+        if c == ";":
+            i = text.find("\n", i)
+            if i < 0:
+                break
+            continue
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                return i
+        i += 1
+    raise PlanningError("the PDDL domain's (:predicates ...) block is not closed")
+
+
+@contextmanager
+def extra_operators(operators: str, *, predicates: str = "") -> Iterator[None]:
+    """Add PDDL ``operators`` (and the ``predicates`` they use) to the domain inside the ``with`` block."""
+    entry = (predicates.strip(), operators)
+    with _extra_lock:
+        _extra.append(entry)
+    try:
+        yield
+    finally:
+        with _extra_lock:
+            _extra.remove(entry)
+
+
+@lru_cache(maxsize=4)
+def _parse_domain(text: str):  # -> pyperplan.pddl.pddl.Domain
     parser = Parser(None)
-    parser.domInput = domain_text()
+    parser.domInput = text
     return parser.parse_domain(read_from_file=False)
+
+
+def parsed_domain():  # -> pyperplan.pddl.pddl.Domain
+    """The domain parsed by pyperplan, once per process and text (parsing costs ~5 ms, problems reuse it)."""
+    return _parse_domain(domain_text())
 
 
 def parse_problem(problem_text: str):  # -> pyperplan.pddl.pddl.Problem
@@ -51,6 +104,12 @@ def parse_problem(problem_text: str):  # -> pyperplan.pddl.pddl.Problem
 
 
 def action_of_operator(operator_name: str) -> Action:
-    """A grounded pyperplan operator name such as ``(pick mug kitchen_table)`` as a skill Action."""
+    """A grounded pyperplan operator name such as ``(pick mug kitchen_table)`` as a skill Action.
+
+    The skill's row says which operator parameters are its arguments.
+    """
     name, *params = operator_name.strip("()").split()
-    return Action(name, tuple(params[i] for i in SKILL_ARGS[name]))
+    positions = skill(name).pddl_args
+    if positions is None:
+        raise PlanningError(f"the skill {name!r} is not a PDDL operator, yet the planner returned {operator_name}")
+    return Action(name, tuple(params[i] for i in positions))

@@ -1,6 +1,6 @@
 """The symbolic state planning reasons over, and what each skill does to it.
 
-The state is CONTRACT.md §4 ``final_state`` form: ``robot`` (``at``,
+The state is the ``final_state`` form of the run report (docs/run-report.md): ``robot`` (``at``,
 ``holding``), ``objects`` (``on`` / ``in`` / ``holder``, ``powered``) and
 ``places`` (``open``). One key is added for planning only: an object whose
 place is unknown (it was not found where it was believed to be) has no
@@ -9,9 +9,11 @@ place is unknown (it was not found where it was believed to be) has no
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from decomplex_bt.contract.plan import Action
+from decomplex_bt.contract.skills import SKILLS, EffectKind
 from decomplex_bt.contract.world import WorldModel
 
 State = dict[str, Any]
@@ -126,24 +128,54 @@ def set_powered(state: State, obj: str, value: bool) -> None:
     _entry(state, "objects", obj)["powered"] = value
 
 
+def _move(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    state["robot"]["at"] = args[0]
+
+
+def _take(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    give(state, args[0], "robot")
+    state["robot"]["holding"] = args[0]
+
+
+def _put_down(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    put(state, world, args[0], args[1])
+    state["robot"]["holding"] = None
+
+
+def _hand(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    give(state, args[0], args[1])
+    state["robot"]["holding"] = None
+
+
+def _open(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    set_open(state, args[0], bool(value))
+
+
+def _power(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    set_powered(state, args[0], bool(value))
+
+
+#: how each kind of symbolic effect of the skill table changes the state
+EFFECTS: dict[EffectKind, Callable[[State, WorldModel, tuple[str, ...], bool | None], None]] = {
+    EffectKind.MOVE: _move,
+    EffectKind.TAKE: _take,
+    EffectKind.PUT: _put_down,
+    EffectKind.GIVE: _hand,
+    EffectKind.OPEN: _open,
+    EffectKind.POWER: _power,
+}
+
+
 def apply_action(state: State, world: WorldModel, action: Action) -> State:
-    """The state after a skill succeeds (search and check change nothing here: their outcome does)."""
+    """The state after a skill succeeds: its row's effects (search and check have none: their outcome does).
+
+    An action that is not in the skill table changes nothing.
+    """
     new = copy_state(state)
-    name, args = action.name, action.args
-    robot = new["robot"]
-    if name == "navigate":
-        robot["at"] = args[0]
-    elif name == "pick":
-        give(new, args[0], "robot")
-        robot["holding"] = args[0]
-    elif name in ("place_on", "place_in"):
-        put(new, world, args[0], args[1])
-        robot["holding"] = None
-    elif name == "hand_over":
-        give(new, args[0], args[1])
-        robot["holding"] = None
-    elif name in ("open", "close"):
-        set_open(new, args[0], name == "open")
-    elif name in ("switch_on", "switch_off"):
-        set_powered(new, args[0], name == "switch_on")
+    row = SKILLS.get(action.name)
+    if row is None:
+        return new
+    bound = row.bind(action.args)
+    for effect in row.effects:
+        EFFECTS[effect.kind](new, world, tuple(bound[name] for name in effect.args), effect.value)
     return new

@@ -1,7 +1,8 @@
 """Calling a world's skills and state over Zenoh: the client side of the skill protocol.
 
-The behaviour-tree executor may speak the protocol itself (it is plain
-``get``/``put`` with JSON); these helpers serve scripts, benchmarks and tests.
+The behaviour-tree executor speaks it through
+:class:`~decomplex_bt.transport.skill_client.ZenohSkillClient`; these blocking
+helpers serve scripts, benchmarks and tests.
 Every call has a wall-clock timeout, so a dead world raises
 :class:`~decomplex_bt.contract.errors.TransportError` instead of hanging.
 """
@@ -17,6 +18,7 @@ import zenoh
 
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.contract.skills import SkillCancel, SkillRequest
 
 DEFAULT_TIMEOUT_S = 30.0
 REPLY_GRACE_S = 2.0  # the world stops a skill at its timeout_s; its "timed out" reply needs a moment to arrive
@@ -34,13 +36,13 @@ def _single_reply(session: zenoh.Session, key: str, payload: str | None, timeout
 def call_skill(session: zenoh.Session, skill: str, args: list[Any], *, robot: str = DEFAULT_ROBOT,
                request_id: str | None = None, timeout_s: float = DEFAULT_TIMEOUT_S) -> dict[str, Any]:
     """Ask the world to run one skill and wait (at most ``timeout_s``) for its reply JSON."""
-    body = {"request_id": request_id or uuid.uuid4().hex, "args": args, "timeout_s": timeout_s}
+    body = SkillRequest(request_id or uuid.uuid4().hex, tuple(args), timeout_s).to_dict()
     return _single_reply(session, RobotKeys(robot).skill(skill), json.dumps(body), timeout_s + REPLY_GRACE_S)
 
 
 def cancel_skill(session: zenoh.Session, request_id: str, *, robot: str = DEFAULT_ROBOT) -> None:
     """Ask the world to stop the skill of ``request_id`` where it is."""
-    session.put(RobotKeys(robot).skill_cancel, json.dumps({"request_id": request_id}))
+    session.put(RobotKeys(robot).skill_cancel, json.dumps(SkillCancel(request_id).to_dict()))
 
 
 def world_state(session: zenoh.Session, *, robot: str = DEFAULT_ROBOT, timeout_s: float = 5.0) -> dict[str, Any]:

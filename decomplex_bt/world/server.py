@@ -1,8 +1,8 @@
 """WorldServer: a WorldSimulation served over Zenoh with the skill protocol.
 
 One thread of the server's own runs the simulation; every Zenoh callback
-only puts what it received on that thread's inbox (shared/NOTES.md: never
-call Zenoh or PyBullet from a Zenoh callback). The thread answers skill
+only puts what it received on that thread's inbox (Zenoh and PyBullet are
+never called from a Zenoh callback). The thread answers skill
 requests when the skill ends (the ``zenoh.Query`` is kept until then),
 answers a second request while one runs with a ``failure`` "busy" reply,
 stops the running skill on a cancel, publishes the world state at a steady
@@ -10,9 +10,11 @@ wall-clock rate and after each skill, and serves the state on a queryable.
 A liveliness token on ``world/alive`` says the world is up.
 
 Keys (:class:`~decomplex_bt.contract.keys.RobotKeys`): ``world/skill/<skill>``
-(get, payload ``{"request_id", "args", "timeout_s"?}``, one reply), ``world/cancel``
-(put ``{"request_id"}``), ``world/state`` (put by the world, and queryable),
-``world/alive`` (liveliness).
+(get, payload :class:`~decomplex_bt.contract.skills.SkillRequest`, one
+:class:`~decomplex_bt.contract.skills.SkillReply`), ``world/cancel`` (put
+:class:`~decomplex_bt.contract.skills.SkillCancel`), ``world/state`` (put by the
+world, and queryable), ``world/alive`` (liveliness); docs/skills.md and
+docs/zenoh.md describe the payloads.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import queue
 import threading
 import time
 import uuid
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,8 +32,10 @@ import zenoh
 
 from decomplex_bt.contract.errors import DecomplexError, WorldError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.contract.skills import SkillCancel, SkillReply
 from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.world.simulation import SkillReply, WorldSimulation
+from decomplex_bt.world.simulation import WorldSimulation
+from decomplex_bt.world.skills import SIMULATIONS, SkillFunction
 
 START_TIMEOUT_S = 30.0
 SHUTDOWN_MESSAGE = "the world is shutting down"
@@ -67,14 +72,15 @@ class _Pending:
 class WorldServer:
     """Serve a world's skills, state and liveliness on a Zenoh session; a context manager.
 
-    ``speed`` and ``time_step`` are passed to the :class:`WorldSimulation`.
+    ``speed``, ``time_step`` and ``simulations`` (the skill functions, by
+    default every registered one) are passed to the :class:`WorldSimulation`.
     ``pace`` caps simulated seconds per wall second while a skill runs (10
     means ten times real time); None runs the simulation as fast as it can.
     """
 
     def __init__(self, session: zenoh.Session, world: WorldModel, *, robot: str = DEFAULT_ROBOT,
                  state_rate_hz: float = 5.0, speed: float = 1.0, time_step: float = 1 / 60,
-                 pace: float | None = None) -> None:
+                 pace: float | None = None, simulations: Mapping[str, SkillFunction] = SIMULATIONS) -> None:
         if state_rate_hz <= 0:
             raise WorldError(f"the state rate must be positive, got {state_rate_hz}")
         if pace is not None and pace <= 0:
@@ -86,6 +92,7 @@ class WorldServer:
         self.keys = RobotKeys(robot)
         self.state_period = 1.0 / state_rate_hz
         self._sim_options = {"speed": speed, "time_step": time_step}
+        self._simulations = simulations
         self._inbox: queue.SimpleQueue[tuple[str, Any]] = queue.SimpleQueue()
         self._ready = threading.Event()
         self._startup_error: BaseException | None = None
@@ -149,7 +156,7 @@ class WorldServer:
 
     def _run(self) -> None:
         try:
-            self.sim = WorldSimulation(self.world, **self._sim_options)
+            self.sim = WorldSimulation(self.world, **self._sim_options, simulations=self._simulations)
         except BaseException as exc:
             self._startup_error = exc
             self._ready.set()
@@ -200,9 +207,9 @@ class WorldServer:
         if kind == "skill":
             self._request(sim, payload)
         elif kind == "cancel":
-            request_id = _json(payload.payload).get("request_id")
-            if isinstance(request_id, str):
-                sim.cancel(request_id)
+            body = _json(payload.payload)
+            if isinstance(body.get("request_id"), str):
+                sim.cancel(SkillCancel.from_dict(body).request_id)
         elif kind == "state":
             with payload:  # finalizes the query once answered
                 payload.reply(self.keys.world_state, json.dumps(sim.state()))

@@ -2,7 +2,7 @@
 
 The owner (the Zenoh :class:`~decomplex_bt.world.server.WorldServer`, a test,
 a benchmark) starts a skill, then calls :meth:`WorldSimulation.step` until it
-returns the skill's :class:`SkillReply`. Each step advances simulated time by
+returns the skill's :class:`~decomplex_bt.contract.skills.SkillReply`. Each step advances simulated time by
 ``time_step``; physics is stepped only while something falls or settles
 (kinematic motions need none), so the simulation runs many times faster than
 real time. Simulated time passes only while a skill runs.
@@ -12,43 +12,23 @@ from __future__ import annotations
 
 import time
 import uuid
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from decomplex_bt.contract.errors import DecomplexError, WorldError
+from decomplex_bt.contract.skills import SKILLS, SkillReply
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.scene import Scene
-from decomplex_bt.world.skills import SKILLS, Activity, SkillFailure
-
-
-@dataclass
-class SkillReply:
-    """The one reply to a skill request (the skill protocol's JSON, see :meth:`to_dict`)."""
-
-    request_id: str
-    skill: str
-    args: list[Any]
-    result: str  # "success" | "failure"
-    outcome: bool | None
-    message: str
-    sim_time: float
-    duration_sim: float
-
-    @property
-    def ok(self) -> bool:
-        return self.result == "success"
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "request_id": self.request_id,
-            "skill": self.skill,
-            "args": self.args,
-            "result": self.result,
-            "outcome": self.outcome,
-            "message": self.message,
-            "sim_time": round(self.sim_time, 6),
-            "duration_sim": round(self.duration_sim, 6),
-        }
+from decomplex_bt.world.skills import (
+    SIMULATIONS,
+    Activity,
+    SkillFailure,
+    SkillFunction,
+    Workspace,
+    begin,
+    check_simulations,
+)
 
 
 @dataclass
@@ -61,7 +41,7 @@ class _Running:
 
 
 def strip_poses(state: dict[str, Any]) -> dict[str, Any]:
-    """The CONTRACT §4 ``final_state`` part of a world state: robot, objects, places without poses."""
+    """The ``final_state`` part of a world state (docs/run-report.md): robot, objects, places without poses."""
     robot = {k: v for k, v in state["robot"].items() if k != "pose"}
     objects = {name: {k: v for k, v in entry.items() if k != "pose"} for name, entry in state["objects"].items()}
     return {"robot": robot, "objects": objects, "places": {k: dict(v) for k, v in state["places"].items()}}
@@ -72,18 +52,23 @@ class WorldSimulation:
 
     ``speed`` scales how fast the simulated robot works (its driving speed and
     the duration of manipulation skills), not the pace of the loop: the
-    simulation always runs as fast as it can.
+    simulation always runs as fast as it can. ``simulations`` are the skill
+    functions by name (every skill of the table must have one, or the world
+    does not start: WorldError).
     """
 
-    def __init__(self, world: WorldModel, *, time_step: float = 1 / 60, speed: float = 1.0) -> None:
+    def __init__(self, world: WorldModel, *, time_step: float = 1 / 60, speed: float = 1.0,
+                 simulations: Mapping[str, SkillFunction] = SIMULATIONS) -> None:
         if time_step <= 0 or speed <= 0:
             raise WorldError(f"time_step and speed must be positive (got {time_step}, {speed})")
+        check_simulations(simulations)
+        self.simulations = dict(simulations)
         self.world = world
         self.time_step = time_step
         self.speed = speed
         self.scene = Scene(world, time_step=time_step)
-        self.robot_at: str = world.robot_at
-        self.powered: dict[str, bool] = {o.name: bool(o.powered) for o in world.objects.values() if o.switchable}
+        powered = {o.name: bool(o.powered) for o in world.objects.values() if o.switchable}
+        self.workspace = Workspace(world, self.scene, world.robot_at, powered, speed)
         self.sim_time = 0.0
         self._stepped_sim = 0.0
         self._stepped_wall = 0.0
@@ -105,9 +90,19 @@ class WorldSimulation:
     # ------------------------------------------------------------------ the robot
 
     @property
+    def robot_at(self) -> str:
+        """Where the robot is (a place, or the room it stopped in)."""
+        return self.workspace.robot_at
+
+    @property
+    def powered(self) -> dict[str, bool]:
+        """Whether each switchable object is powered."""
+        return self.workspace.powered
+
+    @property
     def holding(self) -> str | None:
         """The object in the robot's gripper, if any."""
-        return next((o for o, who in self.scene.holders.items() if who == "robot"), None)
+        return self.workspace.holding
 
     @property
     def busy(self) -> bool:
@@ -130,13 +125,13 @@ class WorldSimulation:
         """Begin a skill; its reply comes from a later :meth:`step` (at once for failures and ``check``)."""
         if self.busy:
             raise WorldError(f"the robot is busy with request {self.running_request or self._finished.request_id}")  # type: ignore[union-attr]
-        spec = SKILLS.get(skill)
-        if spec is None:
-            known = ", ".join(sorted(SKILLS))
+        row, simulate = SKILLS.get(skill), self.simulations.get(skill)
+        if row is None or simulate is None:
+            known = ", ".join(sorted(name for name in SKILLS if name in self.simulations))
             self._finished = self._reply(request_id, skill, args, False, None, f"unknown skill {skill!r} (known: {known})", 0.0)
             return
         try:
-            activity = spec.begin(self, args)
+            activity = begin(self.workspace, row, simulate, args)
         except (SkillFailure, DecomplexError) as exc:
             self._finished = self._reply(request_id, skill, args, False, None, str(exc), 0.0)
             return
@@ -220,5 +215,5 @@ class WorldSimulation:
         }
 
     def final_state(self) -> dict[str, Any]:
-        """The state in CONTRACT §4 ``final_state`` form (no poses, no times)."""
+        """The state in the run report's ``final_state`` form (no poses, no times)."""
         return strip_poses(self.state())

@@ -47,10 +47,11 @@ def run_plan():
     """Compile and execute a plan on a robot: ``result, sink = run_plan(robot, plan, world=..., **execute_options)``."""
     from decomplex_bt.bt import SkillContext, SnapshotPublisher, compile_plan, execute
     from decomplex_bt.contract.sink import MemorySink
+    from decomplex_bt.transport.skill_client import ZenohSkillClient
 
     def run(robot, plan, *, world=None, skill_timeout_s=30.0, **options):
         sink = MemorySink()
-        context = SkillContext(robot.session, robot.keys, sink, skill_timeout_s=skill_timeout_s)
+        context = SkillContext(ZenohSkillClient(robot.session, robot.keys), sink, skill_timeout_s=skill_timeout_s)
         publisher = SnapshotPublisher(robot.keys, session=robot.session, sink=sink)
         result = execute(compile_plan(plan, world=world), context, publisher=publisher, **options)
         return result, sink

@@ -17,6 +17,7 @@ from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.contract.plan import ExecutionPlan, PlanNode
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.runner import fetch_world_state, without_poses
+from decomplex_bt.transport.skill_client import ZenohSkillClient
 
 
 def sent(result) -> list[tuple]:
@@ -115,7 +116,7 @@ def test_cancel_preempts_the_running_navigate_and_the_robot_stops_short(task, ap
     robot = robot_in(apartment, server_options={"pace": 3.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
     sink = MemorySink()
-    context = SkillContext(robot.session, robot.keys, sink)
+    context = SkillContext(ZenohSkillClient(robot.session, robot.keys), sink)
     tree = compile_plan(ExecutionPlan("go to the bathroom", "apartment", [PlanNode(far)]))
     cancel = threading.Event()
     box = {}
@@ -145,7 +146,7 @@ def test_cancel_preempts_the_running_navigate_and_the_robot_stops_short(task, ap
 def test_overall_deadline_stops_the_tree(task, apartment, robot_in):
     robot = robot_in(apartment, server_options={"pace": 2.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
-    context = SkillContext(robot.session, robot.keys)
+    context = SkillContext(ZenohSkillClient(robot.session, robot.keys))
     t0 = time.monotonic()
     result = execute(compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)])), context, deadline_s=0.4)
     assert time.monotonic() - t0 < 2.0
@@ -156,7 +157,7 @@ def test_overall_deadline_stops_the_tree(task, apartment, robot_in):
 def test_world_killed_mid_run_fails_within_the_bound_naming_the_skill(task, apartment, robot_in):
     robot = robot_in(apartment, world_process=True, server_options={"pace": 2.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"), ("navigate", "kitchen"))
-    context = SkillContext(robot.session, robot.keys, skill_timeout_s=3.0)
+    context = SkillContext(ZenohSkillClient(robot.session, robot.keys), skill_timeout_s=3.0)
     tree = compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)]))
     box = {}
     worker = threading.Thread(target=lambda: box.update(result=execute(tree, context)))
@@ -177,7 +178,7 @@ def test_a_skill_that_outlasts_its_timeout_fails_naming_it_and_is_cancelled(task
     robot = robot_in(apartment, server_options={"pace": 1.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
     sink = MemorySink()
-    context = SkillContext(robot.session, robot.keys, sink, skill_timeout_s=0.5)
+    context = SkillContext(ZenohSkillClient(robot.session, robot.keys), sink, skill_timeout_s=0.5)
     t0 = time.monotonic()
     result = execute(compile_plan(ExecutionPlan("go", "apartment", [PlanNode(far)])), context)
     assert 0.5 <= time.monotonic() - t0 < 1.5
@@ -195,7 +196,7 @@ def test_an_error_in_a_tick_hook_still_cancels_the_running_skill(task, apartment
     robot = robot_in(apartment, server_options={"pace": 1.0})
     far = task("t0", "motion", "go to bathroom", ("navigate", "bathroom"))
     sink = MemorySink()
-    context = SkillContext(robot.session, robot.keys, sink)
+    context = SkillContext(ZenohSkillClient(robot.session, robot.keys), sink)
 
     def broken_viewer(tree, ticks):
         if ticks == 3:
