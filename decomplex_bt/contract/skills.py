@@ -81,7 +81,7 @@ class Wording:
     when: tuple[str, tuple[str, ...]] | None = None  # (parameter name, the values it applies to)
 
 
-class _Words(dict):
+class _Words(dict[str, str]):
     """Template fields: the arguments by name, and ``at_<param>`` prepositions computed on demand."""
 
     def __init__(self, values: Mapping[str, str], preposition: Callable[[str], str] | None) -> None:

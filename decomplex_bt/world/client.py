@@ -28,8 +28,10 @@ def _single_reply(session: zenoh.Session, key: str, payload: str | None, timeout
     replies = session.get(key, payload=payload, timeout=timeout_s)
     for reply in replies:  # the first reply is the answer; the channel ends when the query is finalized
         if reply.ok is None:
-            raise TransportError(f"no reply on {key} ({reply.err.payload.to_string()}); is the world running?")
-        return json.loads(reply.ok.payload.to_bytes())
+            why = reply.err.payload.to_string() if reply.err is not None else "an error"
+            raise TransportError(f"no reply on {key} ({why}); is the world running?")
+        data: dict[str, Any] = json.loads(reply.ok.payload.to_bytes())
+        return data
     raise TransportError(f"no reply on {key} within {timeout_s:g} s; is the world running?")
 
 
