@@ -2,10 +2,12 @@
 
 The owner (the Zenoh :class:`~decomplex_bt.world.server.WorldServer`, a test,
 a benchmark) starts a skill, then calls :meth:`WorldSimulation.step` until it
-returns the skill's :class:`~decomplex_bt.contract.skills.SkillReply`. Each step advances simulated time by
-``time_step``; physics is stepped only while something falls or settles
-(kinematic motions need none), so the simulation runs many times faster than
-real time. Simulated time passes only while a skill runs.
+returns the skill's :class:`~decomplex_bt.contract.skills.SkillReply`. Each
+step advances simulated time by ``time_step``; physics is stepped only while
+something falls or settles (kinematic motions need none), so the simulation
+runs many times faster than real time. Simulated time passes only while a
+skill runs. Which function simulates which skill is the
+:mod:`decomplex_bt.world.skills` registry's business.
 """
 
 from __future__ import annotations
