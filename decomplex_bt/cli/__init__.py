@@ -27,6 +27,7 @@ COMMANDS: tuple[str, ...] = (
     "tree",
     "run",
     "world",
+    "worlds",
     "serve",
     "send",
     "inspect",

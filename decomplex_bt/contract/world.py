@@ -1,6 +1,6 @@
 """The symbolic world model: rooms, furniture, objects and people, read from a world YAML file.
 
-A world file (CONTRACT.md §3) lists places (rooms and the furniture in them),
+A world file (docs/worlds.md) lists places (rooms and the furniture in them),
 objects (on a surface, inside a container, or standing in a room) and people.
 :func:`load_world` reads it with a YAML 1.2 safe loader (so the key ``on`` is
 the string "on", not a boolean), validates every entry and builds a frozen
@@ -22,8 +22,17 @@ from ruamel.yaml.error import YAMLError
 
 from decomplex_bt.contract.errors import WorldError
 
-REPO_WORLDS = Path(__file__).resolve().parents[2] / "worlds"
-"""The world files shipped with the repository."""
+PACKAGE_WORLDS = Path(__file__).resolve().parents[1] / "worlds"
+"""Where an installed decomplex_bt keeps its world files (``decomplex_bt/worlds/`` in the wheel)."""
+
+CHECKOUT_WORLDS = Path(__file__).resolve().parents[2] / "worlds"
+"""The repository's ``worlds/`` folder, the one source of the shipped worlds (a checkout or an editable install).
+
+setup.py maps it onto the package ``decomplex_bt.worlds`` when a wheel is built,
+so the files are installed without a copy in the source tree.
+"""
+
+WORLD_SUFFIXES: tuple[str, ...] = (".yaml", ".yml")
 
 _TOP_KEYS = {"name", "robot", "people", "places", "objects", "synonyms"}
 _ROBOT_KEYS = {"at"}
@@ -187,7 +196,7 @@ class WorldModel:
         return [p.name for p in self.places.values() if p.is_room]
 
     def to_dict(self) -> dict[str, Any]:
-        """The world as a CONTRACT.md §3 mapping (``load_world`` of its YAML gives it back)."""
+        """The world as the mapping a world file holds (docs/worlds.md); ``load_world`` of its YAML gives it back."""
         places: list[dict[str, Any]] = []
         for p in self.places.values():
             d: dict[str, Any] = {"name": p.name, "type": p.type}
@@ -231,23 +240,57 @@ def _yaml() -> YAML:
     return yaml
 
 
+def shipped_worlds_dir() -> Path | None:
+    """The folder of the worlds that ship with decomplex_bt: the installed one, else the checkout's."""
+    for folder in (PACKAGE_WORLDS, CHECKOUT_WORLDS):
+        if folder.is_dir():
+            return folder
+    return None
+
+
+def world_files(folder: Path) -> list[Path]:
+    """The world files directly in ``folder``, sorted by name."""
+    if not folder.is_dir():
+        return []
+    return sorted(p for p in folder.iterdir() if p.suffix in WORLD_SUFFIXES and p.is_file())
+
+
+def world_folders() -> list[Path]:
+    """Where a bare world name is looked up, in order: ``./worlds/``, then the shipped worlds."""
+    folders = [Path.cwd() / "worlds"]
+    shipped = shipped_worlds_dir()
+    if shipped is not None and shipped.resolve() != folders[0].resolve():
+        folders.append(shipped)
+    return folders
+
+
+def shipped_worlds() -> list[Path]:
+    """The world files that ship with decomplex_bt (what ``decomplex-bt worlds`` lists)."""
+    shipped = shipped_worlds_dir()
+    return world_files(shipped) if shipped is not None else []
+
+
 def resolve_world_path(name_or_path: str | Path) -> Path:
     """A world file path from a path or a bare name (``apartment`` → ``worlds/apartment.yaml``).
 
-    Bare names are looked up in ``./worlds/`` first, then in the repository's ``worlds/``.
+    A path to an existing file is taken as it is. A bare name, with or
+    without ``.yaml``, is looked up in ``./worlds/`` first, then in the worlds
+    that ship with decomplex_bt, so ``--world apartment`` works from any
+    directory once the package is installed.
     """
     given = Path(name_or_path)
     if given.is_file():
         return given
     candidates: list[Path] = []
-    if given.suffix not in (".yaml", ".yml") and len(given.parts) == 1:
-        for folder in (Path.cwd() / "worlds", REPO_WORLDS):
-            candidates += [folder / f"{given.name}.yaml", folder / f"{given.name}.yml"]
+    if len(given.parts) == 1:
+        names = [given.name] if given.suffix in WORLD_SUFFIXES else [given.name + s for s in WORLD_SUFFIXES]
+        candidates = [folder / name for folder in world_folders() for name in names]
     for c in candidates:
         if c.is_file():
             return c
     looked = ", ".join(str(c) for c in [given, *candidates])
-    raise WorldError(f"world {str(name_or_path)!r} not found (looked at {looked})")
+    raise WorldError(f"world {str(name_or_path)!r} not found (looked at {looked}); "
+                     "`decomplex-bt worlds` lists the shipped worlds")
 
 
 def _shown(value: Any, limit: int = 60) -> str:
@@ -366,7 +409,7 @@ def _entries(check: _Checker, data: dict[str, Any], key: str) -> list[tuple[str,
 
 
 def world_from_dict(data: Any, source: Path | None = None) -> WorldModel:
-    """Validate a CONTRACT.md §3 mapping and build the WorldModel; WorldError names file and entry."""
+    """Validate a world-file mapping (docs/worlds.md) and build the WorldModel; WorldError names file and entry."""
     check = _Checker(source)
     data = check.mapping(data, "top level", _TOP_KEYS)
     name = check.word(data.get("name", source.stem if source else "world"), "top level", "name")

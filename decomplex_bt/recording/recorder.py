@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
+import os
 import re
 import threading
 import time
@@ -27,15 +28,36 @@ from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.recording.schemas import schema_for
 
 DEFAULT_DIRECTORY = Path("recordings")
+"""The recordings folder's name in the current directory (a checkout of decomplex_bt has one)."""
+
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]+")
 
 
-def default_recording_path(world: str, *, directory: str | Path = DEFAULT_DIRECTORY,
+def default_recordings_dir() -> Path:
+    """Where runs are recorded when no folder is given.
+
+    ``./recordings`` when the current directory has such a folder (a checkout
+    of decomplex_bt does), else the user's data folder:
+    ``$XDG_DATA_HOME/decomplex_bt/recordings``, by default
+    ``~/.local/share/decomplex_bt/recordings``. So a run started anywhere
+    else does not leave a ``recordings`` folder behind it.
+    """
+    if (Path.cwd() / DEFAULT_DIRECTORY).is_dir():
+        return DEFAULT_DIRECTORY
+    data_home = os.environ.get("XDG_DATA_HOME", "")
+    base = Path(data_home) if os.path.isabs(data_home) else Path.home() / ".local" / "share"
+    return base / "decomplex_bt" / "recordings"
+
+
+def default_recording_path(world: str, *, directory: str | Path | None = None,
                            when: _dt.datetime | None = None) -> Path:
-    """``recordings/2026-12-13T10-00-00_apartment.mcap`` (made unique with a counter if taken)."""
+    """``recordings/2026-12-13T10-00-00_apartment.mcap`` (made unique with a counter if taken).
+
+    ``directory`` defaults to :func:`default_recordings_dir`.
+    """
     when = when or _dt.datetime.now()
     stem = f"{when.strftime('%Y-%m-%dT%H-%M-%S')}_{_UNSAFE.sub('_', world) or 'world'}"
-    directory = Path(directory)
+    directory = Path(directory) if directory is not None else default_recordings_dir()
     path = directory / f"{stem}.mcap"
     n = 1
     while path.exists():
@@ -44,14 +66,16 @@ def default_recording_path(world: str, *, directory: str | Path = DEFAULT_DIRECT
     return path
 
 
-def safe_recording_path(path: str | Path, *, root: str | Path = DEFAULT_DIRECTORY) -> Path:
+def safe_recording_path(path: str | Path, *, root: str | Path | None = None) -> Path:
     """``path`` if it lies inside ``root`` and ends in ``.mcap``; RecordingError otherwise.
+
+    ``root`` defaults to :func:`default_recordings_dir`.
 
     Recordings are the only files decomplex_bt writes on behalf of a request,
     so a path that escapes the recordings folder (``../``, absolute paths
     elsewhere, symlinks out) is refused rather than written.
     """
-    root_resolved = Path(root).resolve()
+    root_resolved = Path(root if root is not None else default_recordings_dir()).resolve()
 
     def inside(p: Path) -> bool:
         return p == root_resolved or root_resolved in p.parents
