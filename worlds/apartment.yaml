@@ -1,5 +1,5 @@
 # The apartment: five rooms, their furniture, the things in them and the people.
-# CONTRACT.md §3 format; read with a YAML 1.2 loader, so `on:` is the string "on".
+# World file format: docs/worlds.md. Read with a YAML 1.2 loader, so `on:` is the string "on".
 name: apartment
 robot: {at: living_room}
 

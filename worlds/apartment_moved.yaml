@@ -1,6 +1,6 @@
 # The apartment with things moved: the mug is in the cupboard, the remote on the sofa,
 # the phone on the bedside table, the keys in the kitchen drawer, the glasses on the desk.
-# CONTRACT.md §3 format; read with a YAML 1.2 loader, so `on:` is the string "on".
+# World file format: docs/worlds.md. Read with a YAML 1.2 loader, so `on:` is the string "on".
 name: apartment_moved
 robot: {at: living_room}
 
