@@ -90,6 +90,8 @@ def _installed_copy(tmp_path: Path) -> Path:
     for name in ("pyproject.toml", "setup.py", "README.md"):
         shutil.copy(REPO / name, source / name)
     wheels = tmp_path / "wheels"
+    # Built with the test environment's own setuptools and wheel (Python 3.11's venv has setuptools;
+    # pyperplan, a dependency, requires wheel), so no package index is needed.
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
                     "--wheel-dir", str(wheels), str(source)], check=True, timeout=600, capture_output=True)
     [wheel] = wheels.glob("decomplex_bt-*.whl")
