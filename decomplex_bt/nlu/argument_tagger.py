@@ -32,17 +32,13 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.interpretation import Argument, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
+from decomplex_bt.nlu.model_files import argument_model_file
 from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association  # noqa: F401  (ASSOCIATIONS re-exported)
 
 OUTSIDE = "O"
 
 TaggingInput = tuple[DocFeatures, Sequence[int], Sequence[str]]
 """One instruction to tag: its features, the lexical-unit token and the type of each task."""
-
-
-def model_file(association: str) -> str:
-    """File name of the argument model of one association variant."""
-    return f"arguments_{association}.crfsuite"
 
 
 # -- gold labels and regions -------------------------------------------------
@@ -162,7 +158,7 @@ class ArgumentTagger:
     @classmethod
     def load(cls, models_dir: Path, association: str = "max_joint") -> ArgumentTagger:
         check_association(association)
-        return cls(CRFModel.load(models_dir / model_file(association)), association)
+        return cls(CRFModel.load(models_dir / argument_model_file(association)), association)
 
     def tag(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[list[Argument]]:
         """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""

@@ -14,12 +14,8 @@ from pathlib import Path
 
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, dependency_items
+from decomplex_bt.nlu.model_files import dependency_model_file
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant  # noqa: F401  (DEPENDENCY_MODELS re-exported)
-
-
-def model_file(variant: str) -> str:
-    """File name of the dependency model ``full`` or ``tf``."""
-    return f"dependency_{variant}.crfsuite"
 
 
 class DependencyTagger:
@@ -32,7 +28,7 @@ class DependencyTagger:
     @classmethod
     def load(cls, models_dir: Path, variant: str = "full") -> DependencyTagger:
         check_variant(variant)
-        return cls(CRFModel.load(models_dir / model_file(variant)), variant)
+        return cls(CRFModel.load(models_dir / dependency_model_file(variant)), variant)
 
     def label(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[tuple[str, float]]:
         """(dependency label, its marginal probability) for each task."""

@@ -26,8 +26,8 @@ from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
-from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
 
 MAX_INSTRUCTION_CHARS = 10_000
 """Longest instruction accepted (characters); longer text is an InputError."""

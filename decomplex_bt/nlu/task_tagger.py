@@ -15,8 +15,8 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, token_span
+from decomplex_bt.nlu.model_files import TASK_MODEL_FILE
 
-MODEL_FILE = "task.crfsuite"
 OUTSIDE = "O"
 
 
@@ -64,7 +64,7 @@ class TaskTagger:
 
     @classmethod
     def load(cls, models_dir: Path) -> TaskTagger:
-        return cls(CRFModel.load(models_dir / MODEL_FILE))
+        return cls(CRFModel.load(models_dir / TASK_MODEL_FILE))
 
     def tag(self, df: DocFeatures) -> list[TaskMention]:
         """The task-evoking tokens of one instruction, in textual order."""

@@ -20,16 +20,12 @@ from typing import Any
 from decomplex_bt.contract.errors import CorpusError, ModelError
 from decomplex_bt.corpus import Example
 from decomplex_bt.nlu.argument_tagger import (
-    ASSOCIATIONS,
     argument_token_spans,
     bio_labels,
     naive_splits,
     regions_from_splits,
 )
-from decomplex_bt.nlu.argument_tagger import model_file as argument_model_file
 from decomplex_bt.nlu.crf import train_crf
-from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS
-from decomplex_bt.nlu.dependency_tagger import model_file as dependency_model_file
 from decomplex_bt.nlu.features import (
     association_items,
     dependency_items,
@@ -38,11 +34,16 @@ from decomplex_bt.nlu.features import (
     without_word_identity,
 )
 from decomplex_bt.nlu.language import load_language
-from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE
+from decomplex_bt.nlu.model_files import (
+    DEFAULT_MODELS_DIR,
+    MANIFEST_FILE,
+    TASK_MODEL_FILE,
+    argument_model_file,
+    dependency_model_file,
+    model_files,
+)
 from decomplex_bt.nlu.task_tagger import task_labels
-
-DEFAULT_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
-MANIFEST_FILE = "manifest.json"
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
 CRF_PARAMS: dict[str, Any] = {
     "c1": 0.05,
@@ -111,15 +112,6 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
         for variant in DEPENDENCY_MODELS:
             data.add(dependency_model_file(variant), dependency_items(df, lus, types, with_type=variant == "full"), deps)
     return data
-
-
-def model_files() -> list[str]:
-    """Every model file the interpreter loads."""
-    return (
-        [TASK_MODEL_FILE]
-        + [argument_model_file(a) for a in ASSOCIATIONS]
-        + [dependency_model_file(v) for v in DEPENDENCY_MODELS]
-    )
 
 
 def train_models(

@@ -19,7 +19,7 @@ from decomplex_bt.nlu.argument_tagger import (
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language
-from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 
 
 @pytest.fixture(scope="module")

@@ -49,7 +49,7 @@ def test_task_model_agrees_with_crfsuite(interpreter, real) -> None:
 
 @pytest.mark.parametrize("variant", DEPENDENCY_MODELS)
 def test_dependency_models_agree_with_crfsuite(variant, real) -> None:
-    from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+    from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 
     tagger = DependencyTagger.load(DEFAULT_MODELS_DIR, variant)
     dfs, tasks = real

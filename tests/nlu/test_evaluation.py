@@ -13,7 +13,8 @@ from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.evaluation import PRF, evaluate, render
-from decomplex_bt.nlu.training import MANIFEST_FILE, model_files, train_models
+from decomplex_bt.nlu.model_files import MANIFEST_FILE, model_files
+from decomplex_bt.nlu.training import train_models
 
 
 def _task(text: str, tid: str, type_: str, lu: str, dep: str, args: list[tuple[str, str]], after: int = 0) -> Task:

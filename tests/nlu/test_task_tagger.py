@@ -13,8 +13,8 @@ from decomplex_bt.contract.interpretation import TASK_TYPES, Span, Task
 from decomplex_bt.nlu.crf import CRFModel, train_crf
 from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks, task_labels
-from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
 
 
 @pytest.fixture(scope="module")
