@@ -19,9 +19,9 @@ from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.corpus import CORPUS_FILE, HAND_DIR, Example
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.generator import generate
-from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files
 from decomplex_bt.corpus.validate import validate_corpus
+from decomplex_bt.nlu.language import load_language
 
 
 def hand_files(hand_dir: Path = HAND_DIR) -> list[Path]:
@@ -31,7 +31,7 @@ def hand_files(hand_dir: Path = HAND_DIR) -> list[Path]:
 
 def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
     """Every hand and generated example with its gold graph, sorted by id (CorpusError listing all problems)."""
-    nlp = load_nlp()
+    nlp = load_language()
     examples, problems = check_files(hand_files(hand_dir), nlp)
     if problems:
         raise CorpusError(f"{len(problems)} problems in the hand files:\n" + "\n".join(problems))

@@ -20,7 +20,7 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
-from decomplex_bt.corpus.language import sentence_index
+from decomplex_bt.corpus.parsing import sentence_index
 
 
 @dataclass(eq=False)

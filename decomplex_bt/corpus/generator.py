@@ -24,8 +24,9 @@ from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tas
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render, same_wording
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp, parse
+from decomplex_bt.corpus.parsing import parse
 from decomplex_bt.corpus.validate import validate_example
+from decomplex_bt.nlu.language import load_language
 
 SEED = 20261213
 
@@ -122,7 +123,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
             if same_wording(text) in seen:
                 continue
             doc = parse(nlp, text)
-            example = assemble(items, lambda _: doc)
+            example = assemble(items, lambda _: doc)  # noqa: B023  (assemble calls it at once)
             if not ok(len(example.tasks)):
                 continue
             if gold_graph(example.tasks).to_list() != example.graph.to_list():
@@ -145,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     n = int(args[0]) if args else 20
     try:
-        examples = generate(load_nlp(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]
+        examples = generate(load_language(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]
     except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1

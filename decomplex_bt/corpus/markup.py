@@ -28,8 +28,9 @@ from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
+from decomplex_bt.corpus.parsing import parse, sentence_index
 from decomplex_bt.corpus.validate import validate_example
+from decomplex_bt.nlu.language import load_language
 
 DEPENDENCY_CODES: dict[str, str] = {
     "c": "conditional",
@@ -250,7 +251,7 @@ def main(argv: list[str] | None = None) -> int:
         print("usage: python -m decomplex_bt.corpus.markup FILE.yaml...", file=sys.stderr)
         return 2
     try:
-        examples, problems = check_files(paths, load_nlp())
+        examples, problems = check_files(paths, load_language())
     except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1

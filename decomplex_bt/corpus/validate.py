@@ -17,7 +17,7 @@ from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, 
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import parse, parse_all
+from decomplex_bt.corpus.parsing import parse, parse_all
 
 EXTRA_ROLES: tuple[str, ...] = ("direction", "path", "manner")
 """Roles beyond the six core ones that the corpus may use."""

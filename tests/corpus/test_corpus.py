@@ -13,14 +13,14 @@ import pytest
 from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES
 from decomplex_bt.corpus import CORPUS_FILE, SPLITS, load_examples, split_of
 from decomplex_bt.corpus.composition import same_wording
-from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.stats import PHENOMENA, corpus_stats
 from decomplex_bt.corpus.validate import validate_corpus
+from decomplex_bt.nlu.language import load_language
 
 
 @pytest.fixture(scope="module")
 def nlp():
-    return load_nlp()
+    return load_language()
 
 
 @pytest.fixture(scope="module")

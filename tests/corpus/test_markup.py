@@ -7,13 +7,13 @@ from pathlib import Path
 import pytest
 
 from decomplex_bt.contract.errors import CorpusError
-from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import check_files, example_from_entry, main, parse_task_line, word_occurrences
+from decomplex_bt.nlu.language import load_language
 
 
 @pytest.fixture(scope="module")
 def nlp():
-    return load_nlp()
+    return load_language()
 
 
 def entry(text: str, *tasks: str, **extra) -> dict:
@@ -35,7 +35,7 @@ def test_the_briefs_example_gets_exact_offsets_and_coreference(nlp):
         ),
         nlp,
     )
-    bring, find, search = ex.tasks
+    bring, find, _search = ex.tasks
     assert [t.id for t in ex.tasks] == ["t0", "t1", "t2"]
     assert (bring.lexical_unit.start, bring.lexical_unit.end) == (0, 5)
     assert spans(bring) == {"beneficiary": ("me", 6, 8, None), "theme": ("a pen", 9, 14, None)}
