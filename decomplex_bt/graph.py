@@ -1,4 +1,4 @@
-"""The control flow graph: tasks ordered by their dependency labels (CONTRACT.md §1b).
+"""The control flow graph: tasks ordered by their dependency labels (docs/interpretation.md).
 
 :func:`build_graph` is deterministic. It takes the tasks of one instruction with
 their dependency labels and returns the nodes the robot executes in order:
@@ -94,7 +94,7 @@ def _host_conditional(position: int, tasks: list[Task], conditionals: list[int])
 
 
 def build_graph(tasks: list[Task], merge: bool = True) -> ControlFlowGraph:
-    """The control flow graph of ``tasks`` by the rules of CONTRACT.md §1b.
+    """The control flow graph of ``tasks`` by the rules of docs/interpretation.md.
 
     With ``merge=False`` no conditional is merged (the paper's "without
     merging" variant: each conditional is a node of its own).

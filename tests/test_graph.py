@@ -1,4 +1,4 @@
-"""The control flow graph rules of CONTRACT.md §1b and the two graph metrics."""
+"""The control flow graph rules of docs/interpretation.md and the two graph metrics."""
 
 from __future__ import annotations
 

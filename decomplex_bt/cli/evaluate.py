@@ -27,7 +27,7 @@ def run(args: argparse.Namespace) -> int:
     from decomplex_bt.nlu.evaluation import evaluate, render
 
     if args.hrc:
-        from decomplex_bt.nlu.huric import read_hrc_dir
+        from decomplex_bt.corpus.huric import read_hrc_dir
 
         examples, where = read_hrc_dir(args.hrc), f"HuRIC {args.hrc}"
     else:

@@ -34,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.hrc_only:
         examples = load_examples(None if args.split == "all" else args.split, path=args.corpus)
     if args.hrc:
-        from decomplex_bt.nlu.huric import read_hrc_dir
+        from decomplex_bt.corpus.huric import read_hrc_dir
 
         examples += read_hrc_dir(args.hrc)
     manifest = train_models(examples, output_dir=args.output, spacy_model=args.spacy_model)

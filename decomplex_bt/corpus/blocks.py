@@ -6,7 +6,7 @@ fridge"); its branches are dependent tasks that suit it (bring what was
 found, switch off what is on, search elsewhere). The arrangements cover the
 condition first, the dependent first, a lead-in search or check with "if so"
 or a restatement that merges, hedged statements, the negative branch first,
-and "unless" (CONTRACT §1b).
+and "unless" (docs/interpretation.md).
 """
 
 from __future__ import annotations
@@ -329,7 +329,7 @@ NEG_INTROS: tuple[tuple[tuple[str, ...], int], ...] = (
     ((".", "if", "that", "does", "not", "work", ","), 1),
     ((".", "failing", "that", ","), 1),
 )
-"""Bare ways into the negative branch; they carry no task (CONTRACT §1b)."""
+"""Bare ways into the negative branch; they carry no task (docs/interpretation.md)."""
 
 
 POS_INTROS: tuple[tuple[tuple[str, ...], int], ...] = (
@@ -475,7 +475,7 @@ def _check_head(c: Composer, spec: TaskSpec, kind: str) -> tuple[list[Item], Con
     check = c.pick(V.CHECK_VERBS)
     conj = c.pick(("whether", "if", "that")) if check.base == "verify" else c.pick(("whether", "if"))
     sub_items, cond = condition_clause(c, TaskSpec("check_state", "conditional"), kind, negated=False, lead=(conj,))
-    # The check verb is the lexical unit; the copula under it is no task (CONTRACT §1b).
+    # The check verb is the lexical unit; the copula under it is no task (docs/interpretation.md).
     sub_items = [i.text if isinstance(i, Piece) and i.role is None else i for i in sub_items]
     for i in sub_items:
         if isinstance(i, Piece):
@@ -498,7 +498,7 @@ def arrange_lead_in(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
     items: list[Item] = list(head)
     if kind == "search" and form == "base" and c.chance(0.35):
         # "Find my keys and give them to Tom. If you cannot find them, ...": with a failure
-        # clause the find is conditional and what follows it dependent_positive (CONTRACT §1b).
+        # clause the find is conditional and what follows it dependent_positive (docs/interpretation.md).
         items += c.pick((["and"], ["and", "then"], [",", "then"]))
         return Block([*items, *dependents(c, cond, True, n_pos), *_negative_tail(c, cond, max(1, n_neg), restate=0.6)])
     if c.chance(0.5):

@@ -5,7 +5,7 @@ that are a task's lexical unit or one of its arguments. :func:`render` joins
 them and counts character offsets while it joins, so every span is exact by
 construction (no string is searched afterwards). Each :class:`TaskSpec`
 remembers the graph structure it was composed for, and :func:`expected_graph`
-builds that graph, so the generator can check that the CONTRACT §1b rules
+builds that graph, so the generator can check that the docs/interpretation.md rules
 read the labels the same way.
 """
 

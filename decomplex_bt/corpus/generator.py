@@ -5,7 +5,7 @@ context sentence; complex ones (2-7 tasks) chain sequences and conditional
 blocks (:mod:`decomplex_bt.corpus.blocks`); a few are context only. An
 example is kept only if :func:`decomplex_bt.graph.build_graph` gives the graph
 it was composed for and the validator finds no problem, so the labels follow
-CONTRACT §1b. The seed is fixed: the same call gives the same corpus.
+docs/interpretation.md. The seed is fixed: the same call gives the same corpus.
 
 Run ``python -m decomplex_bt.corpus.generator [N]`` to print N samples.
 """

@@ -1,7 +1,7 @@
 """The gold control flow graph of an annotation, computed by the project's graph rules.
 
 The graph is never written by hand: :func:`decomplex_bt.graph.build_graph`
-derives it from the labels (CONTRACT.md §1b). This module is the single place
+derives it from the labels (docs/interpretation.md). This module is the single place
 the corpus tools call it from.
 """
 
@@ -12,5 +12,5 @@ from decomplex_bt.graph import build_graph
 
 
 def gold_graph(tasks: list[Task]) -> ControlFlowGraph:
-    """The control flow graph of ``tasks`` by the CONTRACT §1b rules (with merging)."""
+    """The control flow graph of ``tasks`` by the docs/interpretation.md rules (with merging)."""
     return build_graph(tasks, merge=True)

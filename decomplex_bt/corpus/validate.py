@@ -1,4 +1,4 @@
-"""Checks that an annotated example is consistent with its text and with CONTRACT.md §1-§1b.
+"""Checks that an annotated example is consistent with its text and with docs/interpretation.md.
 
 :func:`validate_example` lists every problem of one example (an empty list
 means it is sound); :func:`validate_corpus` runs it over a whole corpus and

@@ -255,7 +255,7 @@ CONTEXT_SENTENCES: tuple[str, ...] = (
     "Dad fixed the lamp last weekend.",
     "It is really sunny outside.",
 )
-"""Sentences that only give context: no task, even where a task word occurs (CONTRACT §1b)."""
+"""Sentences that only give context: no task, even where a task word occurs (docs/interpretation.md)."""
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ the last clause break ("," ";" "and" "then").
    the polarity of the nearest preceding conditional.
 7. Everything else is ``sequential``.
 
-The rules were written from the annotation conventions of CONTRACT.md §1b and a
+The rules were written from the annotation conventions of docs/interpretation.md and a
 handful of made-up sentences, never from the evaluation splits.
 """
 

@@ -45,7 +45,7 @@ TASK_VERBS: dict[str, frozenset[str]] = {
     "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew".split()),
     "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten".split()),
 }
-"""Lemmas that can evoke each task type (CONTRACT.md §1)."""
+"""Lemmas that can evoke each task type (docs/interpretation.md)."""
 
 OBJECT_NOUNS: frozenset[str] = frozenset(
     "pen pencil mug cup glass bottle book notebook phone remote key keys wallet bag box "

@@ -1,6 +1,6 @@
 """Stage 1, task identification: a CRF labels each token with a task type or ``O``.
 
-One task per task-evoking word (CONTRACT.md §1b), so the labels need no BIO
+One task per task-evoking word (docs/interpretation.md), so the labels need no BIO
 prefix: the token labelled with a type is the task's lexical unit.
 """
 

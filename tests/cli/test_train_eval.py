@@ -8,7 +8,7 @@ import pytest
 
 from decomplex_bt.cli import main
 from decomplex_bt.corpus import load_examples
-from decomplex_bt.nlu.huric import write_hrc_file
+from decomplex_bt.corpus.huric import write_hrc_file
 from decomplex_bt.nlu.model_files import MANIFEST_FILE, model_files
 
 

@@ -1,4 +1,4 @@
-"""The Interpreter: CONTRACT §2 JSON shape, stages one by one, batches, robustness."""
+"""The Interpreter: docs/interpretation.md JSON shape, stages one by one, batches, robustness."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 1: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0001
   text: "Could you go to the kitchen, grab the milk and bring it to me?"
   tasks:

@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 2: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0041
   text: "Can you please grab the apple from the counter and leave it on the coffee table for Luis"
   tasks:

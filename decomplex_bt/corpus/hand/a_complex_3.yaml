@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 3: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0081
   text: "Could you verify that the oven is switched off? If it is still on, turn it off right away and open the kitchen window."
   tasks:

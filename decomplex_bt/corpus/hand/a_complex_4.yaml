@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 4: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0121
   text: "I'm pretty sure I left the fridge open. Close it for me, would you, and put the juice back inside if it's on the counter."
   tasks:

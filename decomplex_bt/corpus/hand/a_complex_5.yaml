@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 5: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0246
   text: "I believe the scissors are in the kitchen drawer. Could you open the drawer, take them out and give them to Priya? And close the drawer after."
   tasks:

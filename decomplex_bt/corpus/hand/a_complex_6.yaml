@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 6: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0281
   text: "Should the front door be open, close it and switch on the hallway light."
   tasks:

@@ -1,5 +1,5 @@
 # Hand-written corpus A, part 7: complex instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0311
   text: "I reckon the pen is in the bedroom drawer. Open it and get the pen out for me, please."
   tasks:

@@ -1,5 +1,5 @@
 # Hand-written corpus A: single-task instructions in everyday wording.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: ha-0176
   text: "Could you bring me a glass of water, please?"
   tasks:

@@ -6,7 +6,7 @@
 # tasks around a conditional, lone checks after 'go', self-corrections).
 # New sentences, not paraphrases of d_fresh (which stays a fair measurement).
 # Ids are hcv-* because c_speech.yaml already uses hc-0001..hc-0115.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: hcv-0001
   text: "Take these towels to the bathroom upstairs."
   tasks:
@@ -1141,7 +1141,7 @@
   tasks:
     - "bringing Take s | theme=the rug | goal=to the balcony"
 # A search followed by what to do with the thing, with no failure branch, is a
-# plain sequence (CONTRACT 1b): the corpus had few of these next to many "if you
+# plain sequence (docs/interpretation.md): the corpus had few of these next to many "if you
 # find X, bring it" conditionals.
 - id: hcv-0235
   text: "Find my phone and bring it to me."

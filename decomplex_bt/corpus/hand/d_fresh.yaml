@@ -1,7 +1,7 @@
 # Hand-written corpus D, fresh: instructions written to test the models on
 # unseen wording (an honest held-out measurement). Written without looking at
 # the other hand files' sentences; do not paraphrase these into training data.
-# Markup: see decomplex_bt/corpus/markup.py and CONTRACT.md section 1b.
+# Markup: see decomplex_bt/corpus/markup.py and docs/interpretation.md.
 - id: hd-0001
   text: "bring me a glass of water please"
   tasks:

@@ -1,6 +1,6 @@
 # e_blind.yaml (he-* ids): 150 instructions written blind -- by a writer who had
 # not seen the rest of the corpus, the generator or its vocabulary, only
-# CONTRACT.md and the corpus README conventions -- to measure the shipped models
+# docs/interpretation.md and the corpus README conventions -- to measure the shipped models
 # on unseen wording. This is an evaluation set: do not paraphrase these
 # sentences into training data or copy their wording into the generator.
 #

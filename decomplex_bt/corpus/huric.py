@@ -13,7 +13,7 @@ Choices made here:
   ``<file id>-<n>`` with n counting commands from 1. Its text is the token
   surfaces joined by single spaces (so offsets are exact), one sentence.
 - A frame becomes a task; its lexical unit is the first verb token of the
-  frame's lexical unit (particles stay out, CONTRACT.md §1b). A switching
+  frame's lexical unit (particles stay out, docs/interpretation.md). A switching
   frame's particle ("turn *on*") becomes its ``state`` argument when no frame
   element gives the state.
 - A frame element becomes an argument spanning its first to its last token.

@@ -10,7 +10,7 @@ from decomplex_bt.contract.errors import CorpusError
 from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph
-from decomplex_bt.nlu.huric import HrcStats, read_hrc_dir, read_hrc_file, write_hrc_file
+from decomplex_bt.corpus.huric import HrcStats, read_hrc_dir, read_hrc_file, write_hrc_file
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "hrc"
 
@@ -148,7 +148,7 @@ def test_inconsistent_files_raise_corpus_errors(tmp_path: Path, body: str, messa
 
 
 def test_directory_errors(tmp_path: Path) -> None:
-    with pytest.raises(CorpusError, match="no .hrc files"):
+    with pytest.raises(CorpusError, match=r"no \.hrc files"):
         read_hrc_dir(tmp_path)
     with pytest.raises(CorpusError, match="not a directory"):
         read_hrc_dir(tmp_path / "missing")
