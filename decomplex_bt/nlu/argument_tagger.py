@@ -30,8 +30,9 @@ import numpy as np
 from spacy.tokens import Doc
 
 from decomplex_bt.contract.interpretation import Argument, Task
+from decomplex_bt.nlu.argument_features import association_features, base_items
 from decomplex_bt.nlu.crf import CRFModel
-from decomplex_bt.nlu.features import DocFeatures, association_features, token_span
+from decomplex_bt.nlu.features import DocFeatures, token_span
 from decomplex_bt.nlu.model_files import argument_model_file
 from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association  # noqa: F401  (ASSOCIATIONS re-exported)
 
@@ -129,7 +130,7 @@ def _window_emissions(
     items: list[list[str]] = []
     for (df, lus, types), window in zip(instructions, windows):
         if lus:
-            items += df.base_items
+            items += base_items(df)
             for (lo, hi), lu, tt in zip(window, lus, types):
                 items += association_features(df, lu, tt, lus, lo, hi)
     scores = model.emissions(items)
@@ -213,7 +214,7 @@ class ArgumentTagger:
         """Association ``none``: one labelling over the whole text, shared by every task."""
         if not lus:
             return []
-        labels, _ = self.model.tag(df.base_items)
+        labels, _ = self.model.tag(base_items(df))
         shared = arguments_from_labels(df, labels)
         return [list(shared) for _ in lus]
 

@@ -2,7 +2,7 @@
 
 Each task (one item per task, in textual order) is labelled conditional,
 dependent_positive, dependent_negative or sequential from the features of its
-lexical unit (:func:`decomplex_bt.nlu.features.dependency_items`). The
+lexical unit (:func:`decomplex_bt.nlu.dependency_features.dependency_items`). The
 ``full`` model sees the task types; the ``tf`` model is the paper's "-TF"
 variant without them.
 """
@@ -13,7 +13,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from decomplex_bt.nlu.crf import CRFModel
-from decomplex_bt.nlu.features import DocFeatures, dependency_items
+from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.nlu.features import DocFeatures
 from decomplex_bt.nlu.model_files import dependency_model_file
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant  # noqa: F401  (DEPENDENCY_MODELS re-exported)
 

@@ -1,12 +1,15 @@
-"""CRF features over one spaCy parse, computed once per instruction and shared by all stages.
+"""The per-document features every stage reads, computed once per parsed instruction.
 
 Attributes are plain strings (weight 1.0). :class:`DocFeatures` holds what does
-not depend on a task: each token's own attributes (word, lemma, POS, fine
-tag, dependency relation, head, is-root, aux / particle / negation / mark
-children, the governing preposition, lexicon classes) and the items of the
-task CRF (own attributes plus neighbours ±2). The task-association feature g
-of the argument stage (:func:`association_items`) and the Table II features of
-the dependency stage (:func:`dependency_items`) are built from it per task.
+not depend on a task or a stage: the columns of the parse (words, lemmas, tags,
+dependencies, heads, sentences, character offsets), each token's own
+attributes (word, lemma, POS, fine tag, dependency relation, head, is-root,
+aux / particle / negation / mark children, the governing preposition, the
+lexicon classes of :mod:`~decomplex_bt.nlu.lexicon`) and what each token shows
+its neighbours. :func:`condition_cue` reads a clause's opener for the task and
+dependency stages alike. Each stage builds its own items from these:
+:mod:`~decomplex_bt.nlu.task_features`, :mod:`~decomplex_bt.nlu.argument_features`
+and :mod:`~decomplex_bt.nlu.dependency_features`.
 """
 
 from __future__ import annotations
@@ -21,19 +24,11 @@ from spacy.errors import Errors
 from spacy.strings import StringStore
 from spacy.tokens import Doc
 
-from decomplex_bt.nlu.lexicon import (
-    ALTERNATIVES,
-    CONDITION_MARKS,
-    CONDITION_OPENERS,
-    CONDITION_PHRASES,
-    HEDGES,
-    NEGATIONS,
-    REQUEST_WORDS,
-    lexicon_features,
-)
+from decomplex_bt.nlu.lexicon import CONDITION_OPENERS, CONDITION_PHRASES, lexicon_features
 
 NEIGHBOUR_OFFSETS: tuple[int, ...] = (-2, -1, 1, 2)
-"""Positions (relative to a token) whose attributes the task CRF also sees."""
+"""Positions (relative to a token) whose attributes the task CRF also sees (the argument CRF: ±1)."""
+
 
 _SUBJECT_DEPS = frozenset({"nsubj", "nsubjpass", "expl"})
 
@@ -200,10 +195,6 @@ def _neighbour_view(attrs: tuple[str, ...]) -> dict[int, tuple[str, ...]]:
     return {off: tuple(f"{off}:{a}" for a in short) for off in NEIGHBOUR_OFFSETS}
 
 
-_PAD_VIEW: dict[int, tuple[str, ...]] = {off: (f"{off}:pad",) for off in NEIGHBOUR_OFFSETS}
-"""What the task CRF sees of a neighbour beyond the edge of the text."""
-
-
 @dataclass
 class DocFeatures:
     """The task-independent features of one parsed instruction, computed once."""
@@ -213,10 +204,9 @@ class DocFeatures:
     """``doc.text`` (spaCy joins the tokens anew on every access)."""
     own: list[list[str]]
     """Each token's own attributes."""
-    task_items: list[list[str]]
-    """Items of the task CRF: own attributes plus the neighbours' (prefixed by offset)."""
-    base_items: list[list[str]]
-    """Items of the argument CRF without association: own attributes, neighbours' lemma and POS."""
+    views: list[dict[int, tuple[str, ...]]]
+    """What each token shows the token at each offset of :data:`NEIGHBOUR_OFFSETS` from it
+    (its lemma and POS first, each attribute prefixed by the offset)."""
     words: list[str]
     lemmas: list[str]
     pos: list[str]
@@ -246,7 +236,7 @@ class DocFeatures:
 
 
 def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
-    out = []
+    out: list[int] = []
     while heads[i] != i and len(out) < 32:
         i = heads[i]
         out.append(i)
@@ -258,11 +248,6 @@ CLAUSE_BREAKS = frozenset({",", ";", ".", "and", "then", "but", "or", "so"})
 
 _INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this"})
 _INVERSION_FOLLOWERS = _INVERSION_SUBJECTS | {"the", "my", "your", "a", "an", "his", "her", "our", "their", "any"}
-
-WORDS_BEFORE = 10
-"""How many words before a lexical unit (back to the previous task) the dependency CRF sees."""
-WORDS_AFTER = 12
-"""How many words after a lexical unit (up to the next task) the dependency CRF sees."""
 
 
 _PHRASES_BY_FIRST_WORD: dict[str, list[tuple[tuple[str, ...], str]]] = {}
@@ -297,41 +282,6 @@ def condition_cue(words: Sequence[str], lo: int, lu: int) -> str | None:
     return None
 
 
-def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[str]) -> list[str]:
-    """What a verb's clause and sentence say about it being a condition or a plain statement.
-
-    A copula is a check_state task in "provided the kids are in bed" or "the
-    keys might be in the hall" but not in "the keys are in the hall"; the cue
-    opening the clause (:func:`condition_cue`) and the hedges, condition words
-    and question marks of the sentence tell these apart.
-    """
-    cue = condition_cue(words, sentence_start, i)
-    view = ["clause_cue=" + (cue or "none")]
-    if sentence & HEDGES:
-        view.append("sent_hedge")
-    if sentence & CONDITION_MARKS:
-        view.append("sent_cond")
-    if "?" in sentence:
-        view.append("sent_question")
-    return view
-
-
-def _verb_view(c: _Columns, i: int) -> list[str]:
-    """The prepositions and adverbs a verb governs.
-
-    "take the basket to the laundry room" is bringing but "take the basket out"
-    is taking: the destination ("to", "into") tells the two apart.
-    """
-    view = []
-    for child in c.children[i]:
-        dep = c.deps[child]
-        if dep == "prep":
-            view.append("cprep=" + c.words[child])
-        elif dep == "advmod":
-            view.append("cadv=" + c.words[child])
-    return view
-
-
 def _sentences(doc: Doc, c: _Columns) -> tuple[list[int], list[int]]:
     """The first token and one past the last of each sentence, as ``doc.sents`` has them.
 
@@ -352,38 +302,16 @@ def doc_features(doc: Doc) -> DocFeatures:
     c = _Columns.of(doc)
     n = len(c.words)
     own = [token_attributes(c, i) for i in range(n)]
-    # what each token shows its neighbours, with the padding views beyond the edges
-    reach = max(map(abs, NEIGHBOUR_OFFSETS))
-    views = [_PAD_VIEW] * reach + [_neighbour_view(tuple(attrs)) for attrs in own] + [_PAD_VIEW] * reach
     sentence_starts, sentence_ends = _sentences(doc, c)
     sentence_of = [0] * n
     for k, (lo, hi) in enumerate(zip(sentence_starts, sentence_ends)):
         for i in range(lo, hi):
             sentence_of[i] = k
-    sentence_words = [set(c.words[lo:hi]) for lo, hi in zip(sentence_starts, sentence_ends)]
-    task_items = []
-    base_items = []
-    for i in range(n):
-        item = own[i].copy()
-        for off in NEIGHBOUR_OFFSETS:
-            item += views[reach + i + off][off]
-        if c.pos[i] in ("AUX", "VERB"):
-            item.extend(_clause_view(c.words, i, sentence_starts[sentence_of[i]], sentence_words[sentence_of[i]]))
-            item.extend(_verb_view(c, i))
-        task_items.append(item)
-        # the argument CRF sees the neighbours' lemma and POS: the first two of their views
-        base = own[i].copy()
-        if i > 0:
-            base += views[reach + i - 1][-1][:2]
-        if i + 1 < n:
-            base += views[reach + i + 1][1][:2]
-        base_items.append(base)
     return DocFeatures(
         doc=doc,
         text=c.text,
         own=own,
-        task_items=task_items,
-        base_items=base_items,
+        views=[_neighbour_view(tuple(attrs)) for attrs in own],
         words=c.words,
         lemmas=c.lemmas,
         pos=c.pos,
@@ -401,23 +329,6 @@ def doc_features(doc: Doc) -> DocFeatures:
     )
 
 
-_IDENTITY_KEYS = ("w=", "l=", "suf=")
-
-
-def without_word_identity(df: DocFeatures, items: list[list[str]]) -> list[list[str]]:
-    """``items`` with the word, lemma and suffix of every verb and auxiliary removed.
-
-    A training copy of this kind makes the CRF learn task words from their
-    lexicon class and syntax too, not only from their identity (with L1
-    regularisation a class feature that always co-occurs with a known word
-    gets no weight), so verbs the corpus lacks ("unlock", "snatch") are found.
-    """
-    return [
-        [a for a in item if not a.startswith(_IDENTITY_KEYS)] if df.pos[i] in ("VERB", "AUX") else item
-        for i, item in enumerate(items)
-    ]
-
-
 def token_span(doc: Doc, start: int, end: int) -> tuple[int, int] | None:
     """The token range [first, last + 1) covering characters [start, end), or None if it is empty."""
     span = doc.char_span(start, end, alignment_mode="expand")
@@ -425,285 +336,3 @@ def token_span(doc: Doc, start: int, end: int) -> tuple[int, int] | None:
         return None
     return span.start, span.end
 
-
-def _distance_bucket(d: int) -> str:
-    return str(d) if d <= 3 else ("4-6" if d <= 6 else "7+")
-
-
-_DISTANCE_ATTRIBUTES: dict[str, tuple[str, ...]] = {
-    rel: tuple(f"dist={rel}{_distance_bucket(d)}" for d in range(8)) for rel in ("LU", "B", "A")
-}
-"""``dist=`` attribute by relation and distance (distances from 7 on share one bucket)."""
-
-
-def _nearest_task_word(ancestors: tuple[int, ...], task_lus: set[int]) -> int | None:
-    """The first task word above a token in the parse, or None."""
-    for a in ancestors:
-        if a in task_lus:
-            return a
-    return None
-
-
-def association_features(
-    df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int], lo: int = 0, hi: int | None = None
-) -> list[list[str]]:
-    """The seed's task-association feature g of tokens [lo, hi), for the task with lexical unit ``lu``.
-
-    Where the token stands relative to this task: the lexical unit itself,
-    before or after it (with distance), whether another task's word lies
-    between, whether it hangs under the lexical unit in the parse (and under
-    which task word first), plus the task's type and lexical-unit lemma in
-    conjunction with its position and tags. The argument CRF's item of a token
-    is its base item plus these (:func:`association_items`).
-    """
-    lu_lemma = df.lemmas[lu]
-    lu_set = set(task_lus)
-    # another task's word lies between token i and the lexical unit iff i is
-    # before the last one before the lexical unit, or after the first one after it
-    before = max((x for x in lu_set if x < lu), default=-1)
-    after = min((x for x in lu_set if x > lu), default=len(df.lemmas))
-    tt = "tt=" + task_type
-    # the attributes that depend on the relation only (rel=, tt|rel=, lul=|rel=)
-    by_relation = {rel: ("rel=" + rel, f"{tt}|rel={rel}", f"lul={lu_lemma}|rel={rel}") for rel in ("LU", "B", "A")}
-    with_pos: dict[tuple[str, str], str] = {}  # tt|rel=|p= by relation and POS
-    out = []
-    for i in range(lo, len(df.lemmas) if hi is None else hi):
-        rel = "LU" if i == lu else ("B" if i < lu else "A")
-        rel_attr, tt_rel, lu_rel = by_relation[rel]
-        pos = df.pos[i]
-        tt_rel_pos = with_pos.get((rel, pos))
-        if tt_rel_pos is None:
-            tt_rel_pos = with_pos[rel, pos] = f"{tt_rel}|p={pos}"
-        anc = df.ancestors[i]
-        g = [
-            rel_attr,
-            _DISTANCE_ATTRIBUTES[rel][min(abs(i - lu), 7)],
-            tt,
-            tt_rel,
-            tt_rel_pos,
-            f"{tt}|l={df.lemmas[i]}",
-            lu_rel,
-        ]
-        if i < before or i > after:
-            g.append("other_task_between")
-        if anc and anc[0] == lu:
-            g.append("lu_child=" + df.deps[i])
-            g.append(f"{tt}|lu_child={df.deps[i]}")
-        if lu in anc:
-            g.append("under_lu")
-        nearest = _nearest_task_word(anc, lu_set)
-        if nearest is not None and i != lu:
-            g.append("own_clause" if nearest == lu else "other_clause")
-        out.append(g)
-    return out
-
-
-def association_items(df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int]) -> list[list[str]]:
-    """Argument-CRF items (base + g) for the task whose lexical unit is token ``lu``."""
-    g = association_features(df, lu, task_type, task_lus)
-    return [base + extra for base, extra in zip(df.base_items, g)]
-
-
-def _clause(df: DocFeatures, lu: int, lo: int, hi: int) -> list[int]:
-    """Tokens in [lo, hi) that are the lexical unit ``lu`` or hang under it (its clause)."""
-    return [i for i in range(lo, hi) if i == lu or lu in df.ancestors[i]]
-
-
-def _add_condition_cues(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
-    """Each task's own cue and its neighbours', and the branch polarity they imply.
-
-    The polarity of the nearest cued condition before a task (flipped by
-    "otherwise") and of the first one after it in the same sentence ("switch
-    the lights on and shut the blinds, unless ...": both negative).
-    """
-    sent = df.sentence_of
-    cues = [
-        condition_cue(df.words, max(lus[k - 1] + 1 if k else 0, df.sentence_starts[sent[lu]]), lu)
-        for k, lu in enumerate(lus)
-    ]
-    negated = [("neg" in item or "gap_neg" in item) != (cue == "unless") for item, cue in zip(items, cues)]
-    opens = [cue is not None and cue != "whether" for cue in cues]
-    for k, item in enumerate(items):
-        item.append("cue=" + (cues[k] or "none"))
-        if k > 0:
-            item.append("-1:cue=" + (cues[k - 1] or "none"))
-        if k + 1 < len(items):
-            item.append("1:cue=" + (cues[k + 1] or "none"))
-    before: bool | None = None
-    flipped = False
-    for k, item in enumerate(items):
-        if before is not None:
-            flipped = flipped or "gap=otherwise" in item or "gap=else" in item
-            item.append("cue_branch=" + ("neg" if before != flipped else "pos"))
-        if opens[k]:
-            before, flipped = negated[k], False
-    for k, item in enumerate(items):
-        for j in range(k + 1, len(items)):
-            if sent[lus[j]] != sent[lus[k]]:
-                break
-            if opens[j]:
-                item.append("later_cue=" + ("neg" if negated[j] else "pos"))
-                break
-
-
-def _add_word_window(df: DocFeatures, lus: Sequence[int], items: list[list[str]], with_lemma: bool) -> None:
-    """The words just before and after each lexical unit, bounded by the neighbouring tasks.
-
-    They carry the connectives that decide a branch's scope (", and then" ends
-    a branch, "and" continues it) and the words of a condition stated after
-    its dependents. ``with_lemma`` adds the lexical unit's lemma (not in -TF:
-    it gives the task type away).
-    """
-    words, n = df.words, len(df.words)
-    for k, lu in enumerate(lus):
-        lo = lus[k - 1] + 1 if k else 0
-        hi = lus[k + 1] if k + 1 < len(lus) else n
-        items[k].extend(sorted({"gw=" + w for w in words[max(lo, lu - WORDS_BEFORE) : lu]}))
-        items[k].extend(sorted({"aw=" + w for w in words[lu + 1 : min(hi, lu + WORDS_AFTER)]}))
-        if with_lemma:
-            items[k].append("lu=" + df.lemmas[lu])
-
-
-def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
-    """The connective right before each task (its last one to three words, in order) and its coordination.
-
-    The word window is a bag; here order counts: ", and then" ends a branch
-    where "and then" continues it. Request words ("could you please") between
-    the connective and the verb are skipped. ``conj_prev``: spaCy coordinates
-    the task's verb with the previous task's ("close it and switch ...").
-    """
-    words, deps = df.words, df.deps
-    for k, lu in enumerate(lus):
-        lo = lus[k - 1] + 1 if k else 0
-        if k and deps[lu] == "conj" and df.ancestors[lu][:1] == (lus[k - 1],):
-            items[k].append("conj_prev")
-        end = lu
-        while end > lo and words[end - 1] in REQUEST_WORDS:
-            end -= 1
-        lead = words[max(lo, end - 3) : end]
-        if not lead:
-            items[k].append("lead=" + ("none" if k else "start"))
-        for n in range(1, len(lead) + 1):
-            items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
-
-
-_GAP_WORDS = ALTERNATIVES | CONDITION_MARKS
-"""Words between two tasks that the dependency CRF sees by name."""
-
-
-def dependency_items(
-    df: DocFeatures, lus: Sequence[int], task_types: Sequence[str], with_type: bool = True
-) -> list[list[str]]:
-    """Dependency-CRF items, one per task (lexical units ``lus`` in textual order).
-
-    The seed's Table II features of the lexical unit (pos, dep, has_mark,
-    advmod child, advcl child, conj length, task type) plus: negation in the
-    clause, "otherwise"/"else" and condition words between the previous task
-    and this one, hedges ("might", "I think"), sentence position relative
-    to the neighbouring tasks, the condition cue of the clause
-    (:func:`condition_cue`), the words around the lexical unit and the
-    connective right before it. ``with_type=False`` is the paper's "-TF" model.
-    """
-    words, lemmas, deps, sent = df.words, df.lemmas, df.deps, df.sentence_of
-    lu_set = set(lus)
-    heads = [a[0] if a else i for i, a in enumerate(df.ancestors)]
-    n = len(words)
-    cond_words = [i for i, w in enumerate(words) if w in CONDITION_MARKS]
-    sentences = list(zip(df.sentence_starts, df.sentence_ends))
-    opens_cond = [bool(set(words[lo : min(lo + 3, hi)]) & CONDITION_MARKS) for lo, hi in sentences]
-    hedged = [bool(set(words[lo:hi]) & HEDGES) for lo, hi in sentences]
-    items = []
-    for k, lu in enumerate(lus):
-        children = df.children[lu]
-        head = heads[lu]
-        prev_lu = lus[k - 1] if k > 0 else -1
-        next_lu = lus[k + 1] if k + 1 < len(lus) else n
-        item = ["p=" + df.pos[lu], "t=" + df.tags[lu], "d=" + deps[lu], "hp=" + df.pos[head]]
-        marks = [words[c] for c in children if deps[c] == "mark"]
-        # "if you can find and bring it": the mark hangs on the first conjunct
-        if not marks and deps[lu] == "conj":
-            marks = [words[c] for c in df.children[head] if deps[c] == "mark"]
-            if marks:
-                item.append("conj_mark")
-        item += ["mark=" + m for m in marks] or ["mark=none"]
-        # "if you are able to find it": the mark sits on a verb above the lexical unit
-        for a in df.ancestors[lu][:3]:
-            if a in lu_set:
-                break
-            item.extend("anc_mark=" + words[c] for c in df.children[a] if deps[c] == "mark")
-        sent_start, sent_end = sentences[sent[lu]]
-        if any(lu < i < sent_end for i in cond_words):
-            item.append("cond_after")
-        if any(sent_start <= i < lu for i in cond_words):
-            item.append("cond_before")
-        item += ["advmod=" + words[c] for c in children if deps[c] == "advmod"]
-        if any(deps[c] == "advcl" for c in children):
-            item.append("has_advcl")
-        item.append("conj_len=" + str(min(sum(1 for c in children if deps[c] == "conj"), 2)))
-        if deps[lu] == "advcl":
-            item.append("advcl_of=" + df.pos[head])
-        clause = _clause(df, lu, max(prev_lu + 1, sent_start), next_lu)
-        clause_words = {words[i] for i in clause} | {lemmas[i] for i in clause}
-        if clause_words & ALTERNATIVES:
-            item.append("alt_in_clause")
-        if clause_words & NEGATIONS or any(deps[c] == "neg" for i in clause for c in df.children[i]):
-            item.append("neg")
-        gap = set(words[prev_lu + 1 : lu])
-        item.extend("gap=" + w for w in sorted(gap & _GAP_WORDS))
-        if gap & NEGATIONS:
-            item.append("gap_neg")
-        if (clause_words | set(words[sent_start:lu])) & HEDGES:
-            item.append("hedge")
-        if lemmas[head] in ("think", "guess", "believe", "suppose", "reckon"):
-            item.append("hedge_verb")
-        same_prev = k > 0 and sent[prev_lu] == sent[lu]
-        same_next = k + 1 < len(lus) and sent[next_lu] == sent[lu]
-        item.append("sent_prev=" + ("same" if same_prev else ("new" if k else "first")))
-        item.append("sent_next=" + ("same" if same_next else ("new" if k + 1 < len(lus) else "last")))
-        # the next / previous sentence opens with a condition or is a guess ("It's probably
-        # on the shelf"): this task may be the one it depends on
-        k_sent = sent[lu]
-        for rel, other in (("next", k_sent + 1), ("prev", k_sent - 1)):
-            if 0 <= other < len(sentences):
-                if opens_cond[other]:
-                    item.append(rel + "_sent=cond")
-                if hedged[other]:
-                    item.append(rel + "_sent=hedge")
-        if sent[lu] in df.questions:
-            item.append("question")
-        if df.tags[lu] in ("VBD", "VBN") and not any(deps[c] in ("aux", "auxpass") for c in children):
-            item.append("past")
-        if with_type:
-            tt = task_types[k]
-            item += ["tt=" + tt, "tt=" + tt + "|" + (marks[0] if marks else "none")]
-            if k > 0:
-                item.append("prev_tt=" + task_types[k - 1])
-            if k + 1 < len(lus):
-                item.append("next_tt=" + task_types[k + 1])
-        items.append(item)
-    # The branch a task would be in after the last condition: "if X is not on,
-    # A; otherwise B, C" puts A in the negative and B, C in the positive one
-    # ("otherwise" flips the polarity of the condition, "unless" is "if not").
-    condition_negated: bool | None = None
-    flipped = False
-    for item in items:
-        if condition_negated is not None:
-            flipped = flipped or any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item)
-            polarity = "neg" if condition_negated else "pos"
-            item.append("last_cond=" + polarity)
-            item.append("branch=" + ("neg" if condition_negated != flipped else "pos"))
-        marks = {a.split("=", 1)[1] for a in item if a.startswith(("mark=", "anc_mark="))} & CONDITION_MARKS
-        if marks:
-            condition_negated = ("neg" in item) != ("unless" in marks)
-            flipped = False
-    # neighbours' marks: whether a condition is next to this task
-    marks_of = [[a for a in it if a.startswith(("mark=", "gap=", "neg"))] for it in items]
-    for k, item in enumerate(items):
-        if k > 0:
-            item.extend("-1:" + a for a in marks_of[k - 1])
-        if k + 1 < len(items):
-            item.extend("1:" + a for a in marks_of[k + 1])
-    _add_condition_cues(df, lus, items)
-    _add_word_window(df, lus, items, with_lemma=with_type)
-    _add_connective(df, lus, items)
-    return items

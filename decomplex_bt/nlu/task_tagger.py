@@ -16,6 +16,7 @@ from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, token_span
 from decomplex_bt.nlu.model_files import TASK_MODEL_FILE
+from decomplex_bt.nlu.task_features import task_items
 
 OUTSIDE = "O"
 
@@ -72,7 +73,7 @@ class TaskTagger:
 
     def tag_batch(self, dfs: Sequence[DocFeatures]) -> list[list[TaskMention]]:
         """:meth:`tag` of many instructions, the CRF run over all of them at once (:meth:`CRFModel.tag_batch`)."""
-        tagged = self.model.tag_batch([df.task_items for df in dfs])
+        tagged = self.model.tag_batch([task_items(df) for df in dfs])
         return [
             [
                 TaskMention(token=i, type=label, confidence=confidence[i])

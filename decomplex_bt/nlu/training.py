@@ -19,6 +19,7 @@ from typing import Any
 
 from decomplex_bt.contract.errors import CorpusError, ModelError
 from decomplex_bt.corpus import Example
+from decomplex_bt.nlu.argument_features import association_items, base_items
 from decomplex_bt.nlu.argument_tagger import (
     argument_token_spans,
     bio_labels,
@@ -26,13 +27,8 @@ from decomplex_bt.nlu.argument_tagger import (
     regions_from_splits,
 )
 from decomplex_bt.nlu.crf import train_crf
-from decomplex_bt.nlu.features import (
-    association_items,
-    dependency_items,
-    doc_features,
-    token_span,
-    without_word_identity,
-)
+from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.nlu.features import doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import (
     DEFAULT_MODELS_DIR,
@@ -42,6 +38,7 @@ from decomplex_bt.nlu.model_files import (
     dependency_model_file,
     model_files,
 )
+from decomplex_bt.nlu.task_features import task_items, without_word_identity
 from decomplex_bt.nlu.task_tagger import task_labels
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
@@ -84,8 +81,9 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
             continue
         df = doc_features(doc)
         gold_types = task_labels(doc, ex.tasks)
-        data.add(TASK_MODEL_FILE, df.task_items, gold_types)
-        data.add(TASK_MODEL_FILE, without_word_identity(df, df.task_items), gold_types)
+        token_items = task_items(df)
+        data.add(TASK_MODEL_FILE, token_items, gold_types)
+        data.add(TASK_MODEL_FILE, without_word_identity(df, token_items), gold_types)
         tasks = [t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)]
         tasks.sort(key=lambda t: t.lexical_unit.start)
         if not tasks:
@@ -102,8 +100,9 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
             # the seed labels each task over the whole text, with its g feature
             "max_joint": [(0, n)] * len(lus),
         }
+        base = base_items(df)
         for k, (lu, tt) in enumerate(zip(lus, types)):
-            data.add(argument_model_file("none"), df.base_items, bio_labels(n, spans[k]))
+            data.add(argument_model_file("none"), base, bio_labels(n, spans[k]))
             items = association_items(df, lu, tt, lus)
             for variant, bounds in regions.items():
                 lo, hi = bounds[k]

@@ -139,7 +139,7 @@ def test_split_scores_are_both_sides_run_together(taggers) -> None:
 
 def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
     """Every split the fast search picks is one of the best by masked Viterbi over the whole text."""
-    from decomplex_bt.nlu.features import association_features, association_items
+    from decomplex_bt.nlu.argument_features import association_features, association_items, base_items
 
     tagger = taggers["max_joint"]
     model = tagger.model
@@ -148,7 +148,7 @@ def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
     df = doc_features(nlp(text))
     n = len(df.doc)
     lus, types = [0, 7, 18, 23], ["bringing", "searching", "searching", "switching"]
-    base = model.emissions(df.base_items)
+    base = model.emissions(base_items(df))
     windows = [(0, 7), (1, 18), (8, 23), (19, n)]
     emissions = [
         base[lo:hi] + model.emissions(association_features(df, lu, tt, lus, lo, hi))

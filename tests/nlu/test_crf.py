@@ -14,10 +14,12 @@ import pycrfsuite
 import pytest
 
 from decomplex_bt.corpus import load_examples
+from decomplex_bt.nlu.argument_features import base_items
 from decomplex_bt.nlu.crf import CRFModel, Prefixes, _best_labels, train_crf
+from decomplex_bt.nlu.dependency_features import dependency_items
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
-from decomplex_bt.nlu.features import dependency_items
 from decomplex_bt.nlu.interpreter import Interpreter, lexical_unit_tokens
+from decomplex_bt.nlu.task_features import task_items
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
 MARGINAL_TOLERANCE = 1e-9
@@ -42,7 +44,7 @@ def _assert_same_as_crfsuite(model: CRFModel, xseqs: list) -> None:
 
 def test_task_model_agrees_with_crfsuite(interpreter, real) -> None:
     dfs, _ = real
-    xseqs = [df.task_items for df in dfs]
+    xseqs = [task_items(df) for df in dfs]
     assert sum(map(len, xseqs)) > 1000
     _assert_same_as_crfsuite(interpreter.task_tagger.model, xseqs)
 
@@ -65,7 +67,7 @@ def test_dependency_models_agree_with_crfsuite(variant, real) -> None:
 def test_empty_sequences_keep_their_place(interpreter, real) -> None:
     model = interpreter.task_tagger.model
     dfs, _ = real
-    x = dfs[0].task_items
+    x = task_items(dfs[0])
     assert model.tag_numpy([]) == []
     assert model.tag_numpy([[], []]) == [([], []), ([], [])]
     both = model.tag_numpy([[], x, []])
@@ -76,7 +78,7 @@ def test_empty_sequences_keep_their_place(interpreter, real) -> None:
 def test_the_batch_switches_engine_at_its_size(interpreter, real, monkeypatch) -> None:
     model = interpreter.task_tagger.model
     dfs, _ = real
-    xseqs = [df.task_items for df in dfs[: model.NUMPY_FROM]]
+    xseqs = [task_items(df) for df in dfs[: model.NUMPY_FROM]]
     calls = []
     monkeypatch.setattr(model, "tag_numpy", lambda xs: calls.append(len(xs)) or [model.tag(x) for x in xs])
     model.tag_batch(xseqs[:-1])
@@ -184,7 +186,7 @@ def test_a_large_call_scores_as_many_small_ones(interpreter, real) -> None:
     """A batch's items scored in one call get the scores each has alone (an empty one at the end too)."""
     dfs, _ = real
     model = interpreter.argument_tagger.model
-    items = [item for df in dfs for item in df.base_items] + [[]]
+    items = [item for df in dfs for item in base_items(df)] + [[]]
     small = np.vstack([model.emissions([item]) for item in items])
     assert np.allclose(model.emissions(items), small, rtol=0, atol=1e-12)
     assert not model.emissions(items)[-1].any()

@@ -1,19 +1,15 @@
-"""Features over one spaCy parse: token attributes, lexicon, association feature g, dependency items."""
+"""Features over one spaCy parse: the shared token attributes and lexicon, each stage's items (task, g, dependency)."""
 
 from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.nlu.features import (
-    association_features,
-    association_items,
-    condition_cue,
-    dependency_items,
-    doc_features,
-    token_span,
-)
+from decomplex_bt.nlu.argument_features import association_features, association_items, base_items
+from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.nlu.features import condition_cue, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.lexicon import lexicon_features
+from decomplex_bt.nlu.task_features import task_items
 
 
 @pytest.fixture(scope="module")
@@ -42,8 +38,8 @@ def test_token_attributes_carry_the_seed_features(nlp) -> None:
     kitchen = df.own[6]
     assert "pp=in" in kitchen and "lex:place" in kitchen
     # neighbours ±2 in the task CRF's items, and padding at the edges
-    assert "1:l=off" in df.task_items[0] and "2:l=the" in df.task_items[0]
-    assert "-1:pad" in df.task_items[0] and "-2:pad" in df.task_items[0]
+    assert "1:l=off" in task_items(df)[0] and "2:l=the" in task_items(df)[0]
+    assert "-1:pad" in task_items(df)[0] and "-2:pad" in task_items(df)[0]
 
 
 def test_lexicon_reaches_words_by_class() -> None:
@@ -67,7 +63,7 @@ def test_association_feature_marks_position_relative_to_the_task(nlp) -> None:
     assert "rel=B" in g_find[5] and "own_clause" in g_find[5]  # "you" is in find's clause
     assert all("tt=searching" in g for g in g_find)
     items = association_items(df, 7, "searching", lus)
-    assert items[3] == df.base_items[3] + g_find[3]
+    assert items[3] == base_items(df)[3] + g_find[3]
 
 
 def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
@@ -153,9 +149,9 @@ def test_columns_read_from_the_array_match_the_tokens(nlp) -> None:
 def test_task_items_of_a_verb_see_its_clause_cue_sentence_and_prepositions(nlp) -> None:
     df = doc_features(nlp("Provided the kids are in bed, take the basket to the laundry room."))
     are, take = df.words.index("are"), df.words.index("take")
-    assert "clause_cue=provided" in df.task_items[are] and "sent_cond" in df.task_items[are]
-    assert "cprep=to" in df.task_items[take] and "clause_cue=none" in df.task_items[take]
+    assert "clause_cue=provided" in task_items(df)[are] and "sent_cond" in task_items(df)[are]
+    assert "cprep=to" in task_items(df)[take] and "clause_cue=none" in task_items(df)[take]
     basket = df.words.index("basket")
-    assert not any(a.startswith(("clause_cue=", "cprep=")) for a in df.task_items[basket])
+    assert not any(a.startswith(("clause_cue=", "cprep=")) for a in task_items(df)[basket])
     hedged = doc_features(nlp("The keys might be in the hall."))
-    assert "sent_hedge" in hedged.task_items[hedged.words.index("be")]
+    assert "sent_hedge" in task_items(hedged)[hedged.words.index("be")]

@@ -1,0 +1,88 @@
+"""The task CRF's items (stage 1): a token's own attributes, its neighbours' within two, and for a verb its clause.
+
+Built from the shared :class:`~decomplex_bt.nlu.features.DocFeatures`: what
+each token shows its neighbours, the opener of a verb's clause
+(:func:`~decomplex_bt.nlu.features.condition_cue`) with the hedges, condition
+words and question marks of its sentence, and the prepositions and adverbs a
+verb governs.
+"""
+
+from __future__ import annotations
+
+from decomplex_bt.nlu.features import NEIGHBOUR_OFFSETS, DocFeatures, condition_cue
+from decomplex_bt.nlu.lexicon import CONDITION_MARKS, HEDGES
+
+_PAD_VIEW: dict[int, tuple[str, ...]] = {off: (f"{off}:pad",) for off in NEIGHBOUR_OFFSETS}
+"""What the task CRF sees of a neighbour beyond the edge of the text."""
+
+
+def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[str]) -> list[str]:
+    """What a verb's clause and sentence say about it being a condition or a plain statement.
+
+    A copula is a check_state task in "provided the kids are in bed" or "the
+    keys might be in the hall" but not in "the keys are in the hall"; the cue
+    opening the clause (:func:`~decomplex_bt.nlu.features.condition_cue`) and the hedges, condition words
+    and question marks of the sentence tell these apart.
+    """
+    cue = condition_cue(words, sentence_start, i)
+    view = ["clause_cue=" + (cue or "none")]
+    if sentence & HEDGES:
+        view.append("sent_hedge")
+    if sentence & CONDITION_MARKS:
+        view.append("sent_cond")
+    if "?" in sentence:
+        view.append("sent_question")
+    return view
+
+
+def _verb_view(df: DocFeatures, i: int) -> list[str]:
+    """The prepositions and adverbs a verb governs.
+
+    "take the basket to the laundry room" is bringing but "take the basket out"
+    is taking: the destination ("to", "into") tells the two apart.
+    """
+    view = []
+    for child in df.children[i]:
+        dep = df.deps[child]
+        if dep == "prep":
+            view.append("cprep=" + df.words[child])
+        elif dep == "advmod":
+            view.append("cadv=" + df.words[child])
+    return view
+
+
+def task_items(df: DocFeatures) -> list[list[str]]:
+    """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset)."""
+    n = len(df.words)
+    views = df.views
+    sentence_words = [set(df.words[lo:hi]) for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
+    items = []
+    for i in range(n):
+        item = df.own[i].copy()
+        for off in NEIGHBOUR_OFFSETS:
+            j = i + off
+            item += views[j][off] if 0 <= j < n else _PAD_VIEW[off]
+        if df.pos[i] in ("AUX", "VERB"):
+            sentence = df.sentence_of[i]
+            item.extend(_clause_view(df.words, i, df.sentence_starts[sentence], sentence_words[sentence]))
+            item.extend(_verb_view(df, i))
+        items.append(item)
+    return items
+
+
+_IDENTITY_KEYS = ("w=", "l=", "suf=")
+
+
+def without_word_identity(df: DocFeatures, items: list[list[str]]) -> list[list[str]]:
+    """``items`` with the word, lemma and suffix of every verb and auxiliary removed.
+
+    A training copy of this kind makes the CRF learn task words from their
+    lexicon class and syntax too, not only from their identity (with L1
+    regularisation a class feature that always co-occurs with a known word
+    gets no weight), so verbs the corpus lacks ("unlock", "snatch") are found.
+    """
+    return [
+        [a for a in item if not a.startswith(_IDENTITY_KEYS)] if df.pos[i] in ("VERB", "AUX") else item
+        for i, item in enumerate(items)
+    ]
+
