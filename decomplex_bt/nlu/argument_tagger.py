@@ -34,12 +34,10 @@ from decomplex_bt.nlu.argument_features import association_features, base_items
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, token_span
 from decomplex_bt.nlu.model_files import argument_model_file
+from decomplex_bt.nlu.tagging import TaggingInput
 from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association  # noqa: F401  (ASSOCIATIONS re-exported)
 
 OUTSIDE = "O"
-
-TaggingInput = tuple[DocFeatures, Sequence[int], Sequence[str]]
-"""One instruction to tag: its features, the lexical-unit token and the type of each task."""
 
 
 # -- gold labels and regions -------------------------------------------------
@@ -163,7 +161,7 @@ class ArgumentTagger:
 
     def tag(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[list[Argument]]:
         """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""
-        return self.tag_batch([(df, lus, types)])[0]
+        return self.tag_batch([TaggingInput(df, lus, types)])[0]
 
     def tag_batch(self, instructions: Sequence[TaggingInput]) -> list[list[list[Argument]]]:
         """:meth:`tag` of each (features, lexical units, types), the Viterbi passes of all run together.

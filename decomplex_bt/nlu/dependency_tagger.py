@@ -16,6 +16,7 @@ from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.dependency_features import dependency_items
 from decomplex_bt.nlu.features import DocFeatures
 from decomplex_bt.nlu.model_files import dependency_model_file
+from decomplex_bt.nlu.tagging import TaggingInput
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant  # noqa: F401  (DEPENDENCY_MODELS re-exported)
 
 
@@ -33,10 +34,10 @@ class DependencyTagger:
 
     def label(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[tuple[str, float]]:
         """(dependency label, its marginal probability) for each task."""
-        return self.label_batch([(df, lus, types)])[0]
+        return self.label_batch([TaggingInput(df, lus, types)])[0]
 
     def label_batch(
-        self, instructions: Sequence[tuple[DocFeatures, Sequence[int], Sequence[str]]]
+        self, instructions: Sequence[TaggingInput]
     ) -> list[list[tuple[str, float]]]:
         """:meth:`label` of each (features, lexical units, types), the CRF run over all at once."""
         with_type = self.variant == "full"

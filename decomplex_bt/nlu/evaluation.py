@@ -16,7 +16,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -31,9 +31,9 @@ from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
-from decomplex_bt.nlu.interpreter import lexical_unit_tokens
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
@@ -101,18 +101,17 @@ class Models:
 
 
 def _arguments(tagger: ArgumentTagger, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
-    lus = lexical_unit_tokens(df, tasks)
-    found = tagger.tag(df, lus, [t.type for t in tasks])
-    return [replace(t, arguments=a) for t, a in zip(tasks, found)]
+    """``tasks`` with the arguments ``tagger`` finds for them."""
+    return with_tagged(tasks, arguments=tagger.tag_batch([TaggingInput.of(df, tasks)])[0])
 
 
-def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[str]:
+def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
+    """``tasks`` labelled by one dependency system (the rule baseline's labels count as certain)."""
     if not tasks:
         return []
     if system == "baseline":
-        return baseline_dependencies(df.doc, list(tasks))
-    lus = lexical_unit_tokens(df, tasks)
-    return [label for label, _ in models.dependencies[system].label(df, lus, [t.type for t in tasks])]
+        return with_tagged(tasks, dependencies=[(label, 1.0) for label in baseline_dependencies(df.doc, list(tasks))])
+    return with_tagged(tasks, dependencies=models.dependencies[system].label_batch([TaggingInput.of(df, tasks)])[0])
 
 
 def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
@@ -137,10 +136,7 @@ def evaluate(
     usable = [ex for ex in examples if ex.text.strip()]
     for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
         df = doc_features(doc)
-        gold = sorted(
-            (t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)),
-            key=lambda t: t.lexical_unit.start,
-        )
+        gold = tasks_on_tokens(df, ex.tasks)
         # 1. tasks, end to end
         predicted = mention_tasks(df, models.tasks.tag(df))
         _score_sets(
@@ -160,18 +156,16 @@ def evaluate(
                 _score_sets(counts["token"], _token_roles(df, g), _token_roles(df, p))
         # 3. dependencies given the gold tasks
         for system in DEPENDENCY_SYSTEMS:
-            labels = _dependencies(system, models, df, gold)
             _score_sets(
                 dep_counts[system],
                 {(i, t.dependency) for i, t in enumerate(gold)},
-                set(enumerate(labels)),
+                {(i, t.dependency) for i, t in enumerate(_dependencies(system, models, df, gold))},
             )
         # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
         if predicted:
             predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
         for system in DEPENDENCY_SYSTEMS:
-            labels = _dependencies(system, models, df, predicted)
-            labelled = [replace(t, dependency=d) for t, d in zip(predicted, labels)]
+            labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
                 graph = build_graph(labelled, merge=merge)
                 counts = graph_counts[(system, merge)]

@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import replace
 from pathlib import Path
-from typing import Any
 
 from spacy.language import Language
 from spacy.tokens import Doc
@@ -24,9 +22,10 @@ from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
-from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
+from decomplex_bt.nlu.features import DocFeatures, doc_features
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 
 MAX_INSTRUCTION_CHARS = 10_000
@@ -62,25 +61,6 @@ def check_text(text: object) -> str:
     if found:
         raise InputError(f"the instruction contains the control character U+{ord(found[0]):04X}; send plain text")
     return text
-
-
-def lexical_unit_tokens(df: DocFeatures, tasks: Sequence[Task]) -> list[int]:
-    """Token index of each task's lexical unit (InputError if one is not on a token)."""
-    out = []
-    for task in tasks:
-        i = df.char_to_token.get(task.lexical_unit.start)
-        if i is None:
-            span = token_span(df.doc, task.lexical_unit.start, task.lexical_unit.end)
-            if span is None:
-                raise InputError(f"task {task.id}: lexical unit {task.lexical_unit.text!r} is not a token of the text")
-            i = span[0]
-        out.append(i)
-    return out
-
-
-def _with_dependency(task: Task, label: str, confidence: float, **changes: Any) -> Task:
-    """A copy of ``task`` with its dependency label and that label's confidence (and ``changes``)."""
-    return replace(task, dependency=label, confidence={**task.confidence, "dependency": confidence}, **changes)
 
 
 class Interpreter:
@@ -140,19 +120,14 @@ class Interpreter:
 
     def tag_arguments_batch(self, dfs: Sequence[DocFeatures], tasks: Sequence[Sequence[Task]]) -> list[list[Task]]:
         """:meth:`tag_arguments` of many instructions (``tasks[k]`` those of ``dfs[k]``), tagged as one batch."""
-        found = self.argument_tagger.tag_batch(
-            [(df, lexical_unit_tokens(df, ts), [t.type for t in ts]) for df, ts in zip(dfs, tasks)]
-        )
+        found = self.argument_tagger.tag_batch([TaggingInput.of(df, ts) for df, ts in zip(dfs, tasks)])
         return [
-            resolve_references(df, [replace(t, arguments=args) for t, args in zip(ts, arguments)])
-            for df, ts, arguments in zip(dfs, tasks, found)
+            resolve_references(df, with_tagged(ts, arguments=arguments)) for df, ts, arguments in zip(dfs, tasks, found)
         ]
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
-        lus = lexical_unit_tokens(df, tasks)
-        labels = self.dependency_tagger.label(df, lus, [t.type for t in tasks])
-        return [_with_dependency(t, label, p) for t, (label, p) in zip(tasks, labels)]
+        return with_tagged(tasks, dependencies=self.dependency_tagger.label_batch([TaggingInput.of(df, tasks)])[0])
 
     def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
         """Stage 5: the control flow graph (merging as configured)."""
@@ -169,21 +144,18 @@ class Interpreter:
         A stage's model and code stay warm in the CPU caches while it runs over
         the whole batch (measured a few per cent faster than doc after doc).
         """
-        dfs = [self.features(doc) if text.strip() else None for text, doc in zip(texts, docs)]
-        parsed = [k for k, df in enumerate(dfs) if df is not None]
+        parsed = {k: self.features(doc) for k, (text, doc) in enumerate(zip(texts, docs)) if text.strip()}
         found: list[list[Task]] = [[] for _ in texts]
-        for k, tasks in zip(parsed, self.tag_tasks_batch([dfs[k] for k in parsed])):
+        for k, tasks in zip(parsed, self.tag_tasks_batch(list(parsed.values()))):
             found[k] = tasks
         tagged = [k for k, tasks in enumerate(found) if tasks]
         # stages 2 and 4 both need only each task's lexical unit and type: each task is copied once,
         # with its arguments and its dependency label (a dataclass copy costs as much as a tagging step)
-        inputs = [(dfs[k], lexical_unit_tokens(dfs[k], found[k]), [t.type for t in found[k]]) for k in tagged]
+        inputs = [TaggingInput.of(parsed[k], found[k]) for k in tagged]
         arguments = self.argument_tagger.tag_batch(inputs)
         dependencies = self.dependency_tagger.label_batch(inputs)
-        for k, (df, _, _), args, labels in zip(tagged, inputs, arguments, dependencies):
-            found[k] = resolve_references(df, [
-                _with_dependency(t, label, p, arguments=a) for t, a, (label, p) in zip(found[k], args, labels)
-            ])
+        for k, given, args, labels in zip(tagged, inputs, arguments, dependencies):
+            found[k] = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
             else Interpretation(instruction=text)

@@ -28,7 +28,7 @@ from decomplex_bt.nlu.argument_tagger import (
 )
 from decomplex_bt.nlu.crf import train_crf
 from decomplex_bt.nlu.dependency_features import dependency_items
-from decomplex_bt.nlu.features import doc_features, token_span
+from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import (
     DEFAULT_MODELS_DIR,
@@ -38,6 +38,7 @@ from decomplex_bt.nlu.model_files import (
     dependency_model_file,
     model_files,
 )
+from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens
 from decomplex_bt.nlu.task_features import task_items, without_word_identity
 from decomplex_bt.nlu.task_tagger import task_labels
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
@@ -84,14 +85,12 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
         token_items = task_items(df)
         data.add(TASK_MODEL_FILE, token_items, gold_types)
         data.add(TASK_MODEL_FILE, without_word_identity(df, token_items), gold_types)
-        tasks = [t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)]
-        tasks.sort(key=lambda t: t.lexical_unit.start)
+        tasks = tasks_on_tokens(df, ex.tasks)
         if not tasks:
             continue
-        lus = [token_span(doc, t.lexical_unit.start, t.lexical_unit.end)[0] for t in tasks]  # type: ignore[index]
+        _, lus, types = TaggingInput.of(df, tasks)
         if len(set(lus)) != len(lus):
             raise CorpusError(f"{ex.id}: two tasks share the lexical-unit token of {doc[lus[0]].text!r}")
-        types = [t.type for t in tasks]
         spans = [argument_token_spans(doc, t) for t in tasks]
         n = len(doc)
         natural = naive_splits(df, lus)

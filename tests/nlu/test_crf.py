@@ -18,7 +18,8 @@ from decomplex_bt.nlu.argument_features import base_items
 from decomplex_bt.nlu.crf import CRFModel, Prefixes, _best_labels, train_crf
 from decomplex_bt.nlu.dependency_features import dependency_items
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
-from decomplex_bt.nlu.interpreter import Interpreter, lexical_unit_tokens
+from decomplex_bt.nlu.interpreter import Interpreter
+from decomplex_bt.nlu.tagging import lexical_unit_tokens
 from decomplex_bt.nlu.task_features import task_items
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
