@@ -24,18 +24,17 @@ on the parse-based regions, the max_joint one on whole texts.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 from spacy.tokens import Doc
 
 from decomplex_bt.contract.interpretation import Argument, Task
 from decomplex_bt.nlu.argument_features import association_features, base_items
-from decomplex_bt.nlu.crf import CRFModel
+from decomplex_bt.nlu.crf import CRFModel, VariantTagger
 from decomplex_bt.nlu.features import DocFeatures, token_span
 from decomplex_bt.nlu.model_files import argument_model_file
 from decomplex_bt.nlu.tagging import TaggingInput
-from decomplex_bt.nlu.variants import ASSOCIATIONS, check_association  # noqa: F401  (ASSOCIATIONS re-exported)
+from decomplex_bt.nlu.variants import check_association
 
 OUTSIDE = "O"
 
@@ -147,17 +146,11 @@ def _window_emissions(
     return out
 
 
-class ArgumentTagger:
-    """The trained argument CRF of one association variant."""
+class ArgumentTagger(VariantTagger):
+    """The trained argument CRF of one association variant (:attr:`variant`: none, naive or max_joint)."""
 
-    def __init__(self, model: CRFModel, association: str = "max_joint"):
-        self.model = model
-        self.association = check_association(association)
-
-    @classmethod
-    def load(cls, models_dir: Path, association: str = "max_joint") -> ArgumentTagger:
-        check_association(association)
-        return cls(CRFModel.load(models_dir / argument_model_file(association)), association)
+    check = staticmethod(check_association)
+    model_file = staticmethod(argument_model_file)
 
     def tag(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[list[Argument]]:
         """The arguments of each task (lexical-unit token ``lus[k]``, type ``types[k]``)."""
@@ -170,7 +163,7 @@ class ArgumentTagger:
         per-call overhead: side by side, one loop serves a whole batch.
         """
         model = self.model
-        if self.association == "none":
+        if self.variant == "none":
             return [self._tag_unassociated(df, lus) for df, lus, _ in instructions]
         # Task k's arguments can only come from between its neighbours' lexical
         # units: its window. Emissions are linear in the attributes, so the
@@ -182,14 +175,14 @@ class ArgumentTagger:
         emissions = _window_emissions(model, instructions, windows)
         splits = [naive_splits(df, lus) for df, lus, _ in instructions]
         paths: list[list[list[int] | None]] = [[None] * len(lus) for _, lus, _ in instructions]
-        if self.association == "max_joint":
+        if self.variant == "max_joint":
             sizes = [len(df.words) for df, _, _ in instructions]
             splits, paths = self._max_joint_splits(emissions, [lus for _, lus, _ in instructions], splits, sizes)
         outside = model.label_index[OUTSIDE]
         # the labels of each task still without a path, in one batch of Viterbi passes
         regions = [regions_from_splits(lus, sp, len(df.words)) for (df, lus, _), sp in zip(instructions, splits)]
         # max_joint labels each task over the whole text: the tokens of other tasks' regions are fixed to O
-        fixed_around = self.association == "max_joint"
+        fixed_around = self.variant == "max_joint"
         pending = []
         for (df, _, _), region, window, e, path in zip(instructions, regions, windows, emissions, paths):
             n = len(df.words)

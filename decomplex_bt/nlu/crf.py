@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from itertools import accumulate, chain, repeat
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 import pycrfsuite
@@ -488,3 +488,30 @@ class CRFModel:
         phis = self._sweeps([], [(emissions, exit_to)])[1][0]
         scores = _free_then_fixed_scores(emissions[::-1], phis[::-1], self.transition.T, fixed, fixed_before)
         return np.array(scores[::-1])
+
+
+class VariantTagger:
+    """A tagger over the trained CRF of one model variant (an argument association, a dependency model).
+
+    A subclass names how a variant name is checked (InputError naming the
+    choices) and which model file holds the variant.
+    """
+
+    @staticmethod
+    def check(variant: str, /) -> str:
+        """``variant`` itself, or InputError naming the choices."""
+        raise NotImplementedError
+
+    @staticmethod
+    def model_file(variant: str, /) -> str:
+        """The file name of ``variant``'s model."""
+        raise NotImplementedError
+
+    def __init__(self, model: CRFModel, variant: str):
+        self.model = model
+        self.variant = self.check(variant)
+
+    @classmethod
+    def load(cls, models_dir: Path, variant: str) -> Self:
+        """The model of ``variant`` in ``models_dir`` (InputError for an unknown variant, ModelError for a bad file)."""
+        return cls(CRFModel.load(models_dir / cls.model_file(cls.check(variant))), variant)

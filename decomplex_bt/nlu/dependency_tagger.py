@@ -10,35 +10,26 @@ variant without them.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 
-from decomplex_bt.nlu.crf import CRFModel
+from decomplex_bt.nlu.crf import VariantTagger
 from decomplex_bt.nlu.dependency_features import dependency_items
 from decomplex_bt.nlu.features import DocFeatures
 from decomplex_bt.nlu.model_files import dependency_model_file
 from decomplex_bt.nlu.tagging import TaggingInput
-from decomplex_bt.nlu.variants import DEPENDENCY_MODELS, check_variant  # noqa: F401  (DEPENDENCY_MODELS re-exported)
+from decomplex_bt.nlu.variants import check_variant
 
 
-class DependencyTagger:
-    """The trained dependency CRF (``full`` or ``tf``)."""
+class DependencyTagger(VariantTagger):
+    """The trained dependency CRF of one variant (:attr:`variant`: ``full`` or ``tf``)."""
 
-    def __init__(self, model: CRFModel, variant: str = "full"):
-        self.model = model
-        self.variant = check_variant(variant)
-
-    @classmethod
-    def load(cls, models_dir: Path, variant: str = "full") -> DependencyTagger:
-        check_variant(variant)
-        return cls(CRFModel.load(models_dir / dependency_model_file(variant)), variant)
+    check = staticmethod(check_variant)
+    model_file = staticmethod(dependency_model_file)
 
     def label(self, df: DocFeatures, lus: Sequence[int], types: Sequence[str]) -> list[tuple[str, float]]:
         """(dependency label, its marginal probability) for each task."""
         return self.label_batch([TaggingInput(df, lus, types)])[0]
 
-    def label_batch(
-        self, instructions: Sequence[TaggingInput]
-    ) -> list[list[tuple[str, float]]]:
+    def label_batch(self, instructions: Sequence[TaggingInput]) -> list[list[tuple[str, float]]]:
         """:meth:`label` of each (features, lexical units, types), the CRF run over all at once."""
         with_type = self.variant == "full"
         tagged = self.model.tag_batch(

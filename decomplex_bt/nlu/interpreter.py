@@ -19,14 +19,15 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
 from decomplex_bt.graph import build_graph
-from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
+from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.coreference import resolve_references
-from decomplex_bt.nlu.dependency_tagger import DependencyTagger, check_variant
+from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
+from decomplex_bt.nlu.variants import check_association, check_variant
 
 MAX_INSTRUCTION_CHARS = 10_000
 """Longest instruction accepted (characters); longer text is an InputError."""

@@ -9,7 +9,6 @@ import pytest
 
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.nlu.argument_tagger import (
-    ASSOCIATIONS,
     ArgumentTagger,
     arguments_from_labels,
     bio_labels,
@@ -20,6 +19,7 @@ from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.variants import ASSOCIATIONS
 
 
 @pytest.fixture(scope="module")
