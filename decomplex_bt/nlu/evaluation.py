@@ -24,8 +24,8 @@ from rich.console import Console
 from rich.table import Table
 
 from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
-from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
+from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
@@ -124,7 +124,7 @@ def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
 
 
 def evaluate(
-    examples: Sequence[Example], models_dir: str | Path | None = None, spacy_model: str | None = None
+    examples: Sequence[AnnotatedInstruction], models_dir: str | Path | None = None, spacy_model: str | None = None
 ) -> dict[str, Any]:
     """Every table of the seed paper on ``examples``, as a dict."""
     models = Models.load(models_dir)

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from decomplex_bt.contract.errors import CorpusError, ModelError
-from decomplex_bt.corpus import Example
+from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_features import association_items, base_items
 from decomplex_bt.nlu.argument_tagger import (
     argument_token_spans,
@@ -65,7 +65,7 @@ class TrainingData:
         ys.append(labels)
 
 
-def corpus_hash(examples: Iterable[Example]) -> str:
+def corpus_hash(examples: Iterable[AnnotatedInstruction]) -> str:
     """A short hash of the examples' annotations (which corpus a model was trained on)."""
     h = hashlib.sha1()
     for ex in sorted(examples, key=lambda e: e.id):
@@ -73,7 +73,7 @@ def corpus_hash(examples: Iterable[Example]) -> str:
     return h.hexdigest()[:16]
 
 
-def training_data(examples: Sequence[Example], spacy_model: str | None = None) -> TrainingData:
+def training_data(examples: Sequence[AnnotatedInstruction], spacy_model: str | None = None) -> TrainingData:
     """Parse every example once and turn its gold annotation into each CRF's sequences."""
     nlp = load_language(spacy_model)
     data = TrainingData()
@@ -113,7 +113,7 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
 
 
 def train_models(
-    examples: Sequence[Example],
+    examples: Sequence[AnnotatedInstruction],
     output_dir: str | Path | None = None,
     spacy_model: str | None = None,
     params: dict[str, Any] | None = None,

@@ -1,4 +1,10 @@
-"""Inference stands apart from training: interpreting imports neither the corpus nor the trainer."""
+"""Inference stands apart from training, and the language package apart from the corpus.
+
+Each program runs in a fresh interpreter and lists what it imported: the
+interpreter loads neither the corpus nor the trainer; the trainer and the
+evaluation read annotated instructions without importing the corpus package
+(the corpus tools import the language package's spaCy loader, not the reverse).
+"""
 
 from __future__ import annotations
 
@@ -8,10 +14,10 @@ import sys
 
 import pytest
 
-# modules only the offline tools (training, evaluation, the corpus build) may load
-TRAINING_SIDE = ("decomplex_bt.corpus", "decomplex_bt.nlu.training", "decomplex_bt.nlu.evaluation")
+CORPUS = "decomplex_bt.corpus"
+OFFLINE = ("decomplex_bt.nlu.training", "decomplex_bt.nlu.evaluation")
 
-PROGRAMS = {
+INFERENCE = {
     "import the interpreter": "import decomplex_bt.nlu.interpreter",
     "interpret one instruction": (
         "import decomplex_bt\n"
@@ -29,15 +35,21 @@ def _modules_after(program: str) -> list[str]:
     return json.loads(done.stdout.splitlines()[-1])
 
 
-@pytest.mark.parametrize("program", PROGRAMS.values(), ids=list(PROGRAMS))
+@pytest.mark.parametrize("program", INFERENCE.values(), ids=list(INFERENCE))
 def test_inference_loads_no_corpus_and_no_trainer(program: str) -> None:
     modules = _modules_after(program)
     assert "decomplex_bt.nlu.interpreter" in modules  # the program did load the pipeline
-    loaded = [m for m in modules if m.startswith(TRAINING_SIDE)]
+    loaded = [m for m in modules if m.startswith((CORPUS, *OFFLINE))]
     assert loaded == [], f"inference imported {loaded}"
 
 
-def test_the_trainer_does_load_the_corpus() -> None:
-    """The check above can fail: importing the trainer shows up in the same listing."""
-    modules = _modules_after("import decomplex_bt.nlu.training")
-    assert "decomplex_bt.corpus" in modules and "decomplex_bt.nlu.training" in modules
+def test_training_and_evaluation_import_no_corpus() -> None:
+    modules = _modules_after("import " + ", ".join(OFFLINE))
+    assert set(OFFLINE) <= set(modules)
+    assert [m for m in modules if m.startswith(CORPUS)] == []
+
+
+def test_the_corpus_tools_parse_with_the_language_package() -> None:
+    """The listing does show the corpus when it is imported (the checks above can fail)."""
+    modules = _modules_after("import decomplex_bt.corpus.build")
+    assert CORPUS in modules and "decomplex_bt.nlu.language" in modules
