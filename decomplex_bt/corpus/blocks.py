@@ -530,6 +530,7 @@ def arrange_hedge(c: Composer, kind: str, n_pos: int, n_neg: int) -> Block:
         state = c.pick(thing.states)
         pred = Piece(state, spec, "state")
     frame = c.pick(HEDGES)
+    body: list[Item]
     if frame in ("might", "should", "could", "may"):
         body = [subj, frame, *(["still"] if c.chance(0.3) else []), c.lu(spec, "be"), pred]
     elif frame == "probably":
@@ -592,7 +593,7 @@ BLOCK_JOINS: tuple[tuple[tuple[str, ...], int], ...] = (
 )
 
 
-def join_blocks(blocks: list[Block], joins: list[tuple[str, ...]]) -> list[Item]:
+def join_blocks(blocks: list[Block], joins: list[tuple[Item, ...]]) -> list[Item]:
     """The blocks joined (``joins[k]`` goes before block k; ``joins[0]`` is unused)."""
     items: list[Item] = []
     for k, block in enumerate(blocks):

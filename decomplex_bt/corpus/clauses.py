@@ -303,15 +303,15 @@ class Composer:
         theme, m = self.theme_of(spec, ref, V.OBJECTS)
         pre = ["try", "to"] if v.base == "find" and form == "base" and self.chance(0.25) else []
         items = [*pre, self.lu(spec, self.verb_word(v, form)), *([v.particle] if v.particle else []), theme]
-        place = None
+        where: Mention | None = None
         if place_ref is not None:
             items.append(self.there(place_ref, spec))
         elif elsewhere or self.chance(0.55):
             place_thing = self.place_for(m.thing)
             loc = Piece(self.place_phrase(place_thing), spec, "location")
             items.append(loc)
-            place = Mention(place_thing, loc)
-        return Clause(items, theme=m, place=place)
+            where = Mention(place_thing, loc)
+        return Clause(items, theme=m, place=where)
 
     def switching(self, spec: TaskSpec, form: str = "base", ref: Mention | None = None, state: str | None = None) -> Clause:
         """"turn on the tv", "switch it off", "start the dishwasher" (the particle is the state)."""

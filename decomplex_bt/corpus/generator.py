@@ -60,7 +60,7 @@ def complex_(c: Composer) -> list[Item]:
         )
     )
     blocks = []
-    joins = [c.weighted(BLOCK_JOINS) for _ in shape]
+    joins: list[tuple[Item, ...]] = [c.weighted(BLOCK_JOINS) for _ in shape]
     for k in range(1, len(shape)):
         if c.chance(0.08):
             joins[k] = (".", *_context(c))  # a remark between two requests

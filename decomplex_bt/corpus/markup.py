@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import re
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -227,7 +228,7 @@ def load_hand_file(path: str | Path, nlp: Language) -> tuple[list[Example], list
     return examples, problems
 
 
-def check_files(paths: list[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
+def check_files(paths: Sequence[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
     """Convert and validate hand files: the examples (with gold graphs) and all problems found."""
     examples, problems = [], []
     first_seen: dict[str, Path | str] = {}

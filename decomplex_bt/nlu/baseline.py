@@ -99,7 +99,8 @@ def baseline_dependencies(doc: Doc, tasks: list[Task]) -> list[str]:
     tokens = [_token(doc, t) for t in tasks]
     for i, task in enumerate(tasks):
         window = _window(doc, tasks, i)
-        chain = _chain(tokens[i]) if tokens[i] is not None else []
+        token = tokens[i]
+        chain = _chain(token) if token is not None else []
         cue = _condition_cue(chain, window)
         if task.type == "check_state" or (cue is not None and not _FAILURE_CUE.search(window)):
             labels[i] = "conditional"
@@ -113,7 +114,8 @@ def baseline_dependencies(doc: Doc, tasks: list[Task]) -> list[str]:
     # Rule 5: the clause a conditional modifies.
     index_of = {tok.i: i for i, tok in enumerate(tokens) if tok is not None}
     for c, is_negative in negative.items():
-        top = _chain(tokens[c])[-1] if tokens[c] is not None else None
+        conditional = tokens[c]
+        top = _chain(conditional)[-1] if conditional is not None else None
         if top is None or top.dep_ != "advcl":
             continue
         head = index_of.get(top.head.i)
@@ -124,7 +126,7 @@ def baseline_dependencies(doc: Doc, tasks: list[Task]) -> list[str]:
     for i, token in enumerate(tokens):
         if labels[i] != "sequential" or token is None:
             continue
-        earlier = [c for c in negative if c < i and tokens[c] is not None and tokens[c].sent == token.sent]
+        earlier = [c for c in negative if c < i and (other := tokens[c]) is not None and other.sent == token.sent]
         if earlier:
             labels[i] = dependent(negative[max(earlier)])
     return labels

@@ -124,7 +124,7 @@ def _number(span: DocSpan, head: Token) -> str | None:
     """Grammatical number of ``span`` (its :func:`_head` ``head``), None if unknown."""
     if any(t.dep_ == "conj" and t.head == head for t in span):
         return "Plur"  # "the cup and the plate" is plural whatever its root says
-    found = head.morph.get("Number")
+    found = head.morph.get("Number", [])
     return found[0] if found else None
 
 
@@ -145,7 +145,8 @@ def _pick(candidates: list[_Mention], number: str | None) -> _Mention | None:
     if number is None:
         return candidates[-1] if candidates else None
     agreeing = [c for c in candidates if c.number == number or (c.number is None and number == "Sing")]
-    return (agreeing or candidates or [None])[-1]
+    pool = agreeing or candidates
+    return pool[-1] if pool else None
 
 
 def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None:
@@ -200,7 +201,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     for key, span, pronoun, wanted in zip(order[:end], spans, pronouns, to_resolve):
         arg = owner[key]
         task_id = key[0]
-        if wanted:
+        if wanted and pronoun is not None:  # (wanted implies a pronoun)
             earlier = [m for m in seen if m.task_id != task_id]
             value = _antecedent(pronoun, earlier, _preferences(type_of[task_id], host_of.get(task_id),
                                                                      task_id in branches))

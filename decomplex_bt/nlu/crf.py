@@ -377,8 +377,9 @@ class CRFModel:
         if steps:
             scores[0] = rows[0]
             for q, p in enumerate(order):
-                if edges[p] is not None:
-                    times(scores[0, q], edges[p], out=scores[0, q])
+                edge = edges[p]
+                if edge is not None:
+                    times(scores[0, q], edge, out=scores[0, q])
             if total:
                 scores[0] /= scores[0].sum(axis=1, keepdims=True)
         if total:

@@ -16,7 +16,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -114,8 +114,26 @@ def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[
     return with_tagged(tasks, dependencies=models.dependencies[system].label_batch([TaggingInput.of(df, tasks)])[0])
 
 
+@dataclass
+class _ArgumentCounts:
+    """What one association variant got right over the gold tasks."""
+
+    exact: int = 0
+    tasks: int = 0
+    token: dict[str, PRF] = field(default_factory=dict)
+    span: dict[str, PRF] = field(default_factory=dict)
+
+
+@dataclass
+class _GraphCounts:
+    """Exact graphs and the sum of ordering error rates of one dependency system."""
+
+    exact: int = 0
+    oer: float = 0.0
+
+
 def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
-    out = set()
+    out: set[tuple[int, str]] = set()
     for a in task.arguments:
         span = token_span(df.doc, a.start, a.end)
         if span:
@@ -130,9 +148,9 @@ def evaluate(
     models = Models.load(models_dir)
     nlp = load_language(spacy_model)
     task_counts: dict[str, PRF] = {}
-    arg_counts = {a: {"exact": 0, "tasks": 0, "token": {}, "span": {}} for a in ASSOCIATIONS}
+    arg_counts = {a: _ArgumentCounts() for a in ASSOCIATIONS}
     dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
-    graph_counts = {(s, m): [0, 0.0] for s in DEPENDENCY_SYSTEMS for m in (True, False)}
+    graph_counts = {(s, m): _GraphCounts() for s in DEPENDENCY_SYSTEMS for m in (True, False)}
     usable = [ex for ex in examples if ex.text.strip()]
     for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
         df = doc_features(doc)
@@ -146,14 +164,14 @@ def evaluate(
         )
         # 2. arguments given the gold tasks
         for variant, tagger in models.arguments.items():
-            counts = arg_counts[variant]
+            found = arg_counts[variant]
             for g, p in zip(gold, _arguments(tagger, df, gold)):
-                counts["tasks"] += 1
+                found.tasks += 1
                 gold_spans = {((a.start, a.end), a.role) for a in g.arguments}
                 pred_spans = {((a.start, a.end), a.role) for a in p.arguments}
-                counts["exact"] += gold_spans == pred_spans
-                _score_sets(counts["span"], gold_spans, pred_spans)
-                _score_sets(counts["token"], _token_roles(df, g), _token_roles(df, p))
+                found.exact += gold_spans == pred_spans
+                _score_sets(found.span, gold_spans, pred_spans)
+                _score_sets(found.token, _token_roles(df, g), _token_roles(df, p))
         # 3. dependencies given the gold tasks
         for system in DEPENDENCY_SYSTEMS:
             _score_sets(
@@ -167,30 +185,30 @@ def evaluate(
         for system in DEPENDENCY_SYSTEMS:
             labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
-                graph = build_graph(labelled, merge=merge)
-                counts = graph_counts[(system, merge)]
-                counts[0] += graph_exact_match(ex.graph, graph, ex.tasks, labelled)
-                counts[1] += ordering_error_rate(ex.tasks, labelled, ex.graph, graph)
+                built = build_graph(labelled, merge=merge)
+                scored = graph_counts[(system, merge)]
+                scored.exact += graph_exact_match(ex.graph, built, ex.tasks, labelled)
+                scored.oer += ordering_error_rate(ex.tasks, labelled, ex.graph, built)
 
     n = max(len(usable), 1)
     per_type = {t: task_counts.get(t, PRF()).to_dict() for t in TASK_TYPES if t in task_counts}
     arguments = {}
     for variant, c in arg_counts.items():
         arguments[variant] = {
-            "exact_match": round(c["exact"] / c["tasks"], 4) if c["tasks"] else 0.0,
-            "token": _micro(c["token"]),
-            "span": _micro(c["span"]),
-            "tasks": c["tasks"],
+            "exact_match": round(c.exact / c.tasks, 4) if c.tasks else 0.0,
+            "token": _micro(c.token),
+            "span": _micro(c.span),
+            "tasks": c.tasks,
         }
     dependencies = {}
-    for system, counts in dep_counts.items():
-        table = {label: counts.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
+    for system, per_label in dep_counts.items():
+        table = {label: per_label.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
         dependencies[system] = {"per_label": table, "weighted_f1": _weighted_f1(table)}
     graph = {
         system: {
             ("merge" if merge else "no_merge"): {
-                "exact_match": round(graph_counts[(system, merge)][0] / n, 4),
-                "oer": round(graph_counts[(system, merge)][1] / n, 4),
+                "exact_match": round(graph_counts[(system, merge)].exact / n, 4),
+                "oer": round(graph_counts[(system, merge)].oer / n, 4),
             }
             for merge in (True, False)
         }
