@@ -15,12 +15,6 @@ from decomplex_bt.corpus import CORPUS_FILE, SPLITS, load_examples, split_of
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.stats import PHENOMENA, corpus_stats
 from decomplex_bt.corpus.validate import validate_corpus
-from decomplex_bt.nlu.language import load_language
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture(scope="module")

@@ -14,12 +14,6 @@ from decomplex_bt.corpus.generator import generate
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.stats import PHENOMENA
 from decomplex_bt.corpus.validate import validate_corpus
-from decomplex_bt.nlu.language import load_language
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture(scope="module")

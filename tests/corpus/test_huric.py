@@ -9,8 +9,8 @@ import pytest
 from decomplex_bt.contract.errors import CorpusError
 from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
-from decomplex_bt.graph import build_graph
 from decomplex_bt.corpus.huric import HrcStats, read_hrc_dir, read_hrc_file, write_hrc_file
+from decomplex_bt.graph import build_graph
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "hrc"
 

@@ -8,12 +8,6 @@ import pytest
 
 from decomplex_bt.contract.errors import CorpusError
 from decomplex_bt.corpus.markup import check_files, example_from_entry, main, parse_task_line, word_occurrences
-from decomplex_bt.nlu.language import load_language
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 def entry(text: str, *tasks: str, **extra) -> dict:

@@ -7,7 +7,6 @@ import pytest
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.markup import example_from_entry
 from decomplex_bt.corpus.stats import PHENOMENA, corpus_stats, format_stats, size_class
-from decomplex_bt.nlu.language import load_language
 
 CASES = {
     "plain": ("Go to the kitchen and open the fridge.", ["motion Go s | goal=to the kitchen", "opening open s | theme=the fridge"]),
@@ -26,8 +25,7 @@ CASES = {
 
 
 @pytest.fixture(scope="module")
-def examples():
-    nlp = load_language()
+def examples(nlp):
     out = {}
     for name, (text, tasks) in CASES.items():
         ex = example_from_entry({"id": name, "text": text, "tasks": tasks}, nlp)

@@ -11,14 +11,8 @@ from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.markup import example_from_entry
 from decomplex_bt.corpus.validate import validate_corpus, validate_example
-from decomplex_bt.nlu.language import load_language
 
 TEXT = "Bring me a pen if you can find it on the table; if you cannot, search the drawer."
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture

@@ -17,14 +17,8 @@ from decomplex_bt.nlu.argument_tagger import (
 )
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import doc_features
-from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.variants import ASSOCIATIONS
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture(scope="module")

@@ -10,12 +10,6 @@ from spacy.language import Language
 from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.baseline import baseline_dependencies
-from decomplex_bt.nlu.language import load_language
-
-
-@pytest.fixture(scope="module")
-def nlp() -> Language:
-    return load_language()
 
 
 def tasks_of(text: str, words: list[tuple[str, str]]) -> list[Task]:

@@ -10,15 +10,13 @@ import pytest
 from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.features import DocFeatures, doc_features
-from decomplex_bt.nlu.language import load_language
 
 Parse = Callable[[str], DocFeatures]
 
 
 @pytest.fixture(scope="module")
-def parse() -> Parse:
+def parse(nlp) -> Parse:
     """Text to the features of its spaCy parse, as the interpreter hands them to co-reference."""
-    nlp = load_language()
     return lambda text: doc_features(nlp(text))
 
 

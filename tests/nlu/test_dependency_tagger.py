@@ -7,14 +7,8 @@ import pytest
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import doc_features
-from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture(scope="module")

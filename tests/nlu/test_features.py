@@ -1,20 +1,13 @@
-"""Features over one spaCy parse: the shared token attributes and lexicon, each stage's items (task, g, dependency)."""
+"""The features every stage shares: the parse's columns, token attributes, lexicon classes, condition cues."""
 
 from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.nlu.argument_features import association_features, association_items, base_items
-from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.contract.errors import ModelError
 from decomplex_bt.nlu.features import condition_cue, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.lexicon import lexicon_features
-from decomplex_bt.nlu.task_features import task_items
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 def test_pipeline_has_no_ner_and_parses(nlp) -> None:
@@ -24,8 +17,6 @@ def test_pipeline_has_no_ner_and_parses(nlp) -> None:
 
 
 def test_unknown_spacy_model_is_a_model_error() -> None:
-    from decomplex_bt.contract.errors import ModelError
-
     with pytest.raises(ModelError, match="pip install"):
         load_language("no_such_spacy_model_xyz")
 
@@ -37,9 +28,8 @@ def test_token_attributes_carry_the_seed_features(nlp) -> None:
     assert "lex:verb=switching" in switch
     kitchen = df.own[6]
     assert "pp=in" in kitchen and "lex:place" in kitchen
-    # neighbours ±2 in the task CRF's items, and padding at the edges
-    assert "1:l=off" in task_items(df)[0] and "2:l=the" in task_items(df)[0]
-    assert "-1:pad" in task_items(df)[0] and "-2:pad" in task_items(df)[0]
+    # what a token shows its neighbours: its lemma and POS first, prefixed by the offset
+    assert df.views[1][-1][:2] == ("-1:l=off", "-1:p=ADP") and df.views[1][2][:2] == ("2:l=off", "2:p=ADP")
 
 
 def test_lexicon_reaches_words_by_class() -> None:
@@ -48,34 +38,6 @@ def test_lexicon_reaches_words_by_class() -> None:
     assert "lex:appliance" in lexicon_features("heater")
     assert "lex:mark" in lexicon_features("unless")
     assert lexicon_features("zyzzyva") == ()
-
-
-def test_association_feature_marks_position_relative_to_the_task(nlp) -> None:
-    doc = nlp("Bring me a pen if you can find it on the table")
-    df = doc_features(doc)
-    lus = [0, 7]  # Bring, find
-    g_bring = association_features(df, 0, "bringing", lus)
-    assert "rel=LU" in g_bring[0]
-    assert "rel=A" in g_bring[3] and "lu_child=dobj" in g_bring[3]  # pen
-    assert "other_task_between" in g_bring[8]  # "it" lies past find
-    assert "other_clause" in g_bring[8] and "own_clause" not in g_bring[8]
-    g_find = association_features(df, 7, "searching", lus)
-    assert "rel=B" in g_find[5] and "own_clause" in g_find[5]  # "you" is in find's clause
-    assert all("tt=searching" in g for g in g_find)
-    items = association_items(df, 7, "searching", lus)
-    assert items[3] == base_items(df)[3] + g_find[3]
-
-
-def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
-    doc = nlp("If the door is not open, open it. Otherwise go to the kitchen.")
-    df = doc_features(doc)
-    lus = [3, 7, 11]  # is, open, go
-    items = dependency_items(df, lus, ["check_state", "opening", "motion"])
-    assert "mark=if" in items[0] and "neg" in items[0]
-    assert "gap=otherwise" in items[2] and "sent_prev=new" in items[2]
-    assert "tt=check_state" in items[0] and "-1:mark=if" in items[1]
-    tf = dependency_items(df, lus, ["check_state", "opening", "motion"], with_type=False)
-    assert not any(a.startswith(("tt=", "prev_tt=", "next_tt=", "lu=")) for item in tf for a in item)
 
 
 @pytest.mark.parametrize(
@@ -94,34 +56,6 @@ def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
 def test_condition_cue_reads_the_words_the_parser_does_not_mark(nlp, text: str, lu_word: str, cue) -> None:
     df = doc_features(nlp(text))
     assert condition_cue(df.words, 0, df.words.index(lu_word.lower())) == cue
-
-
-def test_dependency_items_carry_the_polarity_of_a_condition_stated_after_its_tasks(nlp) -> None:
-    text = "Switch the lights on and shut the blinds, unless the charger is on the shelf."
-    df = doc_features(nlp(text))
-    lus = [df.words.index(w) for w in ("switch", "shut", "is")]
-    switch, shut, is_ = dependency_items(df, lus, ["switching", "closing", "check_state"])
-    assert "later_cue=neg" in switch and "later_cue=neg" in shut
-    assert "cue=unless" in is_ and "1:cue=unless" in shut
-    assert "aw=blinds" in shut and "gw=and" in shut and "lu=shut" in shut
-
-
-def test_dependency_items_see_the_connective_before_a_task_in_order(nlp) -> None:
-    text = "If the tv is on, turn it off and then close the door, and then could you please open the window."
-    df = doc_features(nlp(text))
-    lus = [df.words.index(w) for w in ("is", "turn", "close", "open")]
-    is_, turn, close, open_ = dependency_items(df, lus, ["check_state", "switching", "closing", "opening"])
-    assert "lead3=if the tv" in is_ and "lead1=," in turn
-    # "and then" continues the branch, ", and then" ends it; the request words are skipped
-    assert "lead3=off and then" in close and "conj_prev" in close
-    assert "lead3=, and then" in open_ and "conj_prev" not in open_  # spaCy hangs "open" on "turn"
-    assert not any(a.startswith("lead") and "please" in a for a in open_)
-
-
-def test_hedge_is_a_feature(nlp) -> None:
-    df = doc_features(nlp("I think the iron might still be on."))
-    (item,) = dependency_items(df, [6], ["check_state"])
-    assert "hedge" in item and "hedge_verb" in item
 
 
 def test_token_span_maps_characters_to_tokens(nlp) -> None:
@@ -144,14 +78,3 @@ def test_columns_read_from_the_array_match_the_tokens(nlp) -> None:
         assert c.children == [[x.i for x in t.children] for t in doc]
         assert c.sent_starts == [bool(t.is_sent_start) for t in doc] and c.titles == [t.is_title for t in doc]
         assert (c.starts, c.ends) == ([t.idx for t in doc], [t.idx + len(t) for t in doc])
-
-
-def test_task_items_of_a_verb_see_its_clause_cue_sentence_and_prepositions(nlp) -> None:
-    df = doc_features(nlp("Provided the kids are in bed, take the basket to the laundry room."))
-    are, take = df.words.index("are"), df.words.index("take")
-    assert "clause_cue=provided" in task_items(df)[are] and "sent_cond" in task_items(df)[are]
-    assert "cprep=to" in task_items(df)[take] and "clause_cue=none" in task_items(df)[take]
-    basket = df.words.index("basket")
-    assert not any(a.startswith(("clause_cue=", "cprep=")) for a in task_items(df)[basket])
-    hedged = doc_features(nlp("The keys might be in the hall."))
-    assert "sent_hedge" in task_items(hedged)[hedged.words.index("be")]

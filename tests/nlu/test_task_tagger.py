@@ -12,7 +12,6 @@ from decomplex_bt.contract.errors import ModelError
 from decomplex_bt.contract.interpretation import TASK_TYPES, Span, Task
 from decomplex_bt.nlu.crf import CRFModel, train_crf
 from decomplex_bt.nlu.features import doc_features
-from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks, task_labels
 
@@ -69,11 +68,6 @@ def test_missing_or_broken_model_file_is_a_model_error(tmp_path) -> None:
     junk.write_bytes(b"not a model at all")
     with pytest.raises(ModelError):
         CRFModel.load(junk)
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_language()
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,46 @@
+"""The dependency CRF's items: marks, negation, alternatives, cues, connectives and hedges per task."""
+
+from __future__ import annotations
+
+from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.nlu.features import doc_features
+
+
+def test_dependency_items_see_marks_negation_and_alternatives(nlp) -> None:
+    doc = nlp("If the door is not open, open it. Otherwise go to the kitchen.")
+    df = doc_features(doc)
+    lus = [3, 7, 11]  # is, open, go
+    items = dependency_items(df, lus, ["check_state", "opening", "motion"])
+    assert "mark=if" in items[0] and "neg" in items[0]
+    assert "gap=otherwise" in items[2] and "sent_prev=new" in items[2]
+    assert "tt=check_state" in items[0] and "-1:mark=if" in items[1]
+    tf = dependency_items(df, lus, ["check_state", "opening", "motion"], with_type=False)
+    assert not any(a.startswith(("tt=", "prev_tt=", "next_tt=", "lu=")) for item in tf for a in item)
+
+
+def test_dependency_items_carry_the_polarity_of_a_condition_stated_after_its_tasks(nlp) -> None:
+    text = "Switch the lights on and shut the blinds, unless the charger is on the shelf."
+    df = doc_features(nlp(text))
+    lus = [df.words.index(w) for w in ("switch", "shut", "is")]
+    switch, shut, is_ = dependency_items(df, lus, ["switching", "closing", "check_state"])
+    assert "later_cue=neg" in switch and "later_cue=neg" in shut
+    assert "cue=unless" in is_ and "1:cue=unless" in shut
+    assert "aw=blinds" in shut and "gw=and" in shut and "lu=shut" in shut
+
+
+def test_dependency_items_see_the_connective_before_a_task_in_order(nlp) -> None:
+    text = "If the tv is on, turn it off and then close the door, and then could you please open the window."
+    df = doc_features(nlp(text))
+    lus = [df.words.index(w) for w in ("is", "turn", "close", "open")]
+    is_, turn, close, open_ = dependency_items(df, lus, ["check_state", "switching", "closing", "opening"])
+    assert "lead3=if the tv" in is_ and "lead1=," in turn
+    # "and then" continues the branch, ", and then" ends it; the request words are skipped
+    assert "lead3=off and then" in close and "conj_prev" in close
+    assert "lead3=, and then" in open_ and "conj_prev" not in open_  # spaCy hangs "open" on "turn"
+    assert not any(a.startswith("lead") and "please" in a for a in open_)
+
+
+def test_hedge_is_a_feature(nlp) -> None:
+    df = doc_features(nlp("I think the iron might still be on."))
+    (item,) = dependency_items(df, [6], ["check_state"])
+    assert "hedge" in item and "hedge_verb" in item
