@@ -5,7 +5,7 @@ that are a task's lexical unit or one of its arguments. :func:`render` joins
 them and counts character offsets while it joins, so every span is exact by
 construction (no string is searched afterwards). Each :class:`TaskSpec`
 remembers the graph structure it was composed for, and :func:`expected_graph`
-builds that graph, so the generator can check that the CONTRACT §1b rules
+builds that graph, so the generator can check that the docs/interpretation.md rules
 read the labels the same way.
 """
 
@@ -20,7 +20,7 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus import vocabulary as V
-from decomplex_bt.corpus.language import sentence_index
+from decomplex_bt.corpus.parsing import sentence_index
 
 
 @dataclass(eq=False)

@@ -5,7 +5,7 @@ context sentence; complex ones (2-7 tasks) chain sequences and conditional
 blocks (:mod:`decomplex_bt.corpus.blocks`); a few are context only. An
 example is kept only if :func:`decomplex_bt.graph.build_graph` gives the graph
 it was composed for and the validator finds no problem, so the labels follow
-CONTRACT §1b. The seed is fixed: the same call gives the same corpus.
+docs/interpretation.md. The seed is fixed: the same call gives the same corpus.
 
 Run ``python -m decomplex_bt.corpus.generator [N]`` to print N samples.
 """
@@ -24,8 +24,9 @@ from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tas
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render, same_wording
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp, parse
+from decomplex_bt.corpus.parsing import parse
 from decomplex_bt.corpus.validate import validate_example
+from decomplex_bt.nlu.language import load_language
 
 SEED = 20261213
 
@@ -59,7 +60,7 @@ def complex_(c: Composer) -> list[Item]:
         )
     )
     blocks = []
-    joins = [c.weighted(BLOCK_JOINS) for _ in shape]
+    joins: list[tuple[Item, ...]] = [c.weighted(BLOCK_JOINS) for _ in shape]
     for k in range(1, len(shape)):
         if c.chance(0.08):
             joins[k] = (".", *_context(c))  # a remark between two requests
@@ -122,7 +123,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
             if same_wording(text) in seen:
                 continue
             doc = parse(nlp, text)
-            example = assemble(items, lambda _: doc)
+            example = assemble(items, lambda _: doc)  # noqa: B023  (assemble calls it at once)
             if not ok(len(example.tasks)):
                 continue
             if gold_graph(example.tasks).to_list() != example.graph.to_list():
@@ -145,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     n = int(args[0]) if args else 20
     try:
-        examples = generate(load_nlp(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]
+        examples = generate(load_language(), n_single=n // 3, n_complex=n - n // 3, n_context=1)[:n]
     except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1

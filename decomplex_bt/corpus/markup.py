@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import re
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,8 +29,9 @@ from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.contract.interpretation import Argument, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp, parse, sentence_index
+from decomplex_bt.corpus.parsing import parse, sentence_index
 from decomplex_bt.corpus.validate import validate_example
+from decomplex_bt.nlu.language import load_language
 
 DEPENDENCY_CODES: dict[str, str] = {
     "c": "conditional",
@@ -226,7 +228,7 @@ def load_hand_file(path: str | Path, nlp: Language) -> tuple[list[Example], list
     return examples, problems
 
 
-def check_files(paths: list[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
+def check_files(paths: Sequence[str | Path], nlp: Language) -> tuple[list[Example], list[str]]:
     """Convert and validate hand files: the examples (with gold graphs) and all problems found."""
     examples, problems = [], []
     first_seen: dict[str, Path | str] = {}
@@ -250,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
         print("usage: python -m decomplex_bt.corpus.markup FILE.yaml...", file=sys.stderr)
         return 2
     try:
-        examples, problems = check_files(paths, load_nlp())
+        examples, problems = check_files(paths, load_language())
     except DecomplexError as exc:
         print(exc, file=sys.stderr)
         return 1

@@ -16,7 +16,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -24,18 +24,18 @@ from rich.console import Console
 from rich.table import Table
 
 from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
-from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
+from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
-from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
-from decomplex_bt.nlu.interpreter import lexical_unit_tokens
 from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
-from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 DEPENDENCY_SYSTEMS: tuple[str, ...] = ("baseline", "tf", "full")
 """Dependency labellers compared: the rule baseline, -TF and full."""
@@ -101,22 +101,39 @@ class Models:
 
 
 def _arguments(tagger: ArgumentTagger, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
-    lus = lexical_unit_tokens(df, tasks)
-    found = tagger.tag(df, lus, [t.type for t in tasks])
-    return [replace(t, arguments=a) for t, a in zip(tasks, found)]
+    """``tasks`` with the arguments ``tagger`` finds for them."""
+    return with_tagged(tasks, arguments=tagger.tag_batch([TaggingInput.of(df, tasks)])[0])
 
 
-def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[str]:
+def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
+    """``tasks`` labelled by one dependency system (the rule baseline's labels count as certain)."""
     if not tasks:
         return []
     if system == "baseline":
-        return baseline_dependencies(df.doc, list(tasks))
-    lus = lexical_unit_tokens(df, tasks)
-    return [label for label, _ in models.dependencies[system].label(df, lus, [t.type for t in tasks])]
+        return with_tagged(tasks, dependencies=[(label, 1.0) for label in baseline_dependencies(df.doc, list(tasks))])
+    return with_tagged(tasks, dependencies=models.dependencies[system].label_batch([TaggingInput.of(df, tasks)])[0])
+
+
+@dataclass
+class _ArgumentCounts:
+    """What one association variant got right over the gold tasks."""
+
+    exact: int = 0
+    tasks: int = 0
+    token: dict[str, PRF] = field(default_factory=dict)
+    span: dict[str, PRF] = field(default_factory=dict)
+
+
+@dataclass
+class _GraphCounts:
+    """Exact graphs and the sum of ordering error rates of one dependency system."""
+
+    exact: int = 0
+    oer: float = 0.0
 
 
 def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
-    out = set()
+    out: set[tuple[int, str]] = set()
     for a in task.arguments:
         span = token_span(df.doc, a.start, a.end)
         if span:
@@ -125,22 +142,19 @@ def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
 
 
 def evaluate(
-    examples: Sequence[Example], models_dir: str | Path | None = None, spacy_model: str | None = None
+    examples: Sequence[AnnotatedInstruction], models_dir: str | Path | None = None, spacy_model: str | None = None
 ) -> dict[str, Any]:
     """Every table of the seed paper on ``examples``, as a dict."""
     models = Models.load(models_dir)
     nlp = load_language(spacy_model)
     task_counts: dict[str, PRF] = {}
-    arg_counts = {a: {"exact": 0, "tasks": 0, "token": {}, "span": {}} for a in ASSOCIATIONS}
+    arg_counts = {a: _ArgumentCounts() for a in ASSOCIATIONS}
     dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
-    graph_counts = {(s, m): [0, 0.0] for s in DEPENDENCY_SYSTEMS for m in (True, False)}
+    graph_counts = {(s, m): _GraphCounts() for s in DEPENDENCY_SYSTEMS for m in (True, False)}
     usable = [ex for ex in examples if ex.text.strip()]
     for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
         df = doc_features(doc)
-        gold = sorted(
-            (t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)),
-            key=lambda t: t.lexical_unit.start,
-        )
+        gold = tasks_on_tokens(df, ex.tasks)
         # 1. tasks, end to end
         predicted = mention_tasks(df, models.tasks.tag(df))
         _score_sets(
@@ -150,53 +164,51 @@ def evaluate(
         )
         # 2. arguments given the gold tasks
         for variant, tagger in models.arguments.items():
-            counts = arg_counts[variant]
+            found = arg_counts[variant]
             for g, p in zip(gold, _arguments(tagger, df, gold)):
-                counts["tasks"] += 1
+                found.tasks += 1
                 gold_spans = {((a.start, a.end), a.role) for a in g.arguments}
                 pred_spans = {((a.start, a.end), a.role) for a in p.arguments}
-                counts["exact"] += gold_spans == pred_spans
-                _score_sets(counts["span"], gold_spans, pred_spans)
-                _score_sets(counts["token"], _token_roles(df, g), _token_roles(df, p))
+                found.exact += gold_spans == pred_spans
+                _score_sets(found.span, gold_spans, pred_spans)
+                _score_sets(found.token, _token_roles(df, g), _token_roles(df, p))
         # 3. dependencies given the gold tasks
         for system in DEPENDENCY_SYSTEMS:
-            labels = _dependencies(system, models, df, gold)
             _score_sets(
                 dep_counts[system],
                 {(i, t.dependency) for i, t in enumerate(gold)},
-                set(enumerate(labels)),
+                {(i, t.dependency) for i, t in enumerate(_dependencies(system, models, df, gold))},
             )
         # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
         if predicted:
             predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
         for system in DEPENDENCY_SYSTEMS:
-            labels = _dependencies(system, models, df, predicted)
-            labelled = [replace(t, dependency=d) for t, d in zip(predicted, labels)]
+            labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
-                graph = build_graph(labelled, merge=merge)
-                counts = graph_counts[(system, merge)]
-                counts[0] += graph_exact_match(ex.graph, graph, ex.tasks, labelled)
-                counts[1] += ordering_error_rate(ex.tasks, labelled, ex.graph, graph)
+                built = build_graph(labelled, merge=merge)
+                scored = graph_counts[(system, merge)]
+                scored.exact += graph_exact_match(ex.graph, built, ex.tasks, labelled)
+                scored.oer += ordering_error_rate(ex.tasks, labelled, ex.graph, built)
 
     n = max(len(usable), 1)
     per_type = {t: task_counts.get(t, PRF()).to_dict() for t in TASK_TYPES if t in task_counts}
     arguments = {}
     for variant, c in arg_counts.items():
         arguments[variant] = {
-            "exact_match": round(c["exact"] / c["tasks"], 4) if c["tasks"] else 0.0,
-            "token": _micro(c["token"]),
-            "span": _micro(c["span"]),
-            "tasks": c["tasks"],
+            "exact_match": round(c.exact / c.tasks, 4) if c.tasks else 0.0,
+            "token": _micro(c.token),
+            "span": _micro(c.span),
+            "tasks": c.tasks,
         }
     dependencies = {}
-    for system, counts in dep_counts.items():
-        table = {label: counts.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
+    for system, per_label in dep_counts.items():
+        table = {label: per_label.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
         dependencies[system] = {"per_label": table, "weighted_f1": _weighted_f1(table)}
     graph = {
         system: {
             ("merge" if merge else "no_merge"): {
-                "exact_match": round(graph_counts[(system, merge)][0] / n, 4),
-                "oer": round(graph_counts[(system, merge)][1] / n, 4),
+                "exact_match": round(graph_counts[(system, merge)].exact / n, 4),
+                "oer": round(graph_counts[(system, merge)].oer / n, 4),
             }
             for merge in (True, False)
         }

@@ -1,6 +1,6 @@
 """Stage 1, task identification: a CRF labels each token with a task type or ``O``.
 
-One task per task-evoking word (CONTRACT.md §1b), so the labels need no BIO
+One task per task-evoking word (docs/interpretation.md), so the labels need no BIO
 prefix: the token labelled with a type is the task's lexical unit.
 """
 
@@ -15,8 +15,9 @@ from spacy.tokens import Doc
 from decomplex_bt.contract.interpretation import Span, Task
 from decomplex_bt.nlu.crf import CRFModel
 from decomplex_bt.nlu.features import DocFeatures, token_span
+from decomplex_bt.nlu.model_files import TASK_MODEL_FILE
+from decomplex_bt.nlu.task_features import task_items
 
-MODEL_FILE = "task.crfsuite"
 OUTSIDE = "O"
 
 
@@ -64,7 +65,7 @@ class TaskTagger:
 
     @classmethod
     def load(cls, models_dir: Path) -> TaskTagger:
-        return cls(CRFModel.load(models_dir / MODEL_FILE))
+        return cls(CRFModel.load(models_dir / TASK_MODEL_FILE))
 
     def tag(self, df: DocFeatures) -> list[TaskMention]:
         """The task-evoking tokens of one instruction, in textual order."""
@@ -72,7 +73,7 @@ class TaskTagger:
 
     def tag_batch(self, dfs: Sequence[DocFeatures]) -> list[list[TaskMention]]:
         """:meth:`tag` of many instructions, the CRF run over all of them at once (:meth:`CRFModel.tag_batch`)."""
-        tagged = self.model.tag_batch([df.task_items for df in dfs])
+        tagged = self.model.tag_batch([task_items(df) for df in dfs])
         return [
             [
                 TaskMention(token=i, type=label, confidence=confidence[i])

@@ -18,31 +18,30 @@ from pathlib import Path
 from typing import Any
 
 from decomplex_bt.contract.errors import CorpusError, ModelError
-from decomplex_bt.corpus import Example
+from decomplex_bt.nlu.annotation import AnnotatedInstruction
+from decomplex_bt.nlu.argument_features import association_items, base_items
 from decomplex_bt.nlu.argument_tagger import (
-    ASSOCIATIONS,
     argument_token_spans,
     bio_labels,
     naive_splits,
     regions_from_splits,
 )
-from decomplex_bt.nlu.argument_tagger import model_file as argument_model_file
 from decomplex_bt.nlu.crf import train_crf
-from decomplex_bt.nlu.dependency_tagger import DEPENDENCY_MODELS
-from decomplex_bt.nlu.dependency_tagger import model_file as dependency_model_file
-from decomplex_bt.nlu.features import (
-    association_items,
-    dependency_items,
-    doc_features,
-    token_span,
-    without_word_identity,
-)
+from decomplex_bt.nlu.dependency_features import dependency_items
+from decomplex_bt.nlu.features import doc_features
 from decomplex_bt.nlu.language import load_language
-from decomplex_bt.nlu.task_tagger import MODEL_FILE as TASK_MODEL_FILE
+from decomplex_bt.nlu.model_files import (
+    DEFAULT_MODELS_DIR,
+    MANIFEST_FILE,
+    TASK_MODEL_FILE,
+    argument_model_file,
+    dependency_model_file,
+    model_files,
+)
+from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens
+from decomplex_bt.nlu.task_features import task_items, without_word_identity
 from decomplex_bt.nlu.task_tagger import task_labels
-
-DEFAULT_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
-MANIFEST_FILE = "manifest.json"
+from decomplex_bt.nlu.variants import DEPENDENCY_MODELS
 
 CRF_PARAMS: dict[str, Any] = {
     "c1": 0.05,
@@ -66,7 +65,7 @@ class TrainingData:
         ys.append(labels)
 
 
-def corpus_hash(examples: Iterable[Example]) -> str:
+def corpus_hash(examples: Iterable[AnnotatedInstruction]) -> str:
     """A short hash of the examples' annotations (which corpus a model was trained on)."""
     h = hashlib.sha1()
     for ex in sorted(examples, key=lambda e: e.id):
@@ -74,7 +73,7 @@ def corpus_hash(examples: Iterable[Example]) -> str:
     return h.hexdigest()[:16]
 
 
-def training_data(examples: Sequence[Example], spacy_model: str | None = None) -> TrainingData:
+def training_data(examples: Sequence[AnnotatedInstruction], spacy_model: str | None = None) -> TrainingData:
     """Parse every example once and turn its gold annotation into each CRF's sequences."""
     nlp = load_language(spacy_model)
     data = TrainingData()
@@ -83,16 +82,15 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
             continue
         df = doc_features(doc)
         gold_types = task_labels(doc, ex.tasks)
-        data.add(TASK_MODEL_FILE, df.task_items, gold_types)
-        data.add(TASK_MODEL_FILE, without_word_identity(df, df.task_items), gold_types)
-        tasks = [t for t in ex.tasks if token_span(doc, t.lexical_unit.start, t.lexical_unit.end)]
-        tasks.sort(key=lambda t: t.lexical_unit.start)
+        token_items = task_items(df)
+        data.add(TASK_MODEL_FILE, token_items, gold_types)
+        data.add(TASK_MODEL_FILE, without_word_identity(df, token_items), gold_types)
+        tasks = tasks_on_tokens(df, ex.tasks)
         if not tasks:
             continue
-        lus = [token_span(doc, t.lexical_unit.start, t.lexical_unit.end)[0] for t in tasks]  # type: ignore[index]
+        _, lus, types = TaggingInput.of(df, tasks)
         if len(set(lus)) != len(lus):
             raise CorpusError(f"{ex.id}: two tasks share the lexical-unit token of {doc[lus[0]].text!r}")
-        types = [t.type for t in tasks]
         spans = [argument_token_spans(doc, t) for t in tasks]
         n = len(doc)
         natural = naive_splits(df, lus)
@@ -101,8 +99,9 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
             # the seed labels each task over the whole text, with its g feature
             "max_joint": [(0, n)] * len(lus),
         }
+        base = base_items(df)
         for k, (lu, tt) in enumerate(zip(lus, types)):
-            data.add(argument_model_file("none"), df.base_items, bio_labels(n, spans[k]))
+            data.add(argument_model_file("none"), base, bio_labels(n, spans[k]))
             items = association_items(df, lu, tt, lus)
             for variant, bounds in regions.items():
                 lo, hi = bounds[k]
@@ -113,17 +112,8 @@ def training_data(examples: Sequence[Example], spacy_model: str | None = None) -
     return data
 
 
-def model_files() -> list[str]:
-    """Every model file the interpreter loads."""
-    return (
-        [TASK_MODEL_FILE]
-        + [argument_model_file(a) for a in ASSOCIATIONS]
-        + [dependency_model_file(v) for v in DEPENDENCY_MODELS]
-    )
-
-
 def train_models(
-    examples: Sequence[Example],
+    examples: Sequence[AnnotatedInstruction],
     output_dir: str | Path | None = None,
     spacy_model: str | None = None,
     params: dict[str, Any] | None = None,

@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import example_from_entry
 from decomplex_bt.corpus.stats import PHENOMENA, corpus_stats, format_stats, size_class
 
@@ -26,8 +25,7 @@ CASES = {
 
 
 @pytest.fixture(scope="module")
-def examples():
-    nlp = load_nlp()
+def examples(nlp):
     out = {}
     for name, (text, tasks) in CASES.items():
         ex = example_from_entry({"id": name, "text": text, "tasks": tasks}, nlp)
