@@ -2,18 +2,10 @@
 
 from __future__ import annotations
 
-import pytest
-
 from decomplex_bt.corpus import load_examples
 from decomplex_bt.corpus.gold import gold_graph
-from decomplex_bt.corpus.language import load_nlp
 from decomplex_bt.corpus.markup import example_from_entry
 from decomplex_bt.corpus.phenomena import TAGS, phenomena
-
-
-@pytest.fixture(scope="module")
-def nlp():
-    return load_nlp()
 
 
 def tags(nlp, text: str, *tasks: str) -> frozenset[str]:
