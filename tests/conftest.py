@@ -25,12 +25,12 @@ import pytest
 import zenoh
 
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.status import TERMINAL_STATES
 from decomplex_bt.contract.world import WorldModel, load_world
 from decomplex_bt.nlu.interpreter import Interpreter
-from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import TERMINAL_STATES
+from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.server import WorldServer
 
@@ -129,7 +129,7 @@ class Stack:
 def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path, *,
                   options: ServiceOptions | None = None, with_world: bool = True) -> Iterator[Stack]:
     """Service, world and client sessions on a free loopback port; all closed on exit."""
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    endpoint = free_endpoint()
     options = options or ServiceOptions(recordings_dir=recordings, question_timeout_s=2.0, world_wait_s=2.0)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \

@@ -7,7 +7,7 @@
 * a whole 5-task instruction (interpret → plan → execute → final state) in
   wall seconds, against interpret + plan + the wall time the skills
   themselves took (what remains is compiling, ticking and state fetches);
-* wall ms from calling the runner to the first skill request sent to the
+* wall ms from starting the run to the first skill request sent to the
   world, against interpret + plan (which must come first).
 """
 
@@ -18,15 +18,16 @@ import time
 
 import py_trees
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bt.compiler import compile_plan
-from decomplex_bt.bt.context import SkillContext
 from decomplex_bt.bt.snapshot import SnapshotPublisher
 from decomplex_bt.contract.errors import ExecutionError
 from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.contract.world import load_world, resolve_world_path
-from decomplex_bt.runner import EmbeddedRobot, fetch_world_state, load_interpreter, run_instruction
+from decomplex_bt.transport.world_client import fetch_world_state
 
 FIVE_TASKS = ("Go to the kitchen and bring me the milk. Then switch on the radio, "
               "bring me the apple and switch off the lamp.")
@@ -83,7 +84,7 @@ def _tick_row(quick: bool) -> BenchRow:
     # A slow world keeps the first navigate RUNNING while we tick.
     with EmbeddedRobot(world, robot="benchbt", server_options={"pace": 0.05}) as robot:
         tree = compile_plan(_plans()["5 tasks"])
-        context = SkillContext(robot.session, robot.keys, MemorySink())
+        context = Pipeline(PipelineConfig(robot=robot.keys.robot)).skill_context(robot.session, MemorySink())
         publish = SnapshotPublisher(robot.keys, session=robot.session)
         tree.setup(context=context)
         tree.tick()
@@ -108,22 +109,22 @@ def _tick_row(quick: bool) -> BenchRow:
 
 def _run_rows(quick: bool) -> list[BenchRow]:
     world = load_world(resolve_world_path("apartment"))
-    interpreter = load_interpreter()
+    interpreter = Pipeline().interpreter
     walls, sims, firsts, before_first, factors, floors = [], [], [], [], [], []
     for i in range(1 if quick else 5):
         with EmbeddedRobot(world, robot=f"benchrun{i}") as robot:
-            start_sim = fetch_world_state(robot.session, robot.keys)["sim_time"]
+            start_sim = fetch_world_state(robot.session, robot.keys).sim_time or 0.0
             sink = MemorySink()
             t0_ns = time.time_ns()
             t0 = time.perf_counter()
-            report = run_instruction(FIVE_TASKS, world=world, session=robot.session, robot=robot.keys.robot,
-                                     interpreter=interpreter, sink=sink)
+            pipeline = Pipeline(PipelineConfig(robot=robot.keys.robot, record=False), interpreter=interpreter)
+            report = pipeline.run(FIVE_TASKS, world=world, session=robot.session, sink=sink)
             walls.append(time.perf_counter() - t0)
             if report.status != "success":
                 raise ExecutionError(f"benchmark instruction did not succeed: {report.error}")
             end = fetch_world_state(robot.session, robot.keys)
-            sims.append(end["sim_time"] - start_sim)
-            factors.append(end.get("real_time_factor") or 0.0)
+            sims.append((end.sim_time or 0.0) - start_sim)
+            factors.append(end.real_time_factor or 0.0)
             first = min(t for t, topic, _ in sink.events if topic.endswith("/request"))
             firsts.append((first - t0_ns) / 1e6)
             before_first.append(report.timings["interpret_ms"] + report.timings["plan_ms"])

@@ -18,13 +18,13 @@ import statistics
 import tempfile
 from pathlib import Path
 
+from decomplex_bt.app.pipeline import Pipeline
 from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bench.bt import FIVE_TASKS
 from decomplex_bt.bench.service import run_through, service_stack, sim_seconds
 from decomplex_bt.contract.world import load_world, resolve_world_path
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.recording.recorder import McapRecorder
-from decomplex_bt.runner import load_interpreter
 
 #: simulated seconds per wall second of the paced runs: a brisk robot, not a simulation flat out
 PACE = 20.0
@@ -34,7 +34,7 @@ def _runs(pace: float | None, pairs: int, tmp: Path) -> tuple[dict[bool, list[fl
     """Wall seconds of recorded and unrecorded 5-task runs, turn about (one warm-up pair first);
     and (file bytes, JSON bytes, simulated minutes) of each recorded one."""
     world = load_world(resolve_world_path("apartment"))
-    interpreter = load_interpreter()
+    interpreter = Pipeline().interpreter
     walls: dict[bool, list[float]] = {True: [], False: []}
     files: list[tuple[int, int, float]] = []
     for i in range(2 * (pairs + 1)):

@@ -8,7 +8,7 @@ third, as three processes would have them:
   thread, after warm-up, against the work that must come first (interpret +
   plan + compile of the same text, in-process);
 * publish a 5-task instruction → its terminal status, against the same run
-  carried out in-process by ``run_instruction`` (what the service adds), with
+  carried out in-process by ``Pipeline.run`` (what the service adds), with
   the run's real-time factor (simulated seconds per wall second).
 """
 
@@ -28,25 +28,18 @@ from typing import Any
 
 import zenoh
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.bench import BenchRow, median_time
 from decomplex_bt.bench.bt import FIVE_TASKS
-from decomplex_bt.bt.compiler import compile_plan
 from decomplex_bt.contract.errors import ExecutionError, TransportError
+from decomplex_bt.contract.status import is_terminal
 from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
-from decomplex_bt.recording.recorder import McapRecorder
-from decomplex_bt.runner import (
-    EmbeddedRobot,
-    fetch_world_state,
-    free_port,
-    load_interpreter,
-    plan_for,
-    run_instruction,
-    without_poses,
-)
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import TERMINAL_STATES
+from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.transport.world_client import fetch_world_state
 from decomplex_bt.world.server import WorldServer
 
 #: alternated so that every run has to move the robot
@@ -92,7 +85,7 @@ class StatusInbox:
             except queue.Empty:
                 continue
             msg = json.loads(payload)
-            if msg.get("id") == instruction_id and msg.get("state") in TERMINAL_STATES:
+            if msg.get("id") == instruction_id and is_terminal(msg.get("state")):
                 return at, msg
         raise TransportError(f"no terminal status for {instruction_id} within {timeout_s:.0f} s")
 
@@ -107,7 +100,7 @@ def service_stack(world: WorldModel, interpreter: Any, recordings_dir: Path, *, 
 
     ``pace`` caps the world's simulated seconds per wall second (None: as fast as it can).
     """
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    endpoint = free_endpoint()
     options = ServiceOptions(robot=robot, recordings_dir=recordings_dir, record=record, world_wait_s=5.0)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \
@@ -144,7 +137,7 @@ def run_through(stack: ServiceStack, text: str, timeout_s: float = 300.0) -> tup
 def sim_seconds(stack: ServiceStack) -> tuple[float, float]:
     """(simulated seconds, the world's own real-time factor) as the world reports them now."""
     state = fetch_world_state(stack.client.session, stack.client.keys)
-    return float(state["sim_time"]), float(state.get("real_time_factor") or 0.0)
+    return float(state.sim_time or 0.0), float(state.real_time_factor or 0.0)
 
 
 def _first_request_row(world: WorldModel, interpreter: Any, recordings: Path, quick: bool) -> BenchRow:
@@ -156,11 +149,11 @@ def _first_request_row(world: WorldModel, interpreter: Any, recordings: Path, qu
             arrived = stack.world.arrivals.get(timeout=5)
             if i >= 3:
                 firsts.append((arrived - t0) * 1e3)
-        state = without_poses(fetch_world_state(stack.client.session, stack.client.keys))
+        state = fetch_world_state(stack.client.session, stack.client.keys)
+    pipeline = Pipeline(interpreter=interpreter)
 
     def work_before_first_request() -> None:
-        plan = plan_for(interpreter.interpret(SHORT_TEXTS[0]), world, state=state)
-        compile_plan(plan, world=world)
+        pipeline.compile(pipeline.plan(pipeline.interpret(SHORT_TEXTS[0]), world, state=state), world)
 
     floor = median_time(work_before_first_request, repeats) * 1e3
     return BenchRow("service", "publish instruction → first skill request at the world (warm)",
@@ -169,11 +162,12 @@ def _first_request_row(world: WorldModel, interpreter: Any, recordings: Path, qu
 
 
 def _in_process_run(world: WorldModel, interpreter: Any, recordings: Path) -> float:
-    """Wall seconds of the same run without the service: run_instruction on an embedded robot, recorded."""
-    with EmbeddedRobot(world) as robot, McapRecorder(recordings / f"in-process-{next(_ids)}.mcap") as recorder:
+    """Wall seconds of the same run without the service: Pipeline.run on an embedded robot, recorded."""
+    pipeline = Pipeline(PipelineConfig(recordings_dir=recordings), interpreter=interpreter)
+    with EmbeddedRobot(world) as robot, pipeline.recording(world.name, f"in-process-{next(_ids)}") as recording:
         t0 = time.perf_counter()
-        report = run_instruction(FIVE_TASKS, world=world, session=robot.session, interpreter=interpreter,
-                                 sink=recorder)
+        report = pipeline.run(FIVE_TASKS, world=world, session=robot.session, sink=recording.sink,
+                              recording=recording.name)
         wall = time.perf_counter() - t0
     if report.status != "success":
         raise ExecutionError(f"benchmark instruction ended {report.status}: {report.error}")
@@ -192,7 +186,7 @@ def _whole_run_row(world: WorldModel, interpreter: Any, recordings: Path, quick:
         floors.append(_in_process_run(world, interpreter, recordings))
     wall, sim = statistics.median(walls), statistics.median(sims)
     return BenchRow("service", "publish 5-task instruction → terminal status", wall, "s",
-                    "same run in-process (run_instruction, recorded)", statistics.median(floors),
+                    "same run in-process (Pipeline.run, recorded)", statistics.median(floors),
                     f"{len(final['actions'])} actions, {sim:.1f} s simulated: real-time factor {sim / wall:.0f}x "
                     "(unpaced world); fresh world per run")
 
@@ -200,7 +194,7 @@ def _whole_run_row(world: WorldModel, interpreter: Any, recordings: Path, quick:
 def measure(quick: bool = False) -> list[BenchRow]:
     """The service benchmark rows."""
     world = load_world(resolve_world_path("apartment"))
-    interpreter = load_interpreter()
+    interpreter = Pipeline().interpreter
     with tempfile.TemporaryDirectory(prefix="decomplex-bench-") as tmp:
         recordings = Path(tmp)
         return [_first_request_row(world, interpreter, recordings, quick),

@@ -1,8 +1,8 @@
 """``decomplex-bt run --world WORLD.yaml TEXT``: one instruction, end to end, against the simulated world.
 
-Exit code 0 success, 1 failure, 2 rejected (CONTRACT §4). ``--json`` prints
-the run's JSON; otherwise the behaviour tree is shown live with each node's
-status, then a summary.
+Exit code 0 success, 1 failure, 2 rejected (docs/run-report.md). ``--json``
+prints the run's JSON; otherwise the behaviour tree is shown live with each
+node's status, then a summary.
 """
 
 from __future__ import annotations
@@ -14,14 +14,18 @@ import json
 import os
 import sys
 import threading
-from pathlib import Path
+from collections.abc import Iterator
 from typing import Any
 
+import zenoh
+
+from decomplex_bt.app.pipeline import Pipeline, RunReport
+from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.contract.errors import InputError
-from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
-from decomplex_bt.contract.sink import EventSink, NullSink
-from decomplex_bt.runner import RunReport, run_instruction
+from decomplex_bt.contract.messages import new_id
+from decomplex_bt.contract.status import PLANNED, RUNNING, Status
+from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 
@@ -33,52 +37,36 @@ def register(sub: argparse._SubParsersAction) -> None:
         "headless PyBullet world over Zenoh (in this process unless --world-process, or the world already "
         "on the network with --zenoh-config / --connect / --listen). Exit 0 success, 1 failure, 2 rejected.")
     p.add_argument("text", help="the instruction, e.g. \"Bring me the mug from the kitchen table\"")
-    p.add_argument("--world", required=True, help="world file or name under worlds/ (e.g. apartment)")
-    p.add_argument("--json", action="store_true", help="print the run as JSON (CONTRACT §4)")
-    rec = p.add_mutually_exclusive_group()
-    rec.add_argument("--record", metavar="PATH", default=None,
-                     help="MCAP file inside the recordings folder to record the run to (default: <folder>/<time>_<world>.mcap)")
-    rec.add_argument("--no-record", action="store_true", help="do not record the run")
-    p.add_argument("--recordings", metavar="DIR", default="recordings",
-                   help="the recordings folder: the only place a recording is written (default: recordings)")
-    p.add_argument("--ask", action="store_true",
-                   help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
-    p.add_argument("--robot", default=DEFAULT_ROBOT, help="the robot's name in the key space (default: robot)")
+    p.add_argument("--json", action="store_true", help="print the run as JSON (docs/run-report.md)")
+    p.add_argument("--record", metavar="PATH", default=None,
+                   help="MCAP file inside the recordings folder to record the run to "
+                        "(default: <folder>/<time>_<world>_<id>.mcap)")
     p.add_argument("--world-process", action="store_true",
                    help="run the embedded world as a child process (`decomplex-bt world`) instead of a thread")
     p.add_argument("--pace", type=float, default=None, metavar="X",
                    help="run the embedded world at most X times real time, to watch it (default: as fast as it can)")
-    p.add_argument("--timeout", type=float, default=None, metavar="S",
-                   help="give up on the tree after S wall seconds (default: no limit beyond each skill's)")
-    p.add_argument("--skill-timeout", type=float, default=30.0, metavar="S",
-                   help="wall seconds to wait for the world to answer one skill (default 30)")
+    add_pipeline_options(p, "run")
     add_session_arguments(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Run one instruction; the exit code is the run's status."""
-    from decomplex_bt.contract.world import load_world, resolve_world_path
-
-    if not valid_robot_name(args.robot):
-        raise InputError(f"robot name {args.robot!r} must be 1-64 letters, digits, '_' or '-'")
-    for name in ("timeout", "skill_timeout", "pace"):
-        value = getattr(args, name)
-        if value is not None and value <= 0:
-            raise InputError(f"--{name.replace('_', '-')} must be a positive number of seconds")
-    from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
-
-    world = load_world(resolve_world_path(args.world))
-    answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()
+    if args.record and args.no_record:
+        raise InputError("give --record PATH or --no-record, not both")
+    if args.pace is not None and args.pace <= 0:
+        raise InputError("--pace must be a positive number")
+    pipeline = Pipeline(pipeline_config(args))
+    world = pipeline.load_world(args.world)
+    instruction_id = new_id()
     with interrupt_on_sigterm(), contextlib.ExitStack() as stack:
         with _native_stdout_to_stderr():
-            session = stack.enter_context(_robot(args, world))
-        sink, recording = _recording(args, world.name, stack)
+            session = stack.enter_context(_robot(args, pipeline, world))
+        recording = stack.enter_context(pipeline.recording(world.name, instruction_id, path=args.record))
         view = None if args.json else stack.enter_context(_LiveTree())
         report = _run_interruptibly(
-            args.text, world=world, session=session, robot=args.robot, answerer=answerer, sink=sink,
-            recording=recording,
-            skill_timeout_s=args.skill_timeout, deadline_s=args.timeout,
+            pipeline, args.text, world=world, session=session, answerer=answerer_from_args(args),
+            sink=recording.sink, recording=recording.name, instruction_id=instruction_id,
             on_tick=view.update if view is not None else None, on_status=view.status if view is not None else None)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
@@ -88,17 +76,18 @@ def run(args: argparse.Namespace) -> int:
 
 
 @contextlib.contextmanager
-def _robot(args: argparse.Namespace, world: Any):
+def _robot(args: argparse.Namespace, pipeline: Pipeline, world: WorldModel) -> Iterator[zenoh.Session]:
     """The session to run on: an embedded robot, or the network named by the Zenoh flags."""
-    from decomplex_bt.runner import EmbeddedRobot, wait_for_world
+    from decomplex_bt.app.robot import EmbeddedRobot
+    from decomplex_bt.transport.world_client import wait_for_world
 
     if args.zenoh_config or args.connect or args.listen:
         with open_session(options_from_args(args)) as session:
-            wait_for_world(session, RobotKeys(args.robot))
+            wait_for_world(session, pipeline.config.keys)
             yield session
     else:
         options = {"pace": args.pace} if args.pace is not None else {}
-        with EmbeddedRobot(world, robot=args.robot, world_process=args.world_process,
+        with EmbeddedRobot(world, robot=pipeline.config.robot, world_process=args.world_process,
                            server_options=options) as robot:
             yield robot.session
 
@@ -117,23 +106,7 @@ def _native_stdout_to_stderr():
         os.close(saved)
 
 
-def _recording(args: argparse.Namespace, world_name: str, stack: contextlib.ExitStack) -> tuple[EventSink, str | None]:
-    if args.no_record:
-        return NullSink(), None
-    from decomplex_bt.recording.recorder import McapRecorder, default_recording_path, safe_recording_path
-
-    # Only ever written inside the recordings folder (a RecordingError says so otherwise).
-    root = Path(args.recordings)
-    path = (safe_recording_path(args.record, root=root) if args.record
-            else default_recording_path(world_name, directory=root).resolve())
-    try:
-        shown = path.relative_to(Path.cwd())
-    except ValueError:
-        shown = path
-    return stack.enter_context(McapRecorder(path)), str(shown)
-
-
-def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:
+def _run_interruptibly(pipeline: Pipeline, text: str, **kwargs: Any) -> RunReport:
     """Run in a worker thread so Ctrl-C cancels the tree (the world gets its cancel) instead of killing it."""
     cancel = threading.Event()
     done = threading.Event()
@@ -141,7 +114,7 @@ def _run_interruptibly(text: str, **kwargs: Any) -> RunReport:
 
     def work() -> None:
         try:
-            box["report"] = run_instruction(text, cancel=cancel, **kwargs)
+            box["report"] = pipeline.run(text, cancel=cancel, **kwargs)
         except BaseException as exc:  # handed to the main thread, which raises it
             box["error"] = exc
         finally:
@@ -185,14 +158,15 @@ class _LiveTree:
             self._draw()
         return self
 
-    def status(self, state: str, payload: dict[str, Any]) -> None:
-        if state == "running":
-            self.stage = f"running: {payload['node']}" if payload.get("node") else "running"
+    def status(self, status: Status) -> None:
+        """Show the stage a status message reports."""
+        if status.state == RUNNING:
+            self.stage = f"running: {status.get('node')}" if status.get("node") else "running"
             self._draw()
-        elif state == "planned":
+        elif status.state == PLANNED:
             self.stage = "planned"
-        elif state in ("success", "failure", "rejected"):
-            self.stage = state
+        elif status.terminal:
+            self.stage = status.state
             self._draw()
 
     def update(self, tree: Any, ticks: int) -> None:

@@ -9,10 +9,9 @@ from typing import Any
 
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT
+from decomplex_bt.contract.status import exit_code
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
-
-EXIT_CODES = {"success": 0, "failure": 1, "rejected": 2}
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -82,4 +81,4 @@ def run(args: argparse.Namespace) -> int:
                            on_status=_printer(args.json), on_question=_asker(args.answer))
     if not args.json and final.get("recording"):
         print(f"recording: {final['recording']}")
-    return EXIT_CODES.get(str(final.get("state")), 1)
+    return exit_code(str(final.get("state")))

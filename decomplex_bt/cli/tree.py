@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
 from decomplex_bt.contract.errors import ExecutionError
 
 
@@ -15,28 +16,24 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Interpret TEXT, plan it in WORLD's initial state and print the compiled behaviour tree. "
         "--xml writes BehaviorTree.CPP v4 XML that Groot2 opens; --png needs Graphviz's dot.")
     p.add_argument("text", help="the instruction")
-    p.add_argument("--world", required=True, help="world file or name under worlds/ (e.g. apartment)")
     p.add_argument("--dot", metavar="FILE", help="also write Graphviz dot text to FILE")
     p.add_argument("--png", metavar="FILE", help="also render a PNG to FILE (needs graphviz installed)")
     p.add_argument("--xml", metavar="FILE", help="also write BehaviorTree.CPP v4 XML to FILE")
-    p.add_argument("--ask", action="store_true",
-                   help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
     p.add_argument("--unicode", action="store_true", help="unicode symbols instead of plain ASCII")
+    add_pipeline_options(p, "compile")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Print (and optionally write out) the tree of one instruction."""
-    from decomplex_bt.bt.compiler import compile_plan
+    from decomplex_bt.app.pipeline import Pipeline
     from decomplex_bt.bt.display import stdout_is_utf8, text_tree, write_dot, write_png
     from decomplex_bt.bt.xml import tree_to_xml
-    from decomplex_bt.contract.world import load_world, resolve_world_path
-    from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
-    from decomplex_bt.runner import interpret, plan_for
 
-    world = load_world(resolve_world_path(args.world))
-    answerer = TerminalAnswerer() if args.ask else RefuseAnswerer()
-    tree = compile_plan(plan_for(interpret(args.text), world, answerer=answerer), world=world)
+    pipeline = Pipeline(pipeline_config(args))
+    world = pipeline.load_world(args.world)
+    plan = pipeline.plan(pipeline.interpret(args.text), world, answerer=answerer_from_args(args))
+    tree = pipeline.compile(plan, world)
     print(text_tree(tree.root, unicode=args.unicode and stdout_is_utf8()), end="")
     if args.dot:
         write_dot(tree.root, args.dot)

@@ -1,9 +1,9 @@
-"""The Zenoh key space of one robot (CONTRACT.md §5 and the project's own additions).
+"""The Zenoh key space of one robot (docs/zenoh.md).
 
 Everything a robot named NAME uses lives under ``decomplex/NAME``. The keys
-listed in CONTRACT.md §5 (``instruction``, ``status/<id>``, ``interpret``) are
-fixed; the others are this project's design and are documented here and in
-the README.
+``instruction``, ``status/<id>`` and ``interpret`` are the fixed interface for
+clients; the others are this project's design and are documented here and
+in docs/zenoh.md.
 """
 
 from __future__ import annotations

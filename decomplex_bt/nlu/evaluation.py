@@ -27,7 +27,6 @@ from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, 
 from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
-from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
@@ -36,6 +35,7 @@ from decomplex_bt.nlu.interpreter import lexical_unit_tokens
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 DEPENDENCY_SYSTEMS: tuple[str, ...] = ("baseline", "tf", "full")
 """Dependency labellers compared: the rule baseline, -TF and full."""

@@ -20,6 +20,7 @@ from spacy.tokens import Doc
 
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
+from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS  # the one limit of every entry point
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger, check_association
 from decomplex_bt.nlu.coreference import resolve_references
@@ -28,9 +29,6 @@ from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.training import DEFAULT_MODELS_DIR
-
-MAX_INSTRUCTION_CHARS = 10_000
-"""Longest instruction accepted (characters); longer text is an InputError."""
 
 REFUSED_CATEGORIES: tuple[str, ...] = ("Cc", "Cs", "Co")
 """Unicode categories an instruction may not contain (tab, newline and carriage return aside)."""

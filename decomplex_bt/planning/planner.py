@@ -25,6 +25,7 @@ from decomplex_bt.contract.errors import GroundingError, PlanningError
 from decomplex_bt.contract.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
 from decomplex_bt.contract.plan import ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.world import WorldModel
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
@@ -39,16 +40,16 @@ from decomplex_bt.planning.wording import entity, human, task_phrase
 MOVING_TYPES = ("bringing", "taking", "placing")
 
 
-def start_state(world: WorldModel, state: dict | None) -> st.State:
-    """The world file's state, overridden by a given (live) state in CONTRACT §4 form."""
+def start_state(world: WorldModel, state: WorldState | dict | None) -> st.State:
+    """The world file's state, overridden by a given (live) state: a WorldState, or a state dict."""
     start = world.initial_state()
     if state is None:
         return start
-    robot = state.get("robot") or {}
-    start["robot"].update({k: robot[k] for k in ("at", "holding") if k in robot})
+    live = (state if isinstance(state, WorldState) else WorldState.from_dict(state)).final_state()
+    if live["robot"]["at"] is not None:
+        start["robot"].update(at=live["robot"]["at"], holding=live["robot"]["holding"])
     for section in ("objects", "places"):
-        for name, entry in (state.get(section) or {}).items():
-            start[section][name] = {k: v for k, v in entry.items() if k != "pose"}
+        start[section].update(live[section])
     return start
 
 
@@ -57,7 +58,7 @@ def plan_interpretation(
     world: WorldModel,
     *,
     answerer: Answerer | None = None,
-    state: dict | None = None,
+    state: WorldState | dict | None = None,
     deadline_s: float = 5.0,
     confirm_threshold: float = 0.5,
 ) -> ExecutionPlan:

@@ -1,7 +1,8 @@
 """Questions the robot asks when an instruction does not say enough, and who answers them.
 
 Grounding turns a missing, unknown or ambiguous argument into a
-:class:`Question`; a low-confidence reading becomes a yes/no ``confirm``
+:class:`~decomplex_bt.contract.messages.Question` (a wire type: it is published
+to the person over Zenoh); a low-confidence reading becomes a yes/no ``confirm``
 question. An :class:`Answerer` replies with text (a candidate's name, a word,
 "yes"/"no") or None when nobody answers, which rejects the instruction.
 """
@@ -10,22 +11,12 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
 from typing import Protocol, TextIO, runtime_checkable
 
+from decomplex_bt.contract.messages import Question
 
-@dataclass(frozen=True)
-class Question:
-    """One question about one task's argument: ``which`` of the candidates, ``what`` is meant, or ``confirm``."""
-
-    task_id: str
-    role: str
-    kind: str  # "which" | "what" | "confirm"
-    text: str
-    candidates: list[str] = field(default_factory=list)
-
-    def to_dict(self) -> dict[str, object]:
-        return {"task": self.task_id, "role": self.role, "kind": self.kind, "text": self.text, "candidates": list(self.candidates)}
+__all__ = ["NO", "YES", "Answerer", "FixedAnswerer", "Policy", "Question", "RefuseAnswerer", "TerminalAnswerer",
+           "is_yes"]
 
 
 @runtime_checkable

@@ -14,9 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from decomplex_bt.contract.errors import RecordingError
+from decomplex_bt.contract.status import TERMINAL_STATES
 from decomplex_bt.recording.reader import Recording
-
-TERMINAL_STATES = ("success", "failure", "rejected")
 
 
 @dataclass

@@ -2,8 +2,8 @@
 
 Messages are JSON with a JSON Schema per channel (:mod:`.schemas`), one
 channel per topic, created on first use. The file is written without chunks
-and flushed after every message: shared/NOTES.md measured that a killed
-Python writer loses its whole open chunk, so an unchunked file keeps every
+and flushed after every message: a killed Python writer loses its whole
+open chunk, so an unchunked file keeps every
 message written before a SIGKILL (readable with the streaming reader, see
 :mod:`.reader`), at the price of no compression. ``close()`` (or leaving the
 ``with`` block, also through SIGINT/SIGTERM turned into exceptions) writes the

@@ -52,7 +52,7 @@ _NUM = {"type": "number"}
 _CHANNELS: list[tuple[re.Pattern[str], dict[str, Any]]] = [
     (re.compile(r"instruction$"), _object("decomplex_bt.Instruction", "An instruction as received",
                                           {"id": _STR, "text": _STR}, ["text"])),
-    (re.compile(r"interpretation$"), _object("decomplex_bt.Interpretation", "CONTRACT.md §2 Interpretation JSON",
+    (re.compile(r"interpretation$"), _object("decomplex_bt.Interpretation", "The Interpretation JSON (docs/interpretation.md)",
                                              {"instruction": _STR, "tasks": _LIST, "graph": _LIST},
                                              ["instruction", "tasks", "graph"])),
     (re.compile(r"graph$"), _object("decomplex_bt.ControlFlowGraph", "The control flow graph", {"graph": _LIST})),

@@ -1,26 +1,30 @@
 """Asking the person over Zenoh: questions out on ``question/<id>``, answers back on ``answer/<id>``.
 
-A question is published as ``{"id", "question": n, "kind", "task", "role",
-"text", "candidates"}``; the client answers with ``{"question": n, "answer":
-TEXT}`` (or a bare string) on ``answer/<id>``. No answer within the timeout
-means no answer: the planner then rejects the instruction, saying what was
-missing.
+The messages are :class:`~decomplex_bt.contract.messages.QuestionMessage` and
+:class:`~decomplex_bt.contract.messages.AnswerMessage` (docs/zenoh.md). No
+answer within the timeout means no answer: the planner then rejects the
+instruction, saying what was missing.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import queue
 import threading
 import time
-from typing import Any
 
 import zenoh
 
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.messages import (
+    MAX_ANSWER_BYTES,
+    AnswerMessage,
+    Question,
+    QuestionMessage,
+    parse_answer_payload,
+)
 from decomplex_bt.contract.sink import EventSink, NullSink
-from decomplex_bt.service.messages import put_reliably
+from decomplex_bt.transport.session import put_reliably
 
 DEFAULT_QUESTION_TIMEOUT_S = 60.0
 
@@ -36,36 +40,22 @@ class AnswerRouter:
         self._lock = threading.Lock()
 
     def open(self, instruction_id: str) -> queue.Queue[bytes]:
+        """The queue the answers about ``instruction_id`` arrive on (made on first use)."""
         with self._lock:
             return self._waiting.setdefault(instruction_id, queue.Queue())
 
     def close(self, instruction_id: str) -> None:
+        """Stop delivering answers about ``instruction_id``."""
         with self._lock:
             self._waiting.pop(instruction_id, None)
 
     def on_sample(self, sample: zenoh.Sample) -> None:
+        """The Zenoh callback of ``answer/*``."""
         instruction_id = str(sample.key_expr).rsplit("/", 1)[-1]
         with self._lock:
             q = self._waiting.get(instruction_id)
         if q is not None:
-            q.put(sample.payload.to_bytes()[:4096])
-
-
-def _answer_text(payload: bytes, number: int) -> str | None:
-    try:
-        text = payload.decode("utf-8").strip()
-    except UnicodeDecodeError:
-        return None
-    if not text.startswith("{"):
-        return text or None
-    try:
-        value: Any = json.loads(text)
-    except ValueError:
-        return None
-    if not isinstance(value, dict) or value.get("question", number) != number:
-        return None  # an answer to another (earlier) question
-    answer = value.get("answer")
-    return str(answer) if answer not in (None, "") else None
+            q.put(sample.payload.to_bytes()[:MAX_ANSWER_BYTES])
 
 
 class ZenohAnswerer:
@@ -81,14 +71,13 @@ class ZenohAnswerer:
         self.sink = sink or NullSink()
         self._asked = 0
 
-    def answer(self, question: Any) -> str | None:
+    def answer(self, question: Question) -> str | None:
         """Publish ``question`` and return the person's answer, or None after the timeout."""
         self._asked += 1
         inbox = self.router.open(self.instruction_id)
         while not inbox.empty():  # stale answers to nothing
             inbox.get_nowait()
-        fields = question.to_dict() if hasattr(question, "to_dict") else dataclasses.asdict(question)
-        msg = {"id": self.instruction_id, "question": self._asked, **fields}
+        msg = QuestionMessage(self.instruction_id, self._asked, question).to_dict()
         topic = self.keys.question(self.instruction_id)
         self.sink.record(topic, msg)
         put_reliably(self.session, topic, json.dumps(msg))
@@ -98,12 +87,12 @@ class ZenohAnswerer:
                 payload = inbox.get(timeout=min(left, 0.25))
             except queue.Empty:
                 continue
-            text = _answer_text(payload, self._asked)
+            text = parse_answer_payload(payload, self._asked)
             if text is not None:
-                self.sink.record(self.keys.answer(self.instruction_id),
-                                 {"id": self.instruction_id, "question": self._asked, "answer": text})
+                self._record(AnswerMessage(self.instruction_id, self._asked, text))
                 return text
-        self.sink.record(self.keys.answer(self.instruction_id),
-                         {"id": self.instruction_id, "question": self._asked, "answer": "",
-                          "timeout_s": self.timeout_s})
+        self._record(AnswerMessage(self.instruction_id, self._asked, "", timeout_s=self.timeout_s))
         return None
+
+    def _record(self, answer: AnswerMessage) -> None:
+        self.sink.record(self.keys.answer(self.instruction_id), answer.to_dict())

@@ -2,7 +2,7 @@
 
 This is what ``decomplex-bt send`` uses; any Zenoh client can do the same
 with a ``put`` on ``decomplex/<robot>/instruction`` and a subscriber on
-``decomplex/<robot>/status/<id>`` (see the README).
+``decomplex/<robot>/status/<id>`` (docs/zenoh.md).
 """
 
 from __future__ import annotations
@@ -17,7 +17,9 @@ import zenoh
 
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.service.messages import TERMINAL_STATES, new_id, put_reliably
+from decomplex_bt.contract.messages import AnswerMessage, CancelRequest, InstructionRequest, new_id
+from decomplex_bt.contract.status import is_terminal
+from decomplex_bt.transport.session import put_reliably
 
 #: seconds without a status message after which the client asks for the latest one
 QUIET_BEFORE_ASKING_S = 2.0
@@ -63,7 +65,7 @@ class InstructionClient:
     def submit(self, text: str, instruction_id: str | None = None) -> str:
         """Publish one instruction and return its id (without waiting)."""
         instruction_id = instruction_id or new_id()
-        put_reliably(self.session, self.keys.instruction, json.dumps({"id": instruction_id, "text": text}))
+        put_reliably(self.session, self.keys.instruction, json.dumps(InstructionRequest(instruction_id, text).to_dict()))
         return instruction_id
 
     def cancel(self, instruction_id: str) -> None:
@@ -72,7 +74,7 @@ class InstructionClient:
         Sent on the instruction key (``{"cancel": ID}``): Zenoh keeps the order
         of one key's samples, so the cancel cannot overtake its instruction.
         """
-        put_reliably(self.session, self.keys.instruction, json.dumps({"cancel": instruction_id}))
+        put_reliably(self.session, self.keys.instruction, json.dumps(CancelRequest(instruction_id).to_dict()))
 
     def run(self, text: str, *, instruction_id: str | None = None, timeout_s: float = 600.0,
             on_status: Callable[[dict[str, Any]], None] | None = None,
@@ -99,7 +101,7 @@ class InstructionClient:
                         continue
                     quiet_since = time.monotonic()
                     asked = latest_status(self.session, self.keys, instruction_id)
-                    if asked is None or asked.get("state") not in TERMINAL_STATES:
+                    if asked is None or not is_terminal(asked.get("state")):
                         continue  # still running (or not yet received): keep listening
                     kind, msg = "status", asked
                 except ValueError:
@@ -109,11 +111,11 @@ class InstructionClient:
                     answer = on_question(msg) if on_question else None
                     if answer is not None:
                         put_reliably(self.session, self.keys.answer(instruction_id),
-                                     json.dumps({"question": msg.get("question"), "answer": answer}))
+                                     json.dumps(AnswerMessage.client_payload(msg.get("question"), answer)))
                     continue
                 if on_status:
                     on_status(msg)
-                if msg.get("state") in TERMINAL_STATES:
+                if is_terminal(msg.get("state")):
                     return msg
             raise TransportError(f"no final status for instruction {instruction_id} within {timeout_s:.0f} s")
         finally:

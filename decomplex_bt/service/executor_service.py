@@ -4,15 +4,18 @@ Instructions arrive on ``instruction`` and are answered on ``status/<id>``
 (received → planned → running → success / failure / rejected). They run one
 at a time in arrival order; the queue is unbounded, so none is dropped, and
 each ends in exactly one terminal status, also when the run itself breaks.
-The ``interpret`` queryable answers with the Interpretation JSON. Questions go
-out on ``question/<id>`` and their answers come back on ``answer/<id>``
-(:mod:`.answerer`). A liveliness token on ``alive`` tells clients a robot is
-there.
+Each instruction runs through the one :class:`~decomplex_bt.app.pipeline.Pipeline`,
+recorded as ``run`` records. The ``interpret`` queryable answers with the
+Interpretation JSON, under the same input limits as every other entry point.
+Questions go out on ``question/<id>`` and their answers come back on
+``answer/<id>`` (:mod:`.answerer`). A liveliness token on ``alive`` tells
+clients a robot is there. The messages are described in docs/zenoh.md.
 
-Zenoh callbacks only put what they receive on a Python queue; everything
-else happens on the service's own threads (shared/NOTES.md): one takes
-instructions and cancels, one runs instructions, one answers interpret
-queries (so a long one holds up nothing else). Messages go out with blocking
+Zenoh callbacks only put what they receive on a Python queue (a callback
+that blocks holds up Zenoh's own threads); everything else happens on the
+service's own threads: one takes instructions and cancels, one runs
+instructions, one answers interpret queries (so a long one holds up nothing
+else). Messages go out with blocking
 congestion control, so a burst is never thinned out by dropped samples.
 """
 
@@ -24,31 +27,26 @@ import logging
 import queue
 import threading
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import zenoh
 
-from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
-from decomplex_bt.contract.errors import DecomplexError, InputError, RecordingError
-from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.sink import EventSink, NullSink
-from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.recording.recorder import McapRecorder, default_recording_path
-from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
-from decomplex_bt.service.messages import (
-    MAX_PAYLOAD_BYTES,
-    TERMINAL_STATES,
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.contract.errors import DecomplexError, RecordingError, TransportError
+from decomplex_bt.contract.limits import check_payload_size
+from decomplex_bt.contract.messages import (
     BadRequest,
     CancelRequest,
     InstructionRequest,
     parse_cancel_payload,
     parse_instruction_payload,
-    put_reliably,
-    status_message,
 )
+from decomplex_bt.contract.status import FAILURE, REJECTED, Status
+from decomplex_bt.contract.world import WorldModel
+from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
+from decomplex_bt.transport.session import put_reliably
+from decomplex_bt.transport.world_client import wait_for_world
 
 log = logging.getLogger(__name__)
 
@@ -62,22 +60,22 @@ LATEST_STATUSES_KEPT = 4096
 
 
 @dataclass
-class ServiceOptions:
-    """How the service runs instructions; every default works on one machine."""
+class ServiceOptions(PipelineConfig):
+    """How the service runs instructions: the pipeline's configuration and the service's own waits.
 
-    robot: str = "robot"
-    recordings_dir: Path = Path("recordings")
-    record: bool = True
-    question_timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S
-    world_wait_s: float = 10.0
-    run_timeout_s: float = 600.0  # wall seconds one instruction may execute before it fails
-    skill_timeout_s: float = DEFAULT_SKILL_TIMEOUT_S  # wall seconds one skill may go unanswered
-    state_timeout_s: float = 5.0  # wall seconds to wait for the world's state (before planning, after the run)
+    Every default works on one machine. The service reads its options per
+    instruction, so changing one takes effect with the next instruction.
+    """
+
+    question_timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S  # wall seconds to wait for the person's answer
+    world_wait_s: float = 10.0  # wall seconds to wait for a missing world before rejecting an instruction
+    run_timeout_s: float | None = 600.0  # wall seconds one instruction may execute before it fails
 
 
 @dataclass
 class _Job:
     request: InstructionRequest
+    received: Status | None = None  # the status it was received with (queue position and all)
     cancel: threading.Event = field(default_factory=threading.Event)
     finished: bool = False  # its terminal status has been published
 
@@ -85,20 +83,20 @@ class _Job:
 class ExecutorService:
     """Serve instructions for one robot on an open Zenoh session (a context manager).
 
-    ``run`` is the function that carries out one instruction; it defaults to
-    :func:`decomplex_bt.runner.run_instruction` and is injectable so the
-    queueing can be exercised on its own.
+    Each instruction is carried out by :meth:`Pipeline.run
+    <decomplex_bt.app.pipeline.Pipeline.run>` and recorded through
+    :meth:`Pipeline.recording <decomplex_bt.app.pipeline.Pipeline.recording>`,
+    as ``decomplex-bt run`` does; the statuses it publishes are the ones the
+    recording holds.
     """
 
     def __init__(self, session: zenoh.Session, world: WorldModel, *, interpreter: Any = None,
-                 options: ServiceOptions | None = None,
-                 run: Callable[..., Any] | None = None) -> None:
+                 options: ServiceOptions | None = None) -> None:
         self.session = session
         self.world = world
         self.options = options or ServiceOptions()
-        self.keys = RobotKeys(self.options.robot)
-        self.interpreter = interpreter
-        self._run = run
+        self.keys = self.options.keys
+        self.pipeline = Pipeline(self.options, interpreter=interpreter)
         self._inbox: queue.Queue[tuple[str, Any]] = queue.Queue()
         # Interpret queries wait apart: a long one must not hold up instructions and cancels.
         self._queries: queue.Queue[zenoh.Query] = queue.Queue()
@@ -120,14 +118,7 @@ class ExecutorService:
     # -- lifecycle -----------------------------------------------------------------
 
     def __enter__(self) -> ExecutorService:
-        if self.interpreter is None:
-            from decomplex_bt.nlu.interpreter import Interpreter
-
-            self.interpreter = Interpreter.load()
-        if self._run is None:
-            from decomplex_bt.runner import run_instruction
-
-            self._run = run_instruction
+        _ = self.pipeline.interpreter  # loaded before the first instruction arrives, not while it waits
         s = self.session
         self._declared = [
             s.declare_subscriber(self.keys.instruction, lambda smp: self._inbox.put(("instruction", smp.payload.to_bytes()))),
@@ -167,8 +158,8 @@ class ExecutorService:
         # Whatever is still queued ends here, with a status, not in silence.
         while self._jobs:
             job = self._jobs.popleft()
-            self._publish(job.request.id, "rejected", job=job,
-                          error="the service shut down before this instruction ran")
+            self._publish(Status.ended(job.request.id, REJECTED,
+                                       error="the service shut down before this instruction ran"), job=job)
 
     def wait_idle(self, timeout: float = 30.0) -> bool:
         """Block until nothing is queued or running (for tests and orderly shutdown)."""
@@ -182,21 +173,19 @@ class ExecutorService:
 
     # -- status ----------------------------------------------------------------------
 
-    def _publish(self, instruction_id: str, state: str, *, job: _Job | None = None,
-                 sink: EventSink | None = None, **fields: Any) -> None:
+    def _publish(self, status: Status, *, job: _Job | None = None) -> None:
+        """Publish one status on ``status/<id>`` (and remember it for ``get``); one terminal status per job."""
+        instruction_id = status.id
         if job is not None:
             if job.finished:
                 return  # exactly one terminal status per instruction
-            if state in TERMINAL_STATES:
+            if status.terminal:
                 job.finished = True
                 with self._jobs_ready:  # statuses are published from the dispatch and worker threads
                     self._active.pop(instruction_id, None)
                     self.completed += 1
-        msg = status_message(instruction_id, state, **fields)
         topic = self.keys.status(instruction_id)
-        if sink is not None:
-            sink.record(topic, msg)
-        payload = json.dumps(msg, default=str)
+        payload = json.dumps(status.to_dict(), default=str)
         with self._latest_lock:
             self._latest[instruction_id] = payload
             self._latest.move_to_end(instruction_id)
@@ -205,7 +194,7 @@ class ExecutorService:
         try:
             put_reliably(self.session, topic, payload)
         except Exception as exc:  # the session is closing; the recording still has it
-            log.warning("could not publish %s for %s: %s", state, instruction_id, exc)
+            log.warning("could not publish %s for %s: %s", status.state, instruction_id, exc)
 
     # -- threads ---------------------------------------------------------------------
 
@@ -241,7 +230,7 @@ class ExecutorService:
             self._cancel(request.id)
             return
         if isinstance(request, BadRequest):
-            self._publish(request.id, "rejected", error=request.error)
+            self._publish(Status.ended(request.id, REJECTED, error=request.error))
             return
         if request.id in self._active:
             # Not a new instruction: the one with this id keeps its own status stream.
@@ -249,15 +238,17 @@ class ExecutorService:
             return
         job = _Job(request)
         if self._early_cancels.pop(request.id, None) is not None:
-            self._publish(request.id, "received", job=job, text=request.text, queue_position=0)
-            self._publish(request.id, "failure", job=job, cancelled=True, error="cancelled before it started")
+            self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
+            self._publish(_cancelled_before_start(request.id), job=job)
             return
         with self._jobs_ready:
+            # The received status is made before the worker can see the job: the run records this one.
+            position = len(self._jobs) + 1 + (1 if self._running else 0)
+            job.received = Status.received(request.id, request.text, queue_position=position)
             self._active[request.id] = job
             self._jobs.append(job)
-            position = len(self._jobs) + (1 if self._running else 0)
             self._jobs_ready.notify()
-        self._publish(request.id, "received", job=job, text=request.text, queue_position=position)
+        self._publish(job.received, job=job)
 
     def _remember_cancel(self, instruction_id: str) -> None:
         # Zenoh keeps the order of samples on one key, not across keys: a cancel put on
@@ -280,7 +271,7 @@ class ExecutorService:
             if queued:
                 self._jobs.remove(job)
         if queued:
-            self._publish(instruction_id, "failure", job=job, cancelled=True, error="cancelled before it started")
+            self._publish(_cancelled_before_start(instruction_id), job=job)
 
     def _interpret_loop(self) -> None:
         while not self._stop.is_set():
@@ -293,15 +284,14 @@ class ExecutorService:
             except Exception:  # a bug must not stop the service
                 log.exception("error while answering an interpret query")
             finally:
-                query = None  # a Query sends its final reply when dropped
+                del query  # a Query sends its final reply when dropped
 
     def _on_interpret(self, query: zenoh.Query) -> None:
         """Reply to one interpret query: the Interpretation JSON, or ``{"error": ...}``; always exactly one reply."""
         payload = query.payload.to_bytes() if query.payload is not None else b""
         try:
-            if len(payload) > MAX_PAYLOAD_BYTES:
-                raise InputError(f"query payload of {len(payload)} bytes exceeds the limit of {MAX_PAYLOAD_BYTES} bytes")
-            reply = self.interpreter.interpret(payload.decode("utf-8")).to_dict()
+            text = check_payload_size(payload, "query payload").decode("utf-8")
+            reply = self.pipeline.interpret(text).to_dict()
         except UnicodeDecodeError:
             reply = {"error": "query payload is not UTF-8 text"}
         except DecomplexError as exc:
@@ -322,90 +312,59 @@ class ExecutorService:
                 self._running = job
             try:
                 self._execute(job)
-            except Exception as exc:  # the runner broke: still one terminal status
+            except Exception as exc:  # the pipeline broke: still one terminal status
                 log.exception("instruction %s failed inside the service", job.request.id)
-                self._publish(job.request.id, "failure", job=job, error=f"internal error: {exc}")
+                self._publish(Status.ended(job.request.id, FAILURE, error=f"internal error: {exc}"), job=job)
             finally:
                 with self._jobs_ready:
                     self._running = None
 
     def _world_present(self) -> bool:
-        end = time.monotonic() + self.options.world_wait_s
-        while True:
-            replies = self.session.liveliness().get(self.keys.world_alive, timeout=1.0)
-            if any(r.ok is not None for r in replies):
-                return True
-            if time.monotonic() >= end or self._stop.is_set():
-                return False
-            time.sleep(0.2)
+        try:
+            wait_for_world(self.session, self.keys, timeout_s=self.options.world_wait_s,
+                           alive=lambda: not self._stop.is_set())
+        except TransportError:
+            return False
+        return True
 
     def _execute(self, job: _Job) -> None:
+        """Carry out one instruction through the pipeline, recorded; its terminal status goes out last."""
         rid = job.request.id
         if not self._world_present():
-            self._publish(rid, "rejected", job=job, error=f"no world is serving {self.keys.prefix}/world "
-                          f"(waited {self.options.world_wait_s:.0f} s); start one with `decomplex-bt world`")
+            self._publish(Status.ended(rid, REJECTED, error=f"no world is serving {self.keys.prefix}/world "
+                                       f"(waited {self.options.world_wait_s:.0f} s); start one with "
+                                       "`decomplex-bt world`"), job=job)
             return
-        recorder: Any = NullSink()
-        path: Path | None = None
-        if self.options.record:
-            path = default_recording_path(f"{self.world.name}_{rid}", directory=self.options.recordings_dir)
-            try:
-                recorder = McapRecorder(path, metadata={"instruction_id": rid, "world": self.world.name,
-                                                         "robot": self.options.robot})
-            except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
-                log.warning("%s", exc)
-                self._publish(rid, "failure", job=job, error=str(exc))
-                return
         # The terminal status goes out only once the recording is closed, so a
         # client told "done" can open a complete file.
-        final: dict[str, Any] = {}
+        ending: list[Status] = []
+
+        def on_status(status: Status) -> None:
+            if status is job.received:
+                return  # published on arrival
+            if status.terminal:
+                ending.append(status)
+            else:
+                self._publish(status, job=job)
+
         try:
-            answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
-                                     timeout_s=self.options.question_timeout_s, sink=recorder)
-
-            def on_status(state: str, payload: dict[str, Any]) -> None:
-                # The runner records its own statuses; "received" went out on arrival.
-                if state == "received":
-                    return
-                extra = {k: v for k, v in payload.items() if k not in ("id", "state")}
-                if state in TERMINAL_STATES:
-                    final.setdefault("state", state)
-                    final.setdefault("fields", extra)
-                    return
-                self._publish(rid, state, job=job, **extra)
-
-            report = self._run(
-                job.request.text,
-                world=self.world,
-                session=self.session,
-                robot=self.options.robot,
-                interpreter=self.interpreter,
-                answerer=answerer,
-                sink=recorder,
-                on_status=on_status,
-                cancel=job.cancel,
-                instruction_id=rid,
-                recording=str(path) if path else None,
-                skill_timeout_s=self.options.skill_timeout_s,
-                deadline_s=self.options.run_timeout_s,
-                state_timeout_s=self.options.state_timeout_s,
-            )
-            if not final:  # the runner ended without saying how
-                result = report.to_dict() if hasattr(report, "to_dict") else {}
-                state = result.pop("status", "failure")
-                final.update(state=state if state in TERMINAL_STATES else "failure", fields=result)
+            with self.pipeline.recording(self.world.name, rid) as recording:
+                answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
+                                         timeout_s=self.options.question_timeout_s, sink=recording.sink)
+                self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
+                                  sink=recording.sink, recording=recording.name, on_status=on_status,
+                                  cancel=job.cancel, instruction_id=rid, received=job.received)
+        except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
+            log.warning("%s", exc)
+            ending.append(Status.ended(rid, FAILURE, error=str(exc)))
         except Exception as exc:
             log.exception("instruction %s failed inside the service", rid)
-            final.setdefault("state", "failure")
-            final.setdefault("fields", {"error": f"internal error: {exc}"})
+            ending.append(Status.ended(rid, FAILURE, error=f"internal error: {exc}"))
         finally:
             self._router.close(rid)
-            recorder_close = getattr(recorder, "close", None)
-            if recorder_close:
-                recorder_close()
-        fields = dict(final["fields"])
-        if path is not None:
-            fields["recording"] = str(path)
-        if final["state"] == "failure" and job.cancel.is_set():
-            fields["cancelled"] = True  # queued or running, a cancelled instruction says so the same way
-        self._publish(rid, final["state"], job=job, **fields)
+        self._publish(ending[0], job=job)
+
+
+def _cancelled_before_start(instruction_id: str) -> Status:
+    """The terminal status of an instruction cancelled while it waited in the queue."""
+    return Status.ended(instruction_id, FAILURE, error="cancelled before it started", cancelled=True)

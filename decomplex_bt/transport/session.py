@@ -1,7 +1,7 @@
 """Opening Zenoh sessions the way decomplex_bt's commands need them.
 
 The default is an embedded peer session on loopback with multicast scouting
-off (shared/NOTES.md: explicit endpoints are what works here, and a robot's
+off (explicit endpoints are what works reliably on one machine, and a robot's
 executor should not announce itself on every network it is plugged into). A
 standard Zenoh JSON5 file given with ``--zenoh-config`` replaces the default
 wholesale, so a deployment can use a router, TLS and access control; the
@@ -96,3 +96,14 @@ def open_session(options: SessionOptions | None = None) -> Iterator[zenoh.Sessio
         yield session
     finally:
         session.close()
+
+
+def put_reliably(session: zenoh.Session, key: str, payload: str | bytes) -> None:
+    """Put one message so that it is never dropped on the way.
+
+    Zenoh's default congestion control drops a sample when the link's queue is
+    full (a burst of large instructions loses some); instructions, cancels,
+    questions, answers and statuses wait for room instead. Never call this from
+    a Zenoh callback: it may block.
+    """
+    session.put(key, payload, congestion_control=zenoh.CongestionControl.BLOCK)

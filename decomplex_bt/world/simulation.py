@@ -17,6 +17,7 @@ from typing import Any
 
 from decomplex_bt.contract.errors import DecomplexError, WorldError
 from decomplex_bt.contract.world import WorldModel
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.world.scene import Scene
 from decomplex_bt.world.skills import SKILLS, Activity, SkillFailure
 
@@ -58,13 +59,6 @@ class _Running:
     args: list[Any]
     activity: Activity
     elapsed: float = 0.0
-
-
-def strip_poses(state: dict[str, Any]) -> dict[str, Any]:
-    """The CONTRACT §4 ``final_state`` part of a world state: robot, objects, places without poses."""
-    robot = {k: v for k, v in state["robot"].items() if k != "pose"}
-    objects = {name: {k: v for k, v in entry.items() if k != "pose"} for name, entry in state["objects"].items()}
-    return {"robot": robot, "objects": objects, "places": {k: dict(v) for k, v in state["places"].items()}}
 
 
 class WorldSimulation:
@@ -220,5 +214,5 @@ class WorldSimulation:
         }
 
     def final_state(self) -> dict[str, Any]:
-        """The state in CONTRACT §4 ``final_state`` form (no poses, no times)."""
-        return strip_poses(self.state())
+        """The state in the run report's ``final_state`` form (no poses, no times; docs/run-report.md)."""
+        return WorldState.from_dict(self.state()).final_state()

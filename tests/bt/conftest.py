@@ -36,7 +36,7 @@ def pen_plan() -> ExecutionPlan:
 @pytest.fixture
 def robot_in():
     """Start an EmbeddedRobot (real WorldServer, real Zenoh on a free loopback port): ``robot_in(world, ...)``."""
-    from decomplex_bt.runner import EmbeddedRobot
+    from decomplex_bt.app.robot import EmbeddedRobot
 
     with contextlib.ExitStack() as stack:
         yield lambda world, **options: stack.enter_context(EmbeddedRobot(world, **options))

@@ -2,7 +2,7 @@
 
 Plans are built by hand here so each test pins one executor behaviour; the
 same situations through the whole pipeline (interpreter and planner) are in
-tests/test_runner.py.
+tests/app/test_pipeline.py.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import pytest
 from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.contract.plan import ExecutionPlan, PlanNode
 from decomplex_bt.contract.sink import MemorySink
-from decomplex_bt.runner import fetch_world_state, without_poses
+from decomplex_bt.transport.world_client import fetch_world_state
 
 
 def sent(result) -> list[tuple]:
@@ -37,7 +37,7 @@ def test_a_sequence_runs_in_order_and_changes_the_world(task, apartment, robot_i
     assert sent(result) == [("navigate", "kitchen_table"), ("pick", "mug", "kitchen_table"), ("navigate", "user"),
                             ("hand_over", "mug", "user"), ("navigate", "bedroom"), ("switch_on", "fan")]
     assert all(a["result"] == "success" and a["sim_time"] > 0 for a in result.actions)
-    state = without_poses(fetch_world_state(robot.session, robot.keys))
+    state = fetch_world_state(robot.session, robot.keys).final_state()
     assert state["objects"]["mug"] == {"holder": "user"}
     assert state["objects"]["fan"]["powered"] is True
     # every request and reply is on the sink, and snapshots were recorded
@@ -62,7 +62,7 @@ def test_conditional_takes_then_when_true_and_else_when_false(task, apartment, a
         robot = robot_in(world)
         result, _ = run_plan(robot, _mug_conditional(task), world=world)
         assert result.status == "success", result.message
-        outcomes[world.name] = (sent(result), without_poses(fetch_world_state(robot.session, robot.keys)))
+        outcomes[world.name] = (sent(result), fetch_world_state(robot.session, robot.keys).final_state())
     then_actions, then_state = outcomes["apartment"]
     else_actions, else_state = outcomes["apartment_moved"]
     assert then_actions[0] == ("check", "mug", "on", "kitchen_table")
@@ -92,7 +92,7 @@ def test_a_failing_action_in_the_chosen_branch_fails_the_tree_and_never_starts_t
     assert result.actions[0]["outcome"] is True  # the check said yes: the then-branch was chosen
     assert ("switch_on", "fan") not in sent(result) and ("navigate", "bedroom") not in sent(result)
     assert sink.on(robot.keys.skill_request("switch_on")) == []
-    state = without_poses(fetch_world_state(robot.session, robot.keys))
+    state = fetch_world_state(robot.session, robot.keys).final_state()
     assert state["objects"]["fan"]["powered"] is False
 
 
@@ -102,7 +102,7 @@ def test_unspoken_open_runs_before_the_pick(task, apartment, robot_in, run_plan)
                 ("pick", "milk", "fridge"), ("navigate", "user"), ("hand_over", "milk", "user"))
     result, _ = run_plan(robot, ExecutionPlan("bring me the milk", "apartment", [PlanNode(milk)]))
     assert result.status == "success", result.message
-    state = without_poses(fetch_world_state(robot.session, robot.keys))
+    state = fetch_world_state(robot.session, robot.keys).final_state()
     assert state["places"]["fridge"] == {"open": True} and state["objects"]["milk"] == {"holder": "user"}
     # and without the open the world refuses the pick honestly
     closed = task("t0", "taking", "take juice", ("navigate", "fridge"), ("close", "fridge"),
@@ -120,7 +120,7 @@ def test_cancel_preempts_the_running_navigate_and_the_robot_stops_short(task, ap
     cancel = threading.Event()
     box = {}
     worker = threading.Thread(target=lambda: box.update(result=execute(tree, context, cancel=cancel)))
-    start_pose = fetch_world_state(robot.session, robot.keys)["robot"]["pose"]
+    start_pose = fetch_world_state(robot.session, robot.keys).to_dict()["robot"]["pose"]
     worker.start()
     while not context.log.records():
         time.sleep(0.01)
@@ -134,9 +134,9 @@ def test_cancel_preempts_the_running_navigate_and_the_robot_stops_short(task, ap
     (cancel_msg,) = sink.on(robot.keys.skill_cancel)
     assert cancel_msg["request_id"] == context.log.records()[0].request_id
     time.sleep(0.3)
-    first = fetch_world_state(robot.session, robot.keys)["robot"]
+    first = fetch_world_state(robot.session, robot.keys).to_dict()["robot"]
     time.sleep(0.5)
-    second = fetch_world_state(robot.session, robot.keys)["robot"]
+    second = fetch_world_state(robot.session, robot.keys).to_dict()["robot"]
     assert first["pose"] == second["pose"], "the robot kept driving after the cancel"
     assert first["at"] != "bathroom"
     assert math.dist(first["pose"][:2], start_pose[:2]) > 0.1  # it had started moving
@@ -185,9 +185,9 @@ def test_a_skill_that_outlasts_its_timeout_fails_naming_it_and_is_cancelled(task
     assert result.message == "no reply from the world to navigate(bathroom) within 0.5 s"
     assert [c["request_id"] for c in sink.on(robot.keys.skill_cancel)] == [context.log.records()[0].request_id]
     time.sleep(0.3)
-    first = fetch_world_state(robot.session, robot.keys)["robot"]
+    first = fetch_world_state(robot.session, robot.keys).to_dict()["robot"]
     time.sleep(0.4)
-    assert fetch_world_state(robot.session, robot.keys)["robot"]["pose"] == first["pose"]
+    assert fetch_world_state(robot.session, robot.keys).to_dict()["robot"]["pose"] == first["pose"]
     assert first["at"] != "bathroom"
 
 

@@ -10,7 +10,7 @@ from decomplex_bt.bt.snapshot import SnapshotPublisher, tree_snapshot
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.plan import ExecutionPlan
 from decomplex_bt.contract.sink import MemorySink
-from decomplex_bt.runner import free_port
+from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session
 
 

@@ -66,8 +66,9 @@ def test_run_bad_world_is_one_line_not_a_traceback(capfd):
 def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tmp_path):
     from decomplex_bt.contract.keys import RobotKeys
     from decomplex_bt.contract.world import load_world, resolve_world_path
-    from decomplex_bt.runner import fetch_world_state, free_port
+    from decomplex_bt.transport.ports import free_port
     from decomplex_bt.transport.session import SessionOptions, open_session
+    from decomplex_bt.transport.world_client import fetch_world_state
     from decomplex_bt.world.server import WorldServer
 
     port = free_port()
@@ -80,7 +81,7 @@ def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tm
         code = main(["run", "--world", "apartment", "--json", "--no-record", "--robot", "netbot",
                      "--zenoh-config", str(config), "Switch on the radio"])
         # the world that was already there is the one that changed
-        assert fetch_world_state(session, RobotKeys("netbot"))["objects"]["radio"]["powered"] is True
+        assert fetch_world_state(session, RobotKeys("netbot")).objects["radio"].powered is True
     out = json.loads(capfd.readouterr().out)
     assert code == 0 and out["final_state"]["objects"]["radio"]["powered"] is True
 

@@ -19,19 +19,19 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.contract.errors import GroundingError, InputError, PlanningError, WorldError
 from decomplex_bt.contract.interpretation import Interpretation
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.plan import ExecutionPlan
-from decomplex_bt.contract.world import WorldModel, world_from_dict, world_from_yaml
-from decomplex_bt.runner import plan_for
-from decomplex_bt.service.messages import (
-    MAX_PAYLOAD_BYTES,
+from decomplex_bt.contract.limits import MAX_PAYLOAD_BYTES
+from decomplex_bt.contract.messages import (
     BadRequest,
     CancelRequest,
     InstructionRequest,
     parse_instruction_payload,
 )
+from decomplex_bt.contract.plan import ExecutionPlan
+from decomplex_bt.contract.world import WorldModel, world_from_dict, world_from_yaml
 
 pytestmark = pytest.mark.timeout(900)  # no input may hang the suite (soak runs raise BAD_INPUT_EXAMPLES)
 
@@ -147,7 +147,7 @@ def plan_or_reject(interpretation: Interpretation, world: WorldModel) -> Executi
     """The plan (JSON-able) or None after a clear rejection; either way within the time bound."""
     t0 = time.monotonic()
     try:
-        plan = plan_for(interpretation, world)
+        plan = Pipeline().plan(interpretation, world)
     except (GroundingError, PlanningError) as exc:
         assert str(exc)
         return None
@@ -375,13 +375,13 @@ def test_the_interpret_queryable_answers_every_payload_with_an_interpretation_or
 @pytest.fixture(scope="module")
 def real_recording(interpreter, apartment, tmp_path_factory) -> bytes:
     """The bytes of a real, complete recording of a short run."""
+    from decomplex_bt.app.robot import EmbeddedRobot
     from decomplex_bt.recording.recorder import McapRecorder
-    from decomplex_bt.runner import EmbeddedRobot, run_instruction
 
     path = tmp_path_factory.mktemp("recording") / "run.mcap"
     with EmbeddedRobot(apartment) as robot, McapRecorder(path) as recorder:
-        report = run_instruction("open the fridge and turn on the tv", world=apartment, session=robot.session,
-                                 interpreter=interpreter, sink=recorder)
+        report = Pipeline(PipelineConfig(record=False), interpreter=interpreter).run(
+            "open the fridge and turn on the tv", world=apartment, session=robot.session, sink=recorder)
     assert report.status == "success"
     return path.read_bytes()
 

@@ -20,9 +20,9 @@ import pytest
 
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.recording.reader import read_recording
-from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ServiceOptions
+from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import cancel_skill
 

@@ -20,7 +20,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from decomplex_bt.runner import free_port
+from decomplex_bt.transport.ports import free_port
 
 pytestmark = pytest.mark.timeout(900)  # a lost instruction must fail the test, not hang it
 

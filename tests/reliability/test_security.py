@@ -13,14 +13,17 @@ from pathlib import Path
 import psutil
 import pytest
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.cli import build_parser
 from decomplex_bt.contract.errors import InputError, TransportError, WorldError
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.limits import MAX_PAYLOAD_BYTES
+from decomplex_bt.contract.messages import BadRequest, parse_instruction_payload
 from decomplex_bt.contract.world import world_from_yaml
-from decomplex_bt.runner import EmbeddedRobot, free_port, run_instruction
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload
+from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
 from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.server import WorldServer
@@ -182,8 +185,8 @@ def test_input_size_is_capped_at_every_door(interpreter) -> None:
 
 def test_an_oversized_instruction_is_rejected_before_anything_runs(interpreter, apartment) -> None:
     with EmbeddedRobot(apartment) as robot:
-        report = run_instruction("turn on the tv " * 500, world=apartment, session=robot.session,
-                                 interpreter=interpreter)
+        report = Pipeline(PipelineConfig(record=False), interpreter=interpreter).run(
+            "turn on the tv " * 500, world=apartment, session=robot.session)
     assert report.status == "rejected" and "limit" in report.error
     assert report.actions == [] and report.interpretation is None
 
@@ -206,7 +209,8 @@ def test_nothing_in_an_instruction_is_evaluated(template: str, tmp_path: Path, i
     interpretation = interpreter.interpret(text)
     assert interpretation.instruction == text
     with EmbeddedRobot(apartment) as robot:
-        report = run_instruction(text, world=apartment, session=robot.session, interpreter=interpreter)
+        report = Pipeline(PipelineConfig(record=False), interpreter=interpreter).run(
+            text, world=apartment, session=robot.session)
     assert report.status in ("success", "failure", "rejected")
     assert report.instruction == text
     assert not canary.exists()

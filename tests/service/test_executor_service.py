@@ -14,12 +14,12 @@ import pytest
 import zenoh
 
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.limits import MAX_PAYLOAD_BYTES
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES
 from decomplex_bt.world.server import WorldServer
 
 KEYS = RobotKeys("robot")

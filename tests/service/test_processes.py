@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from decomplex_bt.recording.reader import read_recording
-from decomplex_bt.runner import free_port
+from decomplex_bt.transport.ports import free_port
 
 REPO = Path(__file__).resolve().parents[2]
 CLI = [sys.executable, "-m", "decomplex_bt"]

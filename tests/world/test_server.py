@@ -12,10 +12,10 @@ import pytest
 
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.world.client import call_skill, cancel_skill, wait_for_world, world_alive, world_state
 from decomplex_bt.world.loopback import loopback_pair
 from decomplex_bt.world.server import WorldServer
-from decomplex_bt.world.simulation import strip_poses
 
 KEYS = RobotKeys("robot")
 
@@ -136,7 +136,7 @@ def test_state_queryable_serves_the_current_state(sessions, apartment):
     _, client = sessions
     with served(sessions, apartment):
         state = world_state(client)
-        assert strip_poses(state) == apartment.initial_state()
+        assert WorldState.from_dict(state).final_state() == apartment.initial_state()
         assert state["sim_time"] == 0.0
 
 

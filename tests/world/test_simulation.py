@@ -10,14 +10,15 @@ import pytest
 
 from decomplex_bt.contract.errors import WorldError
 from decomplex_bt.contract.world import generate_world
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.world.layout import plan_floor
 from decomplex_bt.world.scene import OBJECT_HALF
-from decomplex_bt.world.simulation import WorldSimulation, strip_poses
+from decomplex_bt.world.simulation import WorldSimulation
 
 
 def test_state_read_from_physics_matches_the_world_file(sim, apartment):
     state = sim.state()
-    assert strip_poses(state) == apartment.initial_state()
+    assert WorldState.from_dict(state).final_state() == apartment.initial_state()
     assert set(state) >= {"sim_time", "real_time_factor", "robot", "objects", "places"}
     assert len(state["robot"]["pose"]) == 3
     assert all(len(entry["pose"]) == 3 for entry in state["objects"].values())
@@ -46,7 +47,7 @@ def test_floor_plan_is_deterministic_and_rooms_do_not_overlap(apartment):
 def test_a_large_generated_world_builds_and_matches_its_file():
     world = generate_world(n_rooms=8, n_objects=40, seed=3)
     with WorldSimulation(world) as simulation:
-        assert strip_poses(simulation.state()) == world.initial_state()
+        assert WorldState.from_dict(simulation.state()).final_state() == world.initial_state()
 
 
 def test_place_on_leaves_the_object_resting_on_the_surface(sim, apartment):

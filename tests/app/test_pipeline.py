@@ -1,4 +1,4 @@
-"""run_instruction through the whole pipeline: the shipped interpreter, the planner, the real world over Zenoh."""
+"""Pipeline.run through the whole pipeline: the shipped interpreter, the planner, the real world over Zenoh."""
 
 from __future__ import annotations
 
@@ -7,10 +7,11 @@ import time
 
 import pytest
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
-from decomplex_bt.runner import EmbeddedRobot, run_instruction
 
 MUG = "If the mug is on the table bring it to me, otherwise look for it in the kitchen"
 
@@ -24,6 +25,17 @@ def interpreter():
 
 def world(name: str) -> WorldModel:
     return load_world(resolve_world_path(name))
+
+
+def pipeline(interpreter, **config) -> Pipeline:
+    """A pipeline on the shared models that does not write recordings (the tests give it a MemorySink)."""
+    return Pipeline(PipelineConfig(record=False, **config), interpreter=interpreter)
+
+
+def run_instruction(text: str, *, interpreter, on_status=None, config=None, **options):
+    """``Pipeline.run`` with statuses handed to ``on_status(state, message)`` as (state, JSON payload)."""
+    hook = (lambda status: on_status(status.state, status.to_dict())) if on_status else None
+    return pipeline(interpreter, **(config or {})).run(text, on_status=hook, **options)
 
 
 def run(text: str, world_name: str, interpreter, **options):
@@ -143,7 +155,7 @@ def test_world_killed_mid_run_ends_in_failure_not_a_hang(interpreter):
 
         started = time.monotonic()
         report = run_instruction("Go to the bathroom", world=model, session=robot.session, interpreter=interpreter,
-                                 skill_timeout_s=3.0, state_timeout_s=1.0, on_status=kill_once_moving)
+                                 config={"skill_timeout_s": 3.0, "state_timeout_s": 1.0}, on_status=kill_once_moving)
         elapsed = time.monotonic() - started
     assert report.status == "failure" and report.exit_code == 1
     assert "navigate(bathroom)" in report.error and report.failed_node == "Navigate to bathroom"
