@@ -190,8 +190,16 @@ class Pipeline:
         return interpretation
 
     def interpret_batch(self, texts: Sequence[str]) -> list[Interpretation]:
-        """Stage 1 for many instructions at once (parsed together; same result as one by one)."""
-        return list(self.interpreter.interpret_batch([check_instruction_text(t) for t in texts]))
+        """Stage 1 for many instructions at once (parsed together; same result as one by one).
+
+        InputError names the first unusable instruction by its place (``instruction 2: ...``).
+        """
+        for place, text in enumerate(texts, 1):
+            try:
+                check_instruction_text(text)
+            except InputError as exc:
+                raise InputError(f"instruction {place}: {exc}") from None
+        return list(self.interpreter.interpret_batch(texts))
 
     def plan(self, interpretation: Interpretation, world: WorldModel, *, answerer: Answerer | None = None,
              state: WorldState | None = None) -> ExecutionPlan:
