@@ -161,3 +161,47 @@ def test_world_killed_mid_run_ends_in_failure_not_a_hang(interpreter):
     assert "navigate(bathroom)" in report.error and report.failed_node == "Navigate to bathroom"
     assert report.final_state is None  # nobody left to ask
     assert elapsed < 3.0 + 1.0 + 2.0
+
+
+def test_the_report_holds_the_typed_interpretation_and_plan(interpreter):
+    from decomplex_bt.contract.interpretation import Interpretation
+    from decomplex_bt.contract.plan import ExecutionPlan
+
+    report, _, sink = run("Switch on the fan", "apartment", interpreter)
+    assert isinstance(report.interpretation, Interpretation) and isinstance(report.plan, ExecutionPlan)
+    keys = RobotKeys()
+    assert sink.on(keys.interpretation) == [report.interpretation.to_dict()]
+    assert sink.on(keys.plan) == [report.plan.to_dict()]
+    assert {"interpretation", "plan"}.isdisjoint(report.to_dict())  # the run JSON stays as it was
+
+
+def test_a_recorded_run_holds_its_statuses_and_names_its_file(interpreter, tmp_path):
+    from decomplex_bt.recording.reader import read_recording
+
+    model = world("apartment")
+    recorder = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"), interpreter=interpreter)
+    statuses = []
+    with EmbeddedRobot(model) as robot:
+        with recorder.recording(model.name, "run-1") as recording:
+            report = recorder.run("Switch on the fan", world=model, session=robot.session, sink=recording.sink,
+                                  recording=recording.name, instruction_id="run-1",
+                                  on_status=lambda status: statuses.append(status.to_dict()))
+    assert report.status == "success" and report.recording == recording.name
+    assert recording.path.parent == tmp_path / "recordings" and recording.path.name.endswith("_apartment_run-1.mcap")
+    saved = read_recording(recording.path)
+    assert saved.complete and saved.metadata["decomplex_bt"] == {"instruction_id": "run-1", "world": "apartment",
+                                                                 "robot": "robot"}
+    assert [m.data for m in saved.on("status/run-1")] == statuses
+    assert statuses[-1]["recording"] == recording.name and statuses[-1] == report.terminal_status().to_dict() | {
+        "time": statuses[-1]["time"]}
+
+
+def test_a_recording_path_outside_the_folder_is_refused_before_anything_runs(tmp_path):
+    from decomplex_bt.contract.errors import RecordingError
+
+    pipeline = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"))
+    with pytest.raises(RecordingError, match="outside the recordings folder"):
+        with pipeline.recording("apartment", "x", path=tmp_path / "elsewhere.mcap"):
+            pass
+    with Pipeline(PipelineConfig(record=False)).recording("apartment", "x") as off:
+        assert off.path is None and off.name is None

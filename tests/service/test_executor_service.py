@@ -14,7 +14,7 @@ import pytest
 import zenoh
 
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.limits import MAX_PAYLOAD_BYTES
+from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS, MAX_PAYLOAD_BYTES
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
@@ -46,6 +46,10 @@ def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack) -
     assert recording.complete
     assert recording.on("instruction")[0].data["text"] == "turn on the tv"
     assert recording.on("world/skill/switch_on/reply")[0].data["result"] == "success"
+    # The recording holds the very status messages the service published.
+    recorded = [m.data for m in recording.on(f"status/{final['id']}")]
+    assert recorded[-1] == final and all(m in recorded for m in seen)
+    assert [m["state"] for m in recorded][:2] == ["received", "planned"] and "queue_position" in recorded[0]
 
 
 def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, status_log) -> None:
@@ -163,6 +167,13 @@ def test_the_interpret_queryable_answers_with_the_interpretation(stack) -> None:
     body = json.loads(replies[0].ok.payload.to_bytes())
     assert body["instruction"] == "Bring me some coffee if it is hot"
     assert {t["type"] for t in body["tasks"]} == {"bringing", "check_state"}
+
+
+def test_the_interpret_queryable_has_the_limits_of_every_other_entry_point(stack) -> None:
+    session: zenoh.Session = stack.session
+    replies = list(session.get(KEYS.interpret, payload="x" * (MAX_INSTRUCTION_CHARS + 1), timeout=10))
+    body = json.loads(replies[0].ok.payload.to_bytes())
+    assert f"the limit is {MAX_INSTRUCTION_CHARS}" in body["error"]
 
 
 def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack, status_log) -> None:
