@@ -104,15 +104,15 @@ def summarize(recording: Recording) -> RunSummary:
             summary.actions.append(action)
             pending[action.request_id] = action
         elif topic.endswith("/reply") and "/world/skill/" in topic:
-            action = pending.pop(str(data.get("request_id", "")), None)
-            if action is not None:
-                action.end_s = rel(msg.log_time_ns)
-                action.result = str(data.get("result", "?"))
-                action.message = str(data.get("message", "") or "")
-                action.outcome = data.get("outcome")
+            answered = pending.pop(str(data.get("request_id", "")), None)
+            if answered is not None:
+                answered.end_s = rel(msg.log_time_ns)
+                answered.result = str(data.get("result", "?"))
+                answered.message = str(data.get("message", "") or "")
+                answered.outcome = data.get("outcome")
                 if isinstance(data.get("sim_time"), (int, float)) and isinstance(data.get("duration_sim"), (int, float)):
-                    action.sim_end_s = float(data["sim_time"])
-                    action.sim_start_s = action.sim_end_s - float(data["duration_sim"])
+                    answered.sim_end_s = float(data["sim_time"])
+                    answered.sim_start_s = answered.sim_end_s - float(data["duration_sim"])
             if isinstance(data.get("sim_time"), (int, float)):
                 summary.sim_time_s = float(data["sim_time"])
         elif "/question/" in topic or "/answer/" in topic:
@@ -209,8 +209,8 @@ def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     fig, ax = plt.subplots(figsize=(10, 0.45 * len(summary.actions) + 1.6))
     labels = []
     for i, a in enumerate(summary.actions):
-        if simulated:
-            start, end = a.sim_start_s, a.sim_end_s
+        if simulated and a.sim_start_s is not None:
+            start, end = a.sim_start_s, a.sim_end_s if a.sim_end_s is not None else a.sim_start_s
         else:
             start, end = a.start_s, a.end_s if a.end_s is not None else summary.duration_s
         ax.barh(i, max(end - start, 0.002 * (1 + 99 * simulated)), left=start, color=colours.get(a.result, "#2196f3"))
