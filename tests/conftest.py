@@ -24,6 +24,7 @@ from pathlib import Path
 import pytest
 import zenoh
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.status import TERMINAL_STATES
 from decomplex_bt.contract.world import WorldModel, load_world
@@ -127,10 +128,15 @@ class Stack:
 
 @contextmanager
 def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path, *,
-                  options: ServiceOptions | None = None, with_world: bool = True) -> Iterator[Stack]:
-    """Service, world and client sessions on a free loopback port; all closed on exit."""
+                  options: ServiceOptions | None = None, config: PipelineConfig | None = None,
+                  with_world: bool = True) -> Iterator[Stack]:
+    """Service, world and client sessions on a free loopback port; all closed on exit.
+
+    ``config`` is the pipeline's (default: recording into ``recordings``), ``options`` the service's waits.
+    """
     endpoint = free_endpoint()
-    options = options or ServiceOptions(recordings_dir=recordings, question_timeout_s=2.0, world_wait_s=2.0)
+    options = options or ServiceOptions(question_timeout_s=2.0, world_wait_s=2.0)
+    pipeline = Pipeline(config or PipelineConfig(recordings_dir=recordings), interpreter=interpreter)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \
             open_session(SessionOptions(connect=[endpoint])) as client_session:
@@ -138,7 +144,7 @@ def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path,
         if world_ctx is not None:
             world_ctx.start()
         try:
-            with ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
+            with ExecutorService(service_session, world, pipeline, options=options) as service:
                 client = InstructionClient(client_session)
                 assert client.robot_present(10.0), "the service did not come up"
                 yield Stack(service, client, client_session, service_session, endpoint, recordings)

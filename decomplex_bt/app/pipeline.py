@@ -153,6 +153,11 @@ class Pipeline:
         self._interpreter = interpreter
         self._lock = threading.Lock()
 
+    @property
+    def keys(self) -> RobotKeys:
+        """The Zenoh keys of the configured robot."""
+        return self.config.keys
+
     # -- the stages, in order ------------------------------------------------------------
 
     @property

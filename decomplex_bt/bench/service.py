@@ -101,12 +101,13 @@ def service_stack(world: WorldModel, interpreter: Any, recordings_dir: Path, *, 
     ``pace`` caps the world's simulated seconds per wall second (None: as fast as it can).
     """
     endpoint = free_endpoint()
-    options = ServiceOptions(robot=robot, recordings_dir=recordings_dir, record=record, world_wait_s=5.0)
+    pipeline = Pipeline(PipelineConfig(robot=robot, recordings_dir=recordings_dir, record=record),
+                        interpreter=interpreter)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \
             open_session(SessionOptions(connect=[endpoint])) as client_session, \
             TimedWorldServer(world_session, world, robot=robot, pace=pace) as world_server, \
-            ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
+            ExecutorService(service_session, world, pipeline, options=ServiceOptions(world_wait_s=5.0)) as service:
         client = InstructionClient(client_session, robot)
         if not client.robot_present(10.0):
             raise TransportError("the benchmark's service did not come up")

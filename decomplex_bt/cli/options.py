@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 from decomplex_bt.app.pipeline import PipelineConfig
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
@@ -23,8 +23,6 @@ from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 #: how far each command goes through the pipeline, shallowest first
 DEPTHS: tuple[str, ...] = ("interpret", "plan", "compile", "run", "serve")
-
-Config = TypeVar("Config", bound=PipelineConfig)
 
 _DEFAULTS = PipelineConfig()
 
@@ -91,9 +89,8 @@ def _positive(args: argparse.Namespace, *names: str) -> None:
             raise InputError(f"--{name.replace('_', '-')} must be a positive number of seconds")
 
 
-def pipeline_config(args: argparse.Namespace, config: type[Config] = PipelineConfig,  # type: ignore[assignment]
-                    **extra: Any) -> Config:
-    """The PipelineConfig (or a subclass, e.g. the service's options) of the options of :func:`add_pipeline_options`.
+def pipeline_config(args: argparse.Namespace) -> PipelineConfig:
+    """The PipelineConfig of the options of :func:`add_pipeline_options`.
 
     Every value is checked here, once for every command: InputError names the option to fix.
     """
@@ -117,8 +114,7 @@ def pipeline_config(args: argparse.Namespace, config: type[Config] = PipelineCon
         values.update(robot=args.robot, skill_timeout_s=args.skill_timeout, state_timeout_s=args.state_timeout,
                       run_timeout_s=args.run_timeout, recordings_dir=Path(args.recordings),
                       record=not args.no_record)
-    values.update(extra)
-    return config(**values)
+    return PipelineConfig(**values)
 
 
 def answerer_from_args(args: argparse.Namespace) -> Any:

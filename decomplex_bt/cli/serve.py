@@ -11,7 +11,7 @@ from decomplex_bt.cli.options import add_pipeline_options, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S
-from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.service.executor_service import DEFAULT_RUN_TIMEOUT_S, ExecutorService, ServiceOptions
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
 
 _DEFAULTS = ServiceOptions()
@@ -35,7 +35,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--world-wait", type=float, default=_DEFAULTS.world_wait_s,
                    help=f"seconds to wait for a missing world before rejecting an instruction "
                         f"(default {_DEFAULTS.world_wait_s:g})")
-    add_pipeline_options(p, "serve", run_timeout_default=_DEFAULTS.run_timeout_s)
+    add_pipeline_options(p, "serve", run_timeout_default=DEFAULT_RUN_TIMEOUT_S)
     add_session_arguments(p, listen_default=[DEFAULT_ENDPOINT])
     p.set_defaults(func=run)
 
@@ -44,11 +44,10 @@ def run(args: argparse.Namespace) -> int:
     """Serve instructions until SIGINT or SIGTERM; exit code 0 on a clean shutdown."""
     if args.question_timeout <= 0 or args.world_wait <= 0:
         raise InputError("--question-timeout and --world-wait must be positive numbers of seconds")
-    options = pipeline_config(args, ServiceOptions, question_timeout_s=args.question_timeout,
-                              world_wait_s=args.world_wait)
     from decomplex_bt.app.pipeline import Pipeline
 
-    pipeline = Pipeline(options)
+    pipeline = Pipeline(pipeline_config(args))
+    options = ServiceOptions(question_timeout_s=args.question_timeout, world_wait_s=args.world_wait)
     world = pipeline.load_world(args.world)
     _ = pipeline.interpreter  # load the models before saying the robot is there
     session_options = options_from_args(args)
@@ -56,10 +55,10 @@ def run(args: argparse.Namespace) -> int:
         if not args.no_world:
             from decomplex_bt.world.server import WorldServer
 
-            stack.enter_context(WorldServer(session, world, robot=options.robot))
-        stack.enter_context(ExecutorService(session, world, interpreter=pipeline.interpreter, options=options))
+            stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot))
+        stack.enter_context(ExecutorService(session, world, pipeline, options=options))
         where = ", ".join(session_options.listen or session_options.connect) or str(session_options.config_file)
-        print(f"serving robot {options.robot!r} in world {world.name!r} on {where}; Ctrl-C to stop", flush=True)
+        print(f"serving robot {pipeline.config.robot!r} in world {world.name!r} on {where}; Ctrl-C to stop", flush=True)
         try:
             threading.Event().wait()
         except KeyboardInterrupt:

@@ -27,13 +27,16 @@ import logging
 import queue
 import threading
 import time
+from collections.abc import Callable
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import zenoh
 
-from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.contract.errors import DecomplexError, RecordingError, TransportError
+from decomplex_bt.contract.interpretation import Interpretation
+from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.limits import check_payload_size
 from decomplex_bt.contract.messages import (
     BadRequest,
@@ -42,6 +45,7 @@ from decomplex_bt.contract.messages import (
     parse_cancel_payload,
     parse_instruction_payload,
 )
+from decomplex_bt.contract.sink import EventSink
 from decomplex_bt.contract.status import FAILURE, REJECTED, Status
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
@@ -59,17 +63,54 @@ EARLY_CANCELS_KEPT = 1024
 LATEST_STATUSES_KEPT = 4096
 
 
-@dataclass
-class ServiceOptions(PipelineConfig):
-    """How the service runs instructions: the pipeline's configuration and the service's own waits.
+#: wall seconds one instruction may execute at the service before it fails (``serve --run-timeout``)
+DEFAULT_RUN_TIMEOUT_S = 600.0
 
-    Every default works on one machine. The service reads its options per
-    instruction, so changing one takes effect with the next instruction.
+
+@dataclass
+class ServiceOptions:
+    """How long the service waits: for the person's answer, and for a missing world.
+
+    Everything else (models, planning, timeouts, recordings, the robot's name)
+    is the configuration of the pipeline the service is given. Every default
+    works on one machine; the service reads its options per instruction, so a
+    change takes effect with the next one.
     """
 
     question_timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S  # wall seconds to wait for the person's answer
     world_wait_s: float = 10.0  # wall seconds to wait for a missing world before rejecting an instruction
-    run_timeout_s: float | None = 600.0  # wall seconds one instruction may execute before it fails
+
+
+class _Recording(Protocol):
+    """Where one run is recorded (what the pipeline's ``recording()`` yields)."""
+
+    @property
+    def sink(self) -> EventSink: ...
+
+    @property
+    def name(self) -> str | None: ...
+
+
+class InstructionPipeline(Protocol):
+    """What the service needs of the pipeline that carries out its instructions.
+
+    :class:`decomplex_bt.app.pipeline.Pipeline` is the one ``serve`` gives it;
+    the service itself sits beside the application layer and does not build one.
+    """
+
+    @property
+    def keys(self) -> RobotKeys: ...
+
+    @property
+    def interpreter(self) -> Any: ...
+
+    def interpret(self, text: object) -> Interpretation: ...
+
+    def recording(self, world: str, instruction_id: str) -> AbstractContextManager[_Recording]: ...
+
+    def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Any,
+            sink: EventSink | None, recording: str | None, on_status: Callable[[Status], None] | None,
+            cancel: threading.Event | None, instruction_id: str | None, received: Status | None) -> Any: ...
 
 
 @dataclass
@@ -83,20 +124,19 @@ class _Job:
 class ExecutorService:
     """Serve instructions for one robot on an open Zenoh session (a context manager).
 
-    Each instruction is carried out by :meth:`Pipeline.run
-    <decomplex_bt.app.pipeline.Pipeline.run>` and recorded through
-    :meth:`Pipeline.recording <decomplex_bt.app.pipeline.Pipeline.recording>`,
+    Each instruction is carried out by ``pipeline.run`` and recorded through
+    ``pipeline.recording`` (a :class:`~decomplex_bt.app.pipeline.Pipeline`),
     as ``decomplex-bt run`` does; the statuses it publishes are the ones the
-    recording holds.
+    recording holds. The robot is the pipeline's (``pipeline.keys``).
     """
 
-    def __init__(self, session: zenoh.Session, world: WorldModel, *, interpreter: Any = None,
+    def __init__(self, session: zenoh.Session, world: WorldModel, pipeline: InstructionPipeline, *,
                  options: ServiceOptions | None = None) -> None:
         self.session = session
         self.world = world
+        self.pipeline = pipeline
         self.options = options or ServiceOptions()
-        self.keys = self.options.keys
-        self.pipeline = Pipeline(self.options, interpreter=interpreter)
+        self.keys = pipeline.keys
         self._inbox: queue.Queue[tuple[str, Any]] = queue.Queue()
         # Interpret queries wait apart: a long one must not hold up instructions and cancels.
         self._queries: queue.Queue[zenoh.Query] = queue.Queue()

@@ -324,8 +324,9 @@ def live_stack(interpreter, apartment, tmp_path_factory, open_stack):
     from decomplex_bt.service.executor_service import ServiceOptions
 
     recordings = tmp_path_factory.mktemp("recordings")
-    options = ServiceOptions(recordings_dir=recordings, question_timeout_s=0.5, world_wait_s=2.0, record=False)
-    with open_stack(apartment, interpreter, recordings, options=options) as stack:
+    options = ServiceOptions(question_timeout_s=0.5, world_wait_s=2.0)
+    config = PipelineConfig(recordings_dir=recordings, record=False)
+    with open_stack(apartment, interpreter, recordings, options=options, config=config) as stack:
         yield stack
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pytest
 
+from decomplex_bt.app.pipeline import PipelineConfig
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient
@@ -63,8 +64,9 @@ def terminal_within(log, instruction_id: str, timeout_s: float) -> tuple[dict, f
 
 def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_waits_for_a_world(
         tmp_path: Path, make_stack, spawn, status_log) -> None:
-    options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0, skill_timeout_s=5.0)
-    with make_stack(options=options, with_world=False) as stack:
+    options = ServiceOptions(world_wait_s=2.0)
+    config = PipelineConfig(recordings_dir=tmp_path / "recordings", skill_timeout_s=5.0)
+    with make_stack(options=options, config=config, with_world=False) as stack:
         world = spawn(world_args(connect=stack.endpoint), "ready")
         log = status_log(stack.session)
         try:
@@ -72,10 +74,10 @@ def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_wa
             wait_running(log, "lost-1")
             world.send_signal(signal.SIGKILL)
             world.wait(timeout=10)
-            final, took = terminal_within(log, "lost-1", options.skill_timeout_s + 5)
+            final, took = terminal_within(log, "lost-1", config.skill_timeout_s + 5)
             assert final["state"] == "failure", final
             assert "navigate(bathroom)" in final["error"], final["error"]
-            assert took < options.skill_timeout_s + 3
+            assert took < config.skill_timeout_s + 3
 
             # With no world at all the next instruction is rejected, saying so, after the wait.
             stack.client.submit("turn on the tv", "no-world")
@@ -96,9 +98,9 @@ def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_wa
 
 def test_a_skill_that_never_answers_fails_after_the_skill_timeout(tmp_path: Path, make_stack, spawn,
                                                                   status_log) -> None:
-    options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0, skill_timeout_s=2.0,
-                             state_timeout_s=1.0)
-    with make_stack(options=options, with_world=False) as stack:
+    options = ServiceOptions(world_wait_s=2.0)
+    config = PipelineConfig(recordings_dir=tmp_path / "recordings", skill_timeout_s=2.0, state_timeout_s=1.0)
+    with make_stack(options=options, config=config, with_world=False) as stack:
         world = spawn(world_args(connect=stack.endpoint), "ready")
         log = status_log(stack.session)
         try:
@@ -113,7 +115,7 @@ def test_a_skill_that_never_answers_fails_after_the_skill_timeout(tmp_path: Path
             assert final["state"] == "failure", final
             assert "navigate(bathroom)" in final["error"] and "2.0 s" in final["error"], final["error"]
             assert final.get("final_state") is None  # the frozen world could not be asked for it either
-            assert took < options.skill_timeout_s + options.state_timeout_s + 2
+            assert took < config.skill_timeout_s + config.state_timeout_s + 2
         finally:
             log.close()
 
@@ -180,7 +182,7 @@ ASKER = textwrap.dedent("""
 
 def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_timeout(
         tmp_path: Path, make_stack, status_log) -> None:
-    options = ServiceOptions(recordings_dir=tmp_path / "recordings", question_timeout_s=2.0, world_wait_s=2.0)
+    options = ServiceOptions(question_timeout_s=2.0, world_wait_s=2.0)
     with make_stack(options=options) as stack:
         log = status_log(stack.session)
         asker = subprocess.Popen([sys.executable, "-c", ASKER, stack.endpoint], cwd=REPO, stdin=subprocess.PIPE,
@@ -209,8 +211,7 @@ def test_a_recordings_folder_that_cannot_be_written_fails_the_instruction_by_nam
         tmp_path: Path, make_stack, status_log, caplog) -> None:
     blocked = tmp_path / "recordings"
     blocked.write_text("a file where the folder should be")
-    options = ServiceOptions(recordings_dir=blocked, world_wait_s=2.0)
-    with make_stack(options=options) as stack:
+    with make_stack(options=ServiceOptions(world_wait_s=2.0), recordings=blocked) as stack:
         final = stack.client.run("turn on the tv", instruction_id="unrecordable", timeout_s=60)
         assert final["state"] == "failure"
         assert "cannot write recording" in final["error"] and str(blocked) in final["error"], final["error"]

@@ -108,10 +108,10 @@ def guarded(tmp_path: Path, acl: dict, interpreter, apartment) -> Iterator[dict]
 
     service_conf = acl["service"]
     arrived: list[bytes] = []
-    options = ServiceOptions(recordings_dir=tmp_path / "recordings", world_wait_s=2.0)
+    pipeline = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"), interpreter=interpreter)
     with open_session(SessionOptions(config_file=service_conf)) as session, \
             WorldServer(session, apartment), \
-            ExecutorService(session, apartment, interpreter=interpreter, options=options) as service:
+            ExecutorService(session, apartment, pipeline, options=ServiceOptions(world_wait_s=2.0)) as service:
         # A witness on the robot's own session: what reaches the robot on the instruction key.
         witness = session.declare_subscriber(KEYS.instruction, lambda s: arrived.append(s.payload.to_bytes()))
         try:

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 import zenoh
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS, MAX_PAYLOAD_BYTES
 from decomplex_bt.contract.world import WorldModel
@@ -29,7 +30,7 @@ KEYS = RobotKeys("robot")
 def stack(open_stack, interpreter: Interpreter, apartment: WorldModel, tmp_path_factory: pytest.TempPathFactory):
     """A running service with its world, and a client session, for the whole module (shared conftest)."""
     recordings = tmp_path_factory.mktemp("recordings")
-    options = ServiceOptions(recordings_dir=recordings, question_timeout_s=3.0, world_wait_s=2.0)
+    options = ServiceOptions(question_timeout_s=3.0, world_wait_s=2.0)
     with open_stack(apartment, interpreter, recordings, options=options) as running:
         yield running
 
@@ -111,9 +112,9 @@ def test_a_running_instruction_can_be_cancelled(stack, interpreter: Interpreter,
     """A second robot on the same network, its world paced at 20x real time so the run lasts."""
     world = apartment
     service_session: zenoh.Session = stack.service_session
-    options = ServiceOptions(robot="paced", record=False, world_wait_s=5.0)
+    pipeline = Pipeline(PipelineConfig(robot="paced", record=False), interpreter=interpreter)
     with WorldServer(service_session, world, robot="paced", pace=20.0), \
-            ExecutorService(service_session, world, interpreter=interpreter, options=options):
+            ExecutorService(service_session, world, pipeline, options=ServiceOptions(world_wait_s=5.0)):
         client = InstructionClient(stack.session, robot="paced")
         assert client.robot_present(10.0)
         seen: list[dict] = []
