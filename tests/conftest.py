@@ -59,12 +59,12 @@ def apartment_moved() -> WorldModel:
 class StatusLog:
     """Every status message a session sees on ``status/*``, grouped by instruction id."""
 
-    def __init__(self, session: zenoh.Session, keys: RobotKeys = RobotKeys()) -> None:
-        self.session, self.keys = session, keys
+    def __init__(self, session: zenoh.Session, keys: RobotKeys | None = None) -> None:
+        self.session, self.keys = session, keys or RobotKeys()
         self.inbox: queue.SimpleQueue[bytes] = queue.SimpleQueue()
         self.by_id: dict[str, list[dict]] = {}
         self.terminal_order: list[str] = []
-        self._sub = session.declare_subscriber(keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
+        self._sub = session.declare_subscriber(self.keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
         time.sleep(0.2)  # let the subscription reach the service before anything is sent
 
     def pump(self, timeout_s: float = 0.1) -> bool:

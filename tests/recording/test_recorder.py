@@ -74,7 +74,7 @@ def test_recording_paths_stay_inside_the_recordings_folder(tmp_path: Path) -> No
         safe_recording_path(tmp_path / "elsewhere.mcap", root=root)
     with pytest.raises(RecordingError, match="outside the recordings folder"):
         safe_recording_path("../../etc/evil.mcap", root=root)
-    with pytest.raises(RecordingError, match="must end in .mcap"):
+    with pytest.raises(RecordingError, match=r"must end in \.mcap"):
         safe_recording_path("run.txt", root=root)
 
 
