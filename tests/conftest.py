@@ -24,13 +24,14 @@ from pathlib import Path
 import pytest
 import zenoh
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.status import TERMINAL_STATES
 from decomplex_bt.contract.world import WorldModel, load_world
 from decomplex_bt.nlu.interpreter import Interpreter
-from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import TERMINAL_STATES
+from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.server import WorldServer
 
@@ -64,12 +65,12 @@ def office() -> WorldModel:
 class StatusLog:
     """Every status message a session sees on ``status/*``, grouped by instruction id."""
 
-    def __init__(self, session: zenoh.Session, keys: RobotKeys = RobotKeys()) -> None:
-        self.session, self.keys = session, keys
+    def __init__(self, session: zenoh.Session, keys: RobotKeys | None = None) -> None:
+        self.session, self.keys = session, keys or RobotKeys()
         self.inbox: queue.SimpleQueue[bytes] = queue.SimpleQueue()
         self.by_id: dict[str, list[dict]] = {}
         self.terminal_order: list[str] = []
-        self._sub = session.declare_subscriber(keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
+        self._sub = session.declare_subscriber(self.keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
         time.sleep(0.2)  # let the subscription reach the service before anything is sent
 
     def pump(self, timeout_s: float = 0.1) -> bool:
@@ -133,10 +134,15 @@ class Stack:
 
 @contextmanager
 def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path, *,
-                  options: ServiceOptions | None = None, with_world: bool = True) -> Iterator[Stack]:
-    """Service, world and client sessions on a free loopback port; all closed on exit."""
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
-    options = options or ServiceOptions(recordings_dir=recordings, question_timeout_s=2.0, world_wait_s=2.0)
+                  options: ServiceOptions | None = None, config: PipelineConfig | None = None,
+                  with_world: bool = True) -> Iterator[Stack]:
+    """Service, world and client sessions on a free loopback port; all closed on exit.
+
+    ``config`` is the pipeline's (default: recording into ``recordings``), ``options`` the service's waits.
+    """
+    endpoint = free_endpoint()
+    options = options or ServiceOptions(question_timeout_s=2.0, world_wait_s=2.0)
+    pipeline = Pipeline(config or PipelineConfig(recordings_dir=recordings), interpreter=interpreter)
     with open_session(SessionOptions(listen=[endpoint])) as service_session, \
             open_session(SessionOptions(connect=[endpoint])) as world_session, \
             open_session(SessionOptions(connect=[endpoint])) as client_session:
@@ -144,7 +150,7 @@ def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path,
         if world_ctx is not None:
             world_ctx.start()
         try:
-            with ExecutorService(service_session, world, interpreter=interpreter, options=options) as service:
+            with ExecutorService(service_session, world, pipeline, options=options) as service:
                 client = InstructionClient(client_session)
                 assert client.robot_present(10.0), "the service did not come up"
                 yield Stack(service, client, client_session, service_session, endpoint, recordings)

@@ -42,7 +42,7 @@ def measure(quick: bool = False) -> list[BenchRow]:
     totals = {apartment.name: 0.0, large.name: 0.0}
     for make in samples.APARTMENT_SAMPLES:
         interp = make()
-        medians = interleaved_medians([lambda w=w: plan_interpretation(interp, w) for w in (apartment, large)], repeats)
+        medians = interleaved_medians([lambda w=w, interp=interp: plan_interpretation(interp, w) for w in (apartment, large)], repeats)
         ms = {w.name: m * 1000 for w, m in zip((apartment, large), medians)}
         for name, value in ms.items():
             totals[name] += value

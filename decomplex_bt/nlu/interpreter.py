@@ -18,6 +18,7 @@ from spacy.tokens import Doc
 
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
+from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS  # the one limit of every entry point
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.coreference import resolve_references
@@ -28,9 +29,6 @@ from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import check_association, check_variant
-
-MAX_INSTRUCTION_CHARS = 10_000
-"""Longest instruction accepted (characters); longer text is an InputError."""
 
 REFUSED_CATEGORIES: tuple[str, ...] = ("Cc", "Cs", "Co")
 """Unicode categories an instruction may not contain (tab, newline and carriage return aside)."""

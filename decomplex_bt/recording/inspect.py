@@ -14,9 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from decomplex_bt.contract.errors import RecordingError
+from decomplex_bt.contract.status import TERMINAL_STATES
 from decomplex_bt.recording.reader import Recording
-
-TERMINAL_STATES = ("success", "failure", "rejected")
 
 
 @dataclass
@@ -105,15 +104,15 @@ def summarize(recording: Recording) -> RunSummary:
             summary.actions.append(action)
             pending[action.request_id] = action
         elif topic.endswith("/reply") and "/world/skill/" in topic:
-            action = pending.pop(str(data.get("request_id", "")), None)
-            if action is not None:
-                action.end_s = rel(msg.log_time_ns)
-                action.result = str(data.get("result", "?"))
-                action.message = str(data.get("message", "") or "")
-                action.outcome = data.get("outcome")
+            answered = pending.pop(str(data.get("request_id", "")), None)
+            if answered is not None:
+                answered.end_s = rel(msg.log_time_ns)
+                answered.result = str(data.get("result", "?"))
+                answered.message = str(data.get("message", "") or "")
+                answered.outcome = data.get("outcome")
                 if isinstance(data.get("sim_time"), (int, float)) and isinstance(data.get("duration_sim"), (int, float)):
-                    action.sim_end_s = float(data["sim_time"])
-                    action.sim_start_s = action.sim_end_s - float(data["duration_sim"])
+                    answered.sim_end_s = float(data["sim_time"])
+                    answered.sim_start_s = answered.sim_end_s - float(data["duration_sim"])
             if isinstance(data.get("sim_time"), (int, float)):
                 summary.sim_time_s = float(data["sim_time"])
         elif "/question/" in topic or "/answer/" in topic:
@@ -167,6 +166,24 @@ def format_summary(summary: RunSummary) -> str:
 _MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "*", "INVALID": "-"}
 
 
+def _tree_lines(nodes: list[dict[str, Any]]) -> list[str]:
+    """One snapshot's nodes as indented ``[mark] name -- message`` lines, parents before children."""
+    by_id = {n.get("id"): n for n in nodes}
+    lines: list[str] = []
+
+    def walk(node: dict[str, Any], depth: int) -> None:
+        status = str(node.get("status", "INVALID")).upper()
+        lines.append(f"{'    ' * depth}[{_MARK.get(status, '?')}] {node.get('name', '?')}"
+                     + (f"  -- {node['message']}" if node.get("message") else ""))
+        for child in node.get("children", []):
+            if child in by_id:
+                walk(by_id[child], depth + 1)
+
+    for root in (n for n in nodes if n.get("parent") in (None, "")):
+        walk(root, 0)
+    return lines
+
+
 def replay_tree(recording: Recording) -> str:
     """The behaviour tree's status after each recorded change, as indented text blocks."""
     snapshots = recording.on("bt/snapshot")
@@ -175,21 +192,7 @@ def replay_tree(recording: Recording) -> str:
     t0 = recording.start_ns
     blocks = []
     for msg in snapshots:
-        nodes = msg.data.get("nodes", [])
-        by_id = {n.get("id"): n for n in nodes}
-        roots = [n for n in nodes if n.get("parent") in (None, "")]
-        lines = [f"--- t = {(msg.log_time_ns - t0) / 1e9:.2f} s"]
-
-        def walk(node: dict[str, Any], depth: int) -> None:
-            status = str(node.get("status", "INVALID")).upper()
-            lines.append(f"{'    ' * depth}[{_MARK.get(status, '?')}] {node.get('name', '?')}"
-                         + (f"  -- {node['message']}" if node.get("message") else ""))
-            for child in node.get("children", []):
-                if child in by_id:
-                    walk(by_id[child], depth + 1)
-
-        for root in roots:
-            walk(root, 0)
+        lines = [f"--- t = {(msg.log_time_ns - t0) / 1e9:.2f} s", *_tree_lines(msg.data.get("nodes", []))]
         blocks.append("\n".join(lines))
     return "\n".join(blocks)
 
@@ -210,8 +213,8 @@ def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     fig, ax = plt.subplots(figsize=(10, 0.45 * len(summary.actions) + 1.6))
     labels = []
     for i, a in enumerate(summary.actions):
-        if simulated:
-            start, end = a.sim_start_s, a.sim_end_s
+        if simulated and a.sim_start_s is not None:
+            start, end = a.sim_start_s, a.sim_end_s if a.sim_end_s is not None else a.sim_start_s
         else:
             start, end = a.start_s, a.end_s if a.end_s is not None else summary.duration_s
         ax.barh(i, max(end - start, 0.002 * (1 + 99 * simulated)), left=start, color=colours.get(a.result, "#2196f3"))

@@ -45,8 +45,8 @@ def _import_pybullet() -> ModuleType:
 
 
 p = _import_pybullet()
-from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.world.layout import WALL_HEIGHT, WALL_THICKNESS, FloorPlan, Footprint, Pose2D, plan_floor
+from decomplex_bt.contract.world import WorldModel  # noqa: E402  (after pybullet's quiet import)
+from decomplex_bt.world.layout import WALL_HEIGHT, WALL_THICKNESS, FloorPlan, Footprint, Pose2D, plan_floor  # noqa: E402
 
 OBJECT_HALF = (0.035, 0.035, 0.05)
 OBJECT_MASS = 0.2

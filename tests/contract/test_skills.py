@@ -6,6 +6,7 @@ import json
 from collections.abc import Iterator, Sequence
 
 import pytest
+from decomplex_bt.runner import EmbeddedRobot
 
 from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.bt.names import action_label, condition_question, outcome_labels
@@ -27,7 +28,6 @@ from decomplex_bt.contract.skills import (
 from decomplex_bt.planning.domain import action_of_operator, domain_text, extra_operators, parsed_domain
 from decomplex_bt.planning.search import solve
 from decomplex_bt.planning.state import apply_action
-from decomplex_bt.runner import EmbeddedRobot
 from decomplex_bt.transport.skill_client import ZenohSkillClient
 from decomplex_bt.world.simulation import WorldSimulation
 from decomplex_bt.world.skills import SIMULATIONS, Activity, SkillFailure, Workspace, reaches

@@ -98,7 +98,7 @@ class Sim:
         elif a.name in ("switch_on", "switch_off"):
             (o,) = args
             need(w.objects[o].switchable, "not switchable")
-            kind, x = self.where[o]
+            _kind, x = self.where[o]
             if w.places[x].is_room:
                 need(self.room(self.at) == x, f"robot at {self.at}, {o} in {x}")
             else:

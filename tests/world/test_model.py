@@ -18,7 +18,7 @@ def test_bare_name_resolves_to_the_repository_world() -> None:
     assert path.name == "apartment.yaml" and path.is_file()
 
 def test_unknown_world_names_where_it_looked() -> None:
-    with pytest.raises(WorldError, match="nowhere_world.*not found"):
+    with pytest.raises(WorldError, match=r"nowhere_world.*not found"):
         resolve_world_path("nowhere_world")
 
 def test_on_key_is_read_as_a_string() -> None:

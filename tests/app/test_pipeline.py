@@ -1,4 +1,4 @@
-"""run_instruction through the whole pipeline: the shipped interpreter, the planner, the real world over Zenoh."""
+"""Pipeline.run through the whole pipeline: the shipped interpreter, the planner, the real world over Zenoh."""
 
 from __future__ import annotations
 
@@ -7,10 +7,11 @@ import time
 
 import pytest
 
+from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
-from decomplex_bt.runner import EmbeddedRobot, run_instruction
 
 MUG = "If the mug is on the table bring it to me, otherwise look for it in the kitchen"
 
@@ -24,6 +25,17 @@ def interpreter():
 
 def world(name: str) -> WorldModel:
     return load_world(resolve_world_path(name))
+
+
+def pipeline(interpreter, **config) -> Pipeline:
+    """A pipeline on the shared models that does not write recordings (the tests give it a MemorySink)."""
+    return Pipeline(PipelineConfig(record=False, **config), interpreter=interpreter)
+
+
+def run_instruction(text: str, *, interpreter, on_status=None, config=None, **options):
+    """``Pipeline.run`` with statuses handed to ``on_status(state, message)`` as (state, JSON payload)."""
+    hook = (lambda status: on_status(status.state, status.to_dict())) if on_status else None
+    return pipeline(interpreter, **(config or {})).run(text, on_status=hook, **options)
 
 
 def run(text: str, world_name: str, interpreter, **options):
@@ -143,9 +155,53 @@ def test_world_killed_mid_run_ends_in_failure_not_a_hang(interpreter):
 
         started = time.monotonic()
         report = run_instruction("Go to the bathroom", world=model, session=robot.session, interpreter=interpreter,
-                                 skill_timeout_s=3.0, state_timeout_s=1.0, on_status=kill_once_moving)
+                                 config={"skill_timeout_s": 3.0, "state_timeout_s": 1.0}, on_status=kill_once_moving)
         elapsed = time.monotonic() - started
     assert report.status == "failure" and report.exit_code == 1
     assert "navigate(bathroom)" in report.error and report.failed_node == "Navigate to bathroom"
     assert report.final_state is None  # nobody left to ask
     assert elapsed < 3.0 + 1.0 + 2.0
+
+
+def test_the_report_holds_the_typed_interpretation_and_plan(interpreter):
+    from decomplex_bt.contract.interpretation import Interpretation
+    from decomplex_bt.contract.plan import ExecutionPlan
+
+    report, _, sink = run("Switch on the fan", "apartment", interpreter)
+    assert isinstance(report.interpretation, Interpretation) and isinstance(report.plan, ExecutionPlan)
+    keys = RobotKeys()
+    assert sink.on(keys.interpretation) == [report.interpretation.to_dict()]
+    assert sink.on(keys.plan) == [report.plan.to_dict()]
+    assert {"interpretation", "plan"}.isdisjoint(report.to_dict())  # the run JSON stays as it was
+
+
+def test_a_recorded_run_holds_its_statuses_and_names_its_file(interpreter, tmp_path):
+    from decomplex_bt.recording.reader import read_recording
+
+    model = world("apartment")
+    recorder = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"), interpreter=interpreter)
+    statuses = []
+    with EmbeddedRobot(model) as robot:
+        with recorder.recording(model.name, "run-1") as recording:
+            report = recorder.run("Switch on the fan", world=model, session=robot.session, sink=recording.sink,
+                                  recording=recording.name, instruction_id="run-1",
+                                  on_status=lambda status: statuses.append(status.to_dict()))
+    assert report.status == "success" and report.recording == recording.name
+    assert recording.path.parent == tmp_path / "recordings" and recording.path.name.endswith("_apartment_run-1.mcap")
+    saved = read_recording(recording.path)
+    assert saved.complete and saved.metadata["decomplex_bt"] == {"instruction_id": "run-1", "world": "apartment",
+                                                                 "robot": "robot"}
+    assert [m.data for m in saved.on("status/run-1")] == statuses
+    assert statuses[-1]["recording"] == recording.name and statuses[-1] == report.terminal_status().to_dict() | {
+        "time": statuses[-1]["time"]}
+
+
+def test_a_recording_path_outside_the_folder_is_refused_before_anything_runs(tmp_path):
+    from decomplex_bt.contract.errors import RecordingError
+
+    pipeline = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"))
+    with pytest.raises(RecordingError, match="outside the recordings folder"):
+        with pipeline.recording("apartment", "x", path=tmp_path / "elsewhere.mcap"):
+            pass
+    with Pipeline(PipelineConfig(record=False)).recording("apartment", "x") as off:
+        assert off.path is None and off.name is None
