@@ -6,8 +6,8 @@ import json
 from collections.abc import Iterator, Sequence
 
 import pytest
-from decomplex_bt.runner import EmbeddedRobot
 
+from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.bt import SkillContext, compile_plan, execute
 from decomplex_bt.bt.names import action_label, condition_question, outcome_labels
 from decomplex_bt.bt.snapshot import preorder
