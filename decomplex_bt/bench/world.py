@@ -20,8 +20,8 @@ from collections.abc import Callable
 from decomplex_bt.bench import BenchRow
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world import load_world
-from decomplex_bt.world.client import call_skill, wait_for_world
-from decomplex_bt.world.loopback import loopback_pair
+from decomplex_bt.transport.loopback import loopback_pair
+from decomplex_bt.transport.world_client import call_skill, wait_for_world
 from decomplex_bt.world.server import WorldServer
 from decomplex_bt.world.simulation import WorldSimulation
 
@@ -35,14 +35,14 @@ def _round_trip(quick: bool) -> list[BenchRow]:
         bare = server_session.declare_queryable(bare_key, lambda q: q.reply(bare_key, q.payload or b"{}"))
         try:
             with WorldServer(server_session, world, robot="bench"):
-                wait_for_world(client, robot="bench")
+                wait_for_world(client, RobotKeys("bench"))
                 payload = json.dumps({"request_id": uuid.uuid4().hex, "args": ["mug", "on", "kitchen_table"]})
 
                 def bare_get() -> None:
                     assert list(client.get(bare_key, payload=payload, timeout=5))
 
                 def skill_get() -> None:
-                    assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="bench", timeout_s=5)["outcome"] is True
+                    assert call_skill(client, RobotKeys("bench"), "check", ["mug", "on", "kitchen_table"], timeout_s=5)["outcome"] is True
 
                 floor, median = _interleaved(bare_get, skill_get, repeats)
         finally:

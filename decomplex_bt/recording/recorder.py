@@ -13,6 +13,7 @@ summary so seeking readers and Foxglove open the file directly.
 from __future__ import annotations
 
 import datetime as _dt
+import importlib.metadata
 import json
 import os
 import re
@@ -23,7 +24,6 @@ from typing import Any, BinaryIO
 
 from mcap.writer import Writer
 
-from decomplex_bt import __version__
 from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.recording.schemas import schema_for
 
@@ -31,6 +31,14 @@ DEFAULT_DIRECTORY = Path("recordings")
 """The recordings folder's name in the current directory (a checkout of decomplex_bt has one)."""
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]+")
+
+
+def _package_version() -> str:
+    """The installed decomplex_bt's version, written into each recording's header."""
+    try:
+        return importlib.metadata.version("decomplex_bt")
+    except importlib.metadata.PackageNotFoundError:  # run from a checkout that is not installed
+        return "unknown"
 
 
 def default_recordings_dir() -> Path:
@@ -116,7 +124,7 @@ class McapRecorder:
         except OSError as exc:
             raise RecordingError(f"cannot write recording {self.path}: {exc.strerror}") from exc
         self._writer = Writer(self._file, use_chunking=False)
-        self._writer.start(profile="", library=f"decomplex_bt/{__version__}")
+        self._writer.start(profile="", library=f"decomplex_bt/{_package_version()}")
         self._file.flush()
 
     def __enter__(self) -> McapRecorder:

@@ -1,22 +1,31 @@
-"""Asking a world over Zenoh for its state, and waiting until a world answers.
+"""The client side of a world over Zenoh: its state, waiting for it, and calling its skills directly.
 
 The world serves its state on the ``world/state`` queryable (and publishes
 it there at a steady rate). :func:`fetch_world_state` asks once;
 :func:`wait_for_world` asks until a world answers: it is the one wait loop
-for a world, used by the embedded robot, ``run`` on a network and the
-instruction service.
+for a world, used by the embedded robot, ``run`` on a network, the
+instruction service, the benchmarks and the tests. The behaviour-tree
+executor calls skills through
+:class:`~decomplex_bt.transport.skill_client.ZenohSkillClient`;
+:func:`call_skill` and :func:`cancel_skill` are the blocking one-shot calls
+that scripts, benchmarks and tests use. Every call has a wall-clock timeout,
+so a dead world raises :class:`~decomplex_bt.contract.errors.TransportError`
+instead of hanging.
 """
 
 from __future__ import annotations
 
 import json
 import time
+import uuid
 from collections.abc import Callable
+from typing import Any
 
 import zenoh
 
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.skills import SkillCancel, SkillRequest
 from decomplex_bt.contract.world_state import WorldState
 
 DEFAULT_STATE_TIMEOUT_S = 5.0
@@ -24,6 +33,12 @@ DEFAULT_STATE_TIMEOUT_S = 5.0
 
 #: how often the wait loop asks again (seconds between attempts)
 _RETRY_S = 0.05
+
+DEFAULT_SKILL_CALL_TIMEOUT_S = 30.0
+"""Wall seconds :func:`call_skill` gives a skill by default."""
+
+#: the world stops a skill at its timeout; its "timed out" reply needs a moment to arrive
+_REPLY_GRACE_S = 2.0
 
 
 def fetch_world_state(session: zenoh.Session, keys: RobotKeys, *,
@@ -59,3 +74,28 @@ def wait_for_world(session: zenoh.Session, keys: RobotKeys, *, timeout_s: float 
                 raise TransportError(f"no world answered on {keys.world_state} within {timeout_s:.1f} s; "
                                      "start one with `decomplex-bt world --world WORLD.yaml`") from None
             time.sleep(_RETRY_S)
+
+
+def call_skill(session: zenoh.Session, keys: RobotKeys, skill: str, args: list[Any], *,
+               request_id: str | None = None, timeout_s: float = DEFAULT_SKILL_CALL_TIMEOUT_S) -> dict[str, Any]:
+    """Ask the world to run one skill and wait (at most ``timeout_s`` and a grace) for its reply JSON."""
+    key = keys.skill(skill)
+    body = json.dumps(SkillRequest(request_id or uuid.uuid4().hex, tuple(args), timeout_s).to_dict())
+    wait_s = timeout_s + _REPLY_GRACE_S
+    for reply in session.get(key, payload=body, timeout=wait_s):  # the first reply is the answer
+        if reply.ok is None:
+            why = reply.err.payload.to_string() if reply.err is not None else "an error"
+            raise TransportError(f"no reply on {key} ({why}); is the world running?")
+        data: dict[str, Any] = json.loads(reply.ok.payload.to_bytes())
+        return data
+    raise TransportError(f"no reply on {key} within {wait_s:g} s; is the world running?")
+
+
+def cancel_skill(session: zenoh.Session, keys: RobotKeys, request_id: str) -> None:
+    """Ask the world to stop the skill of ``request_id`` where it is."""
+    session.put(keys.skill_cancel, json.dumps(SkillCancel(request_id).to_dict()))
+
+
+def world_alive(session: zenoh.Session, keys: RobotKeys, *, timeout_s: float = 1.0) -> bool:
+    """True when the world's liveliness token is visible from this session (a world is up, or going)."""
+    return any(r.ok is not None for r in session.liveliness().get(keys.world_alive, timeout=timeout_s))

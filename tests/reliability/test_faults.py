@@ -25,7 +25,7 @@ from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ServiceOptions
 from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.world.client import cancel_skill
+from decomplex_bt.transport.world_client import cancel_skill
 
 pytestmark = pytest.mark.timeout(180)  # a fault must never hang the suite
 
@@ -153,7 +153,7 @@ def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_
         assert killed_ns - recording.end_ns < 1.5e9  # it reads back up to the kill
 
         # The world is still walking for the dead service: stop it, by the request id on record.
-        cancel_skill(session, request.data["request_id"])
+        cancel_skill(session, KEYS, request.data["request_id"])
 
     spawn(serve, "serving")  # same ports, same recordings folder
     with open_session(SessionOptions(connect=[service_ep])) as session:

@@ -25,7 +25,7 @@ from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
-from decomplex_bt.world.client import call_skill, world_state
+from decomplex_bt.transport.world_client import call_skill, fetch_world_state
 from decomplex_bt.world.server import WorldServer
 
 pytestmark = pytest.mark.timeout(120)  # a refused link must not hang the suite
@@ -127,7 +127,7 @@ def test_the_operator_can_submit_instructions_and_call_skills(guarded: dict) -> 
         final = client.run("turn on the tv", instruction_id="op-1", timeout_s=60)
         assert final["state"] == "success", final
         assert final["final_state"]["objects"]["tv"]["powered"] is True
-        assert call_skill(session, "check", ["tv", "powered", "on"], timeout_s=5)["outcome"] is True
+        assert call_skill(session, KEYS, "check", ["tv", "powered", "on"], timeout_s=5)["outcome"] is True
     assert any(b'"op-1"' in payload for payload in guarded["arrived"])
 
 
@@ -142,15 +142,15 @@ def test_a_client_without_the_right_credentials_cannot_submit_or_call_skills(gua
         InstructionClient(intruder).submit("turn on the tv", "intruder-1")
         intruder.put(KEYS.instruction, "switch on the radio")
         with pytest.raises(TransportError):
-            call_skill(intruder, "switch_on", ["tv"], timeout_s=1.0)
+            call_skill(intruder, KEYS, "switch_on", ["tv"], timeout_s=1.0)
         with pytest.raises(TransportError):
-            world_state(intruder, timeout_s=1.0)
+            fetch_world_state(intruder, KEYS, timeout_s=1.0).to_dict()
         assert not InstructionClient(intruder).robot_present(1.0)
         # The operator's own instruction, sent after the intruder's, is a barrier: once it
         # is done, anything of the intruder's that got through would have arrived too.
         final = InstructionClient(operator).run("go to the kitchen", instruction_id="op-barrier", timeout_s=60)
         assert final["state"] == "success", final
-        state = world_state(operator)
+        state = fetch_world_state(operator, KEYS).to_dict()
     assert state["objects"]["tv"]["powered"] is False
     assert state["objects"]["radio"]["powered"] is False
     assert [json.loads(p)["id"] for p in guarded["arrived"]] == ["op-barrier"]

@@ -13,8 +13,8 @@ import pytest
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world_state import WorldState
-from decomplex_bt.world.client import call_skill, cancel_skill, wait_for_world, world_alive, world_state
-from decomplex_bt.world.loopback import loopback_pair
+from decomplex_bt.transport.loopback import loopback_pair
+from decomplex_bt.transport.world_client import call_skill, cancel_skill, fetch_world_state, wait_for_world, world_alive
 from decomplex_bt.world.server import WorldServer
 
 KEYS = RobotKeys("robot")
@@ -31,7 +31,7 @@ def served(sessions, apartment, **options):
     """A running WorldServer whose keys the client session already sees."""
     server_session, client = sessions
     with WorldServer(server_session, apartment, **options) as server:
-        wait_for_world(client, robot=options.get("robot", "robot"))
+        wait_for_world(client, RobotKeys(options.get("robot", "robot")))
         yield server
 
 
@@ -48,21 +48,21 @@ def test_skill_request_gets_one_reply_when_the_skill_ends(sessions, apartment):
         assert set(reply) == {"request_id", "skill", "args", "result", "outcome", "message", "sim_time", "duration_sim"}
         assert (reply["request_id"], reply["skill"], reply["args"], reply["result"]) == ("n1", "navigate", ["kitchen_table"], "success")
         assert reply["duration_sim"] > 5 and reply["sim_time"] == pytest.approx(reply["duration_sim"])
-        picked = call_skill(client, "pick", ["mug", "kitchen_table"], timeout_s=5)
+        picked = call_skill(client, KEYS, "pick", ["mug", "kitchen_table"], timeout_s=5)
         assert picked["result"] == "success"
-        assert world_state(client)["robot"] == {"at": "kitchen_table", "holding": "mug", "pose": world_state(client)["robot"]["pose"]}
+        assert fetch_world_state(client, KEYS).to_dict()["robot"] == {"at": "kitchen_table", "holding": "mug", "pose": fetch_world_state(client, KEYS).to_dict()["robot"]["pose"]}
 
 
 def test_unknown_skill_bad_json_and_bad_args_get_failure_replies(sessions, apartment):
     _, client = sessions
     with served(sessions, apartment):
-        unknown = call_skill(client, "fly", ["moon"], timeout_s=5)
+        unknown = call_skill(client, KEYS, "fly", ["moon"], timeout_s=5)
         assert unknown["result"] == "failure" and "unknown skill 'fly'" in unknown["message"]
         (bad_json,) = get_raw(client, KEYS.skill("navigate"), "{not json")
         assert bad_json["result"] == "failure" and "not JSON" in bad_json["message"]
         (no_list,) = get_raw(client, KEYS.skill("navigate"), json.dumps({"request_id": "x", "args": "kitchen"}))
         assert no_list["result"] == "failure" and "needs a list" in no_list["message"]
-        assert call_skill(client, "pick", ["mug"], timeout_s=5)["message"].startswith("pick needs 2 argument(s)")
+        assert call_skill(client, KEYS, "pick", ["mug"], timeout_s=5)["message"].startswith("pick needs 2 argument(s)")
 
 
 def test_checks_sent_together_are_all_answered(sessions, apartment):
@@ -82,26 +82,26 @@ def test_cancel_stops_a_running_navigate_short_of_the_goal(sessions, apartment):
         goal = server.sim.scene.plan.approach("bedroom") if server.sim else None
         replies = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": "long", "args": ["bedroom"]}), timeout=10)
         time.sleep(0.3)
-        busy = call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=5)
+        busy = call_skill(client, KEYS, "check", ["mug", "on", "kitchen_table"], timeout_s=5)
         assert busy["result"] == "failure" and busy["message"].startswith("busy")
         t0 = time.monotonic()
-        cancel_skill(client, "long")
+        cancel_skill(client, KEYS, "long")
         reply = json.loads(next(iter(replies)).ok.payload.to_bytes())
         assert time.monotonic() - t0 < 1.0
         assert reply["result"] == "failure" and reply["message"] == "cancelled"
         assert 1.0 < reply["duration_sim"] < 7.5  # paced at 10x: about 3 s of a 7.5 s drive
-        state = world_state(client)
+        state = fetch_world_state(client, KEYS).to_dict()
         x, y, _ = state["robot"]["pose"]
         assert math.dist((x, y), (goal.x, goal.y)) > 1.0
         assert state["robot"]["at"] != "bedroom"
         time.sleep(0.2)
-        assert world_state(client)["robot"]["pose"] == state["robot"]["pose"]  # stopped for good
+        assert fetch_world_state(client, KEYS).to_dict()["robot"]["pose"] == state["robot"]["pose"]  # stopped for good
 
 
 def test_a_request_timeout_cancels_the_skill(sessions, apartment):
     _, client = sessions
     with served(sessions, apartment, pace=5.0):
-        reply = call_skill(client, "navigate", ["bathroom"], timeout_s=0.3)
+        reply = call_skill(client, KEYS, "navigate", ["bathroom"], timeout_s=0.3)
         assert reply["result"] == "failure" and reply["message"] == "timed out after 0.3 s"
 
 
@@ -121,7 +121,7 @@ def test_state_is_published_at_a_steady_rate_and_after_each_skill(sessions, apar
             with lock:
                 idle = len(received)
             assert 6 <= idle <= 20  # about 12 at 20 Hz
-            call_skill(client, "navigate", ["kitchen"], timeout_s=5)
+            call_skill(client, KEYS, "navigate", ["kitchen"], timeout_s=5)
             time.sleep(0.05)
             with lock:
                 assert any(s["robot"]["at"] == "kitchen" for s in received[idle:])
@@ -135,7 +135,7 @@ def test_state_is_published_at_a_steady_rate_and_after_each_skill(sessions, apar
 def test_state_queryable_serves_the_current_state(sessions, apartment):
     _, client = sessions
     with served(sessions, apartment):
-        state = world_state(client)
+        state = fetch_world_state(client, KEYS).to_dict()
         assert WorldState.from_dict(state).final_state() == apartment.initial_state()
         assert state["sim_time"] == 0.0
 
@@ -147,18 +147,18 @@ def test_liveliness_token_is_visible_while_the_world_runs(sessions, apartment):
         tokens = [str(r.ok.key_expr) for r in client.liveliness().get(KEYS.world_alive, timeout=2) if r.ok is not None]
         assert tokens == [KEYS.world_alive]
     deadline = time.monotonic() + 3
-    while world_alive(client, timeout_s=0.5) and time.monotonic() < deadline:
+    while world_alive(client, KEYS, timeout_s=0.5) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not world_alive(client, timeout_s=0.5)
+    assert not world_alive(client, KEYS, timeout_s=0.5)
 
 
 def test_after_shutdown_a_skill_get_times_out_quickly(sessions, apartment):
     _, client = sessions
     with served(sessions, apartment):
-        assert call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=5)["outcome"] is True
+        assert call_skill(client, KEYS, "check", ["mug", "on", "kitchen_table"], timeout_s=5)["outcome"] is True
     t0 = time.monotonic()
     with pytest.raises(TransportError, match="no reply"):
-        call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
+        call_skill(client, KEYS, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
     assert time.monotonic() - t0 < 2.0
 
 
@@ -167,7 +167,7 @@ def test_shutdown_answers_the_running_skill(sessions, apartment):
     server = WorldServer(sessions[0], apartment, pace=2.0)
     server.start()
     try:
-        wait_for_world(client)
+        wait_for_world(client, KEYS)
         replies = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": "s", "args": ["bathroom"]}), timeout=10)
         time.sleep(0.2)
     finally:
@@ -179,11 +179,11 @@ def test_shutdown_answers_the_running_skill(sessions, apartment):
 def test_two_robots_share_a_session_without_crosstalk(sessions, apartment):
     server_session, client = sessions
     with WorldServer(server_session, apartment, robot="r1"), WorldServer(server_session, apartment, robot="r2"):
-        wait_for_world(client, robot="r1")
-        wait_for_world(client, robot="r2")
-        call_skill(client, "navigate", ["kitchen"], robot="r1", timeout_s=5)
-        assert world_state(client, robot="r1")["robot"]["at"] == "kitchen"
-        assert world_state(client, robot="r2")["robot"]["at"] == "living_room"
+        wait_for_world(client, RobotKeys("r1"))
+        wait_for_world(client, RobotKeys("r2"))
+        call_skill(client, RobotKeys("r1"), "navigate", ["kitchen"], timeout_s=5)
+        assert fetch_world_state(client, RobotKeys("r1")).to_dict()["robot"]["at"] == "kitchen"
+        assert fetch_world_state(client, RobotKeys("r2")).to_dict()["robot"]["at"] == "living_room"
 
 
 @pytest.mark.slow
@@ -196,9 +196,9 @@ def test_soak_many_requests_and_cancels_all_get_exactly_one_reply(sessions, apar
             request_id = f"soak{i}"
             handler = client.get(KEYS.skill("navigate"), payload=json.dumps({"request_id": request_id, "args": [places[i % len(places)]]}), timeout=10)
             if i % 3 == 0:
-                cancel_skill(client, request_id)
+                cancel_skill(client, KEYS, request_id)
             replies = [json.loads(r.ok.payload.to_bytes()) for r in handler if r.ok is not None]
             assert len(replies) == 1 and replies[0]["request_id"] == request_id
             assert replies[0]["result"] == "success" or replies[0]["message"] == "cancelled"
-        assert world_state(client)["real_time_factor"] > 10
+        assert fetch_world_state(client, KEYS).to_dict()["real_time_factor"] > 10
     assert threading.active_count() <= threads_before + 1

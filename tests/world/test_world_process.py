@@ -16,9 +16,10 @@ import pytest
 
 from decomplex_bt.cli import main
 from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.world.client import call_skill, wait_for_world
-from decomplex_bt.world.loopback import free_endpoint
+from decomplex_bt.transport.world_client import call_skill, wait_for_world
 
 READY_TIMEOUT_S = 30.0
 
@@ -53,10 +54,10 @@ def test_world_process_serves_a_skill_and_exits_cleanly_on_a_signal(stop):
     with world_process("-l", endpoint, "--robot", "r7") as (proc, ready):
         assert ready == f"world apartment ready on decomplex/r7/world ({endpoint})"
         with open_session(SessionOptions(connect=[endpoint])) as client:
-            wait_for_world(client, robot="r7")
-            reply = call_skill(client, "navigate", ["kitchen"], robot="r7", timeout_s=10)
+            wait_for_world(client, RobotKeys("r7"))
+            reply = call_skill(client, RobotKeys("r7"), "navigate", ["kitchen"], timeout_s=10)
             assert reply["result"] == "success" and reply["duration_sim"] > 1
-            assert call_skill(client, "check", ["mug", "on", "kitchen_table"], robot="r7", timeout_s=10)["outcome"] is True
+            assert call_skill(client, RobotKeys("r7"), "check", ["mug", "on", "kitchen_table"], timeout_s=10)["outcome"] is True
         proc.send_signal(stop)
         assert proc.wait(timeout=10) == 0
         assert "Traceback" not in proc.stderr.read()  # type: ignore[union-attr]
@@ -66,13 +67,13 @@ def test_killing_the_world_makes_a_call_time_out_instead_of_hanging():
     endpoint = free_endpoint()
     with world_process("-l", endpoint) as (proc, _):
         with open_session(SessionOptions(connect=[endpoint])) as client:
-            wait_for_world(client)
-            assert call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=10)["result"] == "success"
+            wait_for_world(client, RobotKeys())
+            assert call_skill(client, RobotKeys(), "check", ["mug", "on", "kitchen_table"], timeout_s=10)["result"] == "success"
             proc.kill()
             proc.wait(timeout=10)
             t0 = time.monotonic()
             with pytest.raises(TransportError, match="no reply"):
-                call_skill(client, "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
+                call_skill(client, RobotKeys(), "check", ["mug", "on", "kitchen_table"], timeout_s=0.5)
             assert time.monotonic() - t0 < 5.0
 
 
@@ -83,8 +84,8 @@ def test_a_world_that_connects_to_a_listening_executor_takes_no_port_of_its_own(
         with world_process("-e", endpoint, "--robot", "a") as (first, ready), world_process("-e", endpoint, "--robot", "b") as (second, _):
             assert ready == f"world apartment ready on decomplex/a/world ({endpoint})"
             for robot in ("a", "b"):
-                wait_for_world(executor, robot=robot)
-                assert call_skill(executor, "navigate", ["kitchen"], robot=robot, timeout_s=10)["result"] == "success"
+                wait_for_world(executor, RobotKeys(robot))
+                assert call_skill(executor, RobotKeys(robot), "navigate", ["kitchen"], timeout_s=10)["result"] == "success"
             for proc in (first, second):
                 proc.send_signal(signal.SIGTERM)
                 assert proc.wait(timeout=10) == 0
