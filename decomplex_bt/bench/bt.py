@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import statistics
 import time
+from functools import partial
+from typing import cast
 
 import py_trees
 
@@ -61,7 +63,7 @@ def _bare_tree(shape: py_trees.behaviour.Behaviour) -> py_trees.behaviour.Behavi
     """A py_trees tree of the same shape made of stock behaviours: the floor of compiling."""
     if not shape.children:
         return py_trees.behaviours.Success(name=shape.name)
-    cls = type(shape)
+    cls = cast(type[py_trees.composites.Sequence], type(shape))  # a node with children is a Sequence or a Selector
     return cls(name=shape.name, memory=True, children=[_bare_tree(c) for c in shape.children])
 
 
@@ -71,8 +73,8 @@ def _compile_rows(quick: bool) -> list[BenchRow]:
     for label, plan in _plans().items():
         shape = compile_plan(plan).root
         nodes = len(list(shape.iterate()))
-        median = median_time(lambda plan=plan: compile_plan(plan), repeats)
-        floor = median_time(lambda shape=shape: _bare_tree(shape), repeats)
+        median = median_time(partial(compile_plan, plan), repeats)
+        floor = median_time(partial(_bare_tree, shape), repeats)
         rows.append(BenchRow("bt", f"compile a plan: {label}", median * 1e3, "ms", "bare py_trees tree, same shape",
                              floor * 1e3, f"{nodes} nodes"))
     return rows

@@ -11,6 +11,7 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable
+from functools import partial
 
 from decomplex_bt.bench import BenchRow
 
@@ -42,7 +43,7 @@ def measure(quick: bool = False) -> list[BenchRow]:
     totals = {apartment.name: 0.0, large.name: 0.0}
     for make in samples.APARTMENT_SAMPLES:
         interp = make()
-        medians = interleaved_medians([lambda w=w, interp=interp: plan_interpretation(interp, w) for w in (apartment, large)], repeats)
+        medians = interleaved_medians([partial(plan_interpretation, interp, w) for w in (apartment, large)], repeats)
         ms = {w.name: m * 1000 for w, m in zip((apartment, large), medians)}
         for name, value in ms.items():
             totals[name] += value

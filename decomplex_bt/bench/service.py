@@ -53,6 +53,10 @@ class TimedWorldServer(WorldServer):
         super().__init__(*args, **kwargs)
         self.arrivals: queue.SimpleQueue[float] = queue.SimpleQueue()
 
+    def __enter__(self) -> TimedWorldServer:
+        super().__enter__()
+        return self
+
     def _request(self, sim: Any, query: zenoh.Query) -> None:
         self.arrivals.put(time.perf_counter())
         super()._request(sim, query)

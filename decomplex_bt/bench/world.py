@@ -54,8 +54,10 @@ def _round_trip(quick: bool) -> list[BenchRow]:
 def _interleaved(first: Callable[[], None], second: Callable[[], None], repeats: int) -> tuple[float, float]:
     """Median wall seconds of two calls timed turn about, so both see the same machine load."""
     for _ in range(10):
-        first(), second()
-    a, b = [], []
+        first()
+        second()
+    a: list[float] = []
+    b: list[float] = []
     for _ in range(repeats):
         for fn, samples in ((first, a), (second, b)):
             t0 = time.perf_counter()

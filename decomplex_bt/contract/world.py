@@ -517,14 +517,16 @@ def _read_object(check: _Checker, where: str, entry: dict[str, Any], places: dic
     )
 
 
-def _add_synonyms(check: _Checker, extra: Any, places: dict, objects: dict, people: dict) -> None:
+def _add_synonyms(check: _Checker, extra: Any, places: dict[str, Place], objects: dict[str, WorldObject],
+                  people: dict[str, Person]) -> None:
     """The top-level ``synonyms:`` mapping, added to the entities it names."""
     if not isinstance(extra, dict):
         raise check.fail("synonyms", "expected a mapping from entity name to a list of words")
     for entity, words in extra.items():
         where = f"synonyms ({entity})"
         more = check.words(words, where, "synonyms")
-        table = next((t for t in (places, objects, people) if entity in t), None)
+        tables: tuple[dict[str, Any], ...] = (places, objects, people)  # each entry a frozen dataclass with synonyms
+        table = next((t for t in tables if entity in t), None)
         if table is None:
             raise check.fail(where, f"{_shown(entity)} is not a place, object or person of this world")
         table[entity] = replace(table[entity], synonyms=table[entity].synonyms + more)
