@@ -305,7 +305,8 @@ class _Planner:
         theme, source = gt.roles.get("theme"), gt.roles.get("source")
         if gt.type not in MOVING_TYPES or theme not in self.world.objects or source not in self.world.places:
             return state
-        if st.location(state, theme) is not None and st.location(state, theme)[0] == "holder":
+        where = st.location(state, theme)
+        if where is not None and where[0] == "holder":
             return state  # it is in someone's hands, not at the source
         believed = st.place_of(state, theme)
         if believed == source or (believed and self.world.places[source].is_room and self.world.room_of(believed) == source):
@@ -316,7 +317,7 @@ class _Planner:
 
     def _require_known_place(self, gt: GroundedTask, state: st.State, description: str) -> None:
         theme = gt.roles.get("theme")
-        if gt.type in MOVING_TYPES and theme in self.world.objects and st.location(state, theme) is None:
+        if gt.type in MOVING_TYPES and theme is not None and theme in self.world.objects and st.location(state, theme) is None:
             ruled_out = state["objects"].get(theme, {}).get("not_at", [])
             raise PlanningError(
                 f"cannot plan '{description}' (task {gt.id}): on this branch the {human(theme)} was not found "
@@ -324,7 +325,7 @@ class _Planner:
             )
 
     def _why_unsolvable(self, gt: GroundedTask, state: st.State) -> str:
-        theme = gt.roles.get("theme")
+        theme = gt.roles.get("theme", "")
         where = st.location(state, theme) if theme in self.world.objects else None
         if gt.type in MOVING_TYPES and where and where[0] == "holder" and where[1] != "robot":
             verb = "have" if where[1] == "user" else "has"

@@ -125,7 +125,7 @@ class Scene:
         return fn(*args, physicsClientId=self.client, **kwargs)
 
     def _box_shape(self, half: tuple[float, float, float]) -> int:
-        key = tuple(round(h, 4) for h in half)
+        key = (round(half[0], 4), round(half[1], 4), round(half[2], 4))
         if key not in self._shapes:
             self._shapes[key] = self._call(p.createCollisionShape, p.GEOM_BOX, halfExtents=list(key))
         return self._shapes[key]
@@ -253,8 +253,8 @@ class Scene:
     # ------------------------------------------------------------------ objects
 
     def object_position(self, name: str) -> tuple[float, float, float]:
-        pos, _ = self._call(p.getBasePositionAndOrientation, self.bodies[name])
-        return tuple(pos)  # type: ignore[return-value]
+        (x, y, z), _ = self._call(p.getBasePositionAndOrientation, self.bodies[name])
+        return float(x), float(y), float(z)
 
     def object_speed(self, name: str) -> float:
         """Linear speed of an object's body (m/s)."""
