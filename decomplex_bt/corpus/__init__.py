@@ -21,6 +21,8 @@ from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretatio
 
 DATA_DIR = Path(__file__).parent / "data"
 HAND_DIR = Path(__file__).parent / "hand"
+BLIND_DIR = Path(__file__).parent / "blind"
+"""Blind sets: instructions by people who never saw the project, measured before any training on them."""
 CORPUS_FILE = DATA_DIR / "corpus.jsonl"
 SPLITS: tuple[str, ...] = ("train", "dev", "test")
 
@@ -89,3 +91,15 @@ def load_examples(split: str | None = None, path: str | Path | None = None) -> l
     if split is not None:
         examples = [e for e in examples if e.split == split]
     return examples
+
+
+def blind_sets() -> list[str]:
+    """The names of the blind sets shipped with the corpus (``stranger``, ...)."""
+    return sorted(p.stem for p in BLIND_DIR.glob("*.jsonl"))
+
+
+def load_blind_set(name: str) -> list[Example]:
+    """Every example of one blind set (all of it: a blind set has no splits of its own)."""
+    if name not in blind_sets():
+        raise CorpusError(f"no blind set named {name!r}; the blind sets are: {', '.join(blind_sets()) or 'none'}")
+    return load_examples(path=BLIND_DIR / f"{name}.jsonl")

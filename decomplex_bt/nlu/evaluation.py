@@ -7,7 +7,12 @@
 - dependencies, given the gold tasks: P/R/F1 per label and weighted F1 for the
   rule baseline, the -TF model and the full model;
 - control flow graph, end to end from text: exact match and ordering error
-  rate for baseline / -TF / full dependencies, with and without merging.
+  rate for baseline / -TF / full dependencies, with and without merging;
+- the same graph figures and the dependency F1 for each phenomenon tag
+  (:mod:`decomplex_bt.nlu.phenomena`: negative branches, implicit and
+  out-of-order dependents, merges, ...), for the full model and the rule
+  baseline: the seed paper reports none of this, and overall figures hide
+  where the structure still breaks.
 
 :func:`evaluate` returns plain dicts (for tests, ``--json`` and the README);
 :func:`render` prints them as rich tables.
@@ -23,7 +28,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Interpretation, Task
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
 from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
@@ -33,12 +38,16 @@ from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.phenomena import TAGS, phenomena
 from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 DEPENDENCY_SYSTEMS: tuple[str, ...] = ("baseline", "tf", "full")
 """Dependency labellers compared: the rule baseline, -TF and full."""
+
+PHENOMENON_SYSTEMS: tuple[str, ...] = ("full", "baseline")
+"""The dependency systems the per-phenomenon table compares."""
 
 
 @dataclass
@@ -130,6 +139,27 @@ class _GraphCounts:
 
     exact: int = 0
     oer: float = 0.0
+    examples: int = 0
+
+    def to_dict(self) -> dict[str, float]:
+        n = max(self.examples, 1)
+        return {"exact_match": round(self.exact / n, 4), "oer": round(self.oer / n, 4)}
+
+
+@dataclass
+class _PhenomenonCounts:
+    """One phenomenon tag's graph counts and dependency label counts, per system compared."""
+
+    graphs: dict[str, _GraphCounts] = field(default_factory=lambda: {s: _GraphCounts() for s in PHENOMENON_SYSTEMS})
+    labels: dict[str, dict[str, PRF]] = field(default_factory=lambda: {s: {} for s in PHENOMENON_SYSTEMS})
+    examples: int = 0
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"examples": self.examples}
+        for system in PHENOMENON_SYSTEMS:
+            table = {label: self.labels[system].get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
+            out[system] = {**self.graphs[system].to_dict(), "dependency_f1": _weighted_f1(table)}
+        return out
 
 
 def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
@@ -151,10 +181,14 @@ def evaluate(
     arg_counts = {a: _ArgumentCounts() for a in ASSOCIATIONS}
     dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
     graph_counts = {(s, m): _GraphCounts() for s in DEPENDENCY_SYSTEMS for m in (True, False)}
+    tag_counts = {tag: _PhenomenonCounts() for tag in TAGS}
     usable = [ex for ex in examples if ex.text.strip()]
     for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
         df = doc_features(doc)
         gold = tasks_on_tokens(df, ex.tasks)
+        tagged = [tag_counts[t] for t in sorted(phenomena(Interpretation(ex.text, ex.tasks, ex.graph)))]
+        for counts in tagged:
+            counts.examples += 1
         # 1. tasks, end to end
         predicted = mention_tasks(df, models.tasks.tag(df))
         _score_sets(
@@ -173,12 +207,13 @@ def evaluate(
                 _score_sets(found.span, gold_spans, pred_spans)
                 _score_sets(found.token, _token_roles(df, g), _token_roles(df, p))
         # 3. dependencies given the gold tasks
+        gold_labels = {(i, t.dependency) for i, t in enumerate(gold)}
         for system in DEPENDENCY_SYSTEMS:
-            _score_sets(
-                dep_counts[system],
-                {(i, t.dependency) for i, t in enumerate(gold)},
-                {(i, t.dependency) for i, t in enumerate(_dependencies(system, models, df, gold))},
-            )
+            found_labels = {(i, t.dependency) for i, t in enumerate(_dependencies(system, models, df, gold))}
+            _score_sets(dep_counts[system], gold_labels, found_labels)
+            if system in PHENOMENON_SYSTEMS:
+                for counts in tagged:
+                    _score_sets(counts.labels[system], gold_labels, found_labels)
         # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
         if predicted:
             predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
@@ -186,11 +221,16 @@ def evaluate(
             labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
                 built = build_graph(labelled, merge=merge)
-                scored = graph_counts[(system, merge)]
-                scored.exact += graph_exact_match(ex.graph, built, ex.tasks, labelled)
-                scored.oer += ordering_error_rate(ex.tasks, labelled, ex.graph, built)
+                exact = graph_exact_match(ex.graph, built, ex.tasks, labelled)
+                oer = ordering_error_rate(ex.tasks, labelled, ex.graph, built)
+                scoreboards = [graph_counts[(system, merge)]]
+                if merge and system in PHENOMENON_SYSTEMS:
+                    scoreboards += [counts.graphs[system] for counts in tagged]
+                for scored in scoreboards:
+                    scored.examples += 1
+                    scored.exact += exact
+                    scored.oer += oer
 
-    n = max(len(usable), 1)
     per_type = {t: task_counts.get(t, PRF()).to_dict() for t in TASK_TYPES if t in task_counts}
     arguments = {}
     for variant, c in arg_counts.items():
@@ -205,13 +245,7 @@ def evaluate(
         table = {label: per_label.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
         dependencies[system] = {"per_label": table, "weighted_f1": _weighted_f1(table)}
     graph = {
-        system: {
-            ("merge" if merge else "no_merge"): {
-                "exact_match": round(graph_counts[(system, merge)].exact / n, 4),
-                "oer": round(graph_counts[(system, merge)].oer / n, 4),
-            }
-            for merge in (True, False)
-        }
+        system: {("merge" if merge else "no_merge"): graph_counts[(system, merge)].to_dict() for merge in (True, False)}
         for system in DEPENDENCY_SYSTEMS
     }
     return {
@@ -220,6 +254,7 @@ def evaluate(
         "arguments": arguments,
         "dependencies": dependencies,
         "graph": graph,
+        "phenomena": {tag: counts.to_dict() for tag, counts in tag_counts.items() if counts.examples},
     }
 
 
@@ -261,6 +296,16 @@ def tables(results: dict[str, Any], title: str = "") -> Iterable[Table]:
         m, nm = d["merge"], d["no_merge"]
         t.add_row(system, f"{m['exact_match']:.3f}", f"{m['oer']:.3f}", f"{nm['exact_match']:.3f}", f"{nm['oer']:.3f}")
     yield t
+    if results.get("phenomena"):
+        t = Table(title="By phenomenon (end to end, with merging): full model vs rule baseline")
+        for col in ("phenomenon", "n", "exact", "OER", "dep F1", "base exact", "base OER", "base dep F1"):
+            t.add_column(col)
+        for tag, d in results["phenomena"].items():
+            full, base = d["full"], d["baseline"]
+            t.add_row(tag, str(d["examples"]), f"{full['exact_match']:.3f}", f"{full['oer']:.3f}",
+                      f"{full['dependency_f1']:.3f}", f"{base['exact_match']:.3f}", f"{base['oer']:.3f}",
+                      f"{base['dependency_f1']:.3f}")
+        yield t
 
 
 def render(results: dict[str, Any], console: Console | None = None, title: str = "") -> None:

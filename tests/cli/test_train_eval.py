@@ -7,7 +7,7 @@ import json
 import pytest
 
 from decomplex_bt.cli import main
-from decomplex_bt.corpus import load_examples
+from decomplex_bt.corpus import blind_sets, load_blind_set, load_examples
 from decomplex_bt.corpus.huric import write_hrc_file
 from decomplex_bt.nlu.model_files import MANIFEST_FILE, model_files
 
@@ -54,6 +54,20 @@ def test_eval_json_has_every_table(models, small_corpus, capsys) -> None:
     assert set(results["graph"]["full"]) == {"merge", "no_merge"}
 
 
+def test_eval_on_every_example_of_a_corpus_file(models, small_corpus, capsys) -> None:
+    path, picked = small_corpus
+    capsys.readouterr()
+    assert main(["eval", "--corpus", str(path), "--split", "all", "--models", str(models), "--json"]) == 0
+    results = json.loads(capsys.readouterr().out)
+    assert results["examples"] == len(picked) and results["data"] == "all split"
+    assert "phenomena" in results
+
+
+def test_the_shipped_blind_sets_are_listed() -> None:
+    assert "stranger" in blind_sets()
+    assert len(load_blind_set("stranger")) == 330
+
+
 def test_eval_tables_are_printed(models, small_corpus, capsys) -> None:
     path, _ = small_corpus
     capsys.readouterr()
@@ -83,6 +97,7 @@ def test_train_and_eval_on_huric_files(small_corpus, tmp_path, capsys) -> None:
         ["train", "--corpus", "/nonexistent/corpus.jsonl"],
         ["eval", "--corpus", "/nonexistent/corpus.jsonl"],
         ["eval", "--models", "/nonexistent/models", "--split", "dev"],
+        ["eval", "--blind", "nobody_wrote_this"],
     ],
 )
 def test_errors_are_one_line(argv, capsys) -> None:

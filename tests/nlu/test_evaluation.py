@@ -4,16 +4,18 @@ from __future__ import annotations
 
 import io
 import json
+from collections import Counter
 
 import pytest
 from rich.console import Console
 
 from decomplex_bt.contract.errors import CorpusError
-from decomplex_bt.contract.interpretation import Argument, Span, Task
+from decomplex_bt.contract.interpretation import Argument, Interpretation, Span, Task
 from decomplex_bt.corpus import Example
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.evaluation import PRF, evaluate, render
 from decomplex_bt.nlu.model_files import MANIFEST_FILE, model_files
+from decomplex_bt.nlu.phenomena import phenomena
 from decomplex_bt.nlu.training import train_models
 
 
@@ -89,7 +91,7 @@ def test_evaluation_tables_on_the_training_data(trained) -> None:
     out, _ = trained
     results = evaluate(tiny_corpus(), models_dir=out)
     assert results["examples"] == len(tiny_corpus())
-    assert set(results) == {"examples", "tasks", "arguments", "dependencies", "graph"}
+    assert set(results) == {"examples", "tasks", "arguments", "dependencies", "graph", "phenomena"}
     assert results["tasks"]["micro"]["f1"] > 0.8  # it has seen these sentences
     assert set(results["arguments"]) == {"none", "naive", "max_joint"}
     assert results["arguments"]["max_joint"]["tasks"] == 14
@@ -103,6 +105,22 @@ def test_evaluation_tables_on_the_training_data(trained) -> None:
     text = buf.getvalue()
     for title in ("Task identification", "Argument identification", "Dependency resolution", "Control flow graph"):
         assert title in text
+
+
+def test_figures_per_phenomenon_count_the_tagged_examples(trained) -> None:
+    out, _ = trained
+    corpus = tiny_corpus()
+    results = evaluate(corpus, models_dir=out)
+    expected = Counter(t for ex in corpus for t in phenomena(Interpretation(ex.text, ex.tasks, ex.graph)))
+    assert expected, "the tiny corpus should show some phenomenon"
+    assert {tag: d["examples"] for tag, d in results["phenomena"].items()} == dict(expected)
+    for d in results["phenomena"].values():
+        for system in ("full", "baseline"):
+            assert set(d[system]) == {"exact_match", "oer", "dependency_f1"}
+            assert 0.0 <= d[system]["exact_match"] <= 1.0 and 0.0 <= d[system]["dependency_f1"] <= 1.0
+    buf = io.StringIO()
+    render(results, Console(file=buf, width=160))
+    assert "By phenomenon" in buf.getvalue()
 
 
 def test_prf_counts() -> None:

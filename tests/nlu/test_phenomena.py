@@ -5,7 +5,7 @@ from __future__ import annotations
 from decomplex_bt.corpus import load_examples
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.markup import example_from_entry
-from decomplex_bt.corpus.phenomena import TAGS, phenomena
+from decomplex_bt.nlu.phenomena import TAGS, phenomena
 
 
 def tags(nlp, text: str, *tasks: str) -> frozenset[str]:
