@@ -299,6 +299,37 @@ def _shown(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+MAX_WORLD_FILE_BYTES = 2 * 1024 * 1024
+"""The largest world file read (a generated world of thousands of objects stays far below it)."""
+
+MAX_FLOW_DEPTH = 64
+"""How deep ``[...]`` / ``{...}`` may nest in a world file (a real one nests two or three levels)."""
+
+
+def _refuse_oversized(text: str, source: str) -> None:
+    """WorldError for text too large or nested too deeply to be a world file.
+
+    Checked on the characters before YAML sees them: ruamel's scanner takes
+    time that grows with the square of the nesting depth.
+    """
+    if len(text.encode("utf-8")) > MAX_WORLD_FILE_BYTES:
+        raise WorldError(f"{source}: {len(text.encode('utf-8')):,} bytes is too large for a world file "
+                         f"(the limit is {MAX_WORLD_FILE_BYTES:,})")
+    depth, quote = 0, ""
+    for char in text:
+        if quote:  # inside a quoted scalar (a stray apostrophe in plain text ends at the line's end)
+            quote = "" if char in (quote, "\n") else quote
+        elif char in "\"'":
+            quote = char
+        elif char in "[{":
+            depth += 1
+            if depth > MAX_FLOW_DEPTH:
+                raise WorldError(f"{source}: nested too deeply to be a world file "
+                                 f"(more than {MAX_FLOW_DEPTH} levels of [ ] or {{ }})")
+        elif char in "]}":
+            depth = max(0, depth - 1)
+
+
 def _refuse_aliases(text: str, source: str) -> None:
     """WorldError when the YAML uses anchors or aliases.
 
@@ -316,6 +347,7 @@ def _refuse_aliases(text: str, source: str) -> None:
 
 def _parse_yaml(text: str, source: str) -> Any:
     """The YAML document in ``text``; WorldError saying where it is not valid YAML."""
+    _refuse_oversized(text, source)
     try:
         _refuse_aliases(text, source)
         return _yaml().load(io.StringIO(text))

@@ -158,3 +158,14 @@ def test_a_long_wrong_value_is_shown_cut_short() -> None:
     message = str(caught.value)
     assert "'open'" in message or "open" in message
     assert len(message) < 300 and "xxx..." in message
+
+
+def test_a_world_file_too_large_or_nested_too_deep_is_refused_before_parsing() -> None:
+    with pytest.raises(WorldError, match="too large for a world file"):
+        world_from_yaml("name: w\n# " + "x" * (3 * 1024 * 1024) + "\n", "huge.yaml")
+    with pytest.raises(WorldError, match=r"nested too deeply .*more than 64 levels"):
+        world_from_yaml("name: w\nobjects: " + "[" * 65 + "]" * 65 + "\n", "deep.yaml")
+    # quotes and apostrophes do not count as nesting
+    world = world_from_yaml("name: w\nrobot: {at: hall}\nplaces:\n  - {name: hall, type: room, synonyms: ['[[[', mum's]}\n"
+                            "objects: []\n", "quoted.yaml")
+    assert world.places["hall"].synonyms == ("[[[", "mum's")
