@@ -43,6 +43,7 @@ from decomplex_bt.bt.executor import ExecutionResult, TickHook
 from decomplex_bt.contract.errors import DecomplexError, GroundingError, InputError, PlanningError, TransportError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.contract.limits import check_instruction_text
+from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status
@@ -106,17 +107,24 @@ class RunReport:
     plan: ExecutionPlan | None = None
     timings: dict[str, float] = field(default_factory=dict)
     cancelled: bool = False
+    tasks: list[TaskOutcome] = field(default_factory=list)
 
     @property
     def exit_code(self) -> int:
         """0 for success, 1 for failure, 2 for rejected."""
         return EXIT_CODES[self.status]
 
+    @property
+    def not_achieved(self) -> list[TaskOutcome]:
+        """The tasks that ran and did not reach their goal."""
+        return [t for t in self.tasks if not t.achieved]
+
     def to_dict(self) -> dict[str, Any]:
         """The run JSON; ``error`` and ``failed_node`` only when it did not succeed."""
         d: dict[str, Any] = {
             "status": self.status,
             "actions": self.actions,
+            "tasks": [t.to_dict() for t in self.tasks],
             "final_state": self.final_state,
             "recording": self.recording,
         }
@@ -130,7 +138,8 @@ class RunReport:
     def terminal_status(self) -> Status:
         """The run's terminal status message (the same one is recorded and published)."""
         return Status.ended(self.id, self.status, error=self.error, final_state=self.final_state,
-                            actions=self.actions, recording=self.recording, cancelled=self.cancelled)
+                            actions=self.actions, recording=self.recording, cancelled=self.cancelled,
+                            tasks=[t.to_dict() for t in self.tasks] if self.tasks else None)
 
 
 @dataclass(frozen=True)
@@ -222,18 +231,26 @@ class Pipeline:
         return compile_plan(plan, world=world)
 
     def skill_context(self, session: zenoh.Session, sink: EventSink | None = None) -> SkillContext:
-        """What every skill behaviour of one run shares (the one place a run's SkillContext is made)."""
-        return SkillContext(ZenohSkillClient(session, self.config.keys), sink or NullSink(),
-                            skill_timeout_s=self.config.skill_timeout_s)
+        """What every skill behaviour of one run shares (the one place a run's SkillContext is made).
+
+        Its ``read_state`` asks the world for its state, so every task's goal
+        is checked against what the world reports (not the planner's belief).
+        """
+        keys, timeout_s = self.config.keys, self.config.state_timeout_s
+        return SkillContext(ZenohSkillClient(session, keys), sink or NullSink(),
+                            skill_timeout_s=self.config.skill_timeout_s,
+                            read_state=lambda: fetch_world_state(session, keys, timeout_s=timeout_s))
 
     def execute(self, tree: py_trees.trees.BehaviourTree, session: zenoh.Session, *, sink: EventSink | None = None,
                 cancel: threading.Event | None = None, on_action: Callable[[ActionRecord], None] | None = None,
-                on_tick: TickHook | None = None, snapshot_extra: dict[str, Any] | None = None) -> ExecutionResult:
+                on_tick: TickHook | None = None, snapshot_extra: dict[str, Any] | None = None,
+                outcomes: list[TaskOutcome] | None = None) -> ExecutionResult:
         """Stage 4: run ``tree`` on the robot reachable on ``session`` until it ends (never raises for a failing robot).
 
         ``on_action`` is called for every action the tree starts, in order
         (even one that ended within its tick); the world's published state
-        samples are recorded to ``sink`` as they come.
+        samples are recorded to ``sink`` as they come; ``outcomes`` receives
+        the goal verdict of every task that ran, in order.
         """
         from decomplex_bt.bt.executor import execute
         from decomplex_bt.bt.snapshot import SnapshotPublisher
@@ -250,8 +267,12 @@ class Pipeline:
                     on_tick(tree_, ticks)
 
             publisher = SnapshotPublisher(keys, session=session, sink=sink, extra=snapshot_extra)
-            return execute(tree, context, publisher=publisher, deadline_s=self.config.run_timeout_s,
-                           cancel=cancel, on_tick=tick)
+            try:
+                return execute(tree, context, publisher=publisher, deadline_s=self.config.run_timeout_s,
+                               cancel=cancel, on_tick=tick)
+            finally:
+                if outcomes is not None:
+                    outcomes.extend(context.outcomes)
 
     # -- the whole run -------------------------------------------------------------------
 
@@ -311,7 +332,8 @@ class Pipeline:
 
             run.say(Status.running(instruction_id, plan=plan.to_dict()))
             result = self.execute(tree, session, sink=run.sink, cancel=run.cancel, on_action=run.action_started,
-                                  on_tick=on_tick, snapshot_extra={"id": instruction_id})
+                                  on_tick=on_tick, snapshot_extra={"id": instruction_id},
+                                  outcomes=run.report.tasks)
             return run.finish(result)
         except REJECTIONS as exc:
             return run.end(REJECTED, error=str(exc))
@@ -381,9 +403,16 @@ class _Run:
             self.log(f"no final world state: {exc}", level=3)
             if result.ok:
                 return self.end(FAILURE, error=str(exc))
-        if result.ok:
+        for outcome in report.tasks:
+            self.log(f"task {outcome.task} {'achieved' if outcome.achieved else 'NOT achieved'}: {outcome.reason}",
+                     level=2 if outcome.achieved else 4)
+        missed = report.not_achieved
+        if result.ok and not missed:
             return self.end(SUCCESS)
         report.failed_node = result.failed_node
+        if missed:  # the tree stopped at (or, defensively, went past) a goal the world says was not reached
+            return self.end(FAILURE, error="; ".join(f"task {t.task} ({t.description}) was not achieved: {t.reason}"
+                                                     for t in missed))
         where = f"{result.failed_node}: " if result.failed_node else ""
         return self.end(FAILURE, error=where + result.message)
 

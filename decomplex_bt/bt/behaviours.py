@@ -5,10 +5,17 @@
 every tick polls the call, so ``tick()`` never waits. A preempted action
 (stopped with INVALID while waiting) or one that outlasts its timeout sends a
 cancel for its request.
+
+GoalCheck ends every task's sequence: it reads the world's reported state
+(not the planner's belief) and records whether the task reached its goal
+(:func:`~decomplex_bt.contract.goals.check_goal`); a goal not reached fails
+the task. BranchTaken notes which way a conditional went: a negative outcome
+is an answer, not a failure.
 """
 
 from __future__ import annotations
 
+import threading
 import time
 import uuid
 from typing import Any
@@ -19,7 +26,9 @@ from decomplex_bt.bt.blackboard import attach_outcome_client
 from decomplex_bt.bt.context import ActionRecord, SkillContext
 from decomplex_bt.bt.names import action_label
 from decomplex_bt.contract.errors import ExecutionError
-from decomplex_bt.contract.plan import Action
+from decomplex_bt.contract.goals import Search, TaskOutcome, check_goal
+from decomplex_bt.contract.plan import Action, TaskPlan
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.contract.skills import SkillCall, SkillCancel, SkillReply, SkillRequest
 
 Status = py_trees.common.Status
@@ -135,3 +144,89 @@ class SkillAction(py_trees.behaviour.Behaviour):
         self._record.result, self._record.message, self._record.ended = "failure", message, time.time()
         self.feedback_message = message
         return Status.FAILURE
+
+
+class GoalCheck(py_trees.behaviour.Behaviour):
+    """After a task's actions, check its goal against the world's reported state and record the verdict.
+
+    The state is read on a helper thread (a get on ``world/state`` through the
+    context's ``read_state``), so ``tick()`` never waits. SUCCESS when the goal
+    holds, FAILURE (with the reason as feedback) when it does not or the state
+    cannot be read; with no ``read_state`` in the context nothing is checked.
+    """
+
+    def __init__(self, plan: TaskPlan, *, name: str | None = None) -> None:
+        super().__init__(name=name or f"Goal of {plan.task_id} reached?")
+        self.plan = plan
+        self._context: SkillContext | None = None
+        self._reading: threading.Thread | None = None
+        self._state: WorldState | None = None
+        self._error: str | None = None
+
+    def setup(self, **kwargs: Any) -> None:
+        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
+        context = kwargs.get("context")
+        if context is not None:
+            self._context = context
+
+    def initialise(self) -> None:
+        """Start reading the world's state (only when there is a goal to check)."""
+        self._state, self._error, self._reading = None, None, None
+        ctx = self._context
+        if ctx is None or ctx.read_state is None or not self.plan.goal:
+            return
+        reader = ctx.read_state
+
+        def read() -> None:
+            try:
+                self._state = reader()
+            except Exception as exc:  # a world that went away: the verdict says so
+                self._error = str(exc) or type(exc).__name__
+
+        self._reading = threading.Thread(target=read, name=f"goal-{self.plan.task_id}", daemon=True)
+        self._reading.start()
+        self.feedback_message = "reading the world's state"
+
+    def update(self) -> Status:
+        """RUNNING while the state is being read; then the verdict."""
+        ctx = self._context
+        if ctx is None or ctx.read_state is None:
+            return Status.SUCCESS
+        if not self.plan.goal:
+            return self._verdict(ctx, True, "done (nothing in the world to check)")
+        if self._reading is not None and self._reading.is_alive():
+            return Status.RUNNING
+        if self._state is None:
+            return self._verdict(ctx, False, f"could not read the world's state to check it: {self._error}")
+        searches = [Search(r.args[0], r.args[-1], bool(r.outcome)) for r in ctx.log.records()
+                    if r.action == "search" and r.result == "success" and r.args]
+        achieved, reason = check_goal(self.plan.goal, self._state, searches)
+        return self._verdict(ctx, achieved, reason)
+
+    def _verdict(self, ctx: SkillContext, achieved: bool, reason: str) -> Status:
+        ctx.outcomes.append(TaskOutcome(self.plan.task_id, achieved, reason, self.plan.description))
+        self.feedback_message = reason
+        return Status.SUCCESS if achieved else Status.FAILURE
+
+
+class BranchTaken(py_trees.behaviour.Behaviour):
+    """Records that a conditional task was answered and which branch runs (its goal is the question)."""
+
+    def __init__(self, plan: TaskPlan, outcome: str, branch: str) -> None:
+        super().__init__(name=f"{outcome}: {branch}")
+        self.plan, self.outcome, self.branch = plan, outcome, branch
+        self._context: SkillContext | None = None
+
+    def setup(self, **kwargs: Any) -> None:
+        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
+        context = kwargs.get("context")
+        if context is not None:
+            self._context = context
+
+    def update(self) -> Status:
+        """Always SUCCESS; the verdict notes the outcome (when goals are being checked)."""
+        ctx = self._context
+        if ctx is not None and ctx.read_state is not None:
+            ctx.outcomes.append(TaskOutcome(self.plan.task_id, True, f"tested: {self.outcome}, so the {self.branch} "
+                                            "branch runs", self.plan.description))
+        return Status.SUCCESS

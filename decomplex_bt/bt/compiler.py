@@ -1,7 +1,7 @@
 """compile_plan: an ExecutionPlan becomes a py_trees behaviour tree.
 
 The root is a Sequence (with memory) of the plan's nodes in order. A plain
-task is a Sequence of its actions. A conditional task follows DESIGN.md
+task is a Sequence of its actions. A conditional task follows docs/architecture.md
 "Conditionals in the behaviour tree"::
 
     Sequence "Find pen on table?"
@@ -13,6 +13,11 @@ task is a Sequence of its actions. A conditional task follows DESIGN.md
 so the outcome picks a branch, and a failing action inside the chosen branch
 fails the selector (the other branch's OutcomeIs fails) instead of starting
 the other branch. An empty branch succeeds.
+
+Every plain task's sequence ends in a GoalCheck (its goal against the
+world's reported state; a goal not reached fails the task), and each
+branch starts, after its OutcomeIs, with a BranchTaken noting the answer
+(see :func:`goal_steps`).
 """
 
 from __future__ import annotations
@@ -21,12 +26,12 @@ from typing import TYPE_CHECKING
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import SkillAction
+from decomplex_bt.bt.behaviours import BranchTaken, GoalCheck, SkillAction
 from decomplex_bt.bt.blackboard import new_namespace, outcome_key
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.names import Preposition, condition_question, outcome_labels, task_label
 from decomplex_bt.contract.errors import ExecutionError
-from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode
+from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode, TaskPlan
 
 if TYPE_CHECKING:
     from decomplex_bt.contract.world import WorldModel
@@ -56,7 +61,8 @@ class _Compiler:
         if node.is_conditional:
             return self.conditional(node)
         return py_trees.composites.Sequence(name=task_label(node.plan), memory=True,
-                                            children=[SkillAction(a) for a in node.plan.actions])
+                                            children=[*(SkillAction(a) for a in node.plan.actions),
+                                                      *goal_steps(node.plan)])
 
     def conditional(self, node: PlanNode) -> Behaviour:
         plan = node.plan
@@ -70,15 +76,24 @@ class _Compiler:
         steps.append(SkillAction(condition, outcome_key=key))
         positive, negative = outcome_labels(condition)
         branches = py_trees.composites.Selector(name="then or else", memory=True, children=[
-            self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or []),
-            self.branch("else", OutcomeIs(plan.task_id, False, key=key, name=negative), node.else_ or []),
+            self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or [],
+                        goal_steps(plan, (positive, "then"))),
+            self.branch("else", OutcomeIs(plan.task_id, False, key=key, name=negative), node.else_ or [],
+                        goal_steps(plan, (negative, "else"))),
         ])
         return py_trees.composites.Sequence(name=condition_question(condition, self.preposition),
                                             memory=True, children=[*steps, branches])
 
-    def branch(self, name: str, test: OutcomeIs, nodes: list[PlanNode]) -> Behaviour:
+    def branch(self, name: str, test: OutcomeIs, nodes: list[PlanNode], noted: list[Behaviour]) -> Behaviour:
         return py_trees.composites.Sequence(name=name, memory=True,
-                                            children=[test, *(self.node(n) for n in nodes)])
+                                            children=[test, *noted, *(self.node(n) for n in nodes)])
+
+
+def goal_steps(plan: TaskPlan, branch: tuple[str, str] | None = None) -> list[Behaviour]:
+    """What ends a task: the check of its goal; for a conditional (``branch`` = outcome, branch name), the note of its answer."""
+    if branch is not None:
+        return [BranchTaken(plan, *branch)]
+    return [GoalCheck(plan)]
 
 
 def _root_name(instruction: str) -> str:

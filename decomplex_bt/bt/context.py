@@ -11,12 +11,18 @@ tree can be displayed, exported or run. The client is any
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.skills import SkillClient
+from decomplex_bt.contract.world_state import WorldState
+
+StateReader = Callable[[], WorldState]
+"""Asks the world for its current state (a get on ``world/state``); may block, raises when no world answers."""
 
 DEFAULT_SKILL_TIMEOUT_S = 30.0
 """Wall seconds a skill behaviour waits for the world's reply before it fails."""
@@ -67,12 +73,20 @@ class ActionLog:
 
 @dataclass
 class SkillContext:
-    """The run-wide things a :class:`~decomplex_bt.bt.behaviours.SkillAction` needs."""
+    """The run-wide things a :class:`~decomplex_bt.bt.behaviours.SkillAction` needs.
+
+    ``read_state`` is how a :class:`~decomplex_bt.bt.behaviours.GoalCheck`
+    reads the world's reported state (None: goals are not checked), and
+    ``outcomes`` collects the verdict of every task whose goal was checked,
+    in the order they ran.
+    """
 
     client: SkillClient
     sink: EventSink = field(default_factory=NullSink)
     skill_timeout_s: float = DEFAULT_SKILL_TIMEOUT_S
     log: ActionLog = field(default_factory=ActionLog)
+    read_state: StateReader | None = None
+    outcomes: list[TaskOutcome] = field(default_factory=list)
 
     @property
     def keys(self) -> RobotKeys:

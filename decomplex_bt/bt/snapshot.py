@@ -14,7 +14,7 @@ from typing import Any, Protocol
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.sink import EventSink, NullSink
@@ -36,7 +36,7 @@ def node_kind(node: Behaviour) -> str:
         return "selector"
     if isinstance(node, py_trees.composites.Composite):
         return "sequence"
-    if isinstance(node, OutcomeIs) or (isinstance(node, SkillAction) and node.action.name == "check"):
+    if isinstance(node, (OutcomeIs, GoalCheck)) or (isinstance(node, SkillAction) and node.action.name == "check"):
         return "condition"
     return "action"
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import SkillAction
+from decomplex_bt.bt.behaviours import BranchTaken, GoalCheck, SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.snapshot import node_kind
 from decomplex_bt.contract.errors import ExecutionError
@@ -49,6 +49,8 @@ SKILL_MODELS: dict[str, NodeModel] = {
     "check": NodeModel("Check", "Condition", ("object", "relation", "value"), ("outcome",)),
 }
 OUTCOME_IS = NodeModel("OutcomeIs", "Condition", ("outcome", "expected"))
+GOAL_REACHED = NodeModel("GoalReached", "Condition", ("task",))
+BRANCH_TAKEN = NodeModel("BranchTaken", "Action", ("task", "outcome"))
 
 
 def skill_model(skill: str, arity: int) -> NodeModel:
@@ -89,6 +91,12 @@ def _element(node: Behaviour, models: dict[str, NodeModel]) -> ET.Element:
         models[OUTCOME_IS.id] = OUTCOME_IS
         return ET.Element(OUTCOME_IS.id, {"name": node.name, "outcome": "{" + _board_name(node.key) + "}",
                                           "expected": "true" if node.expected else "false"})
+    if isinstance(node, GoalCheck):
+        models[GOAL_REACHED.id] = GOAL_REACHED
+        return ET.Element(GOAL_REACHED.id, {"name": node.name, "task": node.plan.task_id})
+    if isinstance(node, BranchTaken):
+        models[BRANCH_TAKEN.id] = BRANCH_TAKEN
+        return ET.Element(BRANCH_TAKEN.id, {"name": node.name, "task": node.plan.task_id, "outcome": node.outcome})
     kind = node_kind(node)
     if kind not in ("sequence", "selector"):
         raise ExecutionError(f"cannot export node '{node.name}' ({type(node).__name__}) to BehaviorTree.CPP XML")

@@ -96,6 +96,9 @@ class Task:
     graph rules of CONTRACT.md §1b look for the nearest conditional in the same
     sentence first). ``confidence`` holds the models' marginal probabilities of
     the chosen ``type`` and ``dependency`` labels (1.0 for gold annotations).
+    ``copy_of`` is set on a task the language stage made for one of several
+    coordinated arguments ("bring me the keys and the phone"): the id of the
+    task it copies, whose verb it shares (docs/interpretation.md).
     """
 
     id: str
@@ -105,6 +108,7 @@ class Task:
     dependency: str = "sequential"
     sentence: int = 0
     confidence: dict[str, float] = field(default_factory=lambda: {"type": 1.0, "dependency": 1.0})
+    copy_of: str | None = None
 
     def argument(self, role: str) -> Argument | None:
         """The first argument with ``role``, or None."""
@@ -114,7 +118,7 @@ class Task:
         return None
 
     def to_dict(self) -> dict[str, Any]:
-        return {
+        d: dict[str, Any] = {
             "id": self.id,
             "type": self.type,
             "lexical_unit": self.lexical_unit.to_dict(),
@@ -123,6 +127,9 @@ class Task:
             "sentence": self.sentence,
             "confidence": {k: round(float(v), 4) for k, v in self.confidence.items()},
         }
+        if self.copy_of is not None:
+            d["copy_of"] = self.copy_of
+        return d
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Task:
@@ -134,6 +141,7 @@ class Task:
             dependency=d.get("dependency", "sequential"),
             sentence=int(d.get("sentence", 0)),
             confidence=dict(d.get("confidence", {"type": 1.0, "dependency": 1.0})),
+            copy_of=d.get("copy_of"),
         )
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from decomplex_bt.contract.goals import Goal
 from decomplex_bt.contract.interpretation import Branching
 from decomplex_bt.contract.skills import SKILLS
 
@@ -46,6 +47,8 @@ class TaskPlan:
     branch (the last ``search`` or the ``check``); it is also the last entry of
     ``actions``. ``negated`` is True when the instruction tests the opposite
     (kept for display; branch choice uses ``then``/``else`` of the node).
+    ``goal`` is what the task must leave true in the world, checked after it
+    ran against the world's reported state (:mod:`decomplex_bt.contract.goals`).
     """
 
     task_id: str
@@ -54,6 +57,7 @@ class TaskPlan:
     grounded: dict[str, str] = field(default_factory=dict)
     actions: list[Action] = field(default_factory=list)
     condition: Action | None = None
+    goal: Goal = field(default_factory=Goal)
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -63,6 +67,7 @@ class TaskPlan:
             "grounded": dict(self.grounded),
             "actions": [a.to_dict() for a in self.actions],
             "condition": self.condition.to_dict() if self.condition else None,
+            "goal": self.goal.to_list(),
         }
 
     @classmethod
@@ -74,6 +79,7 @@ class TaskPlan:
             grounded=dict(d.get("grounded", {})),
             actions=[Action.from_dict(a) for a in d.get("actions", [])],
             condition=Action.from_dict(d["condition"]) if d.get("condition") else None,
+            goal=Goal.from_list(d.get("goal")),
         )
 
 

@@ -53,8 +53,9 @@ class Status:
 
     ``details`` holds the keys a state adds (``text`` and ``queue_position``
     when received; ``plan`` when planned; ``node`` and ``action`` while
-    running; ``final_state``, ``actions``, ``error``, ``recording`` and
-    ``cancelled`` at the end). Details that are None are left out of the JSON.
+    running; ``final_state``, ``actions``, ``tasks`` (each task that ran:
+    whether it reached its goal and why, see :class:`~decomplex_bt.contract.goals.TaskOutcome`),
+    ``error``, ``recording`` and ``cancelled`` at the end). Details that are None are left out of the JSON.
     """
 
     id: str
@@ -81,12 +82,15 @@ class Status:
     @classmethod
     def ended(cls, instruction_id: str, state: str, *, error: str | None = None,
               final_state: dict[str, Any] | None = None, actions: list[dict[str, Any]] | None = None,
-              recording: str | None = None, cancelled: bool = False) -> Status:
-        """The one terminal status: how it ended, why not (``error``), the world after it, the actions."""
+              recording: str | None = None, cancelled: bool = False,
+              tasks: list[dict[str, Any]] | None = None) -> Status:
+        """The one terminal status: how it ended, why not (``error``), the world after it, the actions,
+        and per task that ran whether it reached its goal (``tasks``)."""
         if state not in TERMINAL_STATES:
             raise ValueError(f"{state!r} is not a terminal state (one of {', '.join(TERMINAL_STATES)})")
-        return cls(instruction_id, state, {"final_state": final_state, "actions": actions, "error": error,
-                                           "recording": recording, "cancelled": True if cancelled else None})
+        return cls(instruction_id, state, {"final_state": final_state, "actions": actions, "tasks": tasks,
+                                           "error": error, "recording": recording,
+                                           "cancelled": True if cancelled else None})
 
     @property
     def terminal(self) -> bool:

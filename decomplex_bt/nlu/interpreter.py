@@ -21,6 +21,7 @@ from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretatio
 from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS  # the one limit of every entry point
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
+from decomplex_bt.nlu.coordination import split_coordination
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
@@ -154,7 +155,8 @@ class Interpreter:
         arguments = self.argument_tagger.tag_batch(inputs)
         dependencies = self.dependency_tagger.label_batch(inputs)
         for k, given, args, labels in zip(tagged, inputs, arguments, dependencies):
-            found[k] = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
+            resolved = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
+            found[k] = split_coordination(resolved, given.features.doc)  # one task per coordinated argument
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
             else Interpretation(instruction=text)

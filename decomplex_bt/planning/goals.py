@@ -6,16 +6,19 @@ bringing → the beneficiary has the object, or it is on/in the goal place
 holds it (taken *to* someone or somewhere, as bringing); placing → it is on/in the goal; searching → the robot has searched
 the place (the outcome comes at run time); switching → powered/unpowered;
 opening/closing → open/closed. check_state has no goal: it is one ``check``.
+:func:`task_goal` states the same facts as the typed goal the run checks
+against the world afterwards (:mod:`decomplex_bt.contract.goals`).
 """
 
 from __future__ import annotations
 
 from decomplex_bt.contract.errors import PlanningError
+from decomplex_bt.contract.goals import Goal, GoalCondition
 from decomplex_bt.contract.plan import Action
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.grounding import GroundedTask
-from decomplex_bt.planning.wording import human
+from decomplex_bt.planning.wording import human, preposition
 
 Fact = tuple[str, ...]
 
@@ -148,3 +151,25 @@ def outcome_states(gt: GroundedTask, world: WorldModel, state: st.State, conditi
         st.set_open(positive, condition.args[0], is_open)
         st.set_open(negative, condition.args[0], not is_open)
     return positive, negative
+
+
+def task_goal(world: WorldModel, facts: list[Fact]) -> Goal:
+    """The typed goal of a task from its PDDL goal facts: what is checked in the world after it ran."""
+    conditions: list[GoalCondition] = []
+    for fact in facts:
+        name, args = fact[0], fact[1:]
+        if name == "robot-at":
+            conditions.append(GoalCondition("robot_at", args[0]))
+        elif name == "has":
+            conditions.append(GoalCondition("holder", args[1], args[0]))
+        elif name == "holding":
+            conditions.append(GoalCondition("holder", args[0], "robot"))
+        elif name == "obj-at":
+            conditions.append(GoalCondition(preposition(world, args[1]), args[0], args[1]))
+        elif name in ("powered", "unpowered"):
+            conditions.append(GoalCondition("powered", args[0], name == "powered"))
+        elif name in ("is-open", "closed"):
+            conditions.append(GoalCondition("open", args[0], name == "is-open"))
+        elif name == "searched":
+            conditions.append(GoalCondition("seen", args[0], args[1], preposition=preposition(world, args[1])))
+    return Goal(tuple(conditions))

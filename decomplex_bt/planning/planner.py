@@ -29,7 +29,7 @@ from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
-from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place
+from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place, task_goal
 from decomplex_bt.planning.grounding import ENTITY_ROLES, GroundedTask, Grounder
 from decomplex_bt.planning.problem import problem_text, scope_of
 from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
@@ -273,6 +273,7 @@ class _Planner:
         state = self._believe_the_source(gt, state)
         self._require_known_place(gt, state, description)
         goal = goal_facts(gt, world, state)
+        plan.goal = task_goal(world, goal)
         if not goal:  # a motion with no destination among other tasks: theirs move the robot
             return plan, state
         entities = {v for r, v in gt.roles.items() if r in ENTITY_ROLES} | {a for f in goal for a in f[1:]}
