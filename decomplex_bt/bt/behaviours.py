@@ -9,8 +9,8 @@ cancel for its request.
 GoalCheck ends every task's sequence: it reads the world's reported state
 (not the planner's belief) and records whether the task reached its goal
 (:func:`~decomplex_bt.contract.goals.check_goal`); a goal not reached fails
-the task. BranchTaken notes which way a conditional went: a negative outcome
-is an answer, not a failure.
+the task. The search or check that decides a conditional notes its answer
+the same way: a negative outcome is an answer, not a failure.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import py_trees
 
 from decomplex_bt.bt.blackboard import attach_outcome_client
 from decomplex_bt.bt.context import ActionRecord, SkillContext
-from decomplex_bt.bt.names import action_label
+from decomplex_bt.bt.names import action_label, outcome_labels
 from decomplex_bt.contract.errors import ExecutionError
 from decomplex_bt.contract.goals import Search, TaskOutcome, check_goal
 from decomplex_bt.contract.plan import Action, TaskPlan
@@ -41,13 +41,16 @@ class SkillAction(py_trees.behaviour.Behaviour):
     With ``outcome_key`` (the search/check of a conditional task) the reply's
     ``outcome`` is written to the blackboard and the behaviour succeeds
     whenever the skill itself ran: "not found" or "false" is an outcome, not a
-    failure.
+    failure. ``decides`` is the conditional task it answers: its answer is
+    noted among the run's task outcomes (when goals are being checked).
     """
 
-    def __init__(self, action: Action, *, name: str | None = None, outcome_key: str | None = None) -> None:
+    def __init__(self, action: Action, *, name: str | None = None, outcome_key: str | None = None,
+                 decides: TaskPlan | None = None) -> None:
         super().__init__(name=name or action_label(action))
         self.action = action
         self.outcome_key = outcome_key
+        self.decides = decides
         self._board = (attach_outcome_client(self, outcome_key, py_trees.common.Access.WRITE)
                        if outcome_key else None)
         self._context: SkillContext | None = None
@@ -135,6 +138,11 @@ class SkillAction(py_trees.behaviour.Behaviour):
         if self._board is not None and self.outcome_key is not None:
             self._board.set(self.outcome_key, bool(reply.outcome))
             self.feedback_message = f"outcome: {bool(reply.outcome)}"
+            if self.decides is not None and ctx.read_state is not None:
+                answer = outcome_labels(self.action)[0 if reply.outcome else 1]
+                ctx.outcomes.append(TaskOutcome(self.decides.task_id, True, f"answered: {answer}, so the "
+                                                f"{'then' if reply.outcome else 'else'} branch runs",
+                                                self.decides.description))
         else:
             self.feedback_message = "done"
         return Status.SUCCESS
@@ -208,25 +216,3 @@ class GoalCheck(py_trees.behaviour.Behaviour):
         self.feedback_message = reason
         return Status.SUCCESS if achieved else Status.FAILURE
 
-
-class BranchTaken(py_trees.behaviour.Behaviour):
-    """Records that a conditional task was answered and which branch runs (its goal is the question)."""
-
-    def __init__(self, plan: TaskPlan, outcome: str, branch: str) -> None:
-        super().__init__(name=f"{outcome}: {branch}")
-        self.plan, self.outcome, self.branch = plan, outcome, branch
-        self._context: SkillContext | None = None
-
-    def setup(self, **kwargs: Any) -> None:
-        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
-        context = kwargs.get("context")
-        if context is not None:
-            self._context = context
-
-    def update(self) -> Status:
-        """Always SUCCESS; the verdict notes the outcome (when goals are being checked)."""
-        ctx = self._context
-        if ctx is not None and ctx.read_state is not None:
-            ctx.outcomes.append(TaskOutcome(self.plan.task_id, True, f"tested: {self.outcome}, so the {self.branch} "
-                                            "branch runs", self.plan.description))
-        return Status.SUCCESS

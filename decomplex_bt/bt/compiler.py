@@ -14,10 +14,10 @@ so the outcome picks a branch, and a failing action inside the chosen branch
 fails the selector (the other branch's OutcomeIs fails) instead of starting
 the other branch. An empty branch succeeds.
 
-Every plain task's sequence ends in a GoalCheck (its goal against the
-world's reported state; a goal not reached fails the task), and each
-branch starts, after its OutcomeIs, with a BranchTaken noting the answer
-(see :func:`goal_steps`).
+Every plain task with a goal ends in a GoalCheck (its goal against the
+world's reported state; a goal not reached fails the task, see
+:func:`goal_steps`); a conditional's deciding search or check notes its
+answer, which is never a failure.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import BranchTaken, GoalCheck, SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
 from decomplex_bt.bt.blackboard import new_namespace, outcome_key
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.names import Preposition, condition_question, outcome_labels, task_label
@@ -73,27 +73,23 @@ class _Compiler:
                                  "does not end in the search or check that chooses its branch")
         key = outcome_key(self.namespace, plan.task_id)
         steps: list[Behaviour] = [SkillAction(a) for a in plan.actions[:-1]]
-        steps.append(SkillAction(condition, outcome_key=key))
+        steps.append(SkillAction(condition, outcome_key=key, decides=plan))
         positive, negative = outcome_labels(condition)
         branches = py_trees.composites.Selector(name="then or else", memory=True, children=[
-            self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or [],
-                        goal_steps(plan, (positive, "then"))),
-            self.branch("else", OutcomeIs(plan.task_id, False, key=key, name=negative), node.else_ or [],
-                        goal_steps(plan, (negative, "else"))),
+            self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or []),
+            self.branch("else", OutcomeIs(plan.task_id, False, key=key, name=negative), node.else_ or []),
         ])
         return py_trees.composites.Sequence(name=condition_question(condition, self.preposition),
                                             memory=True, children=[*steps, branches])
 
-    def branch(self, name: str, test: OutcomeIs, nodes: list[PlanNode], noted: list[Behaviour]) -> Behaviour:
+    def branch(self, name: str, test: OutcomeIs, nodes: list[PlanNode]) -> Behaviour:
         return py_trees.composites.Sequence(name=name, memory=True,
-                                            children=[test, *noted, *(self.node(n) for n in nodes)])
+                                            children=[test, *(self.node(n) for n in nodes)])
 
 
-def goal_steps(plan: TaskPlan, branch: tuple[str, str] | None = None) -> list[Behaviour]:
-    """What ends a task: the check of its goal; for a conditional (``branch`` = outcome, branch name), the note of its answer."""
-    if branch is not None:
-        return [BranchTaken(plan, *branch)]
-    return [GoalCheck(plan)]
+def goal_steps(plan: TaskPlan) -> list[Behaviour]:
+    """What ends a plain task: the check of its goal against the world (nothing when it has no goal)."""
+    return [GoalCheck(plan)] if plan.goal else []
 
 
 def _root_name(instruction: str) -> str:

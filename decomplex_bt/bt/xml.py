@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import BranchTaken, GoalCheck, SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.snapshot import node_kind
 from decomplex_bt.contract.errors import ExecutionError
@@ -50,7 +50,6 @@ SKILL_MODELS: dict[str, NodeModel] = {
 }
 OUTCOME_IS = NodeModel("OutcomeIs", "Condition", ("outcome", "expected"))
 GOAL_REACHED = NodeModel("GoalReached", "Condition", ("task",))
-BRANCH_TAKEN = NodeModel("BranchTaken", "Action", ("task", "outcome"))
 
 
 def skill_model(skill: str, arity: int) -> NodeModel:
@@ -94,9 +93,6 @@ def _element(node: Behaviour, models: dict[str, NodeModel]) -> ET.Element:
     if isinstance(node, GoalCheck):
         models[GOAL_REACHED.id] = GOAL_REACHED
         return ET.Element(GOAL_REACHED.id, {"name": node.name, "task": node.plan.task_id})
-    if isinstance(node, BranchTaken):
-        models[BRANCH_TAKEN.id] = BRANCH_TAKEN
-        return ET.Element(BRANCH_TAKEN.id, {"name": node.name, "task": node.plan.task_id, "outcome": node.outcome})
     kind = node_kind(node)
     if kind not in ("sequence", "selector"):
         raise ExecutionError(f"cannot export node '{node.name}' ({type(node).__name__}) to BehaviorTree.CPP XML")

@@ -8,7 +8,11 @@ mug"), a place named in the phrase or in the task ("the mug on the desk",
 narrows which place is meant ("look for the pen on the table": the table in
 the pen's room). "me"/"I" is the person ``user``. What stays unknown,
 ambiguous or missing becomes a :class:`~decomplex_bt.planning.questions.Question`
-for the Answerer; no answer raises :class:`GroundingError`.
+for the Answerer; no answer raises :class:`GroundingError`. Nothing the
+instruction says is dropped: two different arguments of one role that the
+language stage did not split into tasks of their own are a question (which
+one?), and a role the task type has no use for ("switch the lamp to me") is
+a rejection that names the words (see :meth:`Grounder.usable_arguments`).
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ import re
 from dataclasses import dataclass, field
 
 from decomplex_bt.contract.errors import GroundingError
-from decomplex_bt.contract.interpretation import Task
+from decomplex_bt.contract.interpretation import Argument, Task
 from decomplex_bt.contract.world import WorldModel, word_forms
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.phrases import (
@@ -51,6 +55,19 @@ THEME_VERBS = {
     "switching": "switch",
     "opening": "open",
     "closing": "close",
+}
+
+#: the roles each task type can use; an argument of another role would be ignored, so it is refused instead
+USABLE_ROLES: dict[str, frozenset[str]] = {
+    "motion": frozenset({"goal", "theme", "beneficiary", "location", "source"}),
+    "bringing": frozenset({"theme", "beneficiary", "goal", "source", "location"}),
+    "taking": frozenset({"theme", "source", "goal", "beneficiary", "location"}),
+    "placing": frozenset({"theme", "goal", "source", "location"}),
+    "searching": frozenset({"theme", "location", "source", "goal"}),
+    "check_state": frozenset({"theme", "location", "state"}),
+    "switching": frozenset({"theme", "state", "location"}),
+    "opening": frozenset({"theme", "location"}),
+    "closing": frozenset({"theme", "location"}),
 }
 
 #: roles whose value is an entity (``state`` stays a word)
@@ -125,7 +142,7 @@ class Grounder:
         gt = GroundedTask(task)
         candidates: dict[str, list[str]] = {}
         phrases: dict[str, Phrase] = {}
-        for arg in task.arguments:
+        for arg in self.usable_arguments(task):
             if arg.role in ENTITY_ROLES and arg.role not in phrases:
                 gt.texts[arg.role] = arg.value
                 phrases[arg.role] = parse_phrase(arg.value)
@@ -147,6 +164,35 @@ class Grounder:
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
         self._fill_missing(gt, state)
         return gt
+
+    def usable_arguments(self, task: Task) -> list[Argument]:
+        """The task's arguments with one per role: a second, different one of a role is asked about
+        (which one?), an argument of a role the task type cannot use is a GroundingError."""
+        usable = USABLE_ROLES.get(task.type)
+        verb = task.lexical_unit.text
+        if usable is not None:
+            for arg in task.arguments:
+                # "switch on the lamp for me": doing it for the speaker is what every request means
+                courtesy = arg.role == "beneficiary" and set(parse_phrase(arg.value).head) <= SELF_WORDS
+                if arg.role not in usable and not courtesy:
+                    raise GroundingError(
+                        f'I cannot use "{arg.text}" ({arg.role}) in "{verb} ..." (task {task.id}): a {task.type} '
+                        f"task has no {arg.role}; say what it is about as a request of its own")
+        chosen: dict[str, Argument] = {}
+        for arg in task.arguments:
+            first = chosen.get(arg.role)
+            if first is None:
+                chosen[arg.role] = arg
+            elif parse_phrase(arg.value).whole != parse_phrase(first.value).whole:
+                options = [first.text, arg.text]
+                text = f'"{verb}" takes one {arg.role} here: do you mean "{first.text}" or "{arg.text}"?'
+                answer = self._ask(Question(task.id, arg.role, "which", text, options)).lower()
+                picked = [a for a in (first, arg) if answer in (a.text.lower(), a.value.lower())
+                          or answer == str(options.index(a.text) + 1)]
+                if len(picked) != 1:
+                    raise GroundingError(f'"{answer}" is neither "{first.text}" nor "{arg.text}" (task {task.id}: {text})')
+                chosen[arg.role] = picked[0]
+        return [a for a in task.arguments if chosen.get(a.role) is a and (usable is None or a.role in usable)]
 
     # ------------------------------------------------------------------ candidates
 

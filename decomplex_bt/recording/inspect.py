@@ -2,7 +2,8 @@
 
 :func:`summarize` turns a :class:`~decomplex_bt.recording.reader.Recording`
 into a :class:`RunSummary` (instruction, outcome, duration, tasks, actions
-with results and times, questions, channels); :func:`format_summary` prints
+with results and times, which tasks reached their goal and why, questions,
+channels); :func:`format_summary` prints
 it; :func:`replay_tree` gives the behaviour tree's status over time as text;
 :func:`plot_timeline` draws tasks and actions on a time axis.
 """
@@ -49,6 +50,7 @@ class RunSummary:
     actions: list[ActionRecord] = field(default_factory=list)
     questions: list[dict[str, Any]] = field(default_factory=list)
     failed_nodes: list[dict[str, str]] = field(default_factory=list)
+    achieved: list[dict[str, Any]] = field(default_factory=list)  # the terminal status' ``tasks``
     channels: dict[str, int] = field(default_factory=dict)
     sim_time_s: float | None = None
 
@@ -93,6 +95,7 @@ def summarize(recording: Recording) -> RunSummary:
             if state in TERMINAL_STATES:
                 summary.outcome = state
                 summary.error = str(data.get("error", "") or "")
+                summary.achieved = [t for t in data.get("tasks", []) if isinstance(t, dict)]
         elif topic.endswith("/request") and "/world/skill/" in topic:
             action = ActionRecord(
                 skill=_skill_of(topic),
@@ -148,6 +151,11 @@ def format_summary(summary: RunSummary) -> str:
             outcome = "" if a.outcome is None else f" outcome={'yes' if a.outcome else 'no'}"
             why = f"  ({a.message})" if a.message and a.result != "success" else ""
             lines.append(f"  {a.start_s:7.2f} → {end} s  {a.skill}({', '.join(a.args)})  {a.result}{outcome}{why}")
+    if summary.achieved:
+        lines.append("achieved")
+        for t in summary.achieved:
+            mark = "yes" if t.get("achieved") else "NO "
+            lines.append(f"  {t.get('task', '?'):<4} {mark} {t.get('description', '')}: {t.get('reason', '')}")
     if summary.failed_nodes:
         lines.append("failed")
         for node in summary.failed_nodes:

@@ -57,10 +57,14 @@ def test_same_instruction_takes_then_in_apartment_and_else_in_apartment_moved(in
     # No question in either world: "the mug" is the name of one of the two mugs.
     then, _, _ = run(MUG, "apartment", interpreter)
     else_, _, _ = run(MUG, "apartment_moved", interpreter)
-    assert then.status == else_.status == "success", (then.error, else_.error)
+    assert then.status == "success", then.error
     assert calls(then)[0] == calls(else_)[0] == ("check", "mug", "on", "kitchen_table")
     assert ("hand_over", "mug", "user") in calls(then)
     assert not any(c[0] == "hand_over" for c in calls(else_)) and ("search", "mug", "kitchen") in calls(else_)
+    # the mug is in the closed cupboard: a search of the kitchen that does not see it is reported, not a success
+    seen = [a.get("outcome") for a in else_.actions if a["action"] == "search"]
+    assert else_.status == ("success" if seen[-1] else "failure"), else_.error
+    assert [(t.task, t.achieved) for t in else_.tasks][-1] == ("t2", bool(seen[-1]))
     assert then.final_state["objects"]["mug"] == {"holder": "user"}
     assert else_.final_state["objects"]["mug"] == {"in": "cupboard"}
     assert then.final_state != else_.final_state
