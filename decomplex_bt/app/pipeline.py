@@ -41,9 +41,9 @@ import zenoh
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S, ActionRecord, SkillContext
 from decomplex_bt.bt.executor import ExecutionResult, TickHook
 from decomplex_bt.contract.errors import DecomplexError, GroundingError, InputError, PlanningError, TransportError
+from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.contract.limits import check_instruction_text
-from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status

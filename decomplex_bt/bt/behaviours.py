@@ -28,8 +28,8 @@ from decomplex_bt.bt.names import action_label, outcome_labels
 from decomplex_bt.contract.errors import ExecutionError
 from decomplex_bt.contract.goals import Search, TaskOutcome, check_goal
 from decomplex_bt.contract.plan import Action, TaskPlan
-from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.contract.skills import SkillCall, SkillCancel, SkillReply, SkillRequest
+from decomplex_bt.contract.world_state import WorldState
 
 Status = py_trees.common.Status
 _GRACE_S = 1.0
