@@ -195,6 +195,8 @@ def _print_summary(report: RunReport) -> None:
         outcome = f" -> {action['outcome']}" if "outcome" in action else ""
         note = f"  ({action['message']})" if action["result"] != "success" and action.get("message") else ""
         print(f"  {mark} {action['action']}({', '.join(action['args'])}){outcome}{note}")
+    for task in report.tasks:
+        print(f"  {'achieved' if task.achieved else 'NOT achieved'}: {task.description or task.task} ({task.reason})")
     if report.error:
         print(f"why: {report.error}")
     if report.final_state:
