@@ -1,7 +1,7 @@
 """compile_plan: an ExecutionPlan becomes a py_trees behaviour tree.
 
 The root is a Sequence (with memory) of the plan's nodes in order. A plain
-task is a Sequence of its actions. A conditional task follows DESIGN.md
+task is a Sequence of its actions. A conditional task follows docs/architecture.md
 "Conditionals in the behaviour tree"::
 
     Sequence "Find pen on table?"
@@ -13,6 +13,11 @@ task is a Sequence of its actions. A conditional task follows DESIGN.md
 so the outcome picks a branch, and a failing action inside the chosen branch
 fails the selector (the other branch's OutcomeIs fails) instead of starting
 the other branch. An empty branch succeeds.
+
+Every plain task with a goal ends in a GoalCheck (its goal against the
+world's reported state; a goal not reached fails the task, see
+:func:`goal_steps`); a conditional's deciding search or check notes its
+answer, which is never a failure.
 """
 
 from __future__ import annotations
@@ -21,12 +26,12 @@ from typing import TYPE_CHECKING
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
 from decomplex_bt.bt.blackboard import new_namespace, outcome_key
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.names import Preposition, condition_question, outcome_labels, task_label
 from decomplex_bt.contract.errors import ExecutionError
-from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode
+from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode, TaskPlan
 
 if TYPE_CHECKING:
     from decomplex_bt.contract.world import WorldModel
@@ -56,7 +61,8 @@ class _Compiler:
         if node.is_conditional:
             return self.conditional(node)
         return py_trees.composites.Sequence(name=task_label(node.plan), memory=True,
-                                            children=[SkillAction(a) for a in node.plan.actions])
+                                            children=[*(SkillAction(a) for a in node.plan.actions),
+                                                      *goal_steps(node.plan)])
 
     def conditional(self, node: PlanNode) -> Behaviour:
         plan = node.plan
@@ -67,7 +73,7 @@ class _Compiler:
                                  "does not end in the search or check that chooses its branch")
         key = outcome_key(self.namespace, plan.task_id)
         steps: list[Behaviour] = [SkillAction(a) for a in plan.actions[:-1]]
-        steps.append(SkillAction(condition, outcome_key=key))
+        steps.append(SkillAction(condition, outcome_key=key, decides=plan))
         positive, negative = outcome_labels(condition)
         branches = py_trees.composites.Selector(name="then or else", memory=True, children=[
             self.branch("then", OutcomeIs(plan.task_id, True, key=key, name=positive), node.then or []),
@@ -79,6 +85,11 @@ class _Compiler:
     def branch(self, name: str, test: OutcomeIs, nodes: list[PlanNode]) -> Behaviour:
         return py_trees.composites.Sequence(name=name, memory=True,
                                             children=[test, *(self.node(n) for n in nodes)])
+
+
+def goal_steps(plan: TaskPlan) -> list[Behaviour]:
+    """What ends a plain task: the check of its goal against the world (nothing when it has no goal)."""
+    return [GoalCheck(plan)] if plan.goal else []
 
 
 def _root_name(instruction: str) -> str:
