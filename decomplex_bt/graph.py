@@ -1,29 +1,153 @@
 """The control flow graph: tasks ordered by their dependency labels (docs/interpretation.md).
 
 :func:`build_graph` is deterministic. It takes the tasks of one instruction with
-their dependency labels and returns the nodes the robot executes in order:
+their dependency labels (and, when given, the instruction's text) and returns
+the nodes the robot executes in order:
 
 1. ``sequential`` and ``conditional`` tasks become top-level nodes in textual
    order, except a conditional that restates an earlier conditional (same task
    type, no argument value that differs after co-reference): it is *merged*
    into the earlier node (its id goes in ``merged``) and appears nowhere else.
 2. Each dependent task goes, in textual order, to ``then`` (positive) or
-   ``else`` (negative) of one conditional: the nearest one in the same
-   sentence (the preceding one on a tie), else the nearest preceding one in
-   the instruction, else the nearest following one. A merged conditional
-   stands for the node it merged into.
-3. A dependent task with no conditional anywhere is treated as sequential.
+   ``else`` (negative) of one conditional: the conditional of the dependent it
+   directly follows in its sentence, when that one has the same label, no
+   condition word stands between them and no condition closes the sentence
+   right after it ("if X, do A and B; if Y, ...": B goes with A); otherwise
+   the nearest one in the same sentence (the preceding one on a tie), else
+   the nearest preceding one in the instruction, else the nearest following
+   one. A merged conditional stands for the node it merged into.
+3. A dependent task with no conditional anywhere is treated as sequential, and
+   so is one that a branch-end cue ("either way", "in any case", "afterwards",
+   ...) separates from the earlier conditional it would hang under.
+4. Order words reorder sibling nodes: "A after you B", "A once you have B",
+   "A, but first B", "A. Before that, B", "A, and if C, B first" run B's node
+   before A's, and "Before you B, A" runs A before B. The tasks keep their
+   textual order; only the graph's order changes.
 
-The module also holds the two graph metrics of the evaluation:
-:func:`graph_exact_match` and :func:`ordering_error_rate`.
+Rules 2-4 read the text between tasks; without the text (``text=None``) no
+cue word is seen: dependents still go with the dependent they follow, and no
+branch ends early and nothing is reordered.
+
+The module also holds the words those rules read (:data:`CONDITION_MARKS` and
+the rest, which the features of :mod:`decomplex_bt.nlu` and the phenomenon
+tags of :mod:`decomplex_bt.corpus.phenomena` read too) and the two graph
+metrics of the evaluation: :func:`graph_exact_match` and
+:func:`ordering_error_rate`.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Task
+
+# -- the words the rules read ----------------------------------------------------
+
+CONDITION_MARKS: frozenset[str] = frozenset(
+    "if when unless whenever once provided providing assuming suppose supposing until "
+    "whether incase case".split()
+)
+"""Subordinators that can open a condition."""
+
+CONDITION_PHRASES: dict[tuple[str, ...], str] = {
+    ("in", "case"): "in_case",
+    ("in", "the", "event"): "in_case",
+    ("as", "long", "as"): "as_long_as",
+    ("as", "soon", "as"): "once",
+    ("on", "condition"): "provided",
+    ("only", "if"): "if",
+    ("even", "if"): "if",
+}
+"""Several-word openers of a condition, and the cue each one counts as."""
+
+CONDITION_OPENERS: frozenset[str] = CONDITION_MARKS - {"suppose", "until", "incase", "case"}
+"""Single words that open a conditional clause wherever the parser attaches them
+("case" counts only in "in case", a phrase of :data:`CONDITION_PHRASES`)."""
+
+BRANCH_WORDS: frozenset[str] = frozenset({"otherwise", "else", "alternatively"})
+"""Words that open the other branch of a condition said before ("otherwise search the drawer")."""
+
+BRANCH_END_CUES: tuple[tuple[str, ...], ...] = tuple(
+    tuple(cue.split())
+    for cue in (
+        "in any case", "in either case", "in both cases", "in any event", "either way", "whatever happens",
+        "no matter what", "regardless", "afterwards", "afterward", "after that",
+    )
+)
+"""Words that end the branches of the conditions said before them: the tasks after them run whatever
+the outcome ("either way, switch off the lamp")."""
+
+_SENTENCE_MARKS = frozenset(",;:.!?")
+_INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this", "the"})
+_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;:.!?]")
+_CONDITION_SEQUENCES: tuple[tuple[str, ...], ...] = (*CONDITION_PHRASES, ("failing", "that"))
+
+
+def _words(text: str) -> list[str]:
+    """Lower-case words and punctuation marks of ``text`` (the cue scanners' view of it)."""
+    return _WORD.findall(text.lower().replace("\u2019", "'"))
+
+
+def _starts_with(words: Sequence[str], i: int, phrase: tuple[str, ...]) -> bool:
+    return tuple(words[i : i + len(phrase)]) == phrase
+
+
+def has_condition_word(text: str) -> bool:
+    """Whether ``text`` holds a word that opens a condition or its other branch.
+
+    The condition openers ("if", "when", "unless", "provided", ...), the phrases
+    ("in case", "as long as", ...), "otherwise", "else", "failing that" and an
+    inverted "should" ("should you find it").
+    """
+    words = _words(text)
+    for i, w in enumerate(words):
+        if w in CONDITION_OPENERS or w in BRANCH_WORDS:
+            return True
+        if any(_starts_with(words, i, p) for p in _CONDITION_SEQUENCES if p[0] == w):
+            return True
+        if w == "should" and (i == 0 or words[i - 1] in _SENTENCE_MARKS) and words[i + 1 : i + 2] and (
+            words[i + 1] in _INVERSION_SUBJECTS
+        ):
+            return True
+    return False
+
+
+def _ends_branch(text: str) -> bool:
+    """Whether ``text`` holds a branch-end cue with no condition word after it."""
+    words = _words(text)
+    last = None
+    for i, w in enumerate(words):
+        for cue in BRANCH_END_CUES:
+            if cue[0] == w and _starts_with(words, i, cue):
+                last = i + len(cue)
+    return last is not None and not has_condition_word(" ".join(words[last:]))
+
+
+# Order cues, matched on the lower-cased text between two tasks. A cue that opens a task's
+# clause ends that text: only fill words may stand between the cue and the task's word.
+_FILL = r"(?:\s*,?\s*(?:please|could|can|would|will|you|just|also|go|uh|um|then|quickly)\b)*"
+_SUBJECT = r"(?:(?:you|i|we)(?:'ve|'re|'ll|\s+have|\s+are|\s+will)?\s+)?(?:(?:already|just|finished|done|through)\s+)*"
+_AFTER = re.compile(
+    rf"\b(?:after|once|as\s+soon\s+as|when)\s+(?:having\s+)?{_SUBJECT}(?:with\s+)?$"
+)
+"""'A after you B', 'A once you have B', 'A when you are done with B': B runs first (no comma before B)."""
+_BEFORE = re.compile(rf"\bbefore\s+{_SUBJECT}$")
+"""'Before you B, A': A runs first."""
+_FIRST = re.compile(
+    rf"(?:^|[,;:.!?]|\bbut|\band|\bthen|\bso)\s*(?:first(?:\s+of\s+all)?|before\s+(?:you\s+do\s+)?anything\s+else)"
+    rf"\s*,?{_FILL}\s*,?\s*$"
+)
+"""'A, but first B': B runs before what its sentence asked until then."""
+_BEFORE_THAT = re.compile(rf"\bbefore\s+(?:that|this|doing\s+(?:that|so|this))\s*,?{_FILL}\s*,?\s*$")
+"""'A. Before that, B': B runs before what was asked just before."""
+_FIRST_AFTER = re.compile(r"^[^,;:.!?]*?\bfirst\b\s*(?:[,;:.!?]|\band\b|\bthen\b|\bplease\b|$)")
+"""'A, and if C, B first': the 'first' after B's words."""
+_JOINED = re.compile(r"[;:.!?]|\b(?:and|then|but|or|so)\b")
+"""What joins two clauses as equals (a subordinate clause follows its main one without these)."""
+
+
+# -- merging ---------------------------------------------------------------------
 
 _DETERMINERS = frozenset(
     "the a an some any this that these those my your his her its our their one".split()
@@ -35,7 +159,6 @@ _PRONOUNS = frozenset("it them one that this those there here him her they ones"
 _POSITIVE = "dependent_positive"
 _NEGATIVE = "dependent_negative"
 _DEPENDENT = (_POSITIVE, _NEGATIVE)
-
 
 def normalise_value(text: str) -> str:
     """An argument value reduced for comparison: lower case, no determiners or possessives.
@@ -78,10 +201,18 @@ def _textual(tasks: Iterable[Task]) -> list[Task]:
     return sorted(tasks, key=lambda t: (t.lexical_unit.start, t.lexical_unit.end))
 
 
-def _host_conditional(position: int, tasks: list[Task], conditionals: list[int]) -> int | None:
-    """Index of the conditional a dependent task at ``position`` attaches to (rule 2)."""
-    if not conditionals:
-        return None
+# -- rule 2 and 3: where each dependent goes -----------------------------------------
+
+
+def _between(text: str | None, first: Task, second: Task) -> str:
+    """The text between the lexical units of two tasks ('' without the text)."""
+    if text is None:
+        return ""
+    return text[first.lexical_unit.end : second.lexical_unit.start]
+
+
+def _nearest_conditional(position: int, tasks: list[Task], conditionals: list[int]) -> int:
+    """The conditional nearest to ``tasks[position]``: in its sentence, else before it, else after it."""
     sentence = tasks[position].sentence
     same = [c for c in conditionals if tasks[c].sentence == sentence]
     if same:
@@ -93,16 +224,58 @@ def _host_conditional(position: int, tasks: list[Task], conditionals: list[int])
     return min(conditionals)
 
 
-def build_graph(tasks: list[Task], merge: bool = True) -> ControlFlowGraph:
+def _trailing_condition(position: int, tasks: list[Task]) -> bool:
+    """Whether ``tasks[position]`` is a conditional that closes its sentence with no dependent after it.
+
+    Such a condition ("..., and close the fridge if it is open.") governs the
+    task right before it, not the tasks of a later clause.
+    """
+    if position >= len(tasks) or tasks[position].dependency != "conditional":
+        return False
+    sentence = tasks[position].sentence
+    return not any(t.sentence == sentence and t.dependency in _DEPENDENT for t in tasks[position + 1 :])
+
+
+def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict[int, int | None]:
+    """Each dependent's position -> the position of its conditional (None: a top-level node)."""
+    hosts: dict[int, int | None] = {}
+    for i, task in enumerate(tasks):
+        if task.dependency not in _DEPENDENT:
+            continue
+        if not conditionals:
+            hosts[i] = None  # rule 3
+            continue
+        before = tasks[i - 1] if i else None
+        if (
+            before is not None
+            and before.dependency == task.dependency
+            and before.sentence == task.sentence
+            and not has_condition_word(_between(text, before, task))
+            and not _trailing_condition(i + 1, tasks)
+        ):
+            hosts[i] = hosts[i - 1]  # coordinated with the dependent it follows, wherever that one went
+            continue
+        host = _nearest_conditional(i, tasks, conditionals)
+        if host < i and _ends_branch(_between(text, tasks[host], task)):
+            hosts[i] = None  # a branch-end cue stands between: the branch was over
+        else:
+            hosts[i] = host
+    return hosts
+
+
+def build_graph(tasks: list[Task], merge: bool = True, text: str | None = None) -> ControlFlowGraph:
     """The control flow graph of ``tasks`` by the rules of docs/interpretation.md.
 
-    With ``merge=False`` no conditional is merged (the paper's "without
-    merging" variant: each conditional is a node of its own).
+    ``text`` is the instruction the tasks' offsets point into: the rules read
+    the words between tasks (condition words, branch ends, order words). With
+    ``merge=False`` no conditional is merged (the paper's "without merging"
+    variant: each conditional is a node of its own).
     """
     ordered = _textual(tasks)
     conditionals = [i for i, t in enumerate(ordered) if t.dependency == "conditional"]
+    hosts = _hosts(ordered, conditionals, text)
 
-    node_of: dict[int, GraphNode] = {}  # conditional position -> the node standing for it
+    node_of: dict[int, GraphNode] = {}  # position -> the node that runs (or stands for) that task
     top: list[GraphNode] = []
     for i, task in enumerate(ordered):
         if task.dependency == "conditional":
@@ -112,24 +285,26 @@ def build_graph(tasks: list[Task], merge: bool = True) -> ControlFlowGraph:
                 node_of[i] = target
                 continue
             node = GraphNode(task=task.id, then=[], else_=[])
-            node_of[i] = node
-            top.append(node)
-        elif task.dependency in _DEPENDENT and conditionals:
-            continue  # placed in the second pass, once every conditional has a node
+        elif task.dependency in _DEPENDENT and hosts[i] is not None:
+            continue  # placed below, once every conditional has a node
         else:
-            top.append(GraphNode(task=task.id))
+            node = GraphNode(task=task.id)
+        node_of[i] = node
+        top.append(node)
 
-    for i, task in enumerate(ordered):
-        if task.dependency not in _DEPENDENT:
-            continue
-        host = _host_conditional(i, ordered, conditionals)
+    for i, host in hosts.items():
         if host is None:
-            continue  # rule 3: already a top-level node
-        node = node_of[host]
-        branch = node.then if task.dependency == _POSITIVE else node.else_
+            continue  # already a top-level node
+        conditional = node_of[host]
+        branch = conditional.then if ordered[i].dependency == _POSITIVE else conditional.else_
         assert branch is not None  # conditional nodes always carry both lists
-        branch.append(GraphNode(task=task.id))
-    return ControlFlowGraph(nodes=top)
+        node_of[i] = GraphNode(task=ordered[i].id)
+        branch.append(node_of[i])
+
+    graph = ControlFlowGraph(nodes=top)
+    if text is not None:
+        _obey_order_words(graph, ordered, node_of, text)
+    return graph
 
 
 def _merge_target(
@@ -140,6 +315,109 @@ def _merge_target(
         node = node_of[c]
         if node.task == tasks[c].id and same_condition(tasks[c], tasks[position]):
             return node
+    return None
+
+
+# -- rule 4: order words -------------------------------------------------------------------
+
+
+class _Places:
+    """Where each node sits: the list that holds it and the nodes above it."""
+
+    def __init__(self, graph: ControlFlowGraph):
+        self.holder: dict[int, list[GraphNode]] = {}
+        self.chain: dict[int, list[GraphNode]] = {}
+        self._visit(graph.nodes, [])
+
+    def _visit(self, nodes: list[GraphNode], above: list[GraphNode]) -> None:
+        for n in nodes:
+            self.holder[id(n)] = nodes
+            self.chain[id(n)] = [*above, n]
+            self._visit(n.then or [], [*above, n])
+            self._visit(n.else_ or [], [*above, n])
+
+    def siblings(self, a: GraphNode, b: GraphNode) -> tuple[list[GraphNode], GraphNode, GraphNode] | None:
+        """The list where the nodes of ``a`` and ``b`` part, with their two ancestors in it.
+
+        None when one is above the other (a condition and its own branch) or
+        when they part in the two branches of one condition.
+        """
+        chain_a, chain_b = self.chain[id(a)], self.chain[id(b)]
+        k = 0
+        while k < min(len(chain_a), len(chain_b)) and chain_a[k] is chain_b[k]:
+            k += 1
+        if k == len(chain_a) or k == len(chain_b):
+            return None
+        holder = self.holder[id(chain_a[k])]
+        if holder is not self.holder[id(chain_b[k])]:
+            return None
+        return holder, chain_a[k], chain_b[k]
+
+
+def _order_cues(tasks: list[Task], text: str) -> list[tuple[str, int]]:
+    """Every order word of the instruction: (kind, position of the task it marks), in textual order."""
+    cues: list[tuple[str, int]] = []
+    for i, task in enumerate(tasks):
+        before = text[tasks[i - 1].lexical_unit.end if i else 0 : task.lexical_unit.start].lower()
+        after = text[task.lexical_unit.end : tasks[i + 1].lexical_unit.start if i + 1 < len(tasks) else len(text)]
+        previous = tasks[i - 1] if i else None
+        same_sentence = previous is not None and previous.sentence == task.sentence
+        if (m := _AFTER.search(before)) and same_sentence and not _JOINED.search(before[: m.start()]):
+            cues.append(("after", i))  # "A after you B": B's clause hangs on A's
+        elif (m := _BEFORE.search(before)) and (not same_sentence or _JOINED.search(before[: m.start()])):
+            cues.append(("before", i))  # "Before you B, A": the clause opens B's sentence or a new clause
+        elif _FIRST.search(before):
+            cues.append(("first", i))
+        elif _BEFORE_THAT.search(before):
+            cues.append(("before_that", i))
+        elif _FIRST_AFTER.search(after.lower()):
+            cues.append(("first_after", i))
+    return cues
+
+
+def _obey_order_words(graph: ControlFlowGraph, tasks: list[Task], node_of: dict[int, GraphNode], text: str) -> None:
+    """Rule 4: reorder sibling nodes as the order words say (a conditional moves with its branches)."""
+    for kind, b in _order_cues(tasks, text):
+        places = _Places(graph)  # moves change nothing but orders, yet keep it simple and exact
+        sentence = tasks[b].sentence
+        if kind == "before":
+            following = [j for j in range(b + 1, len(tasks)) if tasks[j].sentence == sentence]
+            for j in reversed(following):  # B runs after the last task of its sentence it can follow
+                parted = places.siblings(node_of[j], node_of[b])
+                if parted is not None:
+                    holder, last, moved = parted
+                    if holder.index(moved) < holder.index(last):
+                        holder.remove(moved)
+                        holder.insert(holder.index(last) + 1, moved)
+                    break
+            continue
+        if kind == "after":
+            earlier = [b - 1]
+        else:
+            earlier = [j for j in range(b) if tasks[j].sentence == sentence]
+            if not earlier and kind == "before_that" and b:
+                earlier = [j for j in range(b) if tasks[j].sentence == tasks[b - 1].sentence]
+        for j in earlier:  # B runs before the first of these it can precede
+            parted = places.siblings(node_of[j], node_of[b])
+            if parted is None:
+                continue
+            holder, first, moved = parted
+            start, at = holder.index(first), holder.index(moved)
+            if at < start:
+                break
+            block = [moved]
+            if kind in ("first", "before_that"):  # what the rest of B's sentence asks goes along
+                block += [n for n in holder[at + 1 :] if _sentence_of(n, tasks) == sentence]
+            for n in block:
+                holder.remove(n)
+            holder[start:start] = block
+            break
+
+
+def _sentence_of(node: GraphNode, tasks: list[Task]) -> int | None:
+    for t in tasks:
+        if t.id == node.task:
+            return t.sentence
     return None
 
 

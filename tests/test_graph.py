@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -11,6 +12,7 @@ from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, Spa
 from decomplex_bt.graph import (
     build_graph,
     graph_exact_match,
+    has_condition_word,
     normalise_value,
     ordering,
     ordering_error_rate,
@@ -255,3 +257,204 @@ def test_every_task_appears_exactly_once(specs: list[tuple[str, str, int, str]],
     if not has_conditional:
         assert ordering(graph) == [t.id for t in tasks]
     assert ordering_error_rate(tasks, tasks, graph, graph) == 0.0
+
+
+# -- rules that read the text: coordinated dependents, branch ends, order words ----------------
+
+LABEL = {"s": "sequential", "c": "conditional", "dp": "dependent_positive", "dn": "dependent_negative"}
+
+
+def labelled(text: str, *specs: str) -> list[Task]:
+    """Hand-labelled tasks of ``text``: each spec is "WORD[@N] TYPE LABEL [THEME]" (N: the N-th WORD).
+
+    A task's sentence is the number of sentence ends (". ", "? ", "! ") before its word.
+    """
+    tasks = []
+    for i, spec in enumerate(specs):
+        word, type_, label, *theme_words = spec.split()
+        word, _, n = word.partition("@")
+        lu = span_of(text, word, int(n or 1))
+        sentence = len(re.findall(r"[.?!]\s", text[: lu.start]))
+        args = [arg_of(text, "theme", " ".join(theme_words))] if theme_words else []
+        tasks.append(Task(f"t{i}", type_, lu, args, LABEL[label], sentence))
+    return tasks
+
+
+def words_of(graph: ControlFlowGraph, tasks: list[Task]) -> list:
+    """The graph with each task id replaced by its lexical unit's text (easier to read in asserts)."""
+    text = {t.id: t.lexical_unit.text for t in tasks}
+
+    def node(n: dict) -> object:
+        if "then" not in n:
+            return text[n["task"]]
+        return {text[n["task"]]: ([node(c) for c in n["then"]], [node(c) for c in n["else"]])}
+
+    return [node(n) for n in graph.to_list()]
+
+
+def test_a_dependent_goes_with_the_dependent_it_follows() -> None:
+    text = "If the tv is on, turn it off and close the fridge; if the lamp is on, open the wardrobe."
+    tasks = labelled(text, "is check_state c the tv", "turn switching dp", "close closing dp",
+                     "is@2 check_state c the lamp", "open opening dp")
+    expected = [{"is": (["turn", "close"], [])}, {"is": (["open"], [])}]
+    assert words_of(build_graph(tasks, text=text), tasks) == expected
+    assert words_of(build_graph(tasks), tasks) == expected  # without the text: no condition word is seen
+
+
+def test_the_sample_of_rule_2_parses_to_what_a_person_means(interpreter) -> None:
+    text = "If the tv is on, turn it off and close the fridge; if the lamp is on, open the wardrobe."
+    interp = interpreter.interpret(text)
+    assert words_of(interp.graph, interp.tasks) == [{"is": (["turn", "close"], [])}, {"is": (["open"], [])}]
+
+
+def test_a_condition_word_between_two_dependents_keeps_them_apart() -> None:
+    text = ("Find out if the fridge is still open, close it if so, and then bring me a yogurt if there are any "
+            "left, and open the door.")
+    tasks = labelled(text, "Find check_state c the fridge", "close closing dp", "bring bringing dp",
+                     "are check_state c any", "open@2 opening dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [
+        {"Find": (["close"], [])}, {"are": (["bring", "open"], [])}]
+    # without the text the "if so" is not seen
+    assert words_of(build_graph(tasks), tasks) == [{"Find": (["close", "bring"], [])}, {"are": (["open"], [])}]
+
+
+def test_a_condition_closing_the_sentence_takes_the_dependent_before_it() -> None:
+    text = "The light is probably still on, can you switch it off and also close the fridge door if it is open"
+    tasks = labelled(text, "is check_state c The light", "switch switching dp", "close closing dp",
+                     "is@2 check_state c the fridge door")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch"], [])}, {"is": (["close"], [])}]
+
+
+BRANCH_ENDS = [
+    "Either way, switch off the lamp.",
+    "In any case, switch off the lamp.",
+    "Whatever happens, switch off the lamp.",
+    "No matter what, switch off the lamp.",
+    "Afterwards, switch off the lamp.",
+    "Then, regardless, switch off the lamp.",
+    "After that, switch off the lamp.",
+    "And in either case switch off the lamp.",
+]
+
+
+@pytest.mark.parametrize("end", BRANCH_ENDS)
+def test_a_branch_end_puts_the_task_after_it_back_at_top_level(end: str) -> None:
+    text = "Look for my keys in the drawer; if you find them, bring them to me, otherwise search the desk. " + end
+    # the lamp task labelled as the model might get it wrong: in the else-branch
+    tasks = labelled(text, "Look searching c", "find searching c", "bring bringing dp", "search searching dn",
+                     "switch switching dn")
+    graph = build_graph(tasks, text=text)
+    assert words_of(graph, tasks) == [{"Look": (["bring"], ["search"])}, "switch"]
+    assert graph.nodes[0].merged == ["t1"]
+    assert tasks[4].dependency == "dependent_negative"  # the label stays the model's
+    # without the cue the old rule stands: the lamp stays in the else-branch
+    assert words_of(build_graph(tasks), tasks) == [{"Look": (["bring"], ["search", "switch"])}]
+
+
+def test_the_branch_end_samples_parse_to_what_a_person_means(interpreter) -> None:
+    for text in ("If the door is open, close it, otherwise open the window. In any case, turn on the heater.",
+                 "Find the keys; if you find them, bring them to me, otherwise search the desk. "
+                 "Either way, switch off the lamp."):
+        interp = interpreter.interpret(text)
+        assert [n.task for n in interp.graph.nodes][-1] == interp.tasks[-1].id, text
+        assert not interp.graph.nodes[-1].is_conditional
+
+
+def test_a_branch_end_leaves_a_later_condition_its_dependent() -> None:
+    text = "If the tv is on, switch it off. Afterwards, bring me the mug if it is clean."
+    tasks = labelled(text, "is check_state c the tv", "switch switching dp", "bring bringing dp",
+                     "is@2 check_state c the mug")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch"], [])}, {"is": (["bring"], [])}]
+    # a new condition word after the cue starts a branch again
+    text = "If the tv is on, switch it off. Either way close the door, otherwise open the window."
+    tasks = labelled(text, "is check_state c", "switch switching dp", "close closing s", "open opening dn")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch"], ["open"])}, "close"]
+
+
+ORDERS = [
+    # (instruction, tasks, execution order of the lexical units)
+    ("Close the fridge after you take the juice out.", ["Close closing s", "take taking s"], ["take", "Close"]),
+    ("Close the fridge after taking the juice out.", ["Close closing s", "taking taking s"], ["taking", "Close"]),
+    ("Close the fridge once you have taken the juice out.", ["Close closing s", "taken taking s"],
+     ["taken", "Close"]),
+    ("Close the fridge once you've taken the juice out.", ["Close closing s", "taken taking s"],
+     ["taken", "Close"]),
+    ("Switch off the tv when you are done with putting the plates away.", ["Switch switching s", "putting placing s"],
+     ["putting", "Switch"]),
+    ("Before you go to the kitchen, switch off the lamp.", ["go motion s", "switch switching s"], ["switch", "go"]),
+    ("Take the mug, and before you go to the kitchen, close the door and switch off the tv.",
+     ["Take taking s", "go motion s", "close closing s", "switch switching s"],
+     ["Take", "close", "switch", "go"]),
+    ("Bring me a coffee, but first switch on the kettle.", ["Bring bringing s", "switch switching s"],
+     ["switch", "Bring"]),
+    ("Bring me the mug; first, open the cupboard and take it out.",
+     ["Bring bringing s", "open opening s", "take taking s"], ["open", "take", "Bring"]),
+    ("Take the mug to the kitchen. Before that, open the cupboard.", ["Take bringing s", "open opening s"],
+     ["open", "Take"]),
+    ("Bring the bottle to the nursery, and if the door is closed, open it first.",
+     ["Bring bringing s", "is check_state c", "open opening dp"], ["is", "open", "Bring"]),
+]
+
+
+@pytest.mark.parametrize(("text", "specs", "order"), ORDERS, ids=[o[0][:40] for o in ORDERS])
+def test_order_words_reorder_the_graph_not_the_tasks(text: str, specs: list[str], order: list[str]) -> None:
+    tasks = labelled(text, *specs)
+    graph = build_graph(tasks, text=text)
+    words = {t.id: t.lexical_unit.text for t in tasks}
+    assert [words[i] for i in ordering(graph)] == order
+    assert ordering(build_graph(tasks)) == [t.id for t in tasks]  # without the text: textual order
+
+
+@pytest.mark.parametrize("text", [
+    "After you take the juice out, close the fridge.",
+    "Go to the kitchen, and after you take the juice out, close the fridge.",
+    "Drop the keys on the shoe rack before you go to the kitchen.",
+    "First take the mug, then close the fridge.",
+    "Take the first mug and close the fridge.",
+    "Take the mug. First, close the fridge.",
+])
+def test_order_words_already_in_order_or_elsewhere_change_nothing(text: str) -> None:
+    verbs = [w for w in ("Go", "take", "Take", "Drop", "go", "close") if re.search(rf"\b{w}\b", text)]
+    types = {"Go": "motion", "go": "motion", "take": "taking", "Take": "taking", "Drop": "placing", "close": "closing"}
+    tasks = labelled(text, *(f"{w} {types[w]} s" for w in sorted(verbs, key=lambda w: span_of(text, w).start)))
+    assert ordering(build_graph(tasks, text=text)) == [t.id for t in tasks]
+
+
+def test_a_reordered_conditional_moves_with_its_branches() -> None:
+    text = "Switch off the lamp after you look for my keys; if you find them, bring them to me."
+    tasks = labelled(text, "Switch switching s", "look searching c", "find searching c", "bring bringing dp")
+    tasks[2] = Task("t2", "searching", tasks[2].lexical_unit, [], "conditional", 0)
+    graph = build_graph(tasks, text=text)
+    assert words_of(graph, tasks) == [{"look": (["bring"], [])}, "Switch"]
+    assert graph.nodes[0].merged == ["t2"]
+
+
+def test_order_words_inside_a_branch_reorder_the_branch() -> None:
+    text = "If the tv is on, turn it off, but first open the door."
+    tasks = labelled(text, "is check_state c", "turn switching dp", "open opening dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["open", "turn"], [])}]
+
+
+def test_a_condition_clause_is_not_an_order_word() -> None:
+    # "once you find them": the find is the condition of the bring, which already runs after it
+    text = "Bring them to me once you find them."
+    tasks = labelled(text, "Bring bringing dp", "find searching c")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"find": (["Bring"], [])}]
+
+
+def test_the_order_word_samples_parse_to_what_a_person_means(interpreter) -> None:
+    for text, order in (("Close the fridge after you take the juice out.", ["take", "Close"]),
+                        ("Bring me a coffee, but first switch on the kettle.", ["switch", "Bring"]),
+                        ("Close the fridge once you have taken the juice out.", ["taken", "Close"])):
+        interp = interpreter.interpret(text)
+        words = {t.id: t.lexical_unit.text for t in interp.tasks}
+        assert [words[i] for i in ordering(interp.graph)] == order, text
+        assert [t.id for t in interp.tasks] == sorted(words, key=lambda i: int(i[1:]))  # tasks stay textual
+
+
+def test_condition_words() -> None:
+    for text in ("if so", "when it is on", "unless", "in case", "as long as", "otherwise", "else", "failing that",
+                 ", should you find it", "provided"):
+        assert has_condition_word(text), text
+    for text in ("and then", ", and", "the case of the lamp", "you should go", "then, regardless"):
+        assert not has_condition_word(text), text

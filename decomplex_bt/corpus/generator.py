@@ -126,7 +126,7 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
             example = assemble(items, lambda _: doc)  # noqa: B023  (assemble calls it at once)
             if not ok(len(example.tasks)):
                 continue
-            if gold_graph(example.tasks).to_list() != example.graph.to_list():
+            if gold_graph(example.tasks, example.text).to_list() != example.graph.to_list():
                 continue  # the graph rules read it differently from how it was composed
             if validate_example(example, nlp, doc=doc):
                 continue

@@ -11,6 +11,6 @@ from decomplex_bt.contract.interpretation import ControlFlowGraph, Task
 from decomplex_bt.graph import build_graph
 
 
-def gold_graph(tasks: list[Task]) -> ControlFlowGraph:
-    """The control flow graph of ``tasks`` by the docs/interpretation.md rules (with merging)."""
-    return build_graph(tasks, merge=True)
+def gold_graph(tasks: list[Task], text: str | None = None) -> ControlFlowGraph:
+    """The control flow graph of ``tasks`` (in ``text``) by the docs/interpretation.md rules (with merging)."""
+    return build_graph(tasks, merge=True, text=text)

@@ -225,7 +225,7 @@ def _read_command(command: ET.Element, example_id: str, path: Path, n: int, stat
     found.sort(key=lambda t: t.lexical_unit.start)
     for i, task in enumerate(found):
         task.id = f"t{i}"
-    return Example(id=example_id, text=text, tasks=found, graph=build_graph(found), source="hrc",
+    return Example(id=example_id, text=text, tasks=found, graph=build_graph(found, text=text), source="hrc",
                    note=path.name)
 
 

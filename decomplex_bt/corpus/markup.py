@@ -239,7 +239,7 @@ def check_files(paths: Sequence[str | Path], nlp: Language) -> tuple[list[Exampl
             if ex.id in first_seen:
                 problems.append(f"{path}: {ex.id}: id already used in {first_seen[ex.id]}")
             first_seen.setdefault(ex.id, path)
-            ex.graph = gold_graph(ex.tasks)
+            ex.graph = gold_graph(ex.tasks, ex.text)
             problems.extend(f"{path}: {ex.id}: {p}" for p in validate_example(ex, nlp))
         examples.extend(found)
     return examples, problems

@@ -26,6 +26,7 @@ from __future__ import annotations
 import re
 
 from decomplex_bt.contract.interpretation import GraphNode, Interpretation, Task
+from decomplex_bt.graph import CONDITION_MARKS, CONDITION_PHRASES
 
 TAGS: tuple[str, ...] = (
     "negative", "implicit", "out_of_order", "retroactive_else", "unmarked", "merge",
@@ -37,11 +38,9 @@ LONG_WORDS = 30
 LONG_TASKS = 5
 
 #: words that mark a clause as a condition ("if", "when", "whether", "in case", "unless", ...)
-CONDITION_WORDS = frozenset(
-    "if when whenever whether unless once provided providing assuming suppose supposing case should".split()
-)
-#: condition phrases whose words are not condition words alone
-CONDITION_PHRASES = ("as long as", "on condition", "so long as")
+CONDITION_WORDS = (CONDITION_MARKS - {"until", "incase"}) | {"should"}
+#: condition phrases whose words are not condition words alone ("as long as", "on condition", ...)
+CONDITION_PHRASE_TEXTS = tuple(" ".join(p) for p in CONDITION_PHRASES)
 _WORD = re.compile(r"[A-Za-z']+")
 _CLAUSE_END = re.compile(r"[,;:.!?]|\b(?:and|then|but|or|otherwise)\b", re.IGNORECASE)
 
@@ -71,7 +70,7 @@ def _clause_before(text: str, task: Task) -> list[str]:
 def _marked(text: str, task: Task) -> bool:
     words = _clause_before(text, task)
     joined = " ".join(words)
-    return any(w in CONDITION_WORDS for w in words) or any(p in joined for p in CONDITION_PHRASES)
+    return any(w in CONDITION_WORDS for w in words) or any(p in joined for p in CONDITION_PHRASE_TEXTS)
 
 
 def _sentences(text: str) -> int:

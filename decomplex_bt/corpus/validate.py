@@ -110,7 +110,7 @@ def validate_example(example: Example, nlp: Language, check_graph: bool = True, 
 
 def _graph_problems(example: Example) -> list[str]:
     problems = []
-    expected = gold_graph(example.tasks).to_list()
+    expected = gold_graph(example.tasks, example.text).to_list()
     if example.graph.to_list() != expected:
         problems.append(f"stored graph {example.graph.to_list()} differs from build_graph(tasks) {expected}")
     seen = _graph_ids(example)

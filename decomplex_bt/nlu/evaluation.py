@@ -185,7 +185,7 @@ def evaluate(
         for system in DEPENDENCY_SYSTEMS:
             labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
-                built = build_graph(labelled, merge=merge)
+                built = build_graph(labelled, merge=merge, text=ex.text)
                 scored = graph_counts[(system, merge)]
                 scored.exact += graph_exact_match(ex.graph, built, ex.tasks, labelled)
                 scored.oer += ordering_error_rate(ex.tasks, labelled, ex.graph, built)

@@ -24,7 +24,8 @@ from spacy.errors import Errors
 from spacy.strings import StringStore
 from spacy.tokens import Doc
 
-from decomplex_bt.nlu.lexicon import CONDITION_OPENERS, CONDITION_PHRASES, lexicon_features
+from decomplex_bt.graph import CONDITION_OPENERS, CONDITION_PHRASES
+from decomplex_bt.nlu.lexicon import lexicon_features
 
 NEIGHBOUR_OFFSETS: tuple[int, ...] = (-2, -1, 1, 2)
 """Positions (relative to a token) whose attributes the task CRF also sees (the argument CRF: ±1)."""

@@ -130,9 +130,9 @@ class Interpreter:
         """Stage 4: ``tasks`` with dependency labels and their confidences."""
         return with_tagged(tasks, dependencies=self.dependency_tagger.label_batch([TaggingInput.of(df, tasks)])[0])
 
-    def graph(self, tasks: Sequence[Task]) -> ControlFlowGraph:
-        """Stage 5: the control flow graph (merging as configured)."""
-        return build_graph(list(tasks), merge=self.merge)
+    def graph(self, tasks: Sequence[Task], text: str | None = None) -> ControlFlowGraph:
+        """Stage 5: the control flow graph of ``tasks`` in the instruction ``text`` (merging as configured)."""
+        return build_graph(list(tasks), merge=self.merge, text=text)
 
     # -- whole instructions -------------------------------------------------
     def interpret_doc(self, text: str, doc: Doc) -> Interpretation:
@@ -158,7 +158,7 @@ class Interpreter:
         for k, given, args, labels in zip(tagged, inputs, arguments, dependencies):
             found[k] = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
         return [
-            Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks)) if tasks
+            Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks, text)) if tasks
             else Interpretation(instruction=text)
             for text, tasks in zip(texts, found)
         ]

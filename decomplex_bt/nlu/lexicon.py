@@ -12,6 +12,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+# The condition words live with the graph rules, which read them too (one definition).
+from decomplex_bt.graph import BRANCH_WORDS, CONDITION_MARKS
+
 TASK_VERBS: dict[str, frozenset[str]] = {
     "motion": frozenset(
         "go move come head walk drive navigate proceed return run step travel enter approach "
@@ -116,30 +119,9 @@ STATE_WORDS: frozenset[str] = frozenset(
 )
 """Words that name a state to test or set."""
 
-CONDITION_MARKS: frozenset[str] = frozenset(
-    "if when unless whenever once provided providing assuming suppose supposing until "
-    "whether incase case".split()
-)
-"""Subordinators that can open a condition."""
-
-CONDITION_PHRASES: dict[tuple[str, ...], str] = {
-    ("in", "case"): "in_case",
-    ("in", "the", "event"): "in_case",
-    ("as", "long", "as"): "as_long_as",
-    ("as", "soon", "as"): "once",
-    ("on", "condition"): "provided",
-    ("only", "if"): "if",
-    ("even", "if"): "if",
-}
-"""Several-word openers of a condition, and the cue each one counts as."""
-
-CONDITION_OPENERS: frozenset[str] = CONDITION_MARKS - {"suppose", "until", "incase", "case"}
-"""Single words that open a conditional clause wherever the parser attaches them
-("case" counts only in "in case", a phrase of :data:`CONDITION_PHRASES`)."""
-
 NEGATIONS: frozenset[str] = frozenset("not n't no never nothing nowhere none cannot neither nor unable fail".split())
 
-ALTERNATIVES: frozenset[str] = frozenset("otherwise else instead alternatively failing".split())
+ALTERNATIVES: frozenset[str] = BRANCH_WORDS | {"instead", "failing"}
 
 HEDGES: frozenset[str] = frozenset(
     "might may could maybe perhaps probably possibly think guess suppose believe reckon "

@@ -14,7 +14,7 @@
     - "taking grab dp | theme=a juice | source=from the fridge"
   note: "'instead' makes the first request the negative branch of a later condition"
 - id: hb-0183
-  text: "Go to the bedroom. If grandma is asleep, switch off the lamp and close the door. If she is awake, bring her the glasses from the nightstand."
+  text: "Go to the bedroom. If grandma is asleep, switch off the lamp and close the door; if she is awake, bring her the glasses from the nightstand."
   tasks:
     - "motion Go s | goal=to the bedroom"
     - "check_state is c | theme=grandma | state=asleep"
@@ -22,7 +22,7 @@
     - "closing close dp | theme=the door"
     - "check_state is c | theme=she->grandma | state=awake"
     - "bringing bring dp | beneficiary=her->grandma | theme=the glasses | source=from the nightstand"
-  note: "two conditions with different states: no merge; each branch in its own sentence"
+  note: "two conditions with different states: no merge; the close goes with the switch it follows, to the first condition"
 - id: hb-0184
   text: "Put the milk back in the fridge unless Anna is still in the kitchen."
   tasks:
