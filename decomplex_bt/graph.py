@@ -135,14 +135,15 @@ _AFTER = re.compile(
 _BEFORE = re.compile(rf"\bbefore\s+{_SUBJECT}$")
 """'Before you B, A': A runs first."""
 _FIRST = re.compile(
-    rf"(?:^|[,;:.!?]|\bbut|\band|\bthen|\bso)\s*(?:first(?:\s+of\s+all)?|before\s+(?:you\s+do\s+)?anything\s+else)"
+    rf"(?:\bbut|[;:])\s*(?:first(?:\s+of\s+all)?|before\s+(?:you\s+do\s+)?anything\s+else)"
     rf"\s*,?{_FILL}\s*,?\s*$"
 )
-"""'A, but first B': B runs before what its sentence asked until then."""
+"""'A, but first B', 'A; first, B': B runs before what its sentence asked until then (', first B, then C'
+lists steps in order and is no cue)."""
 _BEFORE_THAT = re.compile(rf"\bbefore\s+(?:that|this|doing\s+(?:that|so|this))\s*,?{_FILL}\s*,?\s*$")
 """'A. Before that, B': B runs before what was asked just before."""
-_FIRST_AFTER = re.compile(r"^[^,;:.!?]*?\bfirst\b\s*(?:[,;:.!?]|\band\b|\bthen\b|\bplease\b|$)")
-"""'A, and if C, B first': the 'first' after B's words."""
+_FIRST_AFTER = re.compile(r"^[^,;:.!?]*?\bfirst\b(?:\s*,?\s*please)?\s*(?:[.!?;]|$)")
+"""'A, and if C, B first.': a 'first' closing B's sentence or clause ('grab it first, then ...' is no cue)."""
 _JOINED = re.compile(r"[;:.!?]|\b(?:and|then|but|or|so)\b")
 """What joins two clauses as equals (a subordinate clause follows its main one without these)."""
 

@@ -412,6 +412,8 @@ def test_order_words_reorder_the_graph_not_the_tasks(text: str, specs: list[str]
     "First take the mug, then close the fridge.",
     "Take the first mug and close the fridge.",
     "Take the mug. First, close the fridge.",
+    "Go to the kitchen, first take the mug, then close the fridge.",
+    "Go to the kitchen and take the mug first, then close the fridge.",
 ])
 def test_order_words_already_in_order_or_elsewhere_change_nothing(text: str) -> None:
     verbs = [w for w in ("Go", "take", "Take", "Drop", "go", "close") if re.search(rf"\b{w}\b", text)]
