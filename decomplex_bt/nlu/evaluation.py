@@ -220,7 +220,7 @@ def evaluate(
         for system in DEPENDENCY_SYSTEMS:
             labelled = _dependencies(system, models, df, predicted)
             for merge in (True, False):
-                built = build_graph(labelled, merge=merge)
+                built = build_graph(labelled, merge=merge, text=ex.text)
                 exact = graph_exact_match(ex.graph, built, ex.tasks, labelled)
                 oer = ordering_error_rate(ex.tasks, labelled, ex.graph, built)
                 scoreboards = [graph_counts[(system, merge)]]
