@@ -46,6 +46,13 @@ class TaskPlan:
     branch (the last ``search`` or the ``check``); it is also the last entry of
     ``actions``. ``negated`` is True when the instruction tests the opposite
     (kept for display; branch choice uses ``then``/``else`` of the node).
+
+    Two keys describe plans the planner adds around a task (JSON keys only
+    present when set): ``searches_in`` names the room a searching task covers
+    when this plan looks at one spot of it (a room search is one conditional
+    per surface and container: found at a spot = found); ``restores`` marks a
+    plan that only puts back what the robot changed for its own needs (closes
+    a container it opened to reach or look into something).
     """
 
     task_id: str
@@ -54,9 +61,11 @@ class TaskPlan:
     grounded: dict[str, str] = field(default_factory=dict)
     actions: list[Action] = field(default_factory=list)
     condition: Action | None = None
+    searches_in: str | None = None
+    restores: bool = False
 
     def to_dict(self) -> dict[str, Any]:
-        return {
+        d: dict[str, Any] = {
             "task": self.task_id,
             "type": self.task_type,
             "description": self.description,
@@ -64,6 +73,11 @@ class TaskPlan:
             "actions": [a.to_dict() for a in self.actions],
             "condition": self.condition.to_dict() if self.condition else None,
         }
+        if self.searches_in is not None:
+            d["searches_in"] = self.searches_in
+        if self.restores:
+            d["restores"] = True
+        return d
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TaskPlan:
@@ -74,6 +88,8 @@ class TaskPlan:
             grounded=dict(d.get("grounded", {})),
             actions=[Action.from_dict(a) for a in d.get("actions", [])],
             condition=Action.from_dict(d["condition"]) if d.get("condition") else None,
+            searches_in=d.get("searches_in"),
+            restores=bool(d.get("restores", False)),
         )
 
 

@@ -29,7 +29,7 @@ _TOP_KEYS = {"name", "robot", "people", "places", "objects", "synonyms"}
 _ROBOT_KEYS = {"at"}
 _PERSON_KEYS = {"name", "at", "synonyms"}
 _PLACE_KEYS = {"name", "type", "in", "surface", "container", "openable", "open", "synonyms"}
-_OBJECT_KEYS = {"name", "type", "on", "in", "states", "switchable", "powered", "synonyms"}
+_OBJECT_KEYS = {"name", "type", "on", "in", "states", "switchable", "powered", "synonyms", "actually"}
 
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
@@ -69,6 +69,9 @@ class WorldObject:
     powered: bool | None = None
     room: str | None = None
     synonyms: tuple[str, ...] = ()
+    #: where the thing really is when the world file's belief (``on``/``in``) is wrong, read only
+    #: by the simulation: ``("on", surface)``, ``("in", container)``, or ``("nowhere", "")``
+    actually: tuple[str, str] | None = None
 
 
 @dataclass(frozen=True)
@@ -212,6 +215,8 @@ class WorldModel:
                 d["powered"] = bool(o.powered)
             if o.synonyms:
                 d["synonyms"] = list(o.synonyms)
+            if o.actually is not None:
+                d["actually"] = "none" if o.actually[0] == "nowhere" else {o.actually[0]: o.actually[1]}
             objects.append(d)
         people = []
         for h in self.people.values():
@@ -462,6 +467,7 @@ def _read_object(check: _Checker, where: str, entry: dict[str, Any], places: dic
     if powered is not None and not switchable:
         raise check.fail(where, "'powered' is given but the object is not 'switchable: true'")
     return WorldObject(
+        actually=_read_actually(check, where, entry.get("actually"), places),
         name=oname,
         type=check.word(entry.get("type", oname), where, "type"),
         on=on,
@@ -472,6 +478,24 @@ def _read_object(check: _Checker, where: str, entry: dict[str, Any], places: dic
         room=room,
         synonyms=check.words(entry.get("synonyms"), where, "synonyms"),
     )
+
+
+def _read_actually(check: _Checker, where: str, value: Any, places: dict[str, Place]) -> tuple[str, str] | None:
+    """An object's ``actually``: ``none`` (it is not in the world at all) or ``{on: <surface>}`` /
+    ``{in: <container>}`` (it is there instead of where the world file says); None when absent."""
+    if value is None:
+        return None
+    if value == "none":
+        return ("nowhere", "")
+    if not isinstance(value, dict) or len(value) != 1 or next(iter(value)) not in ("on", "in"):
+        raise check.fail(where, f"'actually' must be none, {{on: <surface>}} or {{in: <container>}}, got {_shown(value)}")
+    relation, place = next(iter(value.items()))
+    place = check.word(place, where, f"actually.{relation}")
+    fits = place in places and (places[place].surface if relation == "on" else places[place].container)
+    if not fits:
+        kind = "surface" if relation == "on" else "container"
+        raise check.fail(where, f"'actually: {{{relation}: {place}}}' is not a {kind} of this world")
+    return (relation, place)
 
 
 def _add_synonyms(check: _Checker, extra: Any, places: dict, objects: dict, people: dict) -> None:

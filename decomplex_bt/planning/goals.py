@@ -34,6 +34,11 @@ def search_place(gt: GroundedTask, world: WorldModel, state: st.State) -> str:
     if "location" in gt.roles:
         return place_of_target(world, gt.roles["location"])
     theme = gt.roles["theme"]
+    if theme not in world.objects:  # a thing the world file does not list: look around where the robot is
+        here = state["robot"]["at"]
+        if here in world.places:
+            return world.room_of(here)
+        raise PlanningError(f"I do not know where to look for the {human(theme)}; say where to search")
     believed = st.place_of(state, theme)
     if believed:
         return believed
@@ -45,6 +50,35 @@ def search_place(gt: GroundedTask, world: WorldModel, state: st.State) -> str:
         f"I do not know where else to look for the {human(theme)} (not at: {', '.join(map(human, ruled_out))}); "
         "say where to search"
     )
+
+
+def spots_of(world: WorldModel, room: str, first: str | None = None) -> list[str]:
+    """Where things can be in a room: its surfaces and containers, in world-file order, with
+    ``first`` (where the thing is believed to be) first when it is one of them."""
+    spots = [p.name for p in world.places.values() if p.room == room and (p.surface or p.container)]
+    if first in spots:
+        spots.remove(first)
+        spots.insert(0, first)
+    return spots
+
+
+def seeing_place(world: WorldModel, state: st.State, check: Action) -> str | None:
+    """Where the robot must be to see what a ``check`` asks (perception needs presence); None
+    when it needs to go nowhere (it holds the thing, or nobody knows where the thing is).
+
+    On / in a place: that place (a person: where they are). A door's or drawer's state: the
+    place itself. An appliance's power or an object's state: where the object is believed to be.
+    """
+    subject, relation, value = check.args
+    if relation in ("on", "in"):
+        return value if value in world.places else None
+    if relation == "holder":
+        return world.people[value].at if value in world.people else None
+    if subject in world.places:
+        return subject
+    if subject not in world.objects:
+        return None
+    return st.place_of(state, subject)
 
 
 def _on_or_in(world: WorldModel, obj: str, place: str) -> list[Fact]:

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from decomplex_bt.contract.errors import GroundingError
 from decomplex_bt.contract.interpretation import Task
-from decomplex_bt.contract.world import WorldModel, word_forms
+from decomplex_bt.contract.world import WorldModel, normalize, word_forms
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.phrases import (
     DETERMINERS,
@@ -163,6 +163,8 @@ class Grounder:
             held = state["robot"].get("holding")
             return [held] if role == "theme" and held and task.type in ("placing", "bringing") else []
         remembered = self.memory.get(_memory_key(role, task.type, phrase))
+        if remembered is not None and not self.world.has(remembered):  # an unlisted thing searched for
+            return [remembered] if task.type == "searching" and role == "theme" else []
         # "my desk" first as the world says it (a synonym of one desk), then as "desk"
         owned = self.world.entities_matching(" ".join(phrase.owned)) if phrase.owned else []
         matches = ([remembered] if remembered else owned or match_words(self.world, phrase.whole)
@@ -265,6 +267,8 @@ class Grounder:
             options = [described(self.world, c, state) for c in cands]
             text = f"Which {phrase.noun} do you mean: {_either(options)}?"
             choice = self._ask_which(gt, role, text, cands, options)
+        elif self._unlisted(gt, role, phrase):
+            choice = unlisted_name(phrase)  # looked for all the same: the world file may not list it
         else:
             choice = self._ask_what(gt, role, self._unknown_text(gt, role, phrase), state)
         if not is_pronoun(phrase):  # "it" means something else in the next task
@@ -272,6 +276,13 @@ class Grounder:
         if choice not in self.mentioned:
             self.mentioned.append(choice)
         return choice
+
+    def _unlisted(self, gt: GroundedTask, role: str, phrase: Phrase) -> bool:
+        """A searching task's theme that names nothing of the world (not a pronoun, no entity of
+        any kind): the belief may be incomplete, so it is searched for by its words."""
+        if gt.type != "searching" or role != "theme" or is_pronoun(phrase) or not phrase.head:
+            return False
+        return not (match_words(self.world, phrase.whole) or match_words(self.world, phrase.head))
 
     def _unknown_text(self, gt: GroundedTask, role: str, phrase: Phrase) -> str:
         if is_pronoun(phrase):
@@ -377,6 +388,13 @@ class Grounder:
         if word == "shut":
             return "closed"
         return word
+
+
+def unlisted_name(phrase: Phrase) -> str:
+    """The name a thing the world file does not list is searched for by: its words, as a world
+    name would be written ("blue umbrella" -> ``blue_umbrella``). The world's ``search`` answers
+    not-found for a name it has no object of."""
+    return normalize(" ".join(re.sub(r"[^a-z0-9]+", " ", w) for w in phrase.head)).strip("_") or "thing"
 
 
 def role_class(role: str, task_type: str) -> str:

@@ -13,6 +13,15 @@ When they do not (the pills were found in the cabinet on one branch, in the
 drawer on the other) the rest is planned once per branch and appended to
 each branch (see ``_Planner._continue``). Re-planning at run time is out of
 scope.
+
+Searching looks where things can be: a room is searched spot by spot (its
+surfaces and containers, the believed place first), one conditional per spot
+whose positive branch carries on with what follows and whose negative branch
+looks at the next spot (``_Planner._search_spots``); a closed container is
+opened to look into. A ``check`` is preceded by going where the robot can see
+what it asks. Containers the robot opened for its own needs are closed again
+once it is done with them (``_Planner._leave_as_found``), unless the person
+asked for them open.
 """
 
 from __future__ import annotations
@@ -23,12 +32,20 @@ import time
 
 from decomplex_bt.contract.errors import GroundingError, PlanningError
 from decomplex_bt.contract.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
-from decomplex_bt.contract.plan import ExecutionPlan, PlanNode, TaskPlan
+from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
 from decomplex_bt.planning.domain import action_of_operator
-from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place
+from decomplex_bt.planning.goals import (
+    check_action,
+    effect_check,
+    goal_facts,
+    outcome_states,
+    search_place,
+    seeing_place,
+    spots_of,
+)
 from decomplex_bt.planning.grounding import ENTITY_ROLES, GroundedTask, Grounder
 from decomplex_bt.planning.problem import problem_text, scope_of
 from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
@@ -132,6 +149,10 @@ class _Planner:
         self.grounder = Grounder(world, self.answerer, interp.instruction, among_others=len(interp.tasks) > 1)
         self.last_theme: str | None = None
         self.sent_to: str | None = None  # the place the previous task sent the robot to
+        #: the positive branch of each conditional, by its grounded task, for a search of the
+        #: same thing in the negative branch to carry on with ("if you cannot, search the desk")
+        self.positive_of: dict[int, list[GraphNode]] = {}
+        self.confirmed: set[str] = set()  # ids of the tasks the person confirmed
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
         """What a task without a theme is about: for a branch task its conditional's theme ("if
@@ -151,18 +172,34 @@ class _Planner:
         if gt.type == "motion" and gt.roles.get("goal") in self.world.places:
             self.sent_to = gt.roles["goal"]
         theme = gt.roles.get("theme")
-        if gt.type != "searching" or sent is None or "location" in gt.roles or theme not in self.world.objects:
+        if gt.type != "searching" or sent is None or "location" in gt.roles or theme is None:
+            return
+        if theme not in self.world.objects:  # a thing the world file does not list: look there
+            gt.roles["location"] = sent
             return
         believed = st.place_of(state, theme) or self.world.location_of(theme)
         if self.world.room_of(believed) != self.world.room_of(sent):
             gt.roles["location"] = sent
 
+    def _follow_through(self, node: GraphNode, gt: GroundedTask, parent: Parent | None) -> GraphNode:
+        """"Bring me my glasses if you find them on the nightstand; if not, search the desk": a
+        search for the same thing in a negative branch, when found, carries on with the positive
+        branch's tasks (bring them from where they were found)."""
+        if node.is_conditional or gt.type != "searching" or parent is None or parent[1]:
+            return node
+        then = self.positive_of.get(id(parent[0]))
+        if not then or gt.roles.get("theme") != parent[0].roles.get("theme"):
+            return node
+        return GraphNode(task=node.task, then=list(then), else_=[], merged=list(node.merged))
+
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None,
-             tasks: dict[str, Task] | None = None) -> tuple[list[PlanNode], st.State]:
+             tasks: dict[str, Task] | None = None, settle: bool = True) -> tuple[list[PlanNode], st.State]:
         """Plan a list of graph nodes in order from ``state``; return their PlanNodes and the end state.
 
         ``tasks`` supplies tasks that are not the interpretation's own (one
-        conjunct of a coordinated theme).
+        conjunct of a coordinated theme). With ``settle`` the list ends by
+        closing what the robot opened for its own needs and left open (a
+        container it looked into); without, the caller plans what follows.
         """
         out: list[PlanNode] = []
         for i, node in enumerate(nodes):
@@ -174,15 +211,23 @@ class _Planner:
                 # "switch off the fan and the lamp": the same task for each thing, in order
                 for part in parts:
                     done, state = self.walk([GraphNode(task=part.id, merged=list(node.merged))], state, parent,
-                                            tasks={part.id: part})
+                                            tasks={part.id: part}, settle=False)
                     out += done
                 continue
             gt = self.grounder.ground(task, state, self._implied_theme(task.type, parent))
             if gt.roles.get("theme") in self.world.objects:
                 self.last_theme = gt.roles["theme"]
             self._look_where_sent(gt, state)
-            if needs_confirmation(task, self.threshold):
+            node = self._follow_through(node, gt, parent)
+            if needs_confirmation(task, self.threshold) and task.id not in self.confirmed:
                 confirm(self.answerer, self.world, gt, parent, node.is_conditional)
+                self.confirmed.add(task.id)  # once: a task planned again on another path is the same task
+            spots = self._spots(gt, state)
+            if len(spots) > 1:  # a room: look at each place in it, carrying on from where it is found
+                done, end = self._search_spots(node, gt, spots, state, parent, nodes[i + 1 :])
+                return out + done, end
+            if spots:
+                gt.roles["location"] = spots[0]
             plan, after = self.plan_task(gt, state, node.is_conditional)
             if not node.is_conditional:
                 if plan.actions and plan.actions[-1].name == "search":
@@ -194,17 +239,134 @@ class _Planner:
                 positive, negative = outcome_states(gt, self.world, after, plan.condition)
             else:  # a conditional without an outcome skill: success or failure of the task
                 positive, negative = after, st.copy_state(state)
-            then, then_end = self.walk(node.then or [], positive, (gt, True))
-            else_, else_end = self.walk(node.else_ or [], negative, (gt, False))
+            self.positive_of[id(gt)] = node.then or []
+            rest = nodes[i + 1 :]
+            # with tasks after it, a container a branch left open is for them to use or close
+            then, then_end = self.walk(node.then or [], positive, (gt, True), settle=not rest)
+            else_, else_end = self.walk(node.else_ or [], negative, (gt, False), settle=not rest)
             conditional = PlanNode(plan, then=then, else_=else_, merged=list(node.merged))
             out.append(conditional)
-            rest = nodes[i + 1 :]
             if not rest:
                 return out, st.after_either(then_end, else_end)
             shared, end = self._continue(rest, then_end, else_end, parent, conditional)
             out += shared
             return out, end
+        if settle:
+            state = self._settle(out, state, parent)
         return out, state
+
+    # ------------------------------------------------------------------ searching where things can be
+
+    def _spots(self, gt: GroundedTask, state: st.State) -> list[str]:
+        """For a searching task whose place is a room, the places in it where things can be (the
+        believed one first); empty for any other task (and a room with nowhere to look into)."""
+        if gt.type != "searching":
+            return []
+        try:
+            place = gt.roles.setdefault("location", search_place(gt, self.world, state))
+        except PlanningError as exc:
+            raise PlanningError(f"cannot plan '{self.describe(gt)}' (task {gt.id}): {exc}") from None
+        if place not in self.world.places or not self.world.places[place].is_room:
+            return []
+        theme = gt.roles["theme"]
+        return spots_of(self.world, place, st.place_of(state, theme) if theme in self.world.objects else None)
+
+    def _search_spots(self, node: GraphNode, gt: GroundedTask, spots: list[str], state: st.State,
+                      parent: Parent | None, rest: list[GraphNode]) -> tuple[list[PlanNode], st.State]:
+        """A room search: one conditional per spot ("found at any spot = found"). Found at a spot,
+        the task's positive branch and then ``rest`` (the nodes after it) are planned from there,
+        so "bring it" picks it up where it was found; not found, the next spot is looked at; after
+        the last, the negative branch and then ``rest`` where it can be planned (else that path
+        ends: nothing was found to carry on with)."""
+        room = gt.roles["location"]
+
+        def look(k: int, state: st.State) -> tuple[list[PlanNode], st.State]:
+            at_spot = GroundedTask(gt.task, {**gt.roles, "location": spots[k]}, dict(gt.texts))
+            plan, after = self.plan_task(at_spot, state, True)
+            plan.searches_in = room
+            assert plan.condition is not None
+            positive, negative = outcome_states(at_spot, self.world, after, plan.condition)
+            # every path of the chain ends settled (the paths diverge, so what follows them must not
+            # find a container open on one and closed on another); only "found, then straight on
+            # with the rest" keeps a container open for the rest to use
+            then, then_end = self.walk(node.then or [], positive, (at_spot, True), settle=not rest or bool(node.then))
+            if rest:
+                more, then_end = self.walk(rest, then_end, parent)
+                then += more
+            if k + 1 < len(spots):
+                else_, else_end = look(k + 1, negative)
+            else:
+                self.positive_of[id(at_spot)] = node.then or []
+                else_, else_end = self.walk(node.else_ or [], negative, (at_spot, False),
+                                            settle=not rest or bool(node.else_))
+                if rest:
+                    more_or_error, end = self._try_walk(rest, else_end, parent)
+                    if not isinstance(more_or_error, Exception):
+                        else_, else_end = else_ + more_or_error, end
+                    else:
+                        else_end = self._settle(else_, else_end, (at_spot, False))
+            return [PlanNode(plan, then=then, else_=else_, merged=list(node.merged))], st.after_either(then_end, else_end)
+
+        return look(0, state)
+
+    # ------------------------------------------------------------------ leaving things as found
+
+    def _leave_as_found(self, gt: GroundedTask, state: st.State, actions: list[Action],
+                        looks_last: bool) -> tuple[list[Action], st.State]:
+        """The task's actions with a ``close`` after the last one that needs each container the robot
+        opened only for its own needs (to reach or look into something), and the state they leave.
+
+        A container the person asked to open stays open. One the last action still looks into
+        (a search or check that chooses a branch, or a plain search) stays open and marked: what
+        comes next closes it, or the end of the list does (:meth:`_settle`). The robot is at such a
+        container as long as it is marked, because a task that moves it away closes it first.
+        """
+        asked_open = gt.roles.get("theme") if gt.type == "opening" else None
+        marked = set(st.opened_by_robot(state))
+        marked |= {a.args[0] for a in actions if a.name == "open" and a.args[0] != asked_open}
+        marked.discard(asked_open or "")
+        plain_after = state
+        for action in actions:
+            plain_after = st.apply_action(plain_after, self.world, action)
+        out = list(actions)
+        kept: list[str] = []
+        for container in sorted(marked):
+            if not st.is_open(plain_after, self.world, container):
+                continue  # the task closes it itself ("close the fridge")
+            uses = [k for k, a in enumerate(out) if container in a.args]
+            last = uses[-1] if uses else -1
+            if not out or (looks_last and last == len(out) - 1):
+                kept.append(container)
+                continue
+            out.insert(last + 1, Action("close", (container,)))
+        after = state
+        for action in out:
+            after = st.apply_action(after, self.world, action)
+        for container in kept:
+            st.mark_opened(after, container, True)
+        if asked_open:
+            st.mark_opened(after, asked_open, False)
+        return out, after
+
+    def _settle(self, out: list[PlanNode], state: st.State, parent: Parent | None) -> st.State:
+        """Close what the robot opened for itself and left open at the end of a list of nodes: in
+        the last plain task's actions, else in a plan of its own marked ``restores``."""
+        marked = st.opened_by_robot(state)
+        if not marked:
+            return state
+        closes = [Action("close", (c,)) for c in marked]
+        last = out[-1] if out else None
+        if last is not None and not last.is_conditional and all(any(c in a.args for a in last.plan.actions) for c in marked):
+            last.plan.actions += closes  # the task that looked into it closes it ("open, search, close")
+        else:
+            task_id = out[-1].plan.task_id if out else parent[0].id if parent else self.interp.tasks[0].id
+            names = " and the ".join(human(c) for c in marked)
+            out.append(PlanNode(TaskPlan(task_id=task_id, task_type="closing", description=f"close the {names} again",
+                                         grounded={"theme": marked[0]}, actions=closes, restores=True)))
+        after = state
+        for action in closes:
+            after = st.apply_action(after, self.world, action)
+        return after
 
     def _continue(
         self, rest: list[GraphNode], then_end: st.State, else_end: st.State, parent: Parent | None, conditional: PlanNode
@@ -223,6 +385,8 @@ class _Planner:
         branch shares the other's continuation: it either never reaches the
         impossible step (the juice is not warm) or fails honestly at run time.
         """
+        if st.opened_by_robot(then_end) or st.opened_by_robot(else_end):
+            return self._continue_each(rest, then_end, else_end, parent, conditional)
         from_then, from_else = st.after_either(then_end, else_end), st.after_either(else_end, then_end)
         if st.same_beliefs(from_then, from_else):
             return self.walk(rest, from_then, parent)
@@ -246,6 +410,36 @@ class _Planner:
         conditional.else_ = (conditional.else_ or []) + else_rest
         return [], st.after_either(then_rest_end, else_rest_end)
 
+    def _continue_each(
+        self, rest: list[GraphNode], then_end: st.State, else_end: st.State, parent: Parent | None, conditional: PlanNode
+    ) -> tuple[list[PlanNode], st.State]:
+        """The rest after a conditional whose branch left a container open (the robot looked into
+        the cabinet for the pills): planned at the end of each branch, so "bring them" takes them
+        out before the cabinet is closed. A branch where the rest cannot be planned (nothing was
+        found) closes what it opened and carries on with the rest planned from the other branch's
+        beliefs, robot anywhere: it either never reaches the impossible step or fails honestly."""
+        then_rest, then_rest_end = self._try_walk(rest, then_end, parent)
+        else_rest, else_rest_end = self._try_walk(rest, else_end, parent)
+        if isinstance(then_rest, Exception) and isinstance(else_rest, Exception):
+            raise then_rest
+        branches = [(conditional.then, then_rest, then_end, else_end), (conditional.else_, else_rest, else_end, then_end)]
+        ends = []
+        for branch, planned, end, other_end in branches:
+            assert branch is not None
+            if isinstance(planned, Exception):
+                end = self._settle(branch, end, parent)
+                other = self._settle([], other_end, parent)
+                fallback, fallback_end = self._try_walk(rest, st.after_either(other, end), parent)
+                if not isinstance(fallback, Exception):
+                    planned, end = fallback, fallback_end
+                else:
+                    planned = []
+            else:
+                end = then_rest_end if branch is conditional.then else else_rest_end
+            branch += planned
+            ends.append(end)
+        return [], st.after_either(ends[0], ends[1])
+
     def _try_walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None):
         try:
             return self.walk(nodes, state, parent)
@@ -266,9 +460,14 @@ class _Planner:
         plan = TaskPlan(task_id=gt.id, task_type=gt.type, description=description, grounded=dict(gt.roles))
         if gt.type == "check_state":
             check = check_action(gt, world)
-            plan.actions = [check]
+            plan.actions, after = self._leave_as_found(gt, state, [*self._go_to_see(state, check), check], True)
             plan.condition = check if conditional else None
-            return plan, state
+            return plan, after
+        if gt.type == "searching":
+            look = Action("search", (gt.roles["theme"], gt.roles["location"]))
+            plan.actions, after = self._leave_as_found(gt, state, [*self._go_to_see(state, look), look], True)
+            plan.condition = look if conditional else None
+            return plan, after
         state = self._believe_the_source(gt, state)
         self._require_known_place(gt, state, description)
         goal = goal_facts(gt, world, state)
@@ -283,17 +482,32 @@ class _Planner:
             raise PlanningError(f"could not plan '{description}' within {within} s (task {gt.id})") from None
         if operators is None:
             raise PlanningError(f"no plan for '{description}' (task {gt.id}): {self._why_unsolvable(gt, state)}")
-        plan.actions = [action_of_operator(op) for op in operators]
-        after = state
-        for action in plan.actions:
-            after = st.apply_action(after, world, action)
-        if conditional and plan.actions and plan.actions[-1].name == "search":
-            plan.condition = plan.actions[-1]
-        elif conditional and gt.type != "searching":
+        plan.actions, after = self._leave_as_found(gt, state, [action_of_operator(op) for op in operators], False)
+        if conditional:
             plan.condition = effect_check(world, goal)
             if plan.condition is not None:
                 plan.actions.append(plan.condition)
         return plan, after
+
+    def _go_to_see(self, state: st.State, look: Action) -> list[Action]:
+        """What takes the robot where it can see what a ``search`` or ``check`` asks (perception
+        needs presence): a navigate unless it is there already, and opening a closed container
+        it has to look into."""
+        world = self.world
+        if look.name == "search":
+            place: str | None = look.args[1]
+        else:
+            place = seeing_place(world, state, look)
+        if place is None or place not in world.places:
+            return []
+        here = state["robot"]["at"]
+        info = world.places[place]
+        there = here == place or (info.is_room and here in world.places and world.room_of(here) == place)
+        steps = [] if there else [Action("navigate", (place,))]
+        looks_inside = look.name == "search" or look.args[1] in ("on", "in")
+        if looks_inside and info.container and info.openable and not st.is_open(state, world, place):
+            steps.append(Action("open", (place,)))
+        return steps
 
     def describe(self, gt: GroundedTask) -> str:
         return task_phrase(self.world, gt.type, gt.roles, "user")

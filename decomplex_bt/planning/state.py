@@ -2,9 +2,11 @@
 
 The state is the ``final_state`` form of the run report (docs/run-report.md): ``robot`` (``at``,
 ``holding``), ``objects`` (``on`` / ``in`` / ``holder``, ``powered``) and
-``places`` (``open``). One key is added for planning only: an object whose
+``places`` (``open``). Two keys are added for planning only: an object whose
 place is unknown (it was not found where it was believed to be) has no
-``on``/``in``/``holder`` and lists the places ruled out under ``not_at``.
+``on``/``in``/``holder`` and lists the places ruled out under ``not_at``; a
+container the robot opened only to reach or look into something has
+``opened_by_robot`` until it is closed again (leave things as found).
 """
 
 from __future__ import annotations
@@ -119,8 +121,29 @@ def rule_out(state: State, obj: str, place: str) -> None:
 
 
 def set_open(state: State, place: str, value: bool) -> None:
-    """An openable place is now open (True) or closed."""
-    _entry(state, "places", place)["open"] = value
+    """An openable place is now open (True) or closed (which also ends :func:`opened_by_robot`)."""
+    entry = _entry(state, "places", place)
+    entry["open"] = value
+    if not value:
+        entry.pop(OPENED_BY_ROBOT, None)
+
+
+#: the planning-only mark of a container the robot opened to reach or look into something
+OPENED_BY_ROBOT = "opened_by_robot"
+
+
+def opened_by_robot(state: State) -> list[str]:
+    """The containers the robot opened only to reach or look into something, still open."""
+    return sorted(name for name, entry in state["places"].items() if entry.get(OPENED_BY_ROBOT))
+
+
+def mark_opened(state: State, place: str, value: bool) -> None:
+    """Mark (True) or unmark an open container as opened by the robot for its own needs."""
+    entry = _entry(state, "places", place)
+    if value:
+        entry[OPENED_BY_ROBOT] = True
+    else:
+        entry.pop(OPENED_BY_ROBOT, None)
 
 
 def set_powered(state: State, obj: str, value: bool) -> None:

@@ -6,7 +6,10 @@ multibodies whose door (revolute joint) or drawer front (prismatic joint)
 opens and closes; objects are small dynamic boxes; the robot is a kinematic
 cylinder with a gripper point in front of it. Where an object *is* (on a
 surface, in a container, in a room) is always read back from the bodies'
-positions: :meth:`Scene.locate` is the robot's perception.
+positions: :meth:`Scene.locate` is the robot's perception. An object whose
+world-file entry says where it ``actually`` is (docs/worlds.md) is laid out
+there instead, or not at all (``actually: none``): the world file is the
+robot's belief, the scene is what it finds.
 """
 
 from __future__ import annotations
@@ -84,7 +87,8 @@ class Opening:
 
 @dataclass(frozen=True)
 class Location:
-    """Where perception finds an object: ``("on", surface)``, ``("in", container or room)`` or ``("holder", who)``."""
+    """Where perception finds an object: ``("on", surface)``, ``("in", container or room)``, ``("holder", who)``,
+    or ``("nowhere", "")`` for an object the world file lists that is not in the scene."""
 
     relation: str
     place: str
@@ -157,6 +161,10 @@ class Scene:
             if obj.name in self.bodies:  # a fixture, laid out as a footprint
                 continue
             where = obj.on or obj.inside
+            if obj.actually is not None:
+                if obj.actually[0] == "nowhere":
+                    continue  # believed to be somewhere, but not in the world
+                where = obj.actually[1]
             if where is None:
                 spot = (*self.plan.floor_items[obj.name], OBJECT_HALF[2] + 0.002)
             else:
@@ -327,8 +335,14 @@ class Scene:
         c, s = math.cos(fp.yaw), math.sin(fp.yaw)
         return (c * dx + s * dy, -s * dx + c * dy)
 
+    def present(self, name: str) -> bool:
+        """Whether an object of the world file is in the scene (``actually: none`` ones are not)."""
+        return name in self.bodies
+
     def locate(self, name: str) -> Location:
-        """Where an object is, from its body's position (or who holds it)."""
+        """Where an object is, from its body's position (or who holds it; nowhere when it is not in the scene)."""
+        if name not in self.bodies:
+            return Location("nowhere", "")
         if name in self.holders:
             return Location("holder", self.holders[name])
         if self.is_fixture(name):

@@ -203,6 +203,8 @@ class WorldSimulation:
         pose = self.scene.robot_pose()
         objects: dict[str, dict[str, Any]] = {}
         for name in self.world.objects:
+            if not self.scene.present(name):
+                continue  # listed in the world file, but not in the world
             entry: dict[str, Any] = self.scene.locate(name).as_state()
             if name in self.powered:
                 entry["powered"] = self.powered[name]

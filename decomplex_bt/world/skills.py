@@ -152,6 +152,8 @@ def _must_hold(ws: Workspace, obj: str, doing: str) -> None:
 
 
 def _describe(loc: Location) -> str:
+    if loc.relation == "nowhere":
+        return "nowhere to be seen"
     if loc.relation == "holder":
         return "held by the robot" if loc.place == "robot" else f"held by {loc.place}"
     return f"{loc.relation} the {spoken(loc.place)}"
@@ -160,7 +162,7 @@ def _describe(loc: Location) -> str:
 def is_there(ws: Workspace, obj: str, place: str) -> bool:
     """Perception: the object lies at ``place`` (on it, in it, or anywhere visible in that room)."""
     loc = ws.scene.locate(obj)
-    if loc.relation == "holder":
+    if loc.relation in ("holder", "nowhere"):
         return False
     if loc.place == place:
         return True
@@ -337,6 +339,8 @@ def _switch(ws: Workspace, args: Sequence[str], on: bool) -> Activity:
     if not ws.world.objects[obj].switchable:
         raise SkillFailure(f"cannot {doing}: it has no switch")
     loc = ws.scene.locate(obj)
+    if loc.relation == "nowhere":
+        raise SkillFailure(f"cannot {doing}: it is {_describe(loc)}")
     if not (loc.relation == "holder" and loc.place == "robot"):
         _must_reach(ws, loc.place, doing)
 
@@ -380,11 +384,17 @@ def hand_over(ws: Workspace, args: Sequence[str]) -> Activity:
 
 @simulates("search")
 def search(ws: Workspace, args: Sequence[str]) -> Activity:
-    """Look for an object at the place the robot is at; the outcome says whether it is really there."""
-    obj, place = _object(ws, args[0]), _place(ws, args[1])
+    """Look for an object at the place the robot is at; the outcome says whether it is really there.
+
+    The object need not be one the world file lists (the robot's belief may be incomplete): what
+    the world has no object of is looked for all the same, and not found.
+    """
+    obj, place = args[0], _place(ws, args[1])
     doing = f"search the {spoken(place)} for the {spoken(obj)}"
     _must_reach(ws, place, doing)
     _must_be_open(ws, place, doing)
+    if obj not in ws.world.objects:
+        return Activity(SEARCH_S / ws.speed, finish=lambda: False)
     return Activity(SEARCH_S / ws.speed, finish=lambda: ws.holding == obj or is_there(ws, obj, place))
 
 
@@ -424,7 +434,7 @@ def _fact(ws: Workspace, subject: str, relation: str, value: str) -> bool:
     if relation == "holder":
         return loc.relation == "holder" and loc.place == value
     if relation == "state":
-        return value in info.states
+        return loc.relation != "nowhere" and value in info.states
     raise SkillFailure(f"cannot check {relation!r}: known relations are on, in, state, powered, open, holder")
 
 

@@ -27,7 +27,8 @@ def test_every_action_precondition_holds_on_every_path(make, world_name, check_p
 
 def test_taking_from_a_closed_fridge_opens_it_first(apartment) -> None:
     plan = plan_interpretation(samples.milk_out_of_fridge(), apartment)
-    assert actions(plan, "t0") == ["navigate(fridge)", "open(fridge)", "pick(milk, fridge)"]
+    # issue 12, item 5: the fridge it opened only to reach the milk is closed again
+    assert actions(plan, "t0") == ["navigate(fridge)", "open(fridge)", "pick(milk, fridge)", "close(fridge)"]
     assert actions(plan, "t1")[-1] == "hand_over(milk, anna)"
 
 
@@ -62,8 +63,10 @@ def test_search_where_told_even_when_the_world_knows_better(apartment_moved, che
     plan = plan_interpretation(samples.mug_from_kitchen_table(), apartment_moved)
     first = plan.nodes[0]
     assert first.plan.condition == Action("check", ("mug", "on", "kitchen_table"))
-    assert actions(plan, "t0")[:2] == ["navigate(kitchen_table)", "pick(mug, kitchen_table)"]
-    assert actions(plan, "t2") == ["navigate(cupboard)", "open(cupboard)", "search(mug, cupboard)"]
+    # issue 12, item 3: the robot goes where it can see the table before it checks
+    assert first.plan.actions == [Action("navigate", ("kitchen_table",)), first.plan.condition]
+    assert actions(plan, "t0")[:1] == ["pick(mug, kitchen_table)"]
+    assert actions(plan, "t2") == ["navigate(cupboard)", "open(cupboard)", "search(mug, cupboard)", "close(cupboard)"]
     text = "Find the remote on the coffee table and bring it to me."
     interp = make_interpretation(
         text,
@@ -120,7 +123,7 @@ def test_a_named_source_is_where_the_robot_takes_from(apartment, check_plan) -> 
         [{"id": "t0", "type": "taking", "lu": "Take", "args": {"theme": "a mug", "source": "from the cupboard"}}],
     )
     plan = plan_interpretation(interp, apartment)  # the world file has the mug on the kitchen table
-    assert actions(plan, "t0") == ["navigate(cupboard)", "open(cupboard)", "pick(mug, cupboard)"]
+    assert actions(plan, "t0") == ["navigate(cupboard)", "open(cupboard)", "pick(mug, cupboard)", "close(cupboard)"]
     check_plan(plan, apartment)
 
 
@@ -162,7 +165,9 @@ def test_merged_restatements_are_kept_on_the_node(apartment) -> None:
     plan = plan_interpretation(interp, apartment)
     assert plan.nodes[0].merged == ["t1"] and plan.to_dict()["nodes"][0]["merged"] == ["t1"]
     assert actions(plan, "t0") == ["navigate(bedside_table)", "search(glasses, bedside_table)"]
-    assert actions(plan, "t2") == ["navigate(wardrobe)", "open(wardrobe)", "search(glasses, wardrobe)"]
+    # issue 12, item 5: the wardrobe it opened to look is closed again, found or not
+    assert actions(plan, "t2") == ["navigate(wardrobe)", "open(wardrobe)", "search(glasses, wardrobe)",
+                                   "close(wardrobe)"]
 
 
 def test_office_world_plans(check_plan) -> None:
@@ -178,7 +183,8 @@ def test_office_world_plans(check_plan) -> None:
     )
     plan = plan_interpretation(interp, office)
     assert actions(plan, "t0") == ["navigate(kitchen_counter)", "switch_on(coffee_machine)"]
-    assert actions(plan, "t1") == ["navigate(office_fridge)", "open(office_fridge)", "pick(milk, office_fridge)"]
+    assert actions(plan, "t1") == ["navigate(office_fridge)", "open(office_fridge)", "pick(milk, office_fridge)",
+                                   "close(office_fridge)"]
     assert actions(plan, "t2") == ["navigate(office_a)", "hand_over(milk, maria)"]
     check_plan(plan, office)
 
@@ -195,8 +201,9 @@ def test_after_a_conditional_the_next_plan_runs_after_either_branch(apartment_mo
         [{"task": "t1", "then": [{"task": "t0"}], "else": []}, {"task": "t2"}],
     )
     plan = plan_interpretation(interp, apartment_moved)
-    # the then-branch leaves the robot at the cupboard, the else-branch where it was: move first
-    assert actions(plan, "t2")[:2] == ["navigate(cupboard)", "pick(mug, cupboard)"]
+    # the check goes to the cupboard first (issue 12, item 3), so both branches leave the robot there
+    assert actions(plan, "t1") == ["navigate(cupboard)", "check(cupboard, open, closed)"]
+    assert actions(plan, "t2")[:1] == ["pick(mug, cupboard)"]
     assert len(check_plan(plan, apartment_moved)) == 2
 
 
@@ -265,10 +272,13 @@ def test_a_search_right_after_being_sent_somewhere_looks_there(apartment, check_
         {"id": "t1", "type": "searching", "lu": "look", "args": {"theme": "my phone"}}])
     plan = plan_interpretation(interp, apartment)
     check_plan(plan, apartment)
-    assert plan.nodes[1].plan.actions[-1] == Action("search", ("phone", "bedroom"))
+    # issue 12, item 3: searching the bedroom looks on its surfaces and in its containers
+    assert plan.nodes[1].plan.searches_in == "bedroom"
+    assert [n.plan.condition.args[1] for n in plan.walk() if n.plan.condition] == [
+        "desk", "bedside_table", "wardrobe", "bedroom_drawer"]
     # where the thing is believed to be lies in the room anyway: the more precise place
     interp = make_interpretation("Go to the kitchen and find the milk", [
         {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the kitchen"}},
         {"id": "t1", "type": "searching", "lu": "find", "args": {"theme": "the milk"}}])
     plan = plan_interpretation(interp, apartment)
-    assert plan.nodes[1].plan.actions[-1] == Action("search", ("milk", "fridge"))
+    assert plan.nodes[1].plan.actions[-2:] == [Action("search", ("milk", "fridge")), Action("close", ("fridge",))]
