@@ -53,9 +53,10 @@ def search_place(gt: GroundedTask, world: WorldModel, state: st.State) -> str:
 
 
 def spots_of(world: WorldModel, room: str, first: str | None = None) -> list[str]:
-    """Where things can be in a room: its surfaces and containers, in world-file order, with
-    ``first`` (where the thing is believed to be) first when it is one of them."""
-    spots = [p.name for p in world.places.values() if p.room == room and (p.surface or p.container)]
+    """Where things can be in a room: its surfaces and containers, in world-file order, then the
+    room at large (what stands or lies in it), with ``first`` (where the thing is believed to
+    be) first when it is one of them."""
+    spots = [p.name for p in world.places.values() if p.room == room and (p.surface or p.container)] + [room]
     if first in spots:
         spots.remove(first)
         spots.insert(0, first)

@@ -237,10 +237,10 @@ def pick(ws: Workspace, args: Sequence[str]) -> Activity:
         raise SkillFailure(f"cannot {doing}: it is fixed in the {spoken(ws.world.room_of(obj))}")
     _must_reach(ws, place, doing)
     loc = ws.scene.locate(obj)
-    if loc.relation != "holder" and loc.place in ws.world.places and ws.world.places[loc.place].container:
-        _must_be_open(ws, loc.place, doing)
     if not is_there(ws, obj, place):
         raise SkillFailure(f"cannot {doing}: the {spoken(obj)} is not at the {spoken(place)} (it is {_describe(loc)})")
+    if loc.relation != "holder" and loc.place in ws.world.places and ws.world.places[loc.place].container:
+        _must_be_open(ws, loc.place, doing)
     start = ws.scene.object_position(obj)
 
     def finish() -> None:
