@@ -111,7 +111,8 @@ class Sim:
             self.holding, self.where[o] = None, ("holder", h)
         elif a.name == "search":
             o, p = args
-            need(self.at == p, f"robot at {self.at}")
+            # at the place, or (a room) anywhere in it: the skill table's "robot at X"
+            need(self.at == p or (w.places[p].is_room and self.room(self.at) == p), f"robot at {self.at}")
             need(self.accessible(p), f"{p} closed")
         elif a.name == "check":
             need(len(args) == 3 and args[1] in ("on", "in", "state", "powered", "open", "holder"), "bad check")
