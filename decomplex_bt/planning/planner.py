@@ -269,7 +269,9 @@ class _Planner:
         if place not in self.world.places or not self.world.places[place].is_room:
             return []
         theme = gt.roles["theme"]
-        return spots_of(self.world, place, st.place_of(state, theme) if theme in self.world.objects else None)
+        ruled_out = state["objects"].get(theme, {}).get("not_at", [])  # just looked there: not again
+        spots = spots_of(self.world, place, st.place_of(state, theme) if theme in self.world.objects else None)
+        return [spot for spot in spots if spot not in ruled_out] or spots
 
     def _search_spots(self, node: GraphNode, gt: GroundedTask, spots: list[str], state: st.State,
                       parent: Parent | None, rest: list[GraphNode]) -> tuple[list[PlanNode], st.State]:

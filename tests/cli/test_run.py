@@ -23,7 +23,8 @@ def test_run_json_success_is_clean_json_on_stdout(tmp_path):
     out = json.loads(done.stdout)  # nothing but the JSON (PyBullet's banner goes to stderr)
     assert out["status"] == "success" and "error" not in out
     assert out["recording"] == str(record)
-    assert [a["action"] for a in out["actions"]] == ["navigate", "open", "pick", "navigate", "hand_over"]
+    # issue 12, item 5: the fridge opened to take the milk is closed again
+    assert [a["action"] for a in out["actions"]] == ["navigate", "open", "pick", "close", "navigate", "hand_over"]
     assert all(set(a) >= {"action", "args", "result"} for a in out["actions"])
     assert out["final_state"]["objects"]["milk"] == {"holder": "user"}
     assert out["final_state"]["robot"] == {"at": "living_room", "holding": None}

@@ -220,3 +220,14 @@ def test_the_office_search_finds_the_report_where_it_really_is(run, run_on_belie
     assert "search(report, printer_tray)=no" in calls(missing) and "search(report, supply_cupboard)=yes" in calls(missing)
     assert missing.final_state["objects"]["report"] == {"holder": "user"}
     assert closed_again(missing, "supply_cupboard")
+
+
+def test_the_readme_else_branch_finds_the_mug_in_the_cupboard_and_brings_it(run) -> None:
+    text = "If the mug is on the table bring it to me, otherwise look for it in the kitchen."
+    report = run(text, "apartment_moved")  # the mug is in the cupboard
+    assert report.status == "success", report.error
+    assert calls(report)[:5] == ["navigate(kitchen_table)", "check(mug, on, kitchen_table)=no",
+                                 "navigate(cupboard)", "open(cupboard)", "search(mug, cupboard)=yes"]
+    assert calls(report)[5:7] == ["pick(mug, cupboard)", "close(cupboard)"]
+    assert report.final_state["objects"]["mug"] == {"holder": "user"}
+    assert closed_again(report, "cupboard")
