@@ -55,6 +55,13 @@ from decomplex_bt.planning.wording import entity, human, task_phrase
 #: task types that move their theme, so its place must be known
 MOVING_TYPES = ("bringing", "taking", "placing")
 
+#: how many spot searches of room searches, in one instruction, may have what follows planned once
+#: per spot (so "look for it in the kitchen and bring it" brings it from where it was found);
+#: past it what follows is planned once, which keeps instructions with many room searches fast
+SPOT_BUDGET = 40
+#: words that refer back to a thing ("bring it", "take them")
+PRONOUN_WORDS = frozenset({"it", "them", "they", "that", "this", "those", "these", "one", "ones"})
+
 
 def start_state(world: WorldModel, state: dict | None) -> st.State:
     """The world file's state, overridden by a given (live) state in CONTRACT §4 form."""
@@ -153,6 +160,7 @@ class _Planner:
         #: same thing in the negative branch to carry on with ("if you cannot, search the desk")
         self.positive_of: dict[int, list[GraphNode]] = {}
         self.confirmed: set[str] = set()  # ids of the tasks the person confirmed
+        self.spot_budget = SPOT_BUDGET  # spot searches left that may plan what follows once per spot
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
         """What a task without a theme is about: for a branch task its conditional's theme ("if
@@ -224,8 +232,13 @@ class _Planner:
                 self.confirmed.add(task.id)  # once: a task planned again on another path is the same task
             spots = self._spots(gt, state)
             if len(spots) > 1:  # a room: look at each place in it, carrying on from where it is found
-                done, end = self._search_spots(node, gt, spots, state, parent, nodes[i + 1 :])
-                return out + done, end
+                rest = nodes[i + 1 :]
+                if self._needs_where_found(rest, gt):
+                    done, end = self._search_spots(node, gt, spots, state, parent, rest)
+                    return out + done, end
+                done, state = self._search_spots(node, gt, spots, state, parent, [])
+                out += done  # what follows does not need the thing: planned once, after any spot
+                continue
             if spots:
                 gt.roles["location"] = spots[0]
             plan, after = self.plan_task(gt, state, node.is_conditional)
@@ -273,6 +286,31 @@ class _Planner:
         spots = spots_of(self.world, place, st.place_of(state, theme) if theme in self.world.objects else None)
         return [spot for spot in spots if spot not in ruled_out] or spots
 
+    def _needs_where_found(self, rest: list[GraphNode], gt: GroundedTask) -> bool:
+        """Whether the nodes after a room search must be planned once per spot: some task among them
+        moves a thing ("bring it to me") that may be the one searched for (its theme is a pronoun,
+        left out, or names it). Bounded: past :data:`SPOT_BUDGET` spot searches in one instruction,
+        what follows is planned once, and a task that needs the thing fails honestly if it is not
+        where it was first expected."""
+        if not rest or self.spot_budget <= 0:
+            return False
+        theme = gt.roles.get("theme", "")
+        names = {theme, *(w.lower() for w in (theme.split("_")))}
+        for graph_node in (n for top in rest for n in top.walk()):
+            try:
+                task = self.interp.task(graph_node.task)
+            except KeyError:
+                continue
+            if task.type not in MOVING_TYPES:
+                continue
+            argument = task.argument("theme")
+            if argument is None:
+                return True
+            words = set(re.findall(r"[a-z]+", argument.value.lower()))
+            if words & PRONOUN_WORDS or words & names or theme in self.world.entities_matching(argument.value):
+                return True
+        return False
+
     def _search_spots(self, node: GraphNode, gt: GroundedTask, spots: list[str], state: st.State,
                       parent: Parent | None, rest: list[GraphNode]) -> tuple[list[PlanNode], st.State]:
         """A room search: one conditional per spot ("found at any spot = found"). Found at a spot,
@@ -283,6 +321,7 @@ class _Planner:
         room = gt.roles["location"]
 
         def look(k: int, state: st.State) -> tuple[list[PlanNode], st.State]:
+            self.spot_budget -= 1
             at_spot = GroundedTask(gt.task, {**gt.roles, "location": spots[k]}, dict(gt.texts))
             plan, after = self.plan_task(at_spot, state, True)
             plan.searches_in = room

@@ -275,7 +275,7 @@ def test_a_search_right_after_being_sent_somewhere_looks_there(apartment, check_
     # issue 12, item 3: searching the bedroom looks on its surfaces and in its containers
     assert plan.nodes[1].plan.searches_in == "bedroom"
     assert [n.plan.condition.args[1] for n in plan.walk() if n.plan.condition] == [
-        "desk", "bedside_table", "wardrobe", "bedroom_drawer"]
+        "desk", "bedside_table", "wardrobe", "bedroom_drawer", "bedroom"]
     # where the thing is believed to be lies in the room anyway: the more precise place
     interp = make_interpretation("Go to the kitchen and find the milk", [
         {"id": "t0", "type": "motion", "lu": "Go", "args": {"goal": "to the kitchen"}},

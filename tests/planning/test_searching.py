@@ -139,3 +139,27 @@ def test_found_in_the_other_branch_the_positive_tasks_follow(apartment, check_pl
     assert [str(a) for a in else_.then[0].plan.actions] == [
         "pick(glasses, wardrobe)", "close(wardrobe)", "navigate(living_room)", "hand_over(glasses, user)"]
     assert [str(a) for n in else_.else_ for a in n.plan.actions] == ["close(wardrobe)"]
+
+
+def test_many_room_searches_stay_small(apartment, check_plan) -> None:
+    rooms = [("the milk", "in the kitchen"), ("the glasses", "in the bedroom"), ("the remote", "in the living room"),
+             ("the towel", "in the bathroom")]
+    tasks = [{"id": f"t{k}", "type": "searching", "lu": "look", "args": {"theme": theme, "location": where}}
+             for k, (theme, where) in enumerate(rooms)]
+    tasks.append({"id": "t4", "type": "switching", "lu": "switch", "args": {"state": "off", "theme": "the lamp"}})
+    text = "look for the milk in the kitchen, look for the glasses in the bedroom, look for the remote in the " \
+           "living room, look for the towel in the bathroom and switch off the lamp"
+    plan = plan_interpretation(make_interpretation(text, tasks), apartment)
+    check_plan(plan, apartment)
+    # nothing after a search needs the thing, so what follows each one is planned once, not once per spot
+    assert [n.plan.task_id for n in plan.nodes] == ["t0", "t1", "t2", "t3", "t4"]
+    assert len(plan.walk()) < 40
+    # "bring it" after each: planned per spot, but within the spot budget
+    for k in range(4):
+        tasks.insert(2 * k + 1, {"id": f"b{k}", "type": "bringing", "lu": "bring",
+                                 "args": {"theme": ("it", rooms[k][0]), "beneficiary": "to me"}})
+    text = "look for the milk in the kitchen and bring it to me, look for the glasses in the bedroom and bring " \
+           "it to me, look for the remote in the living room and bring it to me, look for the towel in the " \
+           "bathroom and bring it to me and switch off the lamp"
+    plan = plan_interpretation(make_interpretation(text, tasks), apartment)
+    assert len(plan.walk()) < 400

@@ -231,3 +231,18 @@ def test_the_readme_else_branch_finds_the_mug_in_the_cupboard_and_brings_it(run)
     assert calls(report)[5:7] == ["pick(mug, cupboard)", "close(cupboard)"]
     assert report.final_state["objects"]["mug"] == {"holder": "user"}
     assert closed_again(report, "cupboard")
+
+
+def test_the_stapler_goes_to_my_desk_or_is_honestly_not_found(run) -> None:
+    text = "If the stapler is on the hot desk, take it to my desk; if not, search the supply cupboard."
+    office = run(text, "office")
+    assert office.status == "success", office.error
+    assert calls(office)[:2] == ["navigate(shared_desk)", "check(stapler, on, shared_desk)=yes"]
+    assert office.final_state["objects"]["stapler"] == {"on": "user_desk"}
+
+    missing = run(text, "office_missing")  # the stapler has gone
+    assert calls(missing) == ["navigate(shared_desk)", "check(stapler, on, shared_desk)=no",
+                              "navigate(supply_cupboard)", "open(supply_cupboard)",
+                              "search(stapler, supply_cupboard)=no", "close(supply_cupboard)"]
+    assert "stapler" not in missing.final_state["objects"]
+    assert closed_again(missing, "supply_cupboard")
