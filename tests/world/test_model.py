@@ -158,3 +158,34 @@ def test_a_long_wrong_value_is_shown_cut_short() -> None:
     message = str(caught.value)
     assert "'open'" in message or "open" in message
     assert len(message) < 300 and "xxx..." in message
+
+
+def test_actually_says_where_a_thing_really_is_and_only_the_simulation_reads_it() -> None:
+    from decomplex_bt.world.simulation import WorldSimulation
+
+    world = load_world("apartment_missing")
+    assert world.objects["milk"].actually == ("nowhere", "") and world.objects["milk"].inside == "fridge"
+    assert world.objects["mug"].actually == ("in", "cupboard") and world.objects["mug"].on == "kitchen_table"
+    assert world.initial_state()["objects"]["mug"] == {"on": "kitchen_table"}  # the belief
+    assert world_from_dict(world.to_dict()).objects["mug"].actually == ("in", "cupboard")
+    with WorldSimulation(world) as sim:
+        state = sim.final_state()
+        assert "milk" not in state["objects"] and state["objects"]["mug"] == {"in": "cupboard"}
+        sim.execute("navigate", ["fridge"])
+        sim.execute("open", ["fridge"])
+        assert sim.execute("search", ["milk", "fridge"]).outcome is False
+        picked = sim.execute("pick", ["milk", "fridge"])
+        assert not picked.ok and "nowhere to be seen" in picked.message
+
+
+@pytest.mark.parametrize("value, message", [
+    ("somewhere", "'actually' must be none"),
+    ({"on": "fridge"}, "is not a surface"),
+    ({"in": "desk"}, "is not a container"),
+    ({"under": "desk"}, "'actually' must be none"),
+])
+def test_a_bad_actually_names_the_problem(value, message) -> None:
+    data = load_world("apartment").to_dict()
+    data["objects"][0]["actually"] = value
+    with pytest.raises(WorldError, match=re.escape(message)):
+        world_from_dict(data)
