@@ -33,13 +33,15 @@ def interpreter():
 
 @pytest.fixture
 def run(interpreter):
-    """``report = run(text, world_name)``: one instruction through the whole pipeline, on a fresh robot."""
+    """``report = run(text, world_name[, sink])``: one instruction through the whole pipeline, on a fresh robot.
+
+    The one place that names the pipeline's entry point (a one-line change when it moves)."""
     from decomplex_bt.runner import EmbeddedRobot, run_instruction
 
-    def go(text: str, world_name: str) -> Any:
+    def go(text: str, world_name: str, sink: Any = None) -> Any:
         world = load_world(world_name)
         with EmbeddedRobot(world) as robot:
-            return run_instruction(text, world=world, session=robot.session, interpreter=interpreter)
+            return run_instruction(text, world=world, session=robot.session, interpreter=interpreter, sink=sink)
 
     return go
 
@@ -151,12 +153,19 @@ def test_a_search_in_the_other_branch_carries_on_with_what_was_asked(run) -> Non
     assert missing.final_state["objects"]["lamp"]["powered"] is False
 
 
-def test_a_container_opened_to_take_something_is_closed_again(run) -> None:
-    report = run("Take the milk from the fridge.", "apartment")
+def test_a_container_opened_to_take_something_is_closed_again(run, tmp_path) -> None:
+    from decomplex_bt.recording.reader import read_recording
+    from decomplex_bt.recording.recorder import McapRecorder
+
+    with McapRecorder(tmp_path / "run.mcap") as recorder:
+        report = run("Take the milk from the fridge.", "apartment", recorder)
     assert report.status == "success", report.error
     assert calls(report) == ["navigate(fridge)", "open(fridge)", "pick(milk, fridge)", "close(fridge)"]
     assert report.final_state["robot"]["holding"] == "milk"
     assert closed_again(report, "fridge")
+    topics = read_recording(tmp_path / "run.mcap").counts()  # the recording shows the extra close too
+    assert topics["decomplex/robot/world/skill/close/request"] == 1
+    assert topics["decomplex/robot/world/skill/close/reply"] == 1
 
     missing = run("Take the milk from the fridge.", "apartment_missing")
     assert missing.status == "failure"
