@@ -55,10 +55,13 @@ from decomplex_bt.planning.wording import entity, human, task_phrase
 #: task types that move their theme, so its place must be known
 MOVING_TYPES = ("bringing", "taking", "placing")
 
-#: how many spot searches of room searches, in one instruction, may have what follows planned once
-#: per spot (so "look for it in the kitchen and bring it" brings it from where it was found);
-#: past it what follows is planned once, which keeps instructions with many room searches fast
+#: how many spot searches the room searches of one instruction may plan (each may have what
+#: follows planned once per spot, so "look for it in the kitchen and bring it" brings it from where
+#: it was found); past it a room search looks at the room as a whole and what follows is planned
+#: once, which keeps instructions with many (or nested) room searches small and fast
 SPOT_BUDGET = 40
+#: how many negative-branch searches in one instruction may carry on with the positive branch
+FOLLOW_BUDGET = 10
 #: words that refer back to a thing ("bring it", "take them")
 PRONOUN_WORDS = frozenset({"it", "them", "they", "that", "this", "those", "these", "one", "ones"})
 
@@ -161,6 +164,7 @@ class _Planner:
         self.positive_of: dict[int, list[GraphNode]] = {}
         self.confirmed: set[str] = set()  # ids of the tasks the person confirmed
         self.spot_budget = SPOT_BUDGET  # spot searches left that may plan what follows once per spot
+        self.follow_budget = FOLLOW_BUDGET  # negative-branch searches left that may carry on
 
     def _implied_theme(self, task_type: str, parent: Parent | None) -> str | None:
         """What a task without a theme is about: for a branch task its conditional's theme ("if
@@ -193,11 +197,14 @@ class _Planner:
         """"Bring me my glasses if you find them on the nightstand; if not, search the desk": a
         search for the same thing in a negative branch, when found, carries on with the positive
         branch's tasks (bring them from where they were found)."""
-        if node.is_conditional or gt.type != "searching" or parent is None or parent[1]:
+        if node.is_conditional or gt.type != "searching" or parent is None or parent[1] or self.follow_budget <= 0:
             return node
         then = self.positive_of.get(id(parent[0]))
         if not then or gt.roles.get("theme") != parent[0].roles.get("theme"):
             return node
+        if any(n.is_conditional for n in then):  # only plain tasks: nested conditions would multiply
+            return node
+        self.follow_budget -= 1
         return GraphNode(task=node.task, then=list(then), else_=[], merged=list(node.merged))
 
     def walk(self, nodes: list[GraphNode], state: st.State, parent: Parent | None,
@@ -231,6 +238,8 @@ class _Planner:
                 confirm(self.answerer, self.world, gt, parent, node.is_conditional)
                 self.confirmed.add(task.id)  # once: a task planned again on another path is the same task
             spots = self._spots(gt, state)
+            if len(spots) > self.spot_budget:  # too many room searches in one instruction: look at the room
+                spots = []
             if len(spots) > 1:  # a room: look at each place in it, carrying on from where it is found
                 rest = nodes[i + 1 :]
                 if self._needs_where_found(rest, gt):
@@ -289,9 +298,7 @@ class _Planner:
     def _needs_where_found(self, rest: list[GraphNode], gt: GroundedTask) -> bool:
         """Whether the nodes after a room search must be planned once per spot: some task among them
         moves a thing ("bring it to me") that may be the one searched for (its theme is a pronoun,
-        left out, or names it). Bounded: past :data:`SPOT_BUDGET` spot searches in one instruction,
-        what follows is planned once, and a task that needs the thing fails honestly if it is not
-        where it was first expected."""
+        left out, or names it). Bounded by :data:`SPOT_BUDGET`."""
         if not rest or self.spot_budget <= 0:
             return False
         theme = gt.roles.get("theme", "")
