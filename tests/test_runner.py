@@ -46,20 +46,25 @@ def test_same_instruction_takes_then_in_apartment_and_else_in_apartment_moved(in
     then, _, _ = run(MUG, "apartment", interpreter)
     else_, _, _ = run(MUG, "apartment_moved", interpreter)
     assert then.status == else_.status == "success", (then.error, else_.error)
-    assert calls(then)[0] == calls(else_)[0] == ("check", "mug", "on", "kitchen_table")
+    # issue 12: the check is made at the table; the kitchen search opens the cupboard, finds the mug
+    # there and, as the person meant, brings it (then closes the cupboard again)
+    assert calls(then)[:2] == calls(else_)[:2] == [("navigate", "kitchen_table"), ("check", "mug", "on", "kitchen_table")]
     assert ("hand_over", "mug", "user") in calls(then)
-    assert not any(c[0] == "hand_over" for c in calls(else_)) and ("search", "mug", "kitchen") in calls(else_)
-    assert then.final_state["objects"]["mug"] == {"holder": "user"}
-    assert else_.final_state["objects"]["mug"] == {"in": "cupboard"}
-    assert then.final_state != else_.final_state
+    assert ("search", "mug", "cupboard") in calls(else_) and ("hand_over", "mug", "user") in calls(else_)
+    assert ("open", "cupboard") in calls(else_) and ("close", "cupboard") in calls(else_)
+    assert not any(c[0] in ("search", "open", "close") for c in calls(then))
+    assert then.final_state["objects"]["mug"] == else_.final_state["objects"]["mug"] == {"holder": "user"}
+    assert else_.final_state["places"]["cupboard"] == {"open": False}
 
 
 def test_condition_stated_after_its_dependent(interpreter):
     not_there, _, _ = run("bring me the remote if it is on the sofa", "apartment", interpreter)
     there, _, _ = run("bring me the remote if it is on the sofa", "apartment_moved", interpreter)
     assert not_there.status == there.status == "success"
-    assert calls(not_there) == [("check", "remote", "on", "sofa")]
-    assert calls(there)[0] == ("check", "remote", "on", "sofa") and calls(there)[-1] == ("hand_over", "remote", "user")
+    # issue 12: the robot goes to the sofa to see whether the remote is on it
+    assert calls(not_there) == [("navigate", "sofa"), ("check", "remote", "on", "sofa")]
+    assert calls(there)[:2] == [("navigate", "sofa"), ("check", "remote", "on", "sofa")]
+    assert calls(there)[-1] == ("hand_over", "remote", "user")
     assert there.final_state["objects"]["remote"] == {"holder": "user"}
 
 
@@ -76,8 +81,8 @@ def test_unspoken_open_before_picking_the_milk(interpreter):
     report, _, _ = run("Bring me the milk", "apartment", interpreter)
     assert report.status == "success", report.error
     order = calls(report)
-    assert order.index(("open", "fridge")) < order.index(("pick", "milk", "fridge"))
-    assert report.final_state["places"]["fridge"] == {"open": True}
+    assert order.index(("open", "fridge")) < order.index(("pick", "milk", "fridge")) < order.index(("close", "fridge"))
+    assert report.final_state["places"]["fridge"] == {"open": False}  # issue 12, item 5: closed again
 
 
 def test_statuses_records_and_the_contract_json(interpreter):
