@@ -49,6 +49,13 @@ class TaskPlan:
     (kept for display; branch choice uses ``then``/``else`` of the node).
     ``goal`` is what the task must leave true in the world, checked after it
     ran against the world's reported state (:mod:`decomplex_bt.contract.goals`).
+
+    Two keys describe plans the planner adds around a task (JSON keys only
+    present when set): ``searches_in`` names the room a searching task covers
+    when this plan looks at one spot of it (a room search is one conditional
+    per surface and container: found at a spot = found); ``restores`` marks a
+    plan that only puts back what the robot changed for its own needs (closes
+    a container it opened to reach or look into something).
     """
 
     task_id: str
@@ -58,9 +65,11 @@ class TaskPlan:
     actions: list[Action] = field(default_factory=list)
     condition: Action | None = None
     goal: Goal = field(default_factory=Goal)
+    searches_in: str | None = None
+    restores: bool = False
 
     def to_dict(self) -> dict[str, Any]:
-        return {
+        d: dict[str, Any] = {
             "task": self.task_id,
             "type": self.task_type,
             "description": self.description,
@@ -69,6 +78,11 @@ class TaskPlan:
             "condition": self.condition.to_dict() if self.condition else None,
             "goal": self.goal.to_list(),
         }
+        if self.searches_in is not None:
+            d["searches_in"] = self.searches_in
+        if self.restores:
+            d["restores"] = True
+        return d
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TaskPlan:
@@ -80,6 +94,8 @@ class TaskPlan:
             actions=[Action.from_dict(a) for a in d.get("actions", [])],
             condition=Action.from_dict(d["condition"]) if d.get("condition") else None,
             goal=Goal.from_list(d.get("goal")),
+            searches_in=d.get("searches_in"),
+            restores=bool(d.get("restores", False)),
         )
 
 
