@@ -48,6 +48,7 @@ from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status
 from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.planning.wording import human
 from decomplex_bt.transport.skill_client import ZenohSkillClient
 from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state
 
@@ -341,6 +342,51 @@ class Pipeline:
             return run.end(FAILURE, error=str(exc))
 
 
+def room_search_verdicts(report: RunReport) -> list[TaskOutcome]:
+    """The task outcomes with each plain room search judged as one task: found at any spot, or not at all.
+
+    The planner writes a search of a room out as one conditional per place in
+    it (``searches_in``), and each answers for itself; but a search the
+    person asked for outright is one request, achieved only when the thing
+    was seen somewhere in the room. A search that is itself the condition of
+    a branch keeps its answers (a negative answer is not a failure there).
+    """
+    plan, interpretation = report.plan, report.interpretation
+    if plan is None or interpretation is None:
+        return list(report.tasks)
+    deciding = {n.task for n in interpretation.graph.walk() if n.is_conditional}
+    deciding |= {m for n in interpretation.graph.walk() for m in n.merged}
+    ran = {t.task for t in report.tasks}  # a search on a branch not taken has no verdict
+    spots: dict[str, list[Any]] = {}
+    for node in plan.walk():
+        if (node.plan.searches_in and node.plan.task_id in ran and node.plan.task_id not in deciding
+                and node.plan.condition is not None):
+            spots.setdefault(node.plan.task_id, []).append(node.plan)
+    if not spots:
+        return list(report.tasks)
+    searched = {(a["action"], *a["args"]): bool(a.get("outcome")) for a in report.actions
+                if a.get("result") == "success" and a.get("outcome") is not None}
+    verdicts: dict[str, TaskOutcome] = {}
+    for task_id, plans in spots.items():
+        first = plans[0]
+        theme, room = first.grounded.get("theme", "thing"), first.searches_in or "room"
+        found = [p for p in plans if searched.get((p.condition.name, *p.condition.args))]
+        if found:
+            spot = found[0].condition.args[-1]
+            verdicts[task_id] = TaskOutcome(task_id, True, f"found the {human(theme)} at the {human(spot)}",
+                                            first.description)
+        else:
+            verdicts[task_id] = TaskOutcome(task_id, False, f"the {human(theme)} was not found in the {human(room)}",
+                                            first.description)
+    out: list[TaskOutcome] = []
+    for outcome in report.tasks:  # each room search's verdict where its first answer stood
+        if outcome.task not in verdicts:
+            out.append(outcome)
+        elif verdicts[outcome.task] not in out:
+            out.append(verdicts[outcome.task])
+    return out + [v for v in verdicts.values() if v not in out]
+
+
 class _Run:
     """The bookkeeping of one run: its report, status messages, sink records and timings."""
 
@@ -403,6 +449,7 @@ class _Run:
             self.log(f"no final world state: {exc}", level=3)
             if result.ok:
                 return self.end(FAILURE, error=str(exc))
+        report.tasks[:] = room_search_verdicts(report)
         for outcome in report.tasks:
             self.log(f"task {outcome.task} {'achieved' if outcome.achieved else 'NOT achieved'}: {outcome.reason}",
                      level=2 if outcome.achieved else 4)

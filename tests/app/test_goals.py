@@ -49,8 +49,9 @@ def achieved(report) -> list[tuple[str, bool]]:
 
 def test_a_search_that_finds_nothing_is_a_failure_naming_the_task(interpreter):
     report, terminal = run("Look for the milk in the bedroom", "apartment", interpreter)
-    assert calls(report) == [("navigate", "bedroom"), ("search", "milk", "bedroom")]
-    assert report.actions[-1]["outcome"] is False
+    searched = {c[2] for c in calls(report) if c[0] == "search"}
+    assert {"desk", "bedside_table", "wardrobe", "bedroom_drawer", "bedroom"} <= searched  # every place in the room
+    assert all(a["outcome"] is False for a in report.actions if a["action"] == "search")
     assert report.status == "failure" and report.exit_code == 1
     assert achieved(report) == [("t0", False)]
     assert report.tasks[0].reason == "the milk was not found in the bedroom"
@@ -75,7 +76,7 @@ def test_looking_in_the_kitchen_for_the_milk_in_the_fridge_succeeds_only_when_it
 
 def test_a_conditional_negative_outcome_is_not_a_failure(interpreter):
     report, _ = run("bring me the remote if it is on the sofa", "apartment", interpreter)
-    assert calls(report) == [("check", "remote", "on", "sofa")]
+    assert calls(report) == [("navigate", "sofa"), ("check", "remote", "on", "sofa")]  # it goes to look first
     assert report.status == "success", report.error
     assert [(t.task, t.achieved) for t in report.tasks] == [(report.plan.nodes[0].plan.task_id, True)]
     assert "else" in report.tasks[0].reason
