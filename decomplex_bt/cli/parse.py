@@ -32,6 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dependency-model", choices=DEPENDENCY_MODELS, default="full",
                    help="dependency CRF: full, or tf without task-type features (default: full)")
     p.add_argument("--no-merge", action="store_true", help="do not merge restated conditionals in the graph")
+    p.add_argument("--no-spelling-repair", action="store_true",
+                   help="parse the text as written, without correcting unknown words first")
     p.set_defaults(func=run)
 
 
@@ -54,7 +56,8 @@ def run(args: argparse.Namespace) -> int:
     texts = _read_batch(args.batch) if args.batch else [args.text]
     interpreter = Interpreter.load(
         models_dir=args.models, spacy_model=args.spacy_model, association=args.association,
-        dependency_model=args.dependency_model, merge=not args.no_merge)
+        dependency_model=args.dependency_model, merge=not args.no_merge,
+        repair_spelling=not args.no_spelling_repair)
     results = interpreter.interpret_batch(texts)
     for k, interp in enumerate(results):
         if args.json:
@@ -106,10 +109,11 @@ def _tree(nodes: list[GraphNode], interp: Interpretation, indent: int) -> list[s
 
 def readable(interp: Interpretation, tokens: list[tuple[str, int]]) -> str:
     """The human view: tagged tokens, the tasks with confidences, then the graph as a tree."""
+    fixed = [f"spelling: {c.original!r} -> {c.corrected!r} (p={c.confidence:.2f})" for c in interp.corrections]
     if not interp.tasks:
-        return f"{interp.instruction!r}: no task"
+        return "\n".join([*fixed, f"{interp.instruction!r}: no task"])
     width = max(len(text) for text, _ in tokens)
-    lines = [f"{text:<{width}}  {tag}" for (text, _), tag in zip(tokens, _tags(interp, tokens))]
+    lines = [*fixed, *[f"{text:<{width}}  {tag}" for (text, _), tag in zip(tokens, _tags(interp, tokens))]]
     lines.append("")
     for t in interp.tasks:
         lines.append(

@@ -3,7 +3,7 @@
 These dataclasses are the hand-off between the language pipeline
 (:mod:`decomplex_bt.nlu`), the graph builder (:mod:`decomplex_bt.graph`) and
 planning (:mod:`decomplex_bt.planning`). Their ``to_dict`` forms are the
-Interpretation JSON fixed in CONTRACT.md §2; ``from_dict`` reads it back, so a
+Interpretation JSON fixed in docs/interpretation.md; ``from_dict`` reads it back, so a
 hand-written or stored Interpretation can be planned like a parsed one.
 """
 
@@ -23,10 +23,10 @@ TASK_TYPES: tuple[str, ...] = (
     "opening",
     "closing",
 )
-"""The nine task types of CONTRACT.md §1 (every other token is ``O``)."""
+"""The nine task types of docs/interpretation.md (every other token is ``O``)."""
 
 CORE_ROLES: tuple[str, ...] = ("theme", "goal", "source", "beneficiary", "location", "state")
-"""The six core argument roles of CONTRACT.md §1."""
+"""The six core argument roles of docs/interpretation.md."""
 
 DEPENDENCY_LABELS: tuple[str, ...] = (
     "conditional",
@@ -93,7 +93,7 @@ class Task:
     """One task evoked by one word of the instruction.
 
     ``sentence`` is the index of the sentence the lexical unit stands in (the
-    graph rules of CONTRACT.md §1b look for the nearest conditional in the same
+    graph rules of docs/interpretation.md look for the nearest conditional in the same
     sentence first). ``confidence`` holds the models' marginal probabilities of
     the chosen ``type`` and ``dependency`` labels (1.0 for gold annotations).
     """
@@ -205,7 +205,7 @@ class GraphNode(Branching):
 
 @dataclass
 class ControlFlowGraph:
-    """The ordered top-level nodes the robot executes (CONTRACT.md §1b, §2 ``graph``)."""
+    """The ordered top-level nodes the robot executes (docs/interpretation.md, ``graph``)."""
 
     nodes: list[GraphNode] = field(default_factory=list)
 
@@ -224,13 +224,64 @@ class ControlFlowGraph:
         return out
 
 
+@dataclass(frozen=True)
+class Correction:
+    """One word the spelling repair changed before the parse ("brng" → "bring").
+
+    ``start``/``end`` are its offsets in the text as written,
+    ``corrected_start``/``corrected_end`` those of its correction in the
+    corrected text; ``confidence`` is in [0, 1] (below the planner's threshold
+    the user is asked, docs/interpretation.md).
+    """
+
+    original: str
+    corrected: str
+    start: int
+    end: int
+    corrected_start: int
+    corrected_end: int
+    confidence: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "original": self.original,
+            "corrected": self.corrected,
+            "start": self.start,
+            "end": self.end,
+            "corrected_start": self.corrected_start,
+            "corrected_end": self.corrected_end,
+            "confidence": round(float(self.confidence), 4),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Correction:
+        start = int(d["start"])
+        return cls(
+            original=d["original"],
+            corrected=d["corrected"],
+            start=start,
+            end=int(d["end"]),
+            corrected_start=int(d.get("corrected_start", start)),
+            corrected_end=int(d.get("corrected_end", start + len(d["corrected"]))),
+            confidence=float(d.get("confidence", 1.0)),
+        )
+
+
 @dataclass
 class Interpretation:
-    """An instruction with its tasks (textual order) and its control flow graph."""
+    """An instruction with its tasks (textual order) and its control flow graph.
+
+    When spelling repair changed words, ``instruction`` is the corrected text
+    (every span's offsets point into it), ``original_instruction`` the text as
+    written and ``corrections`` each change; otherwise those two stay empty and
+    out of the JSON.
+    """
 
     instruction: str
     tasks: list[Task] = field(default_factory=list)
     graph: ControlFlowGraph = field(default_factory=ControlFlowGraph)
+    original_instruction: str | None = None
+    corrections: list[Correction] = field(default_factory=list)
 
     def task(self, task_id: str) -> Task:
         """The task with ``task_id`` (KeyError if there is none)."""
@@ -240,12 +291,15 @@ class Interpretation:
         raise KeyError(task_id)
 
     def to_dict(self) -> dict[str, Any]:
-        """The Interpretation JSON of CONTRACT.md §2."""
-        return {
-            "instruction": self.instruction,
-            "tasks": [t.to_dict() for t in self.tasks],
-            "graph": self.graph.to_list(),
-        }
+        """The Interpretation JSON of docs/interpretation.md (the spelling keys only when words were corrected)."""
+        d: dict[str, Any] = {"instruction": self.instruction}
+        if self.original_instruction is not None:
+            d["original_instruction"] = self.original_instruction
+        if self.corrections:
+            d["corrections"] = [c.to_dict() for c in self.corrections]
+        d["tasks"] = [t.to_dict() for t in self.tasks]
+        d["graph"] = self.graph.to_list()
+        return d
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Interpretation:
@@ -253,4 +307,6 @@ class Interpretation:
             instruction=d["instruction"],
             tasks=[Task.from_dict(t) for t in d.get("tasks", [])],
             graph=ControlFlowGraph.from_list(d.get("graph", [])),
+            original_instruction=d.get("original_instruction"),
+            corrections=[Correction.from_dict(c) for c in d.get("corrections", [])],
         )

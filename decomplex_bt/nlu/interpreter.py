@@ -5,10 +5,17 @@ once and the stages share that parse (:class:`DocFeatures`). The stages are
 also exposed one by one (:meth:`Interpreter.tag_tasks`,
 :meth:`Interpreter.tag_arguments`, :meth:`Interpreter.label_dependencies`) so
 the evaluation can feed a stage gold input.
+
+Before the parse, :meth:`Interpreter.interpret` and
+:meth:`Interpreter.interpret_batch` repair the spelling of words nobody knows
+(:mod:`decomplex_bt.nlu.spelling`; on by default, ``repair_spelling=False``
+switches it off): the Interpretation is of the corrected text and lists the
+corrections.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Iterable, Sequence
 from pathlib import Path
@@ -25,6 +32,7 @@ from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.spelling import RepairedText, SpellingRepair
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import check_association, check_variant
@@ -65,7 +73,7 @@ def check_text(text: object) -> str:
 
 
 class Interpreter:
-    """The DeComplex language pipeline with its models loaded."""
+    """The DeComplex language pipeline with its models loaded (``spelling`` None: no spelling repair)."""
 
     def __init__(
         self,
@@ -74,12 +82,14 @@ class Interpreter:
         arguments: ArgumentTagger,
         dependencies: DependencyTagger,
         merge: bool = True,
+        spelling: SpellingRepair | None = None,
     ):
         self.nlp = nlp
         self.task_tagger = tasks
         self.argument_tagger = arguments
         self.dependency_tagger = dependencies
         self.merge = merge
+        self.spelling = spelling
 
     @classmethod
     def load(
@@ -89,8 +99,9 @@ class Interpreter:
         association: str = "max_joint",
         dependency_model: str = "full",
         merge: bool = True,
+        repair_spelling: bool = True,
     ) -> Interpreter:
-        """Load the spaCy model and the trained models (the shipped ones by default)."""
+        """Load the spaCy model, the trained models (the shipped ones by default) and the spelling word list."""
         check_association(association)
         check_variant(dependency_model)
         root = Path(models_dir) if models_dir is not None else DEFAULT_MODELS_DIR
@@ -100,6 +111,7 @@ class Interpreter:
             arguments=ArgumentTagger.load(root, association),
             dependencies=DependencyTagger.load(root, dependency_model),
             merge=merge,
+            spelling=SpellingRepair.load() if repair_spelling else None,
         )
 
     # -- the stages ---------------------------------------------------------
@@ -163,14 +175,25 @@ class Interpreter:
             for text, tasks in zip(texts, found)
         ]
 
-    def interpret(self, text: str) -> Interpretation:
-        """The Interpretation of one instruction (InputError for unusable text)."""
+    def repair(self, text: str, names: Iterable[str] = ()) -> RepairedText:
+        """``text`` with its spelling repaired against the word list and ``names`` (unchanged when repair is off)."""
+        if self.spelling is None:
+            return RepairedText(original=text, corrected=text)
+        return self.spelling.repair(text, names)
+
+    def interpret(self, text: str, names: Iterable[str] = ()) -> Interpretation:
+        """The Interpretation of one instruction (InputError for unusable text).
+
+        ``names``: words the world knows (:func:`decomplex_bt.nlu.spelling.world_words`),
+        never corrected and proposed as corrections.
+        """
         text = check_text(text)
         if not text.strip():
             return Interpretation(instruction=text)
-        return self.interpret_doc(text, self.nlp(text))
+        repaired = self.repair(text, names)
+        return _with_corrections(self.interpret_doc(repaired.corrected, self.nlp(repaired.corrected)), repaired)
 
-    def interpret_batch(self, texts: Iterable[str]) -> list[Interpretation]:
+    def interpret_batch(self, texts: Iterable[str], names: Iterable[str] = ()) -> list[Interpretation]:
         """Interpretations of many instructions, parsed together with ``nlp.pipe`` (order kept)."""
         checked = []
         for k, text in enumerate(texts, 1):
@@ -178,13 +201,22 @@ class Interpreter:
                 checked.append(check_text(text))
             except InputError as exc:
                 raise InputError(f"instruction {k}: {exc}") from None
+        names = list(names)
+        repaired = [self.repair(text, names) for text in checked]
         # One spaCy batch at a time, parsed whole before any of it is interpreted:
         # consuming nlp.pipe's docs one by one interleaves its last components with
         # the CRFs doc by doc, which thrashes the CPU caches (measured ~10-20% slower).
         size = self.nlp.batch_size
         out: list[Interpretation] = []
-        for lo in range(0, len(checked), size):
-            chunk = checked[lo : lo + size]
+        for lo in range(0, len(repaired), size):
+            chunk = [r.corrected for r in repaired[lo : lo + size]]
             docs = list(self.nlp.pipe(chunk))
             out.extend(self.interpret_docs(chunk, docs))
-        return out
+        return [_with_corrections(interp, r) for interp, r in zip(out, repaired)]
+
+
+def _with_corrections(interp: Interpretation, repaired: RepairedText) -> Interpretation:
+    """``interp`` (of the corrected text) with the text as written and the corrections, when there were any."""
+    if not repaired.changed:
+        return interp
+    return dataclasses.replace(interp, original_instruction=repaired.original, corrections=list(repaired.corrections))
