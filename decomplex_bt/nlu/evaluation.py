@@ -9,6 +9,10 @@
 - control flow graph, end to end from text: exact match and ordering error
   rate for baseline / -TF / full dependencies, with and without merging.
 
+With a :class:`~decomplex_bt.nlu.spelling.SpellingRepair`, each text is
+repaired first, as the Interpreter does, and its gold annotation moved into
+the corrected text (:meth:`RepairedText.moved_tasks`).
+
 :func:`evaluate` returns plain dicts (for tests, ``--json`` and the README);
 :func:`render` prints them as rich tables.
 """
@@ -23,7 +27,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Task
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, ControlFlowGraph, Task
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
 from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
@@ -33,6 +37,7 @@ from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
+from decomplex_bt.nlu.spelling import SpellingRepair
 from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
@@ -141,17 +146,44 @@ def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
     return out
 
 
+@dataclass
+class _Repaired:
+    """An annotated instruction after spelling repair: the corrected text, the gold moved into it."""
+
+    id: str
+    text: str
+    tasks: list[Task]
+    graph: ControlFlowGraph
+    corrections: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"id": self.id, "text": self.text, "tasks": [t.to_dict() for t in self.tasks], "graph": self.graph.to_list()}
+
+
+def _repaired(ex: AnnotatedInstruction, spelling: SpellingRepair) -> _Repaired:
+    fixed = spelling.repair(ex.text)
+    return _Repaired(ex.id, fixed.corrected, fixed.moved_tasks(ex.tasks), ex.graph, len(fixed.corrections))
+
+
 def evaluate(
-    examples: Sequence[AnnotatedInstruction], models_dir: str | Path | None = None, spacy_model: str | None = None
+    examples: Sequence[AnnotatedInstruction],
+    models_dir: str | Path | None = None,
+    spacy_model: str | None = None,
+    spelling: SpellingRepair | None = None,
 ) -> dict[str, Any]:
-    """Every table of the seed paper on ``examples``, as a dict."""
+    """Every table of the seed paper on ``examples``, as a dict (texts spelling-repaired first with ``spelling``)."""
     models = Models.load(models_dir)
     nlp = load_language(spacy_model)
     task_counts: dict[str, PRF] = {}
     arg_counts = {a: _ArgumentCounts() for a in ASSOCIATIONS}
     dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
     graph_counts = {(s, m): _GraphCounts() for s in DEPENDENCY_SYSTEMS for m in (True, False)}
-    usable = [ex for ex in examples if ex.text.strip()]
+    usable: list[AnnotatedInstruction] = [ex for ex in examples if ex.text.strip()]
+    corrections = 0
+    if spelling is not None:
+        repaired = [_repaired(ex, spelling) for ex in usable]
+        corrections = sum(r.corrections for r in repaired)
+        usable = list(repaired)
     for ex, doc in zip(usable, nlp.pipe(ex.text for ex in usable)):
         df = doc_features(doc)
         gold = tasks_on_tokens(df, ex.tasks)
@@ -214,8 +246,10 @@ def evaluate(
         }
         for system in DEPENDENCY_SYSTEMS
     }
+    spelled = {"spelling_corrections": corrections} if spelling is not None else {}
     return {
         "examples": len(usable),
+        **spelled,
         "tasks": {"per_type": per_type, "micro": _micro(task_counts)},
         "arguments": arguments,
         "dependencies": dependencies,

@@ -42,7 +42,7 @@ from __future__ import annotations
 import re
 from collections import Counter
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -50,7 +50,7 @@ from pathlib import Path
 from symspellpy import SymSpell, Verbosity
 
 from decomplex_bt.contract.errors import ModelError
-from decomplex_bt.contract.interpretation import Correction
+from decomplex_bt.contract.interpretation import Correction, Span, Task
 from decomplex_bt.contract.world import WorldModel
 
 WORDS_FILE = Path(__file__).resolve().parent.parent / "models" / "words.txt"
@@ -129,6 +129,28 @@ class RepairedText:
                 return c.start + min(offset - c.corrected_start, len(c.original))
             shift = c.end - c.corrected_end
         return offset + shift
+
+    def moved_tasks(self, tasks: Iterable[Task]) -> list[Task]:
+        """``tasks`` annotated on the original text, with every span moved into the corrected text.
+
+        The evaluation scores a repaired instruction this way: the gold
+        annotation follows the corrections, the predictions stay as parsed.
+        """
+        if not self.changed:
+            return list(tasks)
+
+        def span(start: int, end: int) -> Span:
+            a, b = self.to_corrected(start), self.to_corrected(end)
+            return Span(self.corrected[a:b], a, b)
+
+        out = []
+        for task in tasks:
+            arguments = []
+            for arg in task.arguments:
+                moved = span(arg.start, arg.end)
+                arguments.append(replace(arg, text=moved.text, start=moved.start, end=moved.end))
+            out.append(replace(task, lexical_unit=span(task.lexical_unit.start, task.lexical_unit.end), arguments=arguments))
+        return out
 
 
 def _words(text: str) -> list[str]:

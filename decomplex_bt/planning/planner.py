@@ -26,7 +26,13 @@ from decomplex_bt.contract.interpretation import TASK_TYPES, Argument, GraphNode
 from decomplex_bt.contract.plan import ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
-from decomplex_bt.planning.confirmation import Parent, confirm, needs_confirmation
+from decomplex_bt.planning.confirmation import (
+    SPELLING_CONFIRM_THRESHOLD,
+    Parent,
+    confirm,
+    confirm_spelling,
+    needs_confirmation,
+)
 from decomplex_bt.planning.domain import action_of_operator
 from decomplex_bt.planning.goals import check_action, effect_check, goal_facts, outcome_states, search_place
 from decomplex_bt.planning.grounding import ENTITY_ROLES, GroundedTask, Grounder
@@ -60,10 +66,16 @@ def plan_interpretation(
     state: dict | None = None,
     deadline_s: float = 5.0,
     confirm_threshold: float = 0.5,
+    spelling_threshold: float = SPELLING_CONFIRM_THRESHOLD,
 ) -> ExecutionPlan:
-    """The ExecutionPlan of an instruction in a world (GroundingError / PlanningError when there is none)."""
+    """The ExecutionPlan of an instruction in a world (GroundingError / PlanningError when there is none).
+
+    Spelling corrections less confident than ``spelling_threshold`` are
+    confirmed with the ``answerer`` first.
+    """
     t0 = time.perf_counter()
     planner = _Planner(interpretation, world, answerer or RefuseAnswerer(), deadline_s, confirm_threshold)
+    confirm_spelling(planner.answerer, interpretation, spelling_threshold)
     nodes, _ = planner.walk(interpretation.graph.nodes, start_state(world, state), None)
     return ExecutionPlan(
         instruction=interpretation.instruction,
