@@ -84,11 +84,17 @@ ENGLISH_DICTIONARY = "frequency_dictionary_en_82_765.txt"
 _WORD = re.compile(r"[A-Za-z]+")
 """A word of the text as the repair sees it (the word list is built with the same pattern)."""
 
-_ATTACHED = re.compile(r"[\w'’\-]")
-"""A character that, next to a word, makes it part of something else ("don't", "2nd", "t-shirt")."""
+_ATTACHED = re.compile(r"[\d_\-]|['’][A-Za-z]")
+"""What, right after a word, makes it part of something else ("2nd", "t-shirt", "kitchn's", "don't")."""
+
+_ATTACHED_BEFORE = re.compile(r"(?:[\d_\-]|[A-Za-z]['’])$")
+"""What, right before a word, makes it part of something else ("4kitchn", "x-ray", "o'clock")."""
 
 _SENTENCE_START = re.compile(r"(?:^|[.!?;:]\s*|\n\s*)[\"'“‘(\[]*$")
 """What stands before a word that starts a sentence (a capital there is no sign of a name)."""
+
+_LOOK_BACK = 40
+"""How many characters before a word :data:`_SENTENCE_START` looks at (``^`` still means the text's start)."""
 
 
 @dataclass(frozen=True)
@@ -331,11 +337,6 @@ class SpellingRepair:
             self._with_names[names] = (counts, _index(counts))
         return self._with_names[names]
 
-    def is_known(self, word: str, names: Iterable[str] = ()) -> bool:
-        """True when ``word`` (any case) is in the robot's list, the English dictionary or ``names``."""
-        w = word.lower()
-        return w in self.words or w in self.english or w in {n.lower() for n in names}
-
     def _weight(self, counts: dict[str, int], word: str, before: str | None, after: str | None) -> float:
         context = 1 + (self.pairs.get((before, word), 0) if before else 0) + (self.pairs.get((word, after), 0) if after else 0)
         return counts.get(word, 1) * context
@@ -398,11 +399,11 @@ class SpellingRepair:
         if len(written) < MIN_SWAP_LENGTH or word in names or word in self.words or word in self.english:
             return False
         start, end = m.span()
-        if (start and _ATTACHED.match(text[start - 1])) or (end < len(text) and _ATTACHED.match(text[end])):
+        if _ATTACHED_BEFORE.search(text, max(0, start - 2), start) or _ATTACHED.match(text, end):
             return False
         if not (written.islower() or written.isupper() or written[1:].islower()):
             return False  # mixed case: a product or a name
-        if written[0].isupper() and not written.isupper() and not _SENTENCE_START.search(text[:start]):
+        if written[0].isupper() and not written.isupper() and not _SENTENCE_START.search(text, max(0, start - _LOOK_BACK), start):
             return False  # capitalised mid-sentence: a name
         return True
 
