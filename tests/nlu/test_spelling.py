@@ -11,6 +11,7 @@ from decomplex_bt.cli import main
 from decomplex_bt.contract.interpretation import Interpretation
 from decomplex_bt.corpus import load_examples
 from decomplex_bt.corpus.words import WORDS_SPLIT, build_word_list
+from decomplex_bt.nlu.evaluation import evaluate
 from decomplex_bt.nlu.spelling import WORDS_FILE, SpellingRepair, read_word_list, world_words
 
 
@@ -48,6 +49,7 @@ def test_typos_in_verbs_nouns_and_function_words_are_corrected(repair, written, 
         "bring the cup to Anna",
         "go to room 12 and take 2 cups",
         "I can't find the t-shirt",  # words with an apostrophe or hyphen attached
+        "open the kitchn's door",
         "turn on the tv ok",  # too short to judge
         "",
     ],
@@ -68,6 +70,7 @@ def test_names_capitalised_mid_sentence_or_in_mixed_case_are_left_alone(repair) 
 def test_case_and_punctuation_are_kept(repair) -> None:
     fixed = repair.repair("KITCHN, now!  Brng the mugg... (please)")
     assert fixed.corrected == "KITCHEN, now!  Bring the mug... (please)"
+    assert repair.repair("\"Trun on\" the 'remot'").corrected == "\"Turn on\" the 'remote'"
 
 
 def test_corrections_report_offsets_in_both_texts(repair) -> None:
@@ -181,3 +184,20 @@ def test_parse_cli_flag(capsys) -> None:
     off = json.loads(capsys.readouterr().out)
     assert on["instruction"] == "turn on the radio" and on["tasks"]
     assert off == {"instruction": "trun on the radio", "tasks": [], "graph": []}
+
+
+def test_the_evaluation_can_score_repaired_texts(repair) -> None:
+    """The test split's one typo: without repair no task is found; with it the gold, moved into the
+    corrected text, is matched exactly."""
+    (typo,) = [ex for ex in load_examples("test") if "brign" in ex.text]
+    off = evaluate([typo])
+    on = evaluate([typo], spelling=repair)
+    assert "spelling_corrections" not in off and on["spelling_corrections"] == 1
+    assert off["tasks"]["micro"]["f1"] == 0.0
+    assert on["tasks"]["micro"]["f1"] == 1.0
+    assert on["arguments"]["max_joint"]["span"]["f1"] == 1.0
+    assert on["graph"]["full"]["merge"]["exact_match"] == 1.0
+    fixed = repair.repair(typo.text)
+    for task in fixed.moved_tasks(typo.tasks):
+        for span in [task.lexical_unit, *task.arguments]:
+            assert fixed.corrected[span.start : span.end] == span.text
