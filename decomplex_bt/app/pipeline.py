@@ -48,6 +48,7 @@ from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status
 from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD
 from decomplex_bt.planning.wording import human
 from decomplex_bt.transport.skill_client import ZenohSkillClient
 from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state
@@ -76,8 +77,10 @@ class PipelineConfig:
     association: str = "max_joint"  # how tokens between two tasks are assigned to them
     dependency_model: str = "full"  # the dependency CRF variant
     merge: bool = True  # merge restated conditionals in the control flow graph
+    repair_spelling: bool = True  # correct unknown words before the parse
     deadline_s: float = 5.0  # planning deadline per task, seconds
     confirm_threshold: float = 0.5  # confirm tasks whose type or dependency confidence is below this
+    spelling_threshold: float = SPELLING_CONFIRM_THRESHOLD  # ask before using a less certain spelling correction
     skill_timeout_s: float = DEFAULT_SKILL_TIMEOUT_S  # wall seconds one skill may go unanswered
     state_timeout_s: float = DEFAULT_STATE_TIMEOUT_S  # wall seconds to wait for the world's state
     run_timeout_s: float | None = None  # wall seconds the tree may run (None: no bound beyond each skill's)
@@ -181,7 +184,7 @@ class Pipeline:
                 c = self.config
                 self._interpreter = Interpreter.load(models_dir=c.models_dir, spacy_model=c.spacy_model,
                                                      association=c.association, dependency_model=c.dependency_model,
-                                                     merge=c.merge)
+                                                     merge=c.merge, repair_spelling=c.repair_spelling)
             return self._interpreter
 
     @property
@@ -223,7 +226,8 @@ class Pipeline:
         from decomplex_bt.planning.planner import plan_interpretation
 
         return plan_interpretation(interpretation, world, answerer=answerer, state=state,
-                                   deadline_s=self.config.deadline_s, confirm_threshold=self.config.confirm_threshold)
+                                   deadline_s=self.config.deadline_s, confirm_threshold=self.config.confirm_threshold,
+                                   spelling_threshold=self.config.spelling_threshold)
 
     def compile(self, plan: ExecutionPlan, world: WorldModel | None = None) -> py_trees.trees.BehaviourTree:
         """Stage 3: the behaviour tree that carries out ``plan``."""

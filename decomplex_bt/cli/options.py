@@ -45,6 +45,8 @@ def add_pipeline_options(parser: argparse.ArgumentParser, depth: str, *, world_d
                           help="dependency CRF: full, or tf without task-type features "
                                f"(default: {_DEFAULTS.dependency_model})")
     language.add_argument("--no-merge", action="store_true", help="do not merge restated conditionals in the graph")
+    language.add_argument("--no-spelling-repair", action="store_true",
+                          help="read the text as written, without correcting unknown words first")
     if not _deeper(depth, "plan"):
         return
     planning = parser.add_argument_group("world and planning")
@@ -60,6 +62,9 @@ def add_pipeline_options(parser: argparse.ArgumentParser, depth: str, *, world_d
     planning.add_argument("--confirm-threshold", type=float, default=_DEFAULTS.confirm_threshold, metavar="P",
                           help="confirm tasks whose type or dependency confidence is below P "
                                f"(default: {_DEFAULTS.confirm_threshold:g})")
+    planning.add_argument("--spelling-threshold", type=float, default=_DEFAULTS.spelling_threshold, metavar="P",
+                          help="ask before using a spelling correction whose confidence is below P "
+                               f"(default: {_DEFAULTS.spelling_threshold:g})")
     if depth != "serve":
         planning.add_argument("--ask", action="store_true",
                               help="ask on the terminal when an argument is missing or ambiguous (default: reject)")
@@ -100,12 +105,15 @@ def pipeline_config(args: argparse.Namespace) -> PipelineConfig:
         "association": args.association,
         "dependency_model": args.dependency_model,
         "merge": not args.no_merge,
+        "repair_spelling": not args.no_spelling_repair,
     }
     if hasattr(args, "deadline"):
         _positive(args, "deadline")
-        if not 0.0 <= args.confirm_threshold <= 1.0:
-            raise InputError("--confirm-threshold must be a probability between 0 and 1")
+        for name in ("confirm_threshold", "spelling_threshold"):
+            if not 0.0 <= getattr(args, name) <= 1.0:
+                raise InputError(f"--{name.replace('_', '-')} must be a probability between 0 and 1")
         values.update(deadline_s=args.deadline, confirm_threshold=args.confirm_threshold,
+                      spelling_threshold=args.spelling_threshold,
                       worlds_dir=Path(args.worlds_dir) if args.worlds_dir else None)
     if hasattr(args, "skill_timeout"):
         if not valid_robot_name(args.robot):

@@ -99,10 +99,11 @@ def _tree(nodes: list[GraphNode], interp: Interpretation, indent: int) -> list[s
 
 def readable(interp: Interpretation, tokens: list[tuple[str, int]]) -> str:
     """The human view: tagged tokens, the tasks with confidences, then the graph as a tree."""
+    fixed = [f"spelling: {c.original!r} -> {c.corrected!r} (p={c.confidence:.2f})" for c in interp.corrections]
     if not interp.tasks:
-        return f"{interp.instruction!r}: no task"
+        return "\n".join([*fixed, f"{interp.instruction!r}: no task"])
     width = max(len(text) for text, _ in tokens)
-    lines = [f"{text:<{width}}  {tag}" for (text, _), tag in zip(tokens, _tags(interp, tokens))]
+    lines = [*fixed, *[f"{text:<{width}}  {tag}" for (text, _), tag in zip(tokens, _tags(interp, tokens))]]
     lines.append("")
     for t in interp.tasks:
         lines.append(
