@@ -220,7 +220,9 @@ class Grounder:
     def _fitting(self, task: Task, role: str, matches: list[str], state: st.State) -> list[str]:
         """The matches that can play ``role`` in ``task`` (a switching theme must be switchable...)."""
         kinds = allowed_kinds(task.type, role)
-        found = [c for c in matches if self.world.kind_of(c) in kinds]
+        # a remembered name may be a thing the world file does not list (searched for by its words)
+        listed = [c for c in matches if c in self.world.objects or c in self.world.places or c in self.world.people]
+        found = [c for c in listed if self.world.kind_of(c) in kinds]
         if not found and role in ("goal", *PLACE_ROLES):
             # a place given by a thing in it: "put it next to the kettle" → where the kettle is
             spots = (st.place_of(state, c) for c in matches if c in self.world.objects)

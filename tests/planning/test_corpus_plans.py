@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from decomplex_bt.contract.errors import GroundingError
+from decomplex_bt.contract.errors import GroundingError, PlanningError
 from decomplex_bt.contract.world import load_world
 from decomplex_bt.corpus import load_examples
 from decomplex_bt.planning.planner import plan_interpretation
@@ -23,7 +23,7 @@ def test_gold_test_split_plans_are_valid_on_every_path(world_name, check_plan) -
     for example in load_examples("test"):
         try:
             plan = plan_interpretation(example.interpretation(), world)
-        except GroundingError:
+        except (GroundingError, PlanningError):  # rejected with a question or a reason: never a bad plan
             rejected += 1
             continue
         try:
