@@ -17,6 +17,7 @@ import zenoh
 
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.messages import (
+    DECLINED,
     MAX_ANSWER_BYTES,
     AnswerMessage,
     Question,
@@ -62,17 +63,20 @@ class ZenohAnswerer:
     """An Answerer (planning's protocol) that asks over Zenoh and waits a bounded time."""
 
     def __init__(self, session: zenoh.Session, keys: RobotKeys, instruction_id: str, router: AnswerRouter, *,
-                 timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S, sink: EventSink | None = None) -> None:
+                 timeout_s: float = DEFAULT_QUESTION_TIMEOUT_S, sink: EventSink | None = None,
+                 stop: threading.Event | None = None) -> None:
         self.session = session
         self.keys = keys
         self.instruction_id = instruction_id
         self.router = router
         self.timeout_s = timeout_s
         self.sink = sink or NullSink()
+        self.stop = stop or threading.Event()  # set: stop waiting (the run is cancelled or the service stops)
         self._asked = 0
 
     def answer(self, question: Question) -> str | None:
-        """Publish ``question`` and return the person's answer, or None after the timeout."""
+        """Publish ``question`` and return the person's answer; None after the timeout, when the
+        client declines, or at once when ``stop`` is set."""
         self._asked += 1
         inbox = self.router.open(self.instruction_id)
         while not inbox.empty():  # stale answers to nothing
@@ -83,11 +87,17 @@ class ZenohAnswerer:
         put_reliably(self.session, topic, json.dumps(msg))
         end = time.monotonic() + self.timeout_s
         while (left := end - time.monotonic()) > 0:
+            if self.stop.is_set():
+                self._record(AnswerMessage(self.instruction_id, self._asked, "", stopped=True))
+                return None
             try:
-                payload = inbox.get(timeout=min(left, 0.25))
+                payload = inbox.get(timeout=min(left, 0.1))
             except queue.Empty:
                 continue
             text = parse_answer_payload(payload, self._asked)
+            if text == DECLINED:
+                self._record(AnswerMessage(self.instruction_id, self._asked, "", declined=True))
+                return None
             if text is not None:
                 self._record(AnswerMessage(self.instruction_id, self._asked, text))
                 return text

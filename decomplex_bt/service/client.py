@@ -15,9 +15,10 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.errors import InputError, TransportError
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.messages import AnswerMessage, CancelRequest, InstructionRequest, new_id
+from decomplex_bt.contract.limits import load_json
+from decomplex_bt.contract.messages import REJECTION_SUFFIX, AnswerMessage, CancelRequest, InstructionRequest, new_id
 from decomplex_bt.contract.status import is_terminal
 from decomplex_bt.transport.session import put_reliably
 
@@ -38,10 +39,15 @@ def latest_status(session: zenoh.Session, keys: RobotKeys, instruction_id: str,
     for reply in session.get(keys.status(instruction_id), timeout=timeout_s):
         if reply.ok is not None:
             try:
-                return json.loads(reply.ok.payload.to_bytes())
-            except ValueError:
+                value = load_json(reply.ok.payload.to_bytes(), what="status", max_bytes=None)
+            except InputError:
                 return None
+            return value if isinstance(value, dict) else None
     return None
+
+
+#: seconds the client still listens for statuses after the robot's liveliness token went away
+GONE_GRACE_S = 1.0
 
 
 class InstructionClient:
@@ -79,23 +85,45 @@ class InstructionClient:
     def run(self, text: str, *, instruction_id: str | None = None, timeout_s: float = 600.0,
             on_status: Callable[[dict[str, Any]], None] | None = None,
             on_question: QuestionHandler | None = None) -> dict[str, Any]:
-        """Submit ``text`` and follow it; returns its terminal status message."""
+        """Submit ``text`` and follow it; returns its terminal status message.
+
+        A question ``on_question`` answers None to is declined at once (the
+        service does not wait out its timeout). A rejection of this id under a
+        fresh one (``status/<id>.rejected-*``: the id was taken) is the terminal
+        status too. TransportError when the id is already known to the service,
+        when the robot's liveliness token goes away before the end, or after
+        ``timeout_s``.
+        """
         instruction_id = instruction_id or new_id()
         inbox: queue.Queue[tuple[str, bytes]] = queue.Queue()
+        robot = self.keys.robot
         subscribers = [
             self.session.declare_subscriber(self.keys.status(instruction_id),
                                             lambda s: inbox.put(("status", s.payload.to_bytes()))),
+            self.session.declare_subscriber(self.keys.status(f"{instruction_id}{REJECTION_SUFFIX}$*"),
+                                            lambda s: inbox.put(("status", s.payload.to_bytes()))),
             self.session.declare_subscriber(self.keys.question(instruction_id),
                                             lambda s: inbox.put(("question", s.payload.to_bytes()))),
+            self.session.liveliness().declare_subscriber(
+                self.keys.alive, lambda s: inbox.put(("gone" if s.kind == zenoh.SampleKind.DELETE else "alive", b""))),
         ]
         try:
+            known = latest_status(self.session, self.keys, instruction_id, timeout_s=1.0)
+            if known is not None:
+                raise TransportError(f"instruction id {instruction_id!r} is taken by another instruction "
+                                     f"(its last status: {known.get('state', '?')}); send it with a new id")
             self.submit(text, instruction_id)
             end = time.monotonic() + timeout_s
             quiet_since = time.monotonic()
+            gone_at: float | None = None
             while (left := end - time.monotonic()) > 0:
+                if gone_at is not None and time.monotonic() - gone_at > GONE_GRACE_S:
+                    raise TransportError(
+                        f"robot {robot!r} went away (its liveliness token on {self.keys.alive} disappeared) "
+                        f"before instruction {instruction_id} ended; is `decomplex-bt serve` still running?")
                 try:
                     kind, payload = inbox.get(timeout=min(left, 0.25))
-                    msg = json.loads(payload)
+                    msg = load_json(payload, what="status", max_bytes=None) if payload else {}
                 except queue.Empty:
                     if time.monotonic() - quiet_since < QUIET_BEFORE_ASKING_S:
                         continue
@@ -104,14 +132,20 @@ class InstructionClient:
                     if asked is None or not is_terminal(asked.get("state")):
                         continue  # still running (or not yet received): keep listening
                     kind, msg = "status", asked
-                except ValueError:
+                except InputError:
+                    continue
+                if kind in ("gone", "alive"):
+                    gone_at = time.monotonic() if kind == "gone" and gone_at is None else (
+                        None if kind == "alive" else gone_at)
+                    continue
+                if not isinstance(msg, dict):
                     continue
                 quiet_since = time.monotonic()
                 if kind == "question":
                     answer = on_question(msg) if on_question else None
-                    if answer is not None:
-                        put_reliably(self.session, self.keys.answer(instruction_id),
-                                     json.dumps(AnswerMessage.client_payload(msg.get("question"), answer)))
+                    reply = (AnswerMessage.client_payload(msg.get("question"), answer) if answer is not None
+                             else AnswerMessage.decline_payload(msg.get("question")))
+                    put_reliably(self.session, self.keys.answer(instruction_id), json.dumps(reply))
                     continue
                 if on_status:
                     on_status(msg)

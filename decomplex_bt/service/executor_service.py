@@ -44,9 +44,10 @@ from decomplex_bt.contract.messages import (
     InstructionRequest,
     parse_cancel_payload,
     parse_instruction_payload,
+    rejection_id,
 )
-from decomplex_bt.contract.sink import EventSink
-from decomplex_bt.contract.status import FAILURE, REJECTED, Status
+from decomplex_bt.contract.sink import EventSink, NullSink
+from decomplex_bt.contract.status import FAILURE, REJECTED, SUCCESS, Status
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
 from decomplex_bt.transport.session import put_reliably
@@ -179,7 +180,13 @@ class ExecutorService:
         self.close()
 
     def close(self) -> None:
-        """Stop taking instructions, cancel the running one, and undeclare everything."""
+        """Stop: every queued and running instruction ends with ``failure: service stopped``, then undeclare.
+
+        The running one is cancelled (its tree stops, an open question stops
+        waiting) and ends once its recording is closed; the queued ones, and
+        instructions that arrived but were not yet taken in, end at once. All
+        of this goes out before the liveliness token is withdrawn.
+        """
         self._stop.set()
         with self._jobs_ready:
             if self._running is not None:
@@ -189,17 +196,25 @@ class ExecutorService:
             thread.join(timeout=30)
         while not self._queries.empty():  # unanswered interpret queries end now, not at garbage collection
             self._queries.get_nowait().drop()
+        # Whatever is still queued, or still in the inbox, ends here, with a status, not in silence.
+        while True:
+            try:
+                kind, item = self._inbox.get_nowait()
+            except queue.Empty:
+                break
+            if kind == "instruction":
+                self._on_instruction(parse_instruction_payload(item))
+            elif kind == "status":
+                self._on_status_query(item)
+        while self._jobs:
+            job = self._jobs.popleft()
+            self._publish(_stopped(job.request.id), job=job)
         for declared in reversed(self._declared):
             try:
                 declared.undeclare()
             except Exception:  # already gone with the session
                 pass
         self._declared = []
-        # Whatever is still queued ends here, with a status, not in silence.
-        while self._jobs:
-            job = self._jobs.popleft()
-            self._publish(Status.ended(job.request.id, REJECTED,
-                                       error="the service shut down before this instruction ran"), job=job)
 
     def wait_idle(self, timeout: float = 30.0) -> bool:
         """Block until nothing is queued or running (for tests and orderly shutdown)."""
@@ -265,18 +280,31 @@ class ExecutorService:
             query.reply(self.keys.status(instruction_id), payload)
         query.drop()
 
+    def _taken(self, instruction_id: str) -> bool:
+        """True when ``instruction_id`` belongs to an instruction: queued, running or (recently) finished."""
+        if instruction_id in self._active:
+            return True
+        with self._latest_lock:
+            return instruction_id in self._latest
+
     def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> None:
         if isinstance(request, CancelRequest):
             self._cancel(request.id)
             return
         if isinstance(request, BadRequest):
-            self._publish(Status.ended(request.id, REJECTED, error=request.error))
+            self._reject(request)
             return
-        if request.id in self._active:
-            # Not a new instruction: the one with this id keeps its own status stream.
-            log.warning("instruction id %s is already queued or running; ignoring the duplicate", request.id)
+        if self._taken(request.id):
+            # Not a new instruction: the one with this id keeps its own status stream; the
+            # sender hears of it under a fresh id (status/<id>.rejected-*).
+            self._reject(BadRequest(request.id, f"instruction id {request.id!r} is taken by another instruction "
+                                    "(queued, running or finished); send it again with a new id", request.id))
             return
         job = _Job(request)
+        if self._stop.is_set():  # arrived as the service stopped
+            self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
+            self._publish(_stopped(request.id), job=job)
+            return
         if self._early_cancels.pop(request.id, None) is not None:
             self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
             self._publish(_cancelled_before_start(request.id), job=job)
@@ -289,6 +317,27 @@ class ExecutorService:
             self._jobs.append(job)
             self._jobs_ready.notify()
         self._publish(job.received, job=job)
+
+    def _reject(self, request: BadRequest) -> None:
+        """One ``rejected`` status for a payload that is not run, owned by a job of its own.
+
+        A status for an id is only ever published by the job that owns it: when
+        the id the payload names is taken, the rejection goes out under a fresh
+        id (``<id>.rejected-<hex>``) with ``claimed_id`` and ``duplicate_of``.
+        """
+        instruction_id, details = request.id, {}
+        if request.claimed_id is not None:
+            details["claimed_id"] = request.claimed_id
+            if self._taken(request.id):
+                instruction_id = rejection_id(request.claimed_id)
+                details["duplicate_of"] = request.claimed_id
+        error = request.error
+        if "duplicate_of" in details and "is taken" not in error:
+            error += f"; and the id {request.claimed_id!r} it names is taken by another instruction"
+        if self._taken(instruction_id):  # a fresh id that someone already used: make another
+            instruction_id = rejection_id(request.claimed_id or instruction_id)
+        rejected = Status.ended(instruction_id, REJECTED, error=error).with_details(**details)
+        self._publish(rejected, job=_Job(InstructionRequest(instruction_id, "")))
 
     def _remember_cancel(self, instruction_id: str) -> None:
         # Zenoh keeps the order of samples on one key, not across keys: a cancel put on
@@ -383,16 +432,19 @@ class ExecutorService:
             if status is job.received:
                 return  # published on arrival
             if status.terminal:
-                ending.append(status)
+                ending.append(self._if_stopped(status))
             else:
                 self._publish(status, job=job)
 
         try:
             with self.pipeline.recording(self.world.name, rid) as recording:
+                sink: EventSink = recording.sink
+                if not isinstance(sink, NullSink):
+                    sink = _StoppingSink(sink, self.keys.status(rid), self._if_stopped)
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
-                                         timeout_s=self.options.question_timeout_s, sink=recording.sink)
+                                         timeout_s=self.options.question_timeout_s, sink=sink, stop=job.cancel)
                 self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
-                                  sink=recording.sink, recording=recording.name, on_status=on_status,
+                                  sink=sink, recording=recording.name, on_status=on_status,
                                   cancel=job.cancel, instruction_id=rid, received=job.received)
         except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
             log.warning("%s", exc)
@@ -403,6 +455,34 @@ class ExecutorService:
         finally:
             self._router.close(rid)
         self._publish(ending[0], job=job)
+
+    def _if_stopped(self, status: Status) -> Status:
+        """A run's terminal status as it goes out: ``failure: service stopped`` when the service stopped it."""
+        if not self._stop.is_set() or not status.terminal or status.state == SUCCESS:
+            return status
+        return Status(status.id, FAILURE, {**status.details, "error": STOPPED, "cancelled": True}, status.time)
+
+
+class _StoppingSink:
+    """The run's recording, with its terminal status as the service publishes it (see ``_if_stopped``)."""
+
+    def __init__(self, sink: EventSink, status_topic: str, rewrite: Callable[[Status], Status]) -> None:
+        self.sink, self.status_topic, self.rewrite = sink, status_topic, rewrite
+
+    def record(self, topic: str, message: dict[str, Any], **kwargs: Any) -> None:
+        """Record ``message``; a terminal status on the run's own topic as it will be published."""
+        if topic == self.status_topic and message.get("state") in (FAILURE, REJECTED):
+            message = self.rewrite(Status.from_dict(message)).to_dict()
+        self.sink.record(topic, message, **kwargs)
+
+
+#: the error of every instruction the service ended because it was stopping
+STOPPED = "service stopped"
+
+
+def _stopped(instruction_id: str) -> Status:
+    """The terminal status of an instruction still queued when the service stopped."""
+    return Status.ended(instruction_id, FAILURE, error=STOPPED, cancelled=True)
 
 
 def _cancelled_before_start(instruction_id: str) -> Status:
