@@ -16,6 +16,7 @@ import os
 import sys
 from collections.abc import Sequence
 
+from decomplex_bt.cli.terminal import printable
 from decomplex_bt.contract.errors import DecomplexError
 
 #: command modules, in the order ``--help`` lists them
@@ -69,7 +70,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except DecomplexError as exc:
         if args.debug:
             raise
-        print(f"decomplex-bt {args.command}: {exc}", file=sys.stderr)
+        print(f"decomplex-bt {args.command}: {printable(exc, keep_newlines=True)}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print(f"decomplex-bt {args.command}: interrupted", file=sys.stderr)
@@ -83,7 +84,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.debug:
             raise
         print(
-            f"decomplex-bt {args.command}: internal error, {type(exc).__name__}: {exc} "
+            f"decomplex-bt {args.command}: internal error, {type(exc).__name__}: {printable(exc)} "
             "(a bug in decomplex_bt; rerun with --debug for the traceback and report it)",
             file=sys.stderr,
         )

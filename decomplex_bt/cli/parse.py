@@ -14,6 +14,7 @@ import json
 from pathlib import Path
 
 from decomplex_bt.cli.options import add_pipeline_options, pipeline_config
+from decomplex_bt.cli.terminal import quote
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.interpretation import GraphNode, Interpretation, Task
 
@@ -45,6 +46,8 @@ def run(args: argparse.Namespace) -> int:
 
     if (args.text is None) == (args.batch is None):
         raise InputError("give either TEXT or --batch FILE")
+    if args.text is not None and not args.text.strip():
+        raise InputError("the instruction is empty: say what the robot should do, e.g. parse \"go to the kitchen\"")
     texts = _read_batch(args.batch) if args.batch else [args.text]
     pipeline = Pipeline(pipeline_config(args))
     results = pipeline.interpret_batch(texts)
@@ -100,7 +103,7 @@ def _tree(nodes: list[GraphNode], interp: Interpretation, indent: int) -> list[s
 def readable(interp: Interpretation, tokens: list[tuple[str, int]]) -> str:
     """The human view: tagged tokens, the tasks with confidences, then the graph as a tree."""
     if not interp.tasks:
-        return f"{interp.instruction!r}: no task"
+        return f"{quote(interp.instruction)}: no task"
     width = max(len(text) for text, _ in tokens)
     lines = [f"{text:<{width}}  {tag}" for (text, _), tag in zip(tokens, _tags(interp, tokens))]
     lines.append("")

@@ -15,6 +15,7 @@ import os
 import sys
 import threading
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import zenoh
@@ -22,6 +23,7 @@ import zenoh
 from decomplex_bt.app.pipeline import Pipeline, RunReport
 from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
+from decomplex_bt.cli.terminal import printable, quote
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.status import PLANNED, RUNNING, Status
@@ -56,6 +58,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("give --record PATH or --no-record, not both")
     if args.pace is not None and args.pace <= 0:
         raise InputError("--pace must be a positive number")
+    if args.record and ".." in Path(args.record).parts:
+        raise InputError(f"--record {quote(args.record)} has '..' in it; give a file name inside the recordings "
+                         f"folder ({args.recordings}), e.g. --record run.mcap")
     pipeline = Pipeline(pipeline_config(args))
     world = pipeline.load_world(args.world)
     instruction_id = new_id()
@@ -72,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(report.to_dict(), indent=2))
     else:
         _print_summary(report)
+        if report.status == "rejected" and "no answer" in (report.error or "") and not args.ask:
+            print("hint: rerun with --ask to answer the robot's questions at the terminal")
     return report.exit_code
 
 
@@ -189,14 +196,14 @@ class _LiveTree:
 
 
 def _print_summary(report: RunReport) -> None:
-    print(f"{report.status.upper()}: {report.instruction}")
+    print(f"{report.status.upper()}: {quote(report.instruction)}")
     for action in report.actions:
         mark = "ok " if action["result"] == "success" else "ERR"
         outcome = f" -> {action['outcome']}" if "outcome" in action else ""
         note = f"  ({action['message']})" if action["result"] != "success" and action.get("message") else ""
         print(f"  {mark} {action['action']}({', '.join(action['args'])}){outcome}{note}")
     if report.error:
-        print(f"why: {report.error}")
+        print(f"why: {printable(report.error)}")
     if report.final_state:
         robot = report.final_state["robot"]
         print(f"robot at {robot['at']}, holding {robot['holding'] or 'nothing'}")

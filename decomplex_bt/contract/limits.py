@@ -60,7 +60,11 @@ def check_payload_size(payload: bytes, what: str = "payload") -> bytes:
 
 
 MAX_JSON_DEPTH = 64
-"""Deepest nesting of JSON arrays and objects read (the project's own messages nest a dozen levels at most)."""
+"""Deepest nesting of JSON arrays and objects read from a client (instructions, cancels, answers nest two levels)."""
+
+MAX_MESSAGE_DEPTH = 400
+"""Deepest nesting read back in the project's own messages (statuses, recordings): a plan nests two levels
+per conditional, and well below the interpreter's recursion limit."""
 
 _JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
 _JSON_BRACKET = re.compile(r"[\[\]{}]")

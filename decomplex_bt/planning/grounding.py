@@ -289,7 +289,7 @@ class Grounder:
         if answer is None or not answer.strip():
             raise GroundingError(
                 f"{question.text} — no answer (task {question.task_id}, {question.role}); "
-                "say it more precisely or answer the question (run --ask, send --answer TEXT)"
+                "say it more precisely, or answer the question when it is asked"
             )
         return answer.strip()
 

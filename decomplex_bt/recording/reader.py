@@ -7,7 +7,6 @@ with the streaming reader, which yields every message that reached the disk.
 
 from __future__ import annotations
 
-import json
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,7 +17,8 @@ from mcap.reader import make_reader
 from mcap.records import Channel, Message, Metadata
 from mcap.stream_reader import StreamReader
 
-from decomplex_bt.contract.errors import RecordingError
+from decomplex_bt.contract.errors import InputError, RecordingError
+from decomplex_bt.contract.limits import MAX_MESSAGE_DEPTH, load_json
 
 
 @dataclass(frozen=True)
@@ -57,10 +57,11 @@ class Recording:
 
 
 def _decode(data: bytes) -> dict[str, Any]:
+    """One message's JSON; a message that cannot be read (bad or too deeply nested JSON) is kept, marked."""
     try:
-        value = json.loads(data)
-    except ValueError:
-        return {"_undecodable": data[:200].decode("utf-8", "replace")}
+        value = load_json(data, what="message", max_bytes=None, max_depth=MAX_MESSAGE_DEPTH)
+    except InputError as exc:
+        return {"_undecodable": data[:200].decode("utf-8", "replace"), "_error": str(exc)}
     return value if isinstance(value, dict) else {"value": value}
 
 
@@ -97,6 +98,8 @@ def _read_streaming(path: Path, rec: Recording) -> None:
 def read_recording(path: str | Path) -> Recording:
     """Read a recording; falls back to streaming when the file has no summary."""
     path = Path(path)
+    if path.is_dir():
+        raise RecordingError(folder_message(path))
     if not path.is_file():
         raise RecordingError(f"recording {path} does not exist")
     rec = Recording(path=path)
@@ -106,3 +109,14 @@ def read_recording(path: str | Path) -> Recording:
         rec = Recording(path=path, complete=False)
         _read_streaming(path, rec)
     return rec
+
+
+def folder_message(folder: Path, shown: int = 5) -> str:
+    """What to say when a folder is given where a recording is expected: the recordings in it, newest first."""
+    found = sorted(folder.glob("*.mcap"), key=lambda p: (p.stat().st_mtime, p.name), reverse=True)
+    if not found:
+        return f"{folder} is a folder, not a recording, and holds no .mcap files; give one recording (FILE.mcap)"
+    listed = "\n".join(f"  {p}" for p in found[:shown])
+    more = f"\n  ... and {len(found) - shown} more" if len(found) > shown else ""
+    return (f"{folder} is a folder, not a recording; it holds {len(found)} recording(s), newest first:\n"
+            f"{listed}{more}\ngive one of them, e.g. decomplex-bt inspect {found[0]}")

@@ -17,7 +17,7 @@ import zenoh
 
 from decomplex_bt.contract.errors import InputError, TransportError
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.limits import load_json
+from decomplex_bt.contract.limits import MAX_MESSAGE_DEPTH, load_json
 from decomplex_bt.contract.messages import REJECTION_SUFFIX, AnswerMessage, CancelRequest, InstructionRequest, new_id
 from decomplex_bt.contract.status import is_terminal
 from decomplex_bt.transport.session import put_reliably
@@ -39,7 +39,7 @@ def latest_status(session: zenoh.Session, keys: RobotKeys, instruction_id: str,
     for reply in session.get(keys.status(instruction_id), timeout=timeout_s):
         if reply.ok is not None:
             try:
-                value = load_json(reply.ok.payload.to_bytes(), what="status", max_bytes=None)
+                value = load_json(reply.ok.payload.to_bytes(), what="status", max_bytes=None, max_depth=MAX_MESSAGE_DEPTH)
             except InputError:
                 return None
             return value if isinstance(value, dict) else None
@@ -123,7 +123,7 @@ class InstructionClient:
                         f"before instruction {instruction_id} ended; is `decomplex-bt serve` still running?")
                 try:
                     kind, payload = inbox.get(timeout=min(left, 0.25))
-                    msg = load_json(payload, what="status", max_bytes=None) if payload else {}
+                    msg = load_json(payload, what="status", max_bytes=None, max_depth=MAX_MESSAGE_DEPTH) if payload else {}
                 except queue.Empty:
                     if time.monotonic() - quiet_since < QUIET_BEFORE_ASKING_S:
                         continue

@@ -287,8 +287,9 @@ def test_service_stopped_with_sigterm_mid_run_ends_every_instruction_and_closes_
         finally:
             log.close()
     assert log.terminal("interrupted")["state"] == "failure" and log.terminal("interrupted")["cancelled"] is True
-    assert log.terminal("queued-behind")["state"] == "rejected"
-    assert "shut down" in log.terminal("queued-behind")["error"]
+    assert log.terminal("interrupted")["error"] == "service stopped"
+    assert log.terminal("queued-behind")["state"] == "failure"
+    assert log.terminal("queued-behind")["error"] == "service stopped"
     (path,) = recordings.glob("*.mcap")
     recording = read_recording(path)
     assert recording.complete  # closed with its summary, not cut short
