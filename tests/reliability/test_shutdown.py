@@ -128,3 +128,15 @@ def test_send_answers_with_answer_flag(asking_robot: str) -> None:
     assert 'answered: "the one in the bedroom"' in proc.stdout
     subprocess.run(CLI + ["send", "-e", asking_robot, "close the bedroom drawer"], cwd=REPO,
                    stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=60)
+
+
+def test_send_echoes_rejections_without_raw_control_characters(asking_robot: str) -> None:
+    """Finding 8 at ``send``: the robot's rejection of a 5,000-character instruction full of escapes."""
+    injection = ("\x1b[2J\x1b[31mbring me the mug \x07") * 200
+    proc = subprocess.run(CLI + ["send", "-e", asking_robot, injection], cwd=REPO, stdin=subprocess.DEVNULL,
+                          capture_output=True, text=True, timeout=60)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 2, out[:2000]
+    assert "\x1b" not in out and "\x07" not in out
+    assert all(len(line) < 300 for line in out.splitlines()), out[:2000]
+    assert "[rejected]" in out and "the limit is 2000" in out
