@@ -25,6 +25,7 @@ from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, p
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.cli.terminal import printable, quote
 from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.status import PLANNED, RUNNING, Status
 from decomplex_bt.contract.world import WorldModel
@@ -45,6 +46,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(default: <folder>/<time>_<world>_<id>.mcap)")
     p.add_argument("--world-process", action="store_true",
                    help="run the embedded world as a child process (`decomplex-bt world`) instead of a thread")
+    p.add_argument("--world-timeout", type=float, default=WORLD_START_TIMEOUT_S, metavar="S",
+                   help=f"seconds the embedded world's scene may take to build (default {WORLD_START_TIMEOUT_S:g})")
     p.add_argument("--pace", type=float, default=None, metavar="X",
                    help="run the embedded world at most X times real time, to watch it (default: as fast as it can)")
     add_pipeline_options(p, "run")
@@ -58,6 +61,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("give --record PATH or --no-record, not both")
     if args.pace is not None and args.pace <= 0:
         raise InputError("--pace must be a positive number")
+    if args.world_timeout <= 0:
+        raise InputError("--world-timeout must be a positive number of seconds")
     if args.record and ".." in Path(args.record).parts:
         raise InputError(f"--record {quote(args.record)} has '..' in it; give a file name inside the recordings "
                          f"folder ({args.recordings}), e.g. --record run.mcap")
@@ -93,7 +98,9 @@ def _robot(args: argparse.Namespace, pipeline: Pipeline, world: WorldModel) -> I
             wait_for_world(session, pipeline.config.keys)
             yield session
     else:
-        options = {"pace": args.pace} if args.pace is not None else {}
+        options: dict[str, Any] = {} if args.world_process else {"start_timeout_s": args.world_timeout}
+        if args.pace is not None:
+            options["pace"] = args.pace
         with EmbeddedRobot(world, robot=pipeline.config.robot, world_process=args.world_process,
                            server_options=options) as robot:
             yield robot.session

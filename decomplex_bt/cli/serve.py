@@ -10,6 +10,7 @@ import threading
 from decomplex_bt.cli.options import add_pipeline_options, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S
 from decomplex_bt.service.executor_service import DEFAULT_RUN_TIMEOUT_S, ExecutorService, ServiceOptions
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
@@ -35,6 +36,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--world-wait", type=float, default=_DEFAULTS.world_wait_s,
                    help=f"seconds to wait for a missing world before rejecting an instruction "
                         f"(default {_DEFAULTS.world_wait_s:g})")
+    p.add_argument("--world-timeout", type=float, default=WORLD_START_TIMEOUT_S, metavar="S",
+                   help=f"seconds the embedded world's scene may take to build (default {WORLD_START_TIMEOUT_S:g}); "
+                        "a world of thousands of objects needs more")
     add_pipeline_options(p, "serve", run_timeout_default=DEFAULT_RUN_TIMEOUT_S)
     add_session_arguments(p, listen_default=[DEFAULT_ENDPOINT])
     p.set_defaults(func=run)
@@ -42,8 +46,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Serve instructions until SIGINT or SIGTERM; exit code 0 on a clean shutdown."""
-    if args.question_timeout <= 0 or args.world_wait <= 0:
-        raise InputError("--question-timeout and --world-wait must be positive numbers of seconds")
+    if args.question_timeout <= 0 or args.world_wait <= 0 or args.world_timeout <= 0:
+        raise InputError("--question-timeout, --world-wait and --world-timeout must be positive numbers of seconds")
     from decomplex_bt.app.pipeline import Pipeline
 
     pipeline = Pipeline(pipeline_config(args))
@@ -55,7 +59,8 @@ def run(args: argparse.Namespace) -> int:
         if not args.no_world:
             from decomplex_bt.world.server import WorldServer
 
-            stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot))
+            stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot,
+                                            start_timeout_s=args.world_timeout))
         stack.enter_context(ExecutorService(session, world, pipeline, options=options))
         where = ", ".join(session_options.listen or session_options.connect) or str(session_options.config_file)
         print(f"serving robot {pipeline.config.robot!r} in world {world.name!r} on {where}; Ctrl-C to stop", flush=True)

@@ -104,3 +104,7 @@ def load_json(data: bytes | str, *, what: str = "payload", max_bytes: int | None
     except ValueError as exc:
         raise InputError(f"{what} is not valid JSON ({getattr(exc, 'msg', exc)} "
                          f"at position {getattr(exc, 'pos', '?')})") from None
+
+
+WORLD_START_TIMEOUT_S = 30.0
+"""Wall seconds a world's simulated scene may take to build before starting it fails (``--world-timeout``)."""

@@ -32,12 +32,13 @@ import zenoh
 
 from decomplex_bt.contract.errors import DecomplexError, WorldError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.skills import SkillCancel, SkillReply
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.simulation import WorldSimulation
 from decomplex_bt.world.skills import SIMULATIONS, SkillFunction
 
-START_TIMEOUT_S = 30.0
+START_TIMEOUT_S = WORLD_START_TIMEOUT_S
 SHUTDOWN_MESSAGE = "the world is shutting down"
 
 
@@ -80,12 +81,14 @@ class WorldServer:
 
     def __init__(self, session: zenoh.Session, world: WorldModel, *, robot: str = DEFAULT_ROBOT,
                  state_rate_hz: float = 5.0, speed: float = 1.0, time_step: float = 1 / 60,
-                 pace: float | None = None, simulations: Mapping[str, SkillFunction] = SIMULATIONS) -> None:
+                 pace: float | None = None, simulations: Mapping[str, SkillFunction] = SIMULATIONS,
+                 start_timeout_s: float = START_TIMEOUT_S) -> None:
         if state_rate_hz <= 0:
             raise WorldError(f"the state rate must be positive, got {state_rate_hz}")
         if pace is not None and pace <= 0:
             raise WorldError(f"the pace must be positive (or None for as fast as possible), got {pace}")
         self.pace = pace
+        self.start_timeout_s = start_timeout_s  # wall seconds the scene may take to build
         self._anchor = (0.0, 0.0)  # (wall, sim) time when the running skill started, for pacing
         self.session = session
         self.world = world
@@ -115,9 +118,14 @@ class WorldServer:
         """Build the simulation on the server thread, then declare the Zenoh side."""
         self._thread = threading.Thread(target=self._run, name=f"world-{self.keys.robot}", daemon=True)
         self._thread.start()
-        if not self._ready.wait(START_TIMEOUT_S) or self._startup_error is not None:
+        if not self._ready.wait(self.start_timeout_s) or self._startup_error is not None:
             self._stop_thread()
-            raise WorldError(f"the simulation of world {self.world.name!r} did not start: {self._startup_error or 'timed out'}")
+            if self._startup_error is not None:
+                raise WorldError(f"the simulation of world {self.world.name!r} did not start: {self._startup_error}")
+            size = len(self.world.objects) + len(self.world.places)
+            raise WorldError(f"the simulation of world {self.world.name!r} did not start: the world has {size:,} "
+                             f"objects and places, and the scene took longer than {self.start_timeout_s:g} s to "
+                             "build; raise --world-timeout or use a smaller world")
         try:
             self._publisher = self.session.declare_publisher(self.keys.world_state)
             enqueue = self._inbox.put

@@ -60,3 +60,20 @@ def test_inspect_on_a_folder_says_it_is_a_folder_and_lists_its_recordings(tmp_pa
     empty.mkdir()
     proc = subprocess.run(CLI + ["inspect", str(empty)], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and "holds no .mcap files" in proc.stderr
+
+
+def test_a_big_world_that_cannot_start_in_time_says_why(tmp_path: Path) -> None:
+    """Finding 10: a big world whose scene takes longer than --world-timeout to build (2,000 objects
+    here, as the message is the same for 10,000 and the world file loads in seconds, not a minute)."""
+    lines = ["name: warehouse", "robot: {at: hall}", "places:", "  - {name: hall, type: room}",
+             "  - {name: shelf, type: shelf, in: hall, surface: true}", "objects:"]
+    lines += [f"  - {{name: box_{i}, type: box, on: shelf}}" for i in range(2_000)]
+    world = tmp_path / "warehouse.yaml"
+    world.write_text("\n".join(lines) + "\n")
+    proc = subprocess.run(CLI + ["serve", "--world", str(world), "--no-record", "--world-timeout", "0.05",
+                                 "-l", "tcp/127.0.0.1:0"],
+                          cwd=REPO, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr[-2000:]
+    assert "the world has 2,002 objects and places" in proc.stderr, proc.stderr[-2000:]
+    assert "longer than 0.05 s to build" in proc.stderr and "--world-timeout" in proc.stderr
+    assert "Traceback" not in proc.stderr
