@@ -23,7 +23,7 @@ import zenoh
 from decomplex_bt.app.pipeline import Pipeline, RunReport
 from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
-from decomplex_bt.cli.terminal import printable, quote
+from decomplex_bt.cli.terminal import printable, quote, shorten
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
@@ -203,7 +203,7 @@ class _LiveTree:
 
 
 def _print_summary(report: RunReport) -> None:
-    print(f"{report.status.upper()}: {quote(report.instruction)}")
+    print(f"{report.status.upper()}: {shorten(report.instruction)}")
     for action in report.actions:
         mark = "ok " if action["result"] == "success" else "ERR"
         outcome = f" -> {action['outcome']}" if "outcome" in action else ""

@@ -31,7 +31,7 @@ def test_run_echoes_a_long_instruction_full_of_escape_sequences_quoted_and_short
     assert code == 2
     assert "\x1b" not in out + err and "\x07" not in out + err
     assert all(len(line) < 300 for line in (out + err).splitlines()), (out + err)[:2000]
-    assert "REJECTED: \"\\x1b[2J" in out
+    assert "REJECTED: \\x1b[2J" in out
 
 
 def test_parse_of_an_empty_instruction_is_an_error(capfd) -> None:
