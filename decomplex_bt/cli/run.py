@@ -15,6 +15,7 @@ import os
 import sys
 import threading
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import zenoh
@@ -22,7 +23,9 @@ import zenoh
 from decomplex_bt.app.pipeline import Pipeline, RunReport
 from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
 from decomplex_bt.cli.signals import interrupt_on_sigterm
+from decomplex_bt.cli.terminal import printable, quote, shorten
 from decomplex_bt.contract.errors import InputError
+from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.status import PLANNED, RUNNING, Status
 from decomplex_bt.contract.world import WorldModel
@@ -43,6 +46,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(default: <folder>/<time>_<world>_<id>.mcap)")
     p.add_argument("--world-process", action="store_true",
                    help="run the embedded world as a child process (`decomplex-bt world`) instead of a thread")
+    p.add_argument("--world-timeout", type=float, default=WORLD_START_TIMEOUT_S, metavar="S",
+                   help=f"seconds the embedded world's scene may take to build (default {WORLD_START_TIMEOUT_S:g})")
     p.add_argument("--pace", type=float, default=None, metavar="X",
                    help="run the embedded world at most X times real time, to watch it (default: as fast as it can)")
     add_pipeline_options(p, "run")
@@ -56,6 +61,11 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("give --record PATH or --no-record, not both")
     if args.pace is not None and args.pace <= 0:
         raise InputError("--pace must be a positive number")
+    if args.world_timeout <= 0:
+        raise InputError("--world-timeout must be a positive number of seconds")
+    if args.record and ".." in Path(args.record).parts:
+        raise InputError(f"--record {quote(args.record)} has '..' in it; give a file name inside the recordings "
+                         f"folder ({args.recordings}), e.g. --record run.mcap")
     pipeline = Pipeline(pipeline_config(args))
     world = pipeline.load_world(args.world)
     instruction_id = new_id()
@@ -72,6 +82,8 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(report.to_dict(), indent=2))
     else:
         _print_summary(report)
+        if report.status == "rejected" and "no answer" in (report.error or "") and not args.ask:
+            print("hint: rerun with --ask to answer the robot's questions at the terminal")
     return report.exit_code
 
 
@@ -86,7 +98,9 @@ def _robot(args: argparse.Namespace, pipeline: Pipeline, world: WorldModel) -> I
             wait_for_world(session, pipeline.config.keys)
             yield session
     else:
-        options = {"pace": args.pace} if args.pace is not None else {}
+        options: dict[str, Any] = {} if args.world_process else {"start_timeout_s": args.world_timeout}
+        if args.pace is not None:
+            options["pace"] = args.pace
         with EmbeddedRobot(world, robot=pipeline.config.robot, world_process=args.world_process,
                            server_options=options) as robot:
             yield robot.session
@@ -189,7 +203,7 @@ class _LiveTree:
 
 
 def _print_summary(report: RunReport) -> None:
-    print(f"{report.status.upper()}: {report.instruction}")
+    print(f"{report.status.upper()}: {shorten(report.instruction)}")
     for action in report.actions:
         mark = "ok " if action["result"] == "success" else "ERR"
         outcome = f" -> {action['outcome']}" if "outcome" in action else ""
@@ -198,7 +212,7 @@ def _print_summary(report: RunReport) -> None:
     for task in report.tasks:
         print(f"  {'achieved' if task.achieved else 'NOT achieved'}: {task.description or task.task} ({task.reason})")
     if report.error:
-        print(f"why: {report.error}")
+        print(f"why: {printable(report.error)}")
     if report.final_state:
         robot = report.final_state["robot"]
         print(f"robot at {robot['at']}, holding {robot['holding'] or 'nothing'}")

@@ -348,7 +348,7 @@ class Grounder:
         if answer is None or not answer.strip():
             raise GroundingError(
                 f"{question.text} — no answer (task {question.task_id}, {question.role}); "
-                "say it more precisely or answer the question (--ask)"
+                "say it more precisely, or answer the question when it is asked"
             )
         return answer.strip()
 
