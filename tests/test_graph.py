@@ -19,7 +19,7 @@ from decomplex_bt.graph import (
     same_condition,
 )
 
-CONTRACT_TEXT = (
+DOCS_EXAMPLE_TEXT = (
     "Bring me a pen if you can find it on the table, if you cannot find one then search in the drawer"
 )
 
@@ -36,7 +36,7 @@ def arg_of(text: str, role: str, words: str, resolved: str | None = None, occurr
 
 
 def contract_tasks() -> list[Task]:
-    t = CONTRACT_TEXT
+    t = DOCS_EXAMPLE_TEXT
     return [
         Task("t0", "bringing", span_of(t, "Bring"),
              [arg_of(t, "beneficiary", "me"), arg_of(t, "theme", "a pen")], "dependent_positive"),

@@ -184,7 +184,7 @@ class WorldModel:
         return out
 
     def initial_state(self) -> dict[str, Any]:
-        """The world file's state in CONTRACT.md §4 ``final_state`` form."""
+        """The world file's state in the run report's ``final_state`` form (docs/run-report.md)."""
         objects: dict[str, dict[str, Any]] = {}
         for o in self.objects.values():
             entry: dict[str, Any] = {"on": o.on} if o.on else {"in": o.inside or o.room}

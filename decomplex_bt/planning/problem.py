@@ -5,7 +5,7 @@ the robot's place, what the robot holds and where it could put that down
 (the surfaces of the robot's room, else of the rooms involved), and the
 container an object is in. So a
 world of 200 objects gives the same small problem as one of 20 and plans as
-fast (NOTES.md: pyperplan's search grows quickly with every extra object).
+fast (pyperplan's search grows quickly with every extra object: a 20-room, 60-object problem took seconds).
 """
 
 from __future__ import annotations

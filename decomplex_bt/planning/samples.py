@@ -1,6 +1,6 @@
 """Hand-built Interpretations of typical instructions, for benchmarks, tests and demos.
 
-``make_interpretation`` writes the CONTRACT §2 JSON from a compact form
+``make_interpretation`` writes the Interpretation JSON (docs/interpretation.md) from a compact form
 (arguments by role; offsets found in the text), so an instruction can be
 planned without the language models.
 """
@@ -119,7 +119,7 @@ def tv_and_remote() -> Interpretation:
 
 
 def coffee_if_hot() -> Interpretation:
-    """"Bring me some coffee if it is hot.\" (CONTRACT §2's example)."""
+    """"Bring me some coffee if it is hot.\" (the example of docs/interpretation.md)."""
     text = "Bring me some coffee if it is hot"
     return make_interpretation(
         text,

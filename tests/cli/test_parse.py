@@ -10,7 +10,7 @@ import pytest
 
 from decomplex_bt.cli import main
 
-CONTRACT_TEXT = "Bring me some coffee if it is hot"
+DOCS_EXAMPLE_TEXT = "Bring me some coffee if it is hot"
 
 
 def _run(capsys, *argv: str) -> tuple[int, str, str]:
@@ -20,10 +20,10 @@ def _run(capsys, *argv: str) -> tuple[int, str, str]:
 
 
 def test_json_is_the_interpretation(capsys) -> None:
-    code, out, _ = _run(capsys, "--json", CONTRACT_TEXT)
+    code, out, _ = _run(capsys, "--json", DOCS_EXAMPLE_TEXT)
     assert code == 0
     d = json.loads(out)
-    assert d["instruction"] == CONTRACT_TEXT
+    assert d["instruction"] == DOCS_EXAMPLE_TEXT
     assert [(t["id"], t["type"], t["dependency"]) for t in d["tasks"]] == [
         ("t0", "bringing", "dependent_positive"),
         ("t1", "check_state", "conditional"),

@@ -1,4 +1,4 @@
-"""``decomplex-bt run``: the JSON of CONTRACT §4 on stdout and the exit codes 0 / 1 / 2."""
+"""``decomplex-bt run``: the run report JSON of docs/run-report.md on stdout and the exit codes 0 / 1 / 2."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ from decomplex_bt.contract.errors import InputError, ModelError
 from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Interpretation
 from decomplex_bt.nlu.interpreter import MAX_INSTRUCTION_CHARS
 
-CONTRACT_TEXT = "Bring me some coffee if it is hot"
+DOCS_EXAMPLE_TEXT = "Bring me some coffee if it is hot"
 
 
 @pytest.fixture(scope="module")
@@ -22,11 +22,11 @@ def interpreter() -> Interpreter:
 
 
 def test_contract_example_exactly(interpreter) -> None:
-    d = interpreter.interpret(CONTRACT_TEXT).to_dict()
+    d = interpreter.interpret(DOCS_EXAMPLE_TEXT).to_dict()
     # the JSON form reads back into the same Interpretation
     assert Interpretation.from_dict(json.loads(json.dumps(d))).to_dict() == d
     assert set(d) == {"instruction", "tasks", "graph"}
-    assert d["instruction"] == CONTRACT_TEXT
+    assert d["instruction"] == DOCS_EXAMPLE_TEXT
     for task in d["tasks"]:
         assert set(task) >= {"id", "type", "lexical_unit", "arguments", "dependency", "confidence"}
         assert set(task["confidence"]) == {"type", "dependency"}

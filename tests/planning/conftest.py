@@ -1,7 +1,7 @@
 """An independent checker for plans: the skill table's preconditions over a tiny symbolic world.
 
 It does not use the planner's PDDL or its state bookkeeping: it re-implements
-what each skill needs (CONTRACT skill table) and what it changes, walks every
+what each skill needs (the skill table, docs/skills.md) and what it changes, walks every
 path through the conditionals (then: the object is where it was looked for;
 else: it is not) and reports the first action whose precondition fails.
 

@@ -99,7 +99,7 @@ def test_generated_world_is_large_and_deterministic(apartment) -> None:
     assert sorted(big.entities_matching("mug")) == ["mug", "red_mug"]
 
 
-CONTRACT_EXAMPLE = """
+DOCS_WORLD_EXAMPLE = """
 name: apartment
 robot: {at: living_room}
 people:
@@ -122,7 +122,7 @@ synonyms:
 
 
 def test_contract_example_with_top_level_synonyms() -> None:
-    world = world_from_yaml(CONTRACT_EXAMPLE)
+    world = world_from_yaml(DOCS_WORLD_EXAMPLE)
     assert world.entities_matching("cup") == ["mug"]
     assert world.objects["mug"].inside == "drawer" and world.objects["mug"].room == "bedroom"
     assert world.objects["coffee"].states == ("hot",)
@@ -131,7 +131,7 @@ def test_contract_example_with_top_level_synonyms() -> None:
 
 def test_synonyms_of_an_unknown_entity_are_an_error() -> None:
     with pytest.raises(WorldError, match=r"synonyms \(spoon\): 'spoon' is not a place, object or person"):
-        world_from_yaml(CONTRACT_EXAMPLE + "  spoon: [teaspoon]\n", source="example.yaml")
+        world_from_yaml(DOCS_WORLD_EXAMPLE + "  spoon: [teaspoon]\n", source="example.yaml")
 
 
 def _laughs(levels: int) -> str:

@@ -7,7 +7,7 @@ the world file, the robot's belief, is wrong (``worlds/apartment_missing.yaml``,
 What counts is what the robot finds when it gets there: the status, the final
 state and the actions are checked.
 
-``run`` is the whole pipeline (``run_instruction``). It plans from the state
+``run`` is the whole pipeline (``Pipeline.run``). It plans from the state
 the world reports, in which a thing that is not there at all is absent (so
 the world file's belief stands) but a thing elsewhere is where it really is;
 ``run_on_belief`` plans from the world file alone and runs the same tree on

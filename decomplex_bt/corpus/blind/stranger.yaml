@@ -86,7 +86,7 @@
     - "bringing bring s | theme=it->a bottle of water | beneficiary=to Grandma | goal=in the living room"
     - "searching see c | theme=her glasses"
     - "bringing bring dp | theme=those->her glasses"
-  note: "world=apartment; style=typed; fetch is bringing (CONTRACT); 'She's been asking ...' is context; 'if you happen to see' is a search condition"
+  note: "world=apartment; style=typed; fetch is bringing (docs/annotation.md); 'She's been asking ...' is context; 'if you happen to see' is a search condition"
 - id: hs-0016
   text: "please you go to office b and take the charger from li desk, give to me"
   tasks:
@@ -478,7 +478,7 @@
   tasks:
     - "bringing Fetch s | theme=the keys | source=from the shoe rack"
     - "placing put s | theme=them->the keys | goal=on the kitchen table"
-  note: "world=apartment; style=typed; fetch is bringing (CONTRACT, he-0050); the purpose clause is no task"
+  note: "world=apartment; style=typed; fetch is bringing (docs/annotation.md, he-0050); the purpose clause is no task"
 - id: hs-0083
   text: "uh turn the light in office a off nobody's in there"
   tasks:

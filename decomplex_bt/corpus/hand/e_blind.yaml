@@ -474,7 +474,7 @@
   tasks:
     - "bringing Bring c | beneficiary=me | theme=an ice pack | source=from the freezer"
     - "bringing grab dn | theme=a bag of frozen peas"
-  note: "the first bring is the condition (its success is the outcome, CONTRACT 1b); 'grab' here means bring me: bringing"
+  note: "the first bring is the condition (its success is the outcome, docs/annotation.md); 'grab' here means bring me: bringing"
 - id: he-0094
   text: "If you can't find the remote on the sofa, look under the cushions; otherwise give it to Noah."
   tasks:
