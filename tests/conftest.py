@@ -1,6 +1,9 @@
 """What the tests share.
 
-Slow tests (soak, load, faults) run only with --runslow. The shipped models,
+Slow tests (soak, load, faults) run only with --runslow. Tests wait on
+events and conditions (:func:`wait_until`, handed out as the ``wait_until``
+fixture), each with a generous deadline that only keeps a broken run from
+hanging; they never assert how long something took. The shipped models,
 the apartment, a service stack on loopback (what three processes would have:
 the service's session listening on a free port, the world's and a client's
 connected to it, with a real WorldServer and a real ExecutorService), a log
@@ -16,10 +19,12 @@ import queue
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
+import uuid
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeVar
 
 import pytest
 import zenoh
@@ -32,11 +37,34 @@ from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.service.messages import TERMINAL_STATES
 from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.server import WorldServer
 
 REPO = Path(__file__).resolve().parents[1]
 APARTMENT = REPO / "worlds" / "apartment.yaml"
 CLI = [sys.executable, "-m", "decomplex_bt"]
+
+T = TypeVar("T")
+
+#: how long a test waits for something that normally takes well under a second (a deadline, not a measure)
+PATIENCE_S = 60.0
+
+
+def wait_until(condition: Callable[[], T], *, what: str, timeout_s: float = PATIENCE_S,
+               interval_s: float = 0.02) -> T:
+    """Call ``condition`` until it returns something true, and return that; fail naming ``what`` after ``timeout_s``.
+
+    The deadline is only there so a broken run fails instead of hanging: make it
+    generous, and assert on what was reached, never on how long it took.
+    """
+    end = time.monotonic() + timeout_s
+    while True:
+        value = condition()
+        if value:
+            return value
+        if time.monotonic() >= end:
+            raise AssertionError(f"gave up after {timeout_s:g} s waiting for {what}")
+        time.sleep(interval_s)
 
 
 @pytest.fixture(scope="session")
@@ -55,16 +83,36 @@ def apartment_moved() -> WorldModel:
     return load_world("apartment_moved")
 
 
+def robot_at_rest(session: zenoh.Session, *, robot: str = "robot", timeout_s: float = PATIENCE_S) -> dict:
+    """The robot's part of the world state once the world runs no skill (in the apartment).
+
+    The world moves the robot only while a skill runs, and refuses a second
+    request as "busy" meanwhile: once a check is answered, the robot is where
+    it stopped. Fails naming the wait if the world is still busy after ``timeout_s``.
+    """
+    def answered() -> bool:
+        reply = call_skill(session, "check", ["mug", "on", "kitchen_table"], robot=robot, timeout_s=5.0)
+        return not str(reply.get("message") or "").startswith("busy")
+
+    wait_until(answered, what=f"the world of {robot!r} to finish its skill")
+    first = world_state(session, robot=robot)["robot"]
+    assert world_state(session, robot=robot)["robot"] == first, "the robot moved while the world ran no skill"
+    return first
+
+
 class StatusLog:
     """Every status message a session sees on ``status/*``, grouped by instruction id."""
 
-    def __init__(self, session: zenoh.Session, keys: RobotKeys = RobotKeys()) -> None:
-        self.session, self.keys = session, keys
+    def __init__(self, session: zenoh.Session, keys: RobotKeys | None = None) -> None:
+        self.session, self.keys = session, keys or RobotKeys()
         self.inbox: queue.SimpleQueue[bytes] = queue.SimpleQueue()
         self.by_id: dict[str, list[dict]] = {}
         self.terminal_order: list[str] = []
-        self._sub = session.declare_subscriber(keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
-        time.sleep(0.2)  # let the subscription reach the service before anything is sent
+        self._sub = session.declare_subscriber(self.keys.status("*"), lambda s: self.inbox.put(s.payload.to_bytes()))
+        # A round trip to the service after the declaration: it travels the same link ahead of the
+        # query, so by the reply the service knows the subscription (wait_terminal asks for what a
+        # subscription that is late anyway would miss).
+        latest_status(session, self.keys, f"status-log-{uuid.uuid4().hex}", timeout_s=10.0)
 
     def pump(self, timeout_s: float = 0.1) -> bool:
         """Take one message if one comes within ``timeout_s``; False when none came."""
@@ -84,6 +132,10 @@ class StatusLog:
             self.terminal_order.append(msg["id"])
 
     def wait_terminal(self, ids: list[str], timeout_s: float) -> bool:
+        """Pump until every one of ``ids`` has a terminal status; False if some have none after ``timeout_s``.
+
+        Check the result (``assert log.wait_terminal(...)``), or use :meth:`expect_terminal`.
+        """
         end = time.monotonic() + timeout_s
         quiet_since = time.monotonic()
         while time.monotonic() < end and not all(self.terminal(i) for i in ids):
@@ -96,6 +148,21 @@ class StatusLog:
                     if not self.terminal(i):
                         self._ask(i)
         return all(self.terminal(i) for i in ids)
+
+    def expect_terminal(self, ids: list[str], timeout_s: float = 120.0) -> None:
+        """:meth:`wait_terminal`, failing the test with the ids that never ended."""
+        if not self.wait_terminal(ids, timeout_s):
+            missing = [i for i in ids if not self.terminal(i)]
+            raise AssertionError(f"{len(missing)} of {len(ids)} instructions had no terminal status after "
+                                 f"{timeout_s:g} s: {missing[:10]}")
+
+    def wait_for(self, condition: Callable[[], object], *, what: str, timeout_s: float = PATIENCE_S) -> None:
+        """Pump messages until ``condition()`` holds; fail naming ``what`` after ``timeout_s``."""
+        end = time.monotonic() + timeout_s
+        while not condition():
+            if time.monotonic() >= end:
+                raise AssertionError(f"gave up after {timeout_s:g} s waiting for {what}")
+            self.pump()
 
     def _ask(self, instruction_id: str) -> None:
         msg = latest_status(self.session, self.keys, instruction_id, timeout_s=1.0)
@@ -194,6 +261,18 @@ def make_stack(interpreter: Interpreter, apartment: WorldModel, tmp_path: Path):
 def open_stack():
     """:func:`service_stack` itself, for fixtures wider than one test."""
     return service_stack
+
+
+@pytest.fixture(name="wait_until")
+def wait_until_fixture() -> Callable[..., object]:
+    """:func:`wait_until`: ``wait_until(condition, what=..., timeout_s=...)``."""
+    return wait_until
+
+
+@pytest.fixture(name="robot_at_rest")
+def robot_at_rest_fixture() -> Callable[..., dict]:
+    """:func:`robot_at_rest`: ``robot_at_rest(session, robot=...)``."""
+    return robot_at_rest
 
 
 @pytest.fixture

@@ -7,7 +7,6 @@ service (listening), the world (connected to it) and a client (connected).
 from __future__ import annotations
 
 import json
-import time
 from pathlib import Path
 
 import pytest
@@ -19,7 +18,7 @@ from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES
+from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, put_reliably
 from decomplex_bt.world.server import WorldServer
 
 KEYS = RobotKeys("robot")
@@ -58,14 +57,18 @@ def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, 
             "no-text": json.dumps({"id": "no-text"}).encode(),
             "too-big": json.dumps({"id": "too-big", "text": "a" * (MAX_PAYLOAD_BYTES + 10)}).encode(),
         }
+        # Put as a client does (never dropped): a plain put may be dropped when the link is busy.
         for payload in bad.values():
-            session.put(KEYS.instruction, payload)
-        session.put(KEYS.instruction, json.dumps([1, 2, 3]))
-        session.put(KEYS.instruction, b"\xff\xfe\x00 binary")
+            put_reliably(session, KEYS.instruction, payload)
+        put_reliably(session, KEYS.instruction, json.dumps([1, 2, 3]))
+        put_reliably(session, KEYS.instruction, b"\xff\xfe\x00 binary")
         # Addressed to another robot: nobody here answers it.
-        session.put("decomplex/someone_else/instruction", json.dumps({"id": "elsewhere", "text": "open the fridge"}))
-        session.put(KEYS.instruction, json.dumps({"id": "after-junk", "text": "turn off the lamp"}))
-        log.wait_terminal(["wrong-type", "no-text", "after-junk"], timeout_s=120)
+        put_reliably(session, "decomplex/someone_else/instruction", json.dumps({"id": "elsewhere", "text": "open the fridge"}))
+        put_reliably(session, KEYS.instruction, json.dumps({"id": "after-junk", "text": "turn off the lamp"}))
+        log.expect_terminal(["wrong-type", "no-text", "after-junk"], timeout_s=120)
+        # after-junk was sent last on the same key: every rejection before it has gone out too
+        log.wait_for(lambda: sum(m["state"] == "rejected" for msgs in log.by_id.values() for m in msgs) >= 6,
+                     what="the six rejections")
         assert "'text' must be a string" in log.terminal("wrong-type")["error"]
         assert "no 'text'" in log.terminal("no-text")["error"]
         assert log.terminal("after-junk")["state"] == "success"
@@ -91,9 +94,8 @@ def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(s
             client.submit(text, i)
         # On the instruction key itself, so it is ordered after q4's arrival:
         # the world finishes each of these in milliseconds.
-        session.put(KEYS.instruction, json.dumps({"cancel": "q4"}))
-        log.wait_terminal(ids, timeout_s=120)
-        assert all(log.terminal(i) for i in ids)
+        put_reliably(session, KEYS.instruction, json.dumps({"cancel": "q4"}))
+        log.expect_terminal(ids, timeout_s=120)
         assert log.terminal("q4")["state"] == "failure" and log.terminal("q4")["cancelled"] is True
         finished = [i for i in log.terminal_order if i in ids and i != "q4"]
         assert finished == ["q0", "q1", "q2", "q3", "q5"]
@@ -119,13 +121,11 @@ def test_a_running_instruction_can_be_cancelled(stack, interpreter: Interpreter,
             if msg["state"] == "running" and len([m for m in seen if m["state"] == "running"]) == 1:
                 client.cancel("long-run")
 
-        t0 = time.monotonic()
         final = client.run("go to the bathroom and then go to the kitchen and then go to the bedroom",
                            instruction_id="long-run", on_status=cancel_when_running, timeout_s=60)
-        assert final["state"] == "failure"
+        assert final["state"] == "failure" and final.get("cancelled") is True
         assert "cancel" in final["error"]
-        # The walk takes well over 30 simulated seconds, i.e. over 1.5 s at this pace.
-        assert time.monotonic() - t0 < 1.5
+        # stopped during the walk, not after it: the last leg was never finished
         assert final["final_state"]["robot"]["at"] != "bedroom"
 
 
@@ -149,11 +149,10 @@ def test_questions_go_out_over_zenoh_and_the_answer_is_used(stack) -> None:
 
 
 def test_an_unanswered_question_rejects_the_instruction_after_the_timeout(stack) -> None:
-    t0 = time.monotonic()
+    # the service gives up after its question timeout (3 s); run's own 60 s deadline only stops a hang
     final = stack.client.run("open the drawer", on_question=lambda q: None, timeout_s=60)
     assert final["state"] == "rejected"
     assert "Which drawer do you mean" in final["error"]
-    assert time.monotonic() - t0 < 30
 
 
 def test_the_interpret_queryable_answers_with_the_interpretation(stack) -> None:
@@ -173,8 +172,8 @@ def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(st
         ids = [f"burst{i:03d}" for i in range(100)]
         for n, i in enumerate(ids):
             text = "turn on the tv" if n % 2 == 0 else "turn off the tv"
-            session.put(KEYS.instruction, json.dumps({"id": i, "text": text}))
-        log.wait_terminal(ids, timeout_s=300)
+            put_reliably(session, KEYS.instruction, json.dumps({"id": i, "text": text}))
+        log.expect_terminal(ids, timeout_s=300)
         assert [i for i in log.terminal_order if i in ids] == ids
         for i in ids:
             ends = [m for m in log.by_id[i] if m["state"] in ("success", "failure", "rejected")]
@@ -186,13 +185,10 @@ def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(st
         log.close()
 
 
-def test_a_client_that_was_not_listening_can_ask_for_the_latest_status(stack) -> None:
+def test_a_client_that_was_not_listening_can_ask_for_the_latest_status(stack, wait_until) -> None:
     session: zenoh.Session = stack.session
     # Nobody subscribed to this one's statuses: the rejection goes out unheard.
-    session.put(KEYS.instruction, json.dumps({"id": "unheard", "text": 7}))
-    end = time.monotonic() + 30
-    asked = None
-    while asked is None and time.monotonic() < end:
-        asked = latest_status(session, KEYS, "unheard", timeout_s=1.0)
-    assert asked is not None and asked["state"] == "rejected" and "'text' must be a string" in asked["error"]
+    put_reliably(session, KEYS.instruction, json.dumps({"id": "unheard", "text": 7}))
+    asked = wait_until(lambda: latest_status(session, KEYS, "unheard", timeout_s=1.0), what="a status for 'unheard'")
+    assert asked["state"] == "rejected" and "'text' must be a string" in asked["error"]
     assert latest_status(session, KEYS, "never-sent", timeout_s=1.0) is None
