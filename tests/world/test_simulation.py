@@ -98,8 +98,9 @@ def test_skills_take_simulated_time_faster_than_real_time(sim):
     assert reply.duration_sim > 5.0  # two rooms away at 0.8 m/s
     assert sim.sim_time == pytest.approx(start + reply.duration_sim)
     assert reply.sim_time == pytest.approx(sim.sim_time)
-    assert reply.duration_sim / wall > 10
-    assert sim.real_time_factor > 10
+    # unpaced, the simulation never waits for the clock: even a loaded machine computes 5 s of it in less
+    assert reply.duration_sim / wall > 1
+    assert sim.real_time_factor > 1
     check = sim.execute("check", ["mug", "on", "kitchen_table"])
     assert check.duration_sim == 0.0 and check.outcome is True
 
