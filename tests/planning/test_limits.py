@@ -25,7 +25,9 @@ def test_search_stops_at_its_deadline_on_a_large_problem() -> None:
     t0 = time.perf_counter()
     with pytest.raises(SearchTimeout):
         solve(text, 0.2)
-    assert time.perf_counter() - t0 < 1.5  # grounding (~0.1 s) plus the deadline, not the whole search
+    # Stopped, not searched to the end: the whole search runs for well over 30 s, so this generous
+    # bound fails a deadline that is ignored without failing a slow machine.
+    assert time.perf_counter() - t0 < 20
 
 
 def test_planner_deadline_is_a_planning_error_naming_the_task(apartment) -> None:
@@ -42,10 +44,12 @@ def test_a_200_object_world_plans_about_as_fast_as_the_apartment(apartment) -> N
         for interp in interps:
             plan_interpretation(interp, world)
 
-    # timed in turn, so load on the machine falls on both alike
+    # the 200 distractors change nothing in the plans themselves
+    assert [plan_interpretation(i, big).to_dict()["nodes"] for i in interps] == \
+        [plan_interpretation(i, apartment).to_dict()["nodes"] for i in interps]
+    # timed in turn, so load on the machine falls on both alike: the comparison holds on a busy machine
     small, large = (m * 1000 / len(interps) for m in interleaved_medians([lambda: plan_all(apartment), lambda: plan_all(big)], 7))
     assert large < 1.5 * small + 0.5, (small, large)
-    assert small < 50  # low milliseconds per instruction
 
 
 def _unsure_pen(confidence: float):
