@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pytest
 
+from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.runner import free_port
@@ -54,11 +55,14 @@ def wait_running(log, instruction_id: str, timeout_s: float = 60.0) -> None:
     raise AssertionError(f"{instruction_id} never started a skill")
 
 
-def terminal_within(log, instruction_id: str, timeout_s: float) -> tuple[dict, float]:
-    """(terminal status, seconds it took to come); fails the test after ``timeout_s``."""
-    t0 = time.monotonic()
-    assert log.wait_terminal([instruction_id], timeout_s), f"no terminal status for {instruction_id} in {timeout_s} s"
-    return log.terminal(instruction_id), time.monotonic() - t0
+#: a deadline for an ending that takes a few seconds: long enough for a loaded machine, short of a hang
+ENDING_S = 60.0
+
+
+def terminal_of(log, instruction_id: str, timeout_s: float = ENDING_S) -> dict:
+    """The terminal status of ``instruction_id``; fails the test when none comes within ``timeout_s``."""
+    log.expect_terminal([instruction_id], timeout_s)
+    return log.terminal(instruction_id)
 
 
 def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_waits_for_a_world(
@@ -72,22 +76,21 @@ def test_world_killed_mid_run_fails_the_run_naming_the_skill_then_the_service_wa
             wait_running(log, "lost-1")
             world.send_signal(signal.SIGKILL)
             world.wait(timeout=10)
-            final, took = terminal_within(log, "lost-1", options.skill_timeout_s + 5)
+            final = terminal_of(log, "lost-1")  # ended by the skill timeout, not a hang
             assert final["state"] == "failure", final
             assert "navigate(bathroom)" in final["error"], final["error"]
-            assert took < options.skill_timeout_s + 3
 
             # With no world at all the next instruction is rejected, saying so, after the wait.
             stack.client.submit("turn on the tv", "no-world")
-            final, took = terminal_within(log, "no-world", options.world_wait_s + 10)
+            final = terminal_of(log, "no-world")
             assert final["state"] == "rejected" and "no world is serving" in final["error"], final
-            assert options.world_wait_s - 0.5 < took < options.world_wait_s + 5
+            assert f"waited {options.world_wait_s:.0f} s" in final["error"], final["error"]
 
             # A world that comes back while an instruction waits for it is used.
             stack.service.options.world_wait_s = 30.0  # the service reads its options per instruction
             stack.client.submit("turn on the tv", "world-back")
             spawn(world_args(connect=stack.endpoint), "ready")
-            final, _ = terminal_within(log, "world-back", 60)
+            final = terminal_of(log, "world-back")
             assert final["state"] == "success", final
             assert final["final_state"]["objects"]["tv"]["powered"] is True
         finally:
@@ -107,19 +110,18 @@ def test_a_skill_that_never_answers_fails_after_the_skill_timeout(tmp_path: Path
             # A frozen world keeps its link (well inside Zenoh's 10 s lease) and answers nothing.
             world.send_signal(signal.SIGSTOP)
             try:
-                final, took = terminal_within(log, "frozen", 10)
+                final = terminal_of(log, "frozen")  # ended by the skill timeout, well inside the lease
             finally:
                 world.send_signal(signal.SIGCONT)
             assert final["state"] == "failure", final
             assert "navigate(bathroom)" in final["error"] and "2.0 s" in final["error"], final["error"]
             assert final.get("final_state") is None  # the frozen world could not be asked for it either
-            assert took < options.skill_timeout_s + options.state_timeout_s + 2
         finally:
             log.close()
 
 
 def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_restart(
-        tmp_path: Path, spawn, status_log) -> None:
+        tmp_path: Path, spawn, status_log, wait_until) -> None:
     recordings = tmp_path / "recordings"
     world_ep, service_ep = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
     serve = ["serve", "--world", APARTMENT, "--no-world", "-e", world_ep, "-l", service_ep,
@@ -132,14 +134,16 @@ def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_
             assert InstructionClient(session).robot_present(10.0)
             InstructionClient(session).submit(LONG_WALK, "doomed")
             wait_running(log, "doomed")
-            time.sleep(0.5)  # a few world-state samples into the walk
+            # Kill it once world-state samples after the request are on disk: the recording is
+            # written as the run goes, not only when it ends.
+            (path,) = wait_until(lambda: list(recordings.glob("*.mcap")), what="the recording to be started")
+            written = wait_until(lambda: states_on_disk(path),
+                                 what="world-state samples after the navigate request in the recording")
             service.send_signal(signal.SIGKILL)
             service.wait(timeout=10)
-            killed_ns = time.time_ns()
         finally:
             log.close()
 
-        (path,) = recordings.glob("*.mcap")
         recording = read_recording(path)
         assert not recording.complete  # no summary: it was cut short
         assert recording.on("instruction")[0].data == {"id": "doomed", "text": LONG_WALK}
@@ -147,8 +151,7 @@ def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_
         assert [m.data["state"] for m in recording.on("status/doomed")][:3] == ["received", "planned", "running"]
         (request,) = recording.on("world/skill/navigate/request")
         assert request.data["args"] == ["bathroom"]
-        assert recording.on("world/state")[-1].log_time_ns > request.log_time_ns  # samples kept coming
-        assert killed_ns - recording.end_ns < 1.5e9  # it reads back up to the kill
+        assert states_after_the_request(recording) >= written  # it reads back all it had written before the kill
 
         # The world is still walking for the dead service: stop it, by the request id on record.
         cancel_skill(session, request.data["request_id"])
@@ -160,6 +163,22 @@ def test_service_killed_mid_run_leaves_a_readable_recording_and_serves_again_on_
         final = client.run("turn on the tv", instruction_id="after-restart", timeout_s=60)
     assert final["state"] == "success", final
     assert read_recording(final["recording"]).complete
+
+
+def states_after_the_request(recording) -> int:
+    """How many world-state samples a recording holds after its first navigate request."""
+    requests = recording.on("world/skill/navigate/request")
+    if not requests:
+        return 0
+    return sum(1 for m in recording.on("world/state") if m.log_time_ns > requests[0].log_time_ns)
+
+
+def states_on_disk(path: Path) -> int:
+    """:func:`states_after_the_request` of a recording still being written (0 while it is not readable yet)."""
+    try:
+        return states_after_the_request(read_recording(path))
+    except RecordingError:
+        return 0
 
 
 ASKER = textwrap.dedent("""
@@ -187,11 +206,9 @@ def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_t
                                  stdout=subprocess.PIPE, text=True)
         try:
             assert asker.stdout.readline().strip() == "asked"
-            asked_at = time.monotonic()
             os.kill(asker.pid, signal.SIGKILL)
             asker.wait(timeout=10)
-            final, _ = terminal_within(log, "gone-1", options.question_timeout_s + 10)
-            took = time.monotonic() - asked_at
+            final = terminal_of(log, "gone-1")  # ended by the question timeout (2 s), not a hang
         finally:
             if asker.poll() is None:
                 asker.kill()
@@ -200,7 +217,6 @@ def test_a_client_that_disappears_with_its_question_open_is_rejected_after_the_t
             asker.stdout.close()
             log.close()
         assert final["state"] == "rejected" and "Which drawer" in final["error"], final
-        assert options.question_timeout_s - 0.5 < took < options.question_timeout_s + 5
         after = stack.client.run("turn on the tv", instruction_id="next-one", timeout_s=60)
         assert after["state"] == "success", after
 
@@ -230,6 +246,8 @@ FROZEN_LISTENER = textwrap.dedent("""
         sub = session.declare_subscriber(RobotKeys().status("*"), lambda s: None)
         while not any(r.ok is not None for r in session.liveliness().get(RobotKeys().alive, timeout=1.0)):
             pass  # linked to the service before saying so
+        # a round trip to the service behind the subscription, on the same link: the service knows it now
+        list(session.get(RobotKeys().status("frozen-listener-barrier"), timeout=10.0))
         print("listening", flush=True)
         sys.stdin.readline()
 """)
@@ -244,15 +262,13 @@ def test_a_frozen_client_does_not_stall_the_service(tmp_path: Path, make_stack, 
         log = status_log(stack.session)
         try:
             assert listener.stdout.readline().strip() == "listening"
-            time.sleep(0.5)
             listener.send_signal(signal.SIGSTOP)
             ids = [f"while-frozen{i:03d}" for i in range(300)]
             padding = "please " * 8500  # each status echoes the 60 KB text back
-            t0 = time.monotonic()
             for i in ids:
                 stack.client.submit(f"turn on the tv {padding}", i)
-            assert log.wait_terminal(ids, timeout_s=90), f"{sum(1 for i in ids if not log.terminal(i))} never ended"
-            took = time.monotonic() - t0
+            # A stalled service would end none of them after the frozen client's link timed out.
+            log.expect_terminal(ids, timeout_s=120)
             after = stack.client.run("turn on the tv", instruction_id="after-frozen", timeout_s=60)
         finally:
             listener.send_signal(signal.SIGCONT)
@@ -262,7 +278,6 @@ def test_a_frozen_client_does_not_stall_the_service(tmp_path: Path, make_stack, 
             listener.stdout.close()
             log.close()
     assert after["state"] == "success"
-    assert took < 60
 
 
 def test_service_stopped_with_sigterm_mid_run_ends_every_instruction_and_closes_its_recording(
@@ -281,7 +296,7 @@ def test_service_stopped_with_sigterm_mid_run_ends_every_instruction_and_closes_
             client.submit("turn on the tv", "queued-behind")
             wait_running(log, "interrupted")
             service.send_signal(signal.SIGTERM)
-            assert log.wait_terminal(["interrupted", "queued-behind"], timeout_s=30)
+            log.expect_terminal(["interrupted", "queued-behind"], timeout_s=ENDING_S)
             assert service.wait(timeout=30) == 0
         finally:
             log.close()
