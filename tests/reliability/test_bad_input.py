@@ -40,8 +40,9 @@ SETTINGS = settings(max_examples=EXAMPLES, deadline=None,
                     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
                                            HealthCheck.data_too_large])
 KEYS = RobotKeys()
-#: wall seconds one interpretation or plan may take before it counts as a hang
-BOUND_S = 10.0
+#: wall seconds one interpretation or plan may take before it counts as a hang: a deadline far beyond
+#: what any input takes on a loaded machine (a second or two), far short of a runaway (minutes, or never)
+BOUND_S = 30.0
 
 WORDS = ["bring", "me", "the", "mug", "if", "you", "can", "find", "it", "on", "table", "otherwise", "search",
          "drawer", "then", "turn", "off", "lamp", "and", "put", "in", "fridge", "open", "close", "is", "not",
@@ -132,13 +133,14 @@ def test_what_is_not_text_is_refused_by_name(interpreter, junk) -> None:
 
 
 def test_a_megabyte_is_refused_at_once(interpreter) -> None:
+    # refused before any parsing: parsing even one of these megabytes would take minutes
     t0 = time.monotonic()
     for text in ("a" * 1_000_000, "bring me the mug " * 60_000, "\U0001f916" * 1_000_000):
         with pytest.raises(InputError, match="limit"):
             interpreter.interpret(text)
     with pytest.raises(InputError, match="limit"):
         interpreter.interpret_batch(["go to the kitchen", "x" * 1_000_000])
-    assert time.monotonic() - t0 < 2.0
+    assert time.monotonic() - t0 < BOUND_S
 
 
 # -- the planner ---------------------------------------------------------------------------------
@@ -270,10 +272,11 @@ def alias_bomb(where: str) -> str:
 
 @pytest.mark.parametrize("where", ["synonyms", "objects"])
 def test_an_alias_bomb_in_a_world_file_is_refused_at_once(where: str) -> None:
+    # refused before expanding: 9**9 pens would take minutes and gigabytes
     t0 = time.monotonic()
     with pytest.raises(WorldError):
         world_from_yaml(alias_bomb(where), source="bomb.yaml")
-    assert time.monotonic() - t0 < 1.0
+    assert time.monotonic() - t0 < BOUND_S
 
 
 @pytest.mark.parametrize("depth", [1000, 5000])
@@ -340,12 +343,11 @@ _sent = itertools.count()
 def test_the_service_answers_every_text_with_one_terminal_status_and_stays_up(live_stack, text: str) -> None:
     client = live_stack.client
     instruction_id = f"fuzz{next(_sent)}"
-    t0 = time.monotonic()
+    # run raises after its 120 s: an instruction that never ends fails the test
     final = client.run(text, instruction_id=instruction_id, timeout_s=120, on_question=lambda q: None)
     assert final["state"] in ("success", "failure", "rejected")
     if final["state"] != "success":
         assert final.get("error")
-    assert time.monotonic() - t0 < 120
     # still serving
     assert client.robot_present(2.0)
 

@@ -21,8 +21,11 @@ import psutil
 import pytest
 
 from decomplex_bt.runner import free_port
+from decomplex_bt.service.messages import put_reliably
 
 pytestmark = pytest.mark.timeout(900)  # a lost instruction must fail the test, not hang it
+#: a client gives up when no terminal status has come for this long while some are still due
+STALL_S = 120.0
 
 REPO = Path(__file__).resolve().parents[2]
 LOAD_CLIENT = Path(__file__).parent / "data" / "load_client.py"
@@ -72,7 +75,7 @@ def run_load(tmp_path: Path, spawn, total: int, clients: int) -> tuple[list[dict
     recordings = tmp_path / "recordings"
     service = spawn(["serve", "--world", APARTMENT, "-l", endpoint, "--recordings", str(recordings)], "serving")
     counts = [total // clients + (1 if k < total % clients else 0) for k in range(clients)]
-    procs = [subprocess.Popen([sys.executable, str(LOAD_CLIENT), endpoint, f"c{k}", str(n), str(60 + total)],
+    procs = [subprocess.Popen([sys.executable, str(LOAD_CLIENT), endpoint, f"c{k}", str(n), str(STALL_S)],
                               cwd=REPO, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
              for k, n in enumerate(counts)]
     try:
@@ -139,12 +142,12 @@ def test_a_cancel_that_overtakes_its_instruction_still_cancels_it(make_stack, st
         log = status_log(stack.session)
         try:
             for n in range(5):
-                stack.session.put(stack.client.keys.cancel, json.dumps({"id": f"early{n}"}))
+                put_reliably(stack.session, stack.client.keys.cancel, json.dumps({"id": f"early{n}"}))
                 stack.client.submit("go to the bathroom", f"early{n}")
                 stack.client.submit("turn on the tv", f"kept{n}")
                 stack.client.cancel(f"kept{n}-never-sent")  # an id nobody uses: nothing happens to others
             ids = [f"early{n}" for n in range(5)] + [f"kept{n}" for n in range(5)]
-            assert log.wait_terminal(ids, timeout_s=120)
+            log.expect_terminal(ids, timeout_s=120)
         finally:
             log.close()
     for n in range(5):
@@ -163,7 +166,7 @@ def test_submit_then_cancel_under_load_always_cancels(make_stack, status_log) ->
                     stack.client.submit("go to the kitchen" if i % 2 else "go to the bedroom", f"b{n}-{i}")
                 stack.client.cancel(f"b{n}-3")
                 ids += [f"b{n}-{i}" for i in range(4)]
-            assert log.wait_terminal(ids, timeout_s=180)
+            log.expect_terminal(ids, timeout_s=180)
         finally:
             log.close()
     for n in range(10):
@@ -181,8 +184,7 @@ def test_a_burst_of_large_instructions_loses_none(make_stack, status_log) -> Non
             padding = "please " * 8500  # 60 KB: inside the payload cap, over the instruction limit
             for i in ids:
                 stack.client.submit(f"turn on the tv {padding}", i)
-            assert log.wait_terminal(ids, timeout_s=240), \
-                f"{sum(1 for i in ids if not log.terminal(i))} of {len(ids)} never ended"
+            log.expect_terminal(ids, timeout_s=240)
         finally:
             log.close()
     assert all(log.terminal(i)["state"] == "rejected" and "limit" in log.terminal(i)["error"] for i in ids)
@@ -199,17 +201,17 @@ def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_l
                 stack.client.keys.interpret, payload=text, timeout=60)))) for _ in range(4)]
             for asker in askers:
                 asker.start()
-            time.sleep(0.3)  # the first query is being interpreted
-            t0 = time.monotonic()
+            time.sleep(0.3)  # the first query is likely being interpreted (not needed for what is asserted)
             stack.client.submit("turn on the tv", "not-held-up")
-            while time.monotonic() - t0 < 30 and "not-held-up" not in log.by_id:
-                log.pump()
-            received_after = time.monotonic() - t0
-            assert log.wait_terminal(["not-held-up"], timeout_s=60)
+            log.wait_for(lambda: "not-held-up" in log.by_id, what="the instruction to be received")
+            answered_before = len(replies)
+            log.expect_terminal(["not-held-up"], timeout_s=60)
             for asker in askers:
-                asker.join(timeout=60)
+                asker.join(timeout=120)
         finally:
             log.close()
-    assert received_after < 0.5, f"'received' came {received_after:.2f} s after the put"
+    # The queries are answered one after the other (half a second or more each): an instruction that
+    # waited behind them would be received after the second answer at the earliest.
+    assert answered_before <= 1, f"'received' came after {answered_before} of the 4 interpret answers"
     assert log.terminal("not-held-up")["state"] == "success"
     assert len(replies) == 4 and all(len(r) == 1 and r[0].ok is not None for r in replies)

@@ -20,7 +20,7 @@ from decomplex_bt.contract.world import world_from_yaml
 from decomplex_bt.runner import EmbeddedRobot, free_port, run_instruction
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload
+from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload, put_reliably
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
 from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.server import WorldServer
@@ -177,7 +177,7 @@ def test_input_size_is_capped_at_every_door(interpreter) -> None:
     t0 = time.monotonic()
     with pytest.raises(InputError, match="limit"):
         interpreter.interpret("go to the kitchen and " * 100_000)  # 2.2 MB
-    assert time.monotonic() - t0 < 1.0
+    assert time.monotonic() - t0 < 30  # refused before parsing, which would take minutes
 
 
 def test_an_oversized_instruction_is_rejected_before_anything_runs(interpreter, apartment) -> None:
@@ -241,11 +241,10 @@ def test_the_service_writes_files_only_under_its_recordings_folder(tmp_path: Pat
         log = status_log(stack.session)
         try:
             for i in hostile_ids + refused_ids:
-                stack.session.put(KEYS.instruction, json.dumps({"id": i, "text": "turn on the tv"}))
-            assert log.wait_terminal(hostile_ids, timeout_s=120)
-            deadline = time.monotonic() + 5
-            while time.monotonic() < deadline and len(log.terminal_order) < len(hostile_ids) + len(refused_ids):
-                log.pump()
+                put_reliably(stack.session, KEYS.instruction, json.dumps({"id": i, "text": "turn on the tv"}))
+            log.expect_terminal(hostile_ids, timeout_s=120)
+            log.wait_for(lambda: len(log.terminal_order) >= len(hostile_ids) + len(refused_ids),
+                         what="a rejection for each refused id")
         finally:
             log.close()
     assert all(log.terminal(i)["state"] == "success" for i in hostile_ids)

@@ -1,9 +1,11 @@
 """One client process of the load test: submit COUNT instructions in order, follow them all, print a summary.
 
-Usage: python load_client.py ENDPOINT NAME COUNT. Every tenth instruction is
+Usage: python load_client.py ENDPOINT NAME COUNT [STALL_S]. Every tenth instruction is
 empty (the service must reject it); the others toggle the tv. The summary
 (one JSON line on stdout) lists the ids in the order their terminal status
-arrived and how many terminal statuses each got.
+arrived and how many terminal statuses each got. The client gives up when no
+terminal status has come for STALL_S seconds (default 120) while some are due:
+a deadline on progress, so a slow machine is never mistaken for a lost instruction.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ def main(endpoint: str, name: str, count: int) -> None:
         client = InstructionClient(session)
         sub = session.declare_subscriber(client.keys.status(f"{name}-$*"), lambda s: inbox.put(s.payload.to_bytes()))
         try:
-            if not client.robot_present(30.0):
+            if not client.robot_present(120.0):
                 print(json.dumps({"name": name, "error": "no robot"}), flush=True)
                 return
             print("ready", flush=True)
@@ -45,7 +47,8 @@ def main(endpoint: str, name: str, count: int) -> None:
             t0 = time.monotonic()
             for i, instruction_id in enumerate(ids):
                 client.submit(text_of(i), instruction_id)
-            end = time.monotonic() + float(sys.argv[4]) if len(sys.argv) > 4 else time.monotonic() + 600
+            stall_s = float(sys.argv[4]) if len(sys.argv) > 4 else 120.0
+            end = time.monotonic() + stall_s
             quiet_until = None
             while time.monotonic() < end:
                 try:
@@ -55,6 +58,7 @@ def main(endpoint: str, name: str, count: int) -> None:
                         break
                     continue
                 if msg.get("state") in TERMINAL:
+                    end = time.monotonic() + stall_s  # progress: wait as long again for the next one
                     order.append(msg["id"])
                     terminals[msg["id"]] = terminals.get(msg["id"], 0) + 1
                     states[msg["id"]] = msg["state"]
