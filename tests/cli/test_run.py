@@ -6,7 +6,6 @@ import json
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -27,8 +26,12 @@ def test_run_json_success_is_clean_json_on_stdout(tmp_path):
     assert all(set(a) >= {"action", "args", "result"} for a in out["actions"])
     assert out["final_state"]["objects"]["milk"] == {"holder": "user"}
     assert out["final_state"]["robot"] == {"at": "living_room", "holding": None}
-    topics = read_recording(record).counts()
-    assert topics["decomplex/robot/bt/snapshot"] >= 5 and topics["decomplex/robot/world/skill/open/request"] == 1
+    recording = read_recording(record)
+    assert recording.counts()["decomplex/robot/world/skill/open/request"] == 1
+    # snapshots follow ticks, and how many skills end within one tick depends on the machine:
+    # what is certain is the tree running first and successful last
+    statuses = [m.data["status"] for m in recording.on("bt/snapshot")]
+    assert statuses[0] == "running" and statuses[-1] == "success", statuses
 
 
 def test_run_rejected_exits_2_with_an_error(capfd):
@@ -86,17 +89,14 @@ def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tm
 
 
 @pytest.mark.slow
-def test_sigterm_cancels_the_running_tree_and_the_recording_says_so(tmp_path):
+def test_sigterm_cancels_the_running_tree_and_the_recording_says_so(tmp_path, wait_until):
     record = tmp_path / "run.mcap"
     process = subprocess.Popen([sys.executable, "-m", "decomplex_bt", "run", "--world", "apartment", "--pace", "1",
                                 "--json", "--recordings", str(tmp_path), "--record", str(record), "Go to the bathroom"],
                                stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:  # wait until the navigate has been sent
-            if record.exists() and read_recording(record).counts()["decomplex/robot/world/skill/navigate/request"]:
-                break
-            time.sleep(0.1)
+        wait_until(lambda: record.exists() and read_recording(record).counts()["decomplex/robot/world/skill/navigate/request"],
+                   what="the navigate request in the recording", interval_s=0.1)
         process.send_signal(signal.SIGTERM)
         _, err = process.communicate(timeout=30)
     finally:
