@@ -35,7 +35,7 @@ from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.runner import free_port
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import TERMINAL_STATES
+from decomplex_bt.service.messages import TERMINAL_STATES, put_reliably
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.server import WorldServer
@@ -267,6 +267,16 @@ def open_stack():
 def wait_until_fixture() -> Callable[..., object]:
     """:func:`wait_until`: ``wait_until(condition, what=..., timeout_s=...)``."""
     return wait_until
+
+
+@pytest.fixture(name="put_reliably")
+def put_reliably_fixture() -> Callable[[zenoh.Session, str, str | bytes], None]:
+    """The package's ``put_reliably(session, key, payload)``: a put as clients and the service make it, never dropped.
+
+    A plain ``session.put`` may be dropped when the link is busy; a test that
+    sends raw payloads must not lose one and then wait for its answer.
+    """
+    return put_reliably
 
 
 @pytest.fixture(name="robot_at_rest")

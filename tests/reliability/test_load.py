@@ -21,7 +21,6 @@ import psutil
 import pytest
 
 from decomplex_bt.runner import free_port
-from decomplex_bt.service.messages import put_reliably
 
 pytestmark = pytest.mark.timeout(900)  # a lost instruction must fail the test, not hang it
 #: a client gives up when no terminal status has come for this long while some are still due
@@ -135,7 +134,7 @@ def test_1000_instructions_from_5_client_processes(tmp_path: Path, spawn) -> Non
     assert memory.peak_in(0.75, 1.0) < memory.peak_in(0, 0.25) + 64 * MiB
 
 
-def test_a_cancel_that_overtakes_its_instruction_still_cancels_it(make_stack, status_log) -> None:
+def test_a_cancel_that_overtakes_its_instruction_still_cancels_it(make_stack, status_log, put_reliably) -> None:
     # Zenoh orders samples per key only: a cancel put on `cancel` may arrive before the
     # instruction put just before it on `instruction`. Here it is sent first on purpose.
     with make_stack() as stack:

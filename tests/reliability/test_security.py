@@ -20,7 +20,7 @@ from decomplex_bt.contract.world import world_from_yaml
 from decomplex_bt.runner import EmbeddedRobot, free_port, run_instruction
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload, put_reliably
+from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, BadRequest, parse_instruction_payload
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
 from decomplex_bt.world.client import call_skill, world_state
 from decomplex_bt.world.server import WorldServer
@@ -231,7 +231,7 @@ def test_nothing_in_a_world_file_is_evaluated(tagged: str, tmp_path: Path) -> No
 # -- files only under the recordings folder ------------------------------------------------------
 
 def test_the_service_writes_files_only_under_its_recordings_folder(tmp_path: Path, monkeypatch, make_stack,
-                                                                   status_log) -> None:
+                                                                   status_log, put_reliably) -> None:
     monkeypatch.chdir(tmp_path)
     recordings = tmp_path / "recordings"
     before = {p for p in tmp_path.rglob("*")}

@@ -18,7 +18,7 @@ from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES, put_reliably
+from decomplex_bt.service.messages import MAX_PAYLOAD_BYTES
 from decomplex_bt.world.server import WorldServer
 
 KEYS = RobotKeys("robot")
@@ -47,7 +47,7 @@ def test_an_instruction_runs_to_success_with_its_statuses_and_recording(stack) -
     assert recording.on("world/skill/switch_on/reply")[0].data["result"] == "success"
 
 
-def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, status_log) -> None:
+def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, status_log, put_reliably) -> None:
     session: zenoh.Session = stack.session
     log = status_log(session)
     try:
@@ -82,7 +82,7 @@ def test_malformed_payloads_are_rejected_by_name_and_the_service_goes_on(stack, 
         log.close()
 
 
-def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(stack, status_log) -> None:
+def test_instructions_queue_in_arrival_order_and_a_queued_one_can_be_cancelled(stack, status_log, put_reliably) -> None:
     session: zenoh.Session = stack.session
     client: InstructionClient = stack.client
     log = status_log(session)
@@ -164,7 +164,7 @@ def test_the_interpret_queryable_answers_with_the_interpretation(stack) -> None:
     assert {t["type"] for t in body["tasks"]} == {"bringing", "check_state"}
 
 
-def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack, status_log) -> None:
+def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(stack, status_log, put_reliably) -> None:
     session: zenoh.Session = stack.session
     log = status_log(session)
     try:
@@ -185,7 +185,7 @@ def test_a_burst_of_100_instructions_each_ends_once_in_order_with_a_recording(st
         log.close()
 
 
-def test_a_client_that_was_not_listening_can_ask_for_the_latest_status(stack, wait_until) -> None:
+def test_a_client_that_was_not_listening_can_ask_for_the_latest_status(stack, wait_until, put_reliably) -> None:
     session: zenoh.Session = stack.session
     # Nobody subscribed to this one's statuses: the rejection goes out unheard.
     put_reliably(session, KEYS.instruction, json.dumps({"id": "unheard", "text": 7}))
