@@ -54,28 +54,27 @@ def test_publisher_sends_only_changed_snapshots_over_zenoh():
         subscriber = viewer.declare_subscriber(keys.bt_snapshot, on_sample)
         try:
             tree = compile_plan(ExecutionPlan("nothing to do", "apartment", []))
+            # wait until the subscription has reached the publisher's side: a fresh publisher
+            # sends its first snapshot, marked as a probe, until one arrives
+            for attempt in range(600):
+                SnapshotPublisher(keys, session=executor, extra={"probe": attempt})(tree.root, 0)
+                if got.wait(0.1):
+                    break
+            assert got.is_set(), "the viewer never heard the executor"
             sink = MemorySink()
             publish = SnapshotPublisher(keys, session=executor, sink=sink)
-            # wait until the subscription has reached the publisher's side
-            for _ in range(100):
-                publish._last = None
-                publish(tree.root, 0)
-                if got.wait(0.05):
-                    break
-            received.clear()
-            sink.events.clear()
-            publish.published = 0
+            assert publish(tree.root, 0) is True  # the first is always sent
             assert publish(tree.root, 1) is False  # unchanged: nothing sent
             tree.setup()
             tree.tick()
             assert publish(tree.root, 2) is True
             assert publish(tree.root, 3) is False
-            for _ in range(100):
-                if received:
+            for _ in range(3000):  # until the success snapshot arrives (a deadline against a hang)
+                if any(s.get("tick") == 2 for s in received):
                     break
                 threading.Event().wait(0.02)
         finally:
             subscriber.undeclare()
-    assert publish.published == 1
-    assert [s["status"] for s in received] == ["success"]
-    assert [m["tick"] for m in sink.on(keys.bt_snapshot)] == [2]
+    assert publish.published == 2
+    assert [s["status"] for s in received if "probe" not in s] == ["invalid", "success"]
+    assert [m["tick"] for m in sink.on(keys.bt_snapshot)] == [0, 2]

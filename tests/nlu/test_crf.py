@@ -14,7 +14,7 @@ import pycrfsuite
 import pytest
 
 from decomplex_bt.corpus import load_examples
-from decomplex_bt.nlu.crf import CRFModel, Prefixes, _best_labels, train_crf
+from decomplex_bt.nlu.crf import CRFModel, Prefixes, train_crf
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import dependency_items
 from decomplex_bt.nlu.interpreter import Interpreter, lexical_unit_tokens
@@ -88,7 +88,12 @@ def test_the_batch_switches_engine_at_its_size(interpreter, real, monkeypatch) -
 def test_weights_are_the_files_not_the_rounded_dump(interpreter) -> None:
     """Tagger.info() parses CRFsuite's text dump (six decimals); the weights read from the file round to it."""
     model = interpreter.task_tagger.model
-    info = model._tagger.info()
+    tagger = pycrfsuite.Tagger()
+    tagger.open(str(model.path))  # CRFsuite's own reading of the same file
+    try:
+        info = tagger.info()
+    finally:
+        tagger.close()
     # the label ids of the dump are strings: "10" sorts before "2"
     assert list(model.labels) == sorted(info.labels, key=lambda label: int(info.labels[label]))
     e = {a: model.emissions([[a]])[0] for a, _ in info.state_features}
@@ -122,26 +127,29 @@ def test_ties_go_to_the_first_label_as_in_crfsuite(toy) -> None:
     assert [labels for labels, _ in model.tag_numpy(ties)] == [labels for labels, _ in expected]
 
 
-def _deltas(emissions: np.ndarray, transition: np.ndarray) -> np.ndarray:
-    """A Viterbi forward pass, written out plainly."""
-    d = [emissions[0]]
-    for row in emissions[1:]:
-        d.append((d[-1][:, None] + transition).max(axis=0) + row)
-    return np.array(d)
-
-
-def test_batch_paths_are_each_passs_own_first_label_on_ties() -> None:
-    rng = np.random.default_rng(5)
-    # scores on a coarse grid, so that paths tie
-    transition = rng.integers(-2, 3, size=(3, 3)).astype(float)
-    passes = [rng.integers(-2, 3, size=(n, 3)).astype(float) for n in (4, 1, 7, 3, 3)]
-    deltas = [_deltas(e, transition) for e in passes]
-    bounds = np.cumsum([0] + [len(e) for e in passes]).tolist()
-    best = _best_labels(np.concatenate(deltas), transition, list(zip(bounds, bounds[1:])))
-    for d, lo, hi in zip(deltas, bounds, bounds[1:]):
-        assert best[lo:hi].tolist() == Prefixes(d, transition).path(len(d))
+def test_batch_paths_are_each_passs_own_first_label_on_ties(toy, tmp_path) -> None:
+    # A model trained on single items has no transition weights, and unknown attributes (and empty
+    # items) score zero for every label: every such item ties all labels, wherever it stands.
+    # Passes of different lengths run side by side in one batch; each must get its own path,
+    # the first label on ties, as CRFsuite's.
+    _, xs = toy
+    singles = [[item] for x in xs for item in x]
+    path = tmp_path / "no_transitions.crfsuite"
+    digit = [int(x[0][0][2:]) for x in singles]  # each item is one attribute "w=<digit>"
+    train_crf(singles, [["A" if d < 3 else ("B" if d < 6 else "C")] for d in digit],
+              path, {"c2": 0.1, "max_iterations": 50})
+    model = CRFModel.load(path)
+    assert not model.transition.any()
+    rng = random.Random(5)
+    vocab = [["never-seen"], ["unknown-too"], [], ["w=1"], ["w=4"], ["w=8"]]
+    batch = [[rng.choice(vocab) for _ in range(n)] for n in (4, 1, 7, 3, 3, 12, 2, 1)] + list(xs[:10])
+    alone = [[model.labels[y] for y in model.viterbi(model.emissions(x))[0]] for x in batch]
+    first = model.labels[0]
+    assert all(labels[t] == first for x, labels in zip(batch, alone) for t, item in enumerate(x)
+               if not set(item) - {"never-seen", "unknown-too"})
+    assert [labels for labels, _ in model.tag_numpy(batch)] == alone
+    assert alone == [model.tag(x)[0] for x in batch]  # CRFsuite's own choice on ties
     assert Prefixes(np.zeros((3, 3)), np.zeros((3, 3))).path(3) == [0, 0, 0]
-    assert _best_labels(np.zeros((3, 3)), np.zeros((3, 3)), [(0, 2), (2, 3)]).tolist() == [0, 0, 0]
 
 
 def test_toy_marginals_are_crfsuites(toy) -> None:
