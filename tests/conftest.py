@@ -83,6 +83,12 @@ def apartment_moved() -> WorldModel:
     return load_world("apartment_moved")
 
 
+@pytest.fixture(scope="session")
+def office() -> WorldModel:
+    """The office: desks for the user, shared use and colleagues, a supply cupboard, a kitchenette."""
+    return load_world("office")
+
+
 def robot_at_rest(session: zenoh.Session, *, robot: str = "robot", timeout_s: float = PATIENCE_S) -> dict:
     """The robot's part of the world state once the world runs no skill (in the apartment).
 
