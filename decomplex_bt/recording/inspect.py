@@ -88,7 +88,7 @@ def summarize(recording: Recording) -> RunSummary:
             summary.instruction = str(data.get("text", ""))
         elif topic.endswith("/interpretation"):
             summary.instruction = summary.instruction or str(data.get("instruction", ""))
-            summary.tasks = list(data.get("tasks", []))
+            summary.tasks = [t for t in data.get("tasks", []) if isinstance(t, dict)]
         elif "/status/" in topic:
             state = str(data.get("state", ""))
             if state in TERMINAL_STATES:
@@ -139,9 +139,13 @@ def format_summary(summary: RunSummary) -> str:
     if summary.tasks:
         lines.append("tasks")
         for t in summary.tasks:
-            args = ", ".join(f"{a['role']}={a.get('resolved') or a['text']}" for a in t.get("arguments", []))
-            lines.append(f"  {t['id']:<4} {t['type']:<12} {t['lexical_unit']['text']!r:<12} "
-                         f"{t.get('dependency', ''):<19} {args}")
+            # .get throughout: a damaged recording may hold a task with a key cut or garbled
+            args = ", ".join(f"{a.get('role', '?')}={a.get('resolved') or a.get('text', '?')}"
+                             for a in t.get("arguments", []) if isinstance(a, dict))
+            unit = t.get("lexical_unit")
+            word = unit.get("text", "?") if isinstance(unit, dict) else "?"
+            lines.append(f"  {t.get('id', '?')!s:<4} {t.get('type', '?')!s:<12} {word!r:<12} "
+                         f"{t.get('dependency', '')!s:<19} {args}")
     if summary.actions:
         lines.append("actions")
         for a in summary.actions:

@@ -388,6 +388,21 @@ def real_recording(interpreter, apartment, tmp_path_factory) -> bytes:
     return path.read_bytes()
 
 
+def test_a_recording_whose_task_lost_a_key_still_reads_and_summarizes(real_recording: bytes, tmp_path: Path) -> None:
+    """One flipped byte can keep the JSON valid and garble a key: the summary shows what is left."""
+    from decomplex_bt.recording.inspect import format_summary, summarize
+    from decomplex_bt.recording.reader import read_recording
+
+    raw = real_recording
+    at = raw.index(b'"role":"theme","text":"the fridge"')  # in the interpretation, its first task's argument
+    garbled = raw[:at] + raw[at:].replace(b'"text"', b'"tex_"', 1)
+    assert len(garbled) == len(raw)
+    path = tmp_path / "garbled.mcap"
+    path.write_bytes(garbled)
+    text = format_summary(summarize(read_recording(path)))
+    assert "theme=?" in text and "open the fridge and turn on the tv" in text
+
+
 @SETTINGS
 @given(data=st.data())
 def test_a_damaged_recording_reads_back_as_far_as_it_goes_or_is_named_unreadable(real_recording: bytes, tmp_path_factory,
