@@ -256,14 +256,28 @@ def _shown(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def _refuse_aliases(text: str, source: str) -> None:
-    """WorldError when the YAML uses anchors or aliases.
+#: how deep a world file's lists and mappings may nest (a real one needs five levels)
+MAX_NESTING = 64
 
-    A world file has no need of them, and aliases nested a few levels deep
+
+def _refuse_aliases(text: str, source: str) -> None:
+    """WorldError when the YAML uses anchors or aliases, or nests deeper than :data:`MAX_NESTING`.
+
+    A world file has no need of either. Aliases nested a few levels deep
     expand to gigabytes ("billion laughs"); the event stream shows them
-    before anything is expanded.
+    before anything is expanded. Thousands of nested brackets cost the
+    parser time that grows with the square of the depth; the event stream
+    shows the depth after the first few levels.
     """
+    depth = 0
     for event in _yaml().parse(io.StringIO(text)):
+        kind_of = type(event).__name__
+        if kind_of in ("SequenceStartEvent", "MappingStartEvent"):
+            depth += 1
+            if depth > MAX_NESTING:
+                raise WorldError(f"{source}: nested too deeply to be a world file (more than {MAX_NESTING} levels)")
+        elif kind_of in ("SequenceEndEvent", "MappingEndEvent"):
+            depth -= 1
         if getattr(event, "anchor", None) is not None:
             kind = "alias *" if type(event).__name__ == "AliasEvent" else "anchor &"
             line = event.start_mark.line + 1 if event.start_mark is not None else "?"
