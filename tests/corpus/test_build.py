@@ -25,6 +25,7 @@ def test_an_unwritable_output_is_a_corpus_error(tmp_path: Path):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1200)  # two full builds: a deadline against a hang, generous for a loaded machine
 def test_build_is_deterministic_and_sorted(tmp_path: Path, capsys):
     first, second = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
     assert main(["--output", str(first)]) == 0
