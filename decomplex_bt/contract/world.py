@@ -307,8 +307,8 @@ def _shown(value: Any, limit: int = 60) -> str:
 MAX_WORLD_FILE_BYTES = 2 * 1024 * 1024
 """The largest world file read (a generated world of thousands of objects stays far below it)."""
 
-MAX_FLOW_DEPTH = 64
-"""How deep ``[...]`` / ``{...}`` may nest in a world file (a real one nests two or three levels)."""
+MAX_NESTING = 64
+"""How deep a world file's lists and mappings may nest (a real one needs five levels)."""
 
 
 def _refuse_oversized(text: str, source: str) -> None:
@@ -328,21 +328,31 @@ def _refuse_oversized(text: str, source: str) -> None:
             quote = char
         elif char in "[{":
             depth += 1
-            if depth > MAX_FLOW_DEPTH:
+            if depth > MAX_NESTING:
                 raise WorldError(f"{source}: nested too deeply to be a world file "
-                                 f"(more than {MAX_FLOW_DEPTH} levels of [ ] or {{ }})")
+                                 f"(more than {MAX_NESTING} levels of [ ] or {{ }})")
         elif char in "]}":
             depth = max(0, depth - 1)
 
 
 def _refuse_aliases(text: str, source: str) -> None:
-    """WorldError when the YAML uses anchors or aliases.
+    """WorldError when the YAML uses anchors or aliases, or nests deeper than :data:`MAX_NESTING`.
 
-    A world file has no need of them, and aliases nested a few levels deep
+    A world file has no need of either. Aliases nested a few levels deep
     expand to gigabytes ("billion laughs"); the event stream shows them
-    before anything is expanded.
+    before anything is expanded. Thousands of nested brackets cost the
+    parser time that grows with the square of the depth; the event stream
+    shows the depth after the first few levels.
     """
+    depth = 0
     for event in _yaml().parse(io.StringIO(text)):
+        kind_of = type(event).__name__
+        if kind_of in ("SequenceStartEvent", "MappingStartEvent"):
+            depth += 1
+            if depth > MAX_NESTING:
+                raise WorldError(f"{source}: nested too deeply to be a world file (more than {MAX_NESTING} levels)")
+        elif kind_of in ("SequenceEndEvent", "MappingEndEvent"):
+            depth -= 1
         if getattr(event, "anchor", None) is not None:
             kind = "alias *" if type(event).__name__ == "AliasEvent" else "anchor &"
             line = event.start_mark.line + 1 if event.start_mark is not None else "?"

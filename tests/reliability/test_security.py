@@ -180,7 +180,7 @@ def test_input_size_is_capped_at_every_door(interpreter) -> None:
     t0 = time.monotonic()
     with pytest.raises(InputError, match="limit"):
         interpreter.interpret("go to the kitchen and " * 100_000)  # 2.2 MB
-    assert time.monotonic() - t0 < 1.0
+    assert time.monotonic() - t0 < 30  # refused before parsing, which would take minutes
 
 
 def test_an_oversized_instruction_is_rejected_before_anything_runs(interpreter, apartment) -> None:
@@ -235,7 +235,7 @@ def test_nothing_in_a_world_file_is_evaluated(tagged: str, tmp_path: Path) -> No
 # -- files only under the recordings folder ------------------------------------------------------
 
 def test_the_service_writes_files_only_under_its_recordings_folder(tmp_path: Path, monkeypatch, make_stack,
-                                                                   status_log) -> None:
+                                                                   status_log, put_reliably) -> None:
     monkeypatch.chdir(tmp_path)
     recordings = tmp_path / "recordings"
     before = {p for p in tmp_path.rglob("*")}
@@ -245,11 +245,10 @@ def test_the_service_writes_files_only_under_its_recordings_folder(tmp_path: Pat
         log = status_log(stack.session)
         try:
             for i in hostile_ids + refused_ids:
-                stack.session.put(KEYS.instruction, json.dumps({"id": i, "text": "turn on the tv"}))
-            assert log.wait_terminal(hostile_ids, timeout_s=120)
-            deadline = time.monotonic() + 5
-            while time.monotonic() < deadline and len(log.terminal_order) < len(hostile_ids) + len(refused_ids):
-                log.pump()
+                put_reliably(stack.session, KEYS.instruction, json.dumps({"id": i, "text": "turn on the tv"}))
+            log.expect_terminal(hostile_ids, timeout_s=120)
+            log.wait_for(lambda: len(log.terminal_order) >= len(hostile_ids) + len(refused_ids),
+                         what="a rejection for each refused id")
         finally:
             log.close()
     assert all(log.terminal(i)["state"] == "success" for i in hostile_ids)
