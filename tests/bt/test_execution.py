@@ -124,7 +124,7 @@ def test_cancel_preempts_the_running_navigate_and_the_robot_stops_short(task, ap
     start_pose = fetch_world_state(robot.session, robot.keys).to_dict()["robot"]["pose"]
     worker.start()
     wait_until(context.log.records, what="the navigate to be sent")
-    wait_until(lambda: math.dist(fetch_world_state(robot.session, robot.keys)["robot"]["pose"][:2], start_pose[:2]) > 0.1,
+    wait_until(lambda: math.dist(fetch_world_state(robot.session, robot.keys).to_dict()["robot"]["pose"][:2], start_pose[:2]) > 0.1,
                what="the robot to start moving")
     cancel.set()
     worker.join(timeout=60)
