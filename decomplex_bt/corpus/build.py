@@ -18,7 +18,7 @@ from pathlib import Path
 from decomplex_bt.contract.errors import CorpusError, DecomplexError
 from decomplex_bt.corpus import CORPUS_FILE, HAND_DIR, Example
 from decomplex_bt.corpus.composition import same_wording
-from decomplex_bt.corpus.generator import generate
+from decomplex_bt.corpus.generator import generate, generate_hard
 from decomplex_bt.corpus.markup import check_files
 from decomplex_bt.corpus.validate import validate_corpus
 from decomplex_bt.nlu.language import load_language
@@ -37,7 +37,10 @@ def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
         raise CorpusError(f"{len(problems)} problems in the hand files:\n" + "\n".join(problems))
     written = {same_wording(e.text) for e in examples}
     # Dropped, not regenerated: the other generated ids (and so their splits) stay put.
-    examples += [g for g in generate(nlp) if same_wording(g.text) not in written]
+    for generated in (generate(nlp), generate_hard(nlp)):
+        kept = [g for g in generated if same_wording(g.text) not in written]
+        written |= {same_wording(g.text) for g in kept}
+        examples += kept
     problems = validate_corpus(examples, nlp)
     if problems:
         raise CorpusError(f"{len(problems)} problems in the corpus:\n" + "\n".join(problems))

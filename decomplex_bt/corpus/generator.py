@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import random
 import sys
+from collections.abc import Callable, Sequence
 
 from spacy.language import Language
 
@@ -24,6 +25,7 @@ from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tas
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render, same_wording
 from decomplex_bt.corpus.gold import gold_graph
+from decomplex_bt.corpus.hard import hard_case
 from decomplex_bt.corpus.parsing import parse
 from decomplex_bt.corpus.validate import validate_example
 from decomplex_bt.nlu.language import load_language
@@ -105,10 +107,10 @@ def _style(c: Composer, items: list[Item]) -> list[Item]:
     return items
 
 
-def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
-    """The generated corpus: deterministic for a seed; every example passes the validator."""
-    c = Composer(random.Random(seed))
-    wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]
+def _compose(
+    c: Composer, nlp: Language, wanted: Sequence[tuple[Callable[[Composer], list[Item]], int, Callable[[int], bool]]], prefix: str
+) -> list[Example]:
+    """``wanted`` examples from each builder, kept only when the graph rules and the validator agree."""
     examples: list[Example] = []
     seen: set[str] = set()
     for build, n, ok in wanted:
@@ -134,8 +136,24 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
             examples.append(example)
             made += 1
     for k, ex in enumerate(examples, 1):
-        ex.id = f"g-{k:05d}"
+        ex.id = f"{prefix}-{k:05d}"
     return examples
+
+
+def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
+    """The generated corpus: deterministic for a seed; every example passes the validator."""
+    c = Composer(random.Random(seed))
+    wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]
+    return _compose(c, nlp, wanted, "g")
+
+
+HARD_SEED = 20261222
+"""The hard kinds' own seed: adding them leaves the other generated examples as they were."""
+
+
+def generate_hard(nlp: Language, n: int = 1100, seed: int = HARD_SEED) -> list[Example]:
+    """Examples of the hard kinds (:mod:`decomplex_bt.corpus.hard`, ``gh-*`` ids): deterministic for a seed."""
+    return _compose(Composer(random.Random(seed)), nlp, [(hard_case, n, lambda k: 1 <= k <= 7)], "gh")
 
 
 def main(argv: list[str] | None = None) -> int:
