@@ -10,7 +10,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from decomplex_bt.nlu.features import DocFeatures, condition_cue
-from decomplex_bt.nlu.lexicon import ALTERNATIVES, CONDITION_MARKS, HEDGES, NEGATIONS, REQUEST_WORDS
+from decomplex_bt.nlu.lexicon import (
+    ALTERNATIVES,
+    ATTEMPT_WORDS,
+    BRANCH_END_PHRASES,
+    CONDITION_MARKS,
+    FAILURE_WORDS,
+    HEDGES,
+    NEGATIONS,
+    REPLACEMENT_WORDS,
+    REQUEST_WORDS,
+)
 
 WORDS_BEFORE = 10
 """How many words before a lexical unit (back to the previous task) the dependency CRF sees."""
@@ -99,6 +109,75 @@ def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]])
             items[k].append("lead=" + ("none" if k else "start"))
         for n in range(1, len(lead) + 1):
             items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
+
+
+def _has_phrase(words: Sequence[str], phrases: Sequence[tuple[str, ...]]) -> bool:
+    """Whether one of ``phrases`` occurs in ``words`` as consecutive words."""
+    return any(tuple(words[i : i + len(p)]) == p for p in phrases for i in range(len(words) - len(p) + 1))
+
+
+def _bare_condition(words: Sequence[str]) -> str | None:
+    """The polarity of a condition without a task of its own in ``words`` (the words between two tasks).
+
+    "if that fails", "if you can't", "if not", "otherwise", "failing that" are
+    negative; "if so", "if you do", "if it works" positive. None if no
+    condition word stands there.
+    """
+    marks = [i for i, w in enumerate(words) if w in CONDITION_MARKS or w in ("otherwise", "else", "failing")]
+    if not marks:
+        return None
+    rest = set(words[marks[-1] :])
+    if words[marks[-1]] in ("otherwise", "else", "failing") or rest & (NEGATIONS | {"fails", "fail"}):
+        return "neg"
+    return "pos"
+
+
+def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
+    """What the neighbouring clauses and sentences say about a task's role in a branch.
+
+    - ``bare_next`` / ``bare_prev``: a bare condition ("if that fails", "if you
+      can't", "if so") stands between this task and the next / the previous one,
+      with its polarity and whether it opens a new sentence: a plain command before
+      a failure clause is a conditional whose outcome decides;
+    - ``attempt``: "try to" / "attempt to" governs the task;
+    - ``replaces``: "instead" / "just" in the task's own words; ``replaced_later``:
+      a later task, after a condition word, carries them (the earlier task is
+      then the other branch of that condition);
+    - ``ends_branch`` / ``ends_branch_after``: "either way", "in any case",
+      "whatever happens", "regardless" before the task (back to the previous
+      task) or after it (up to the next one);
+    - the previous task's connective and whether the task opens its sentence.
+    """
+    words, n, sent = df.words, len(df.words), df.sentence_of
+    bounds = [lus[k - 1] + 1 if k else 0 for k in range(len(lus))]
+    gaps = [words[bounds[k] : lu] for k, lu in enumerate(lus)]
+    afters = [words[lu + 1 : (lus[k + 1] if k + 1 < len(lus) else n)] for k, lu in enumerate(lus)]
+    bare = [_bare_condition(g) for g in gaps]
+    replaces = [bool(set(gaps[k][-3:]) & REPLACEMENT_WORDS) or "instead" in afters[k] for k in range(len(lus))]
+    for k, (lu, item) in enumerate(zip(lus, items)):
+        new_sent = k > 0 and sent[lus[k - 1]] != sent[lu]
+        if k + 1 < len(lus) and (after := bare[k + 1]) is not None:
+            item.append("bare_next=" + after + ("|new" if sent[lus[k + 1]] != sent[lu] else "|same"))
+            if set(gaps[k + 1]) & FAILURE_WORDS:
+                item.append("bare_next=failure")
+        if (before := bare[k]) is not None:
+            item.append("bare_prev=" + before + ("|new" if new_sent else "|same"))
+        if set(words[max(bounds[k], lu - 3) : lu]) & ATTEMPT_WORDS or df.lemmas[df.ancestors[lu][0] if df.ancestors[lu] else lu] in ATTEMPT_WORDS:
+            item.append("attempt")
+        if replaces[k]:
+            item.append("replaces")
+        for j in range(k + 1, min(k + 3, len(lus))):
+            if replaces[j] and any(w in CONDITION_MARKS for w in words[lu + 1 : lus[j]]):
+                item.append("replaced_later" + ("|new" if sent[lus[j]] != sent[lu] else "|same"))
+                break
+        if _has_phrase(gaps[k], BRANCH_END_PHRASES):
+            item.append("ends_branch")
+        if _has_phrase(afters[k], BRANCH_END_PHRASES):
+            item.append("ends_branch_after")
+        item.append("opens_sentence=" + ("yes" if new_sent or k == 0 else "no"))
+        if k > 0:
+            lead = [a for a in items[k - 1] if a.startswith("lead1=")]
+            item.extend("-1:" + a for a in lead)
 
 
 _GAP_WORDS = ALTERNATIVES | CONDITION_MARKS
@@ -220,4 +299,5 @@ def dependency_items(
     _add_condition_cues(df, lus, items)
     _add_word_window(df, lus, items, with_lemma=with_type)
     _add_connective(df, lus, items)
+    _add_discourse(df, lus, items)
     return items

@@ -149,6 +149,21 @@ HEDGES: frozenset[str] = frozenset(
 
 SEQUENCE_WORDS: frozenset[str] = frozenset("then after afterwards next finally later first before also".split())
 
+BRANCH_END_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("either", "way"), ("in", "any", "case"), ("whatever", "happens"), ("regardless",), ("no", "matter", "what"),
+    ("in", "both", "cases"), ("anyway",), ("anyhow",), ("in", "either", "case"), ("whichever", "way"),
+)
+"""Phrases that close every open branch: the tasks after them are sequential again (docs/annotation.md)."""
+
+FAILURE_WORDS: frozenset[str] = frozenset("fail fails failed work works working possible manage budge".split())
+"""Words of a bare failure clause after a command ("if that fails", "if it doesn't work", "if that's not possible")."""
+
+ATTEMPT_WORDS: frozenset[str] = frozenset("try attempt".split())
+"""Words that make a command's outcome uncertain ("try to open the window"): it may be a condition."""
+
+REPLACEMENT_WORDS: frozenset[str] = frozenset("instead just rather".split())
+"""Words that mark a task as the replacement of an earlier one ("... just bring me the socks", "... instead")."""
+
 REQUEST_WORDS: frozenset[str] = frozenset(
     "please you u ya i can could would will 'll 'd want need like just also kindly go come be sure to".split()
 )

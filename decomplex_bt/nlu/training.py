@@ -11,13 +11,16 @@ from __future__ import annotations
 
 import hashlib
 import json
+import random
+import re
 import time
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 from decomplex_bt.contract.errors import CorpusError, ModelError
+from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, Span, Task
 from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_features import association_items, base_items
 from decomplex_bt.nlu.argument_tagger import (
@@ -51,6 +54,190 @@ CRF_PARAMS: dict[str, Any] = {
     "feature.possible_transitions": True,
 }
 """CRFsuite L-BFGS parameters used for every model (c1/c2 chosen on the dev split)."""
+
+
+AUGMENT_SEED = 20261222
+"""The seed of the training-data augmentation (the same corpus gives the same copies)."""
+
+AUGMENT_SHARE = 0.5
+"""The share of training examples that get one augmented copy (chosen on cross-validation)."""
+
+SYNONYMS: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {
+    # verb class -> (verb, particle after it) pairs that take the same arguments in the same places
+    "go": (("go", ()), ("head", ()), ("head", ("over",)), ("walk", ()), ("move", ()), ("step", ()), ("hurry", ()),
+           ("pop", ("over",)), ("wander", ()), ("proceed", ()), ("make", ("your", "way"))),
+    "bring": (("bring", ()), ("fetch", ()), ("get", ()), ("carry", ()), ("haul", ()), ("lug", ()), ("retrieve", ())),
+    "give": (("give", ()), ("hand", ()), ("pass", ())),
+    "take": (("take", ()), ("grab", ()), ("pick", ("up",)), ("collect", ()), ("snatch", ()), ("lift", ()), ("grasp", ())),
+    "put": (("put", ()), ("place", ()), ("set", ("down",)), ("set", ()), ("lay", ()), ("stow", ()), ("drop", ("off",)),
+            ("leave", ()), ("rest", ())),
+    "find": (("find", ()), ("locate", ()), ("spot", ()), ("track", ("down",))),
+    "look": (("look", ()), ("search", ()), ("hunt", ())),
+    "switch": (("switch", ()), ("turn", ()), ("flip", ()), ("power", ())),
+    "close": (("close", ()), ("shut", ())),
+}
+"""Task verbs that may stand for each other in a training copy, with the particle a phrasal one needs."""
+
+_VERB_CLASS: dict[tuple[str, str], str] = {
+    (verb, task_type): cls
+    for task_type, classes in {
+        "motion": ("go",), "bringing": ("bring", "give"), "taking": ("take",), "placing": ("put",),
+        "searching": ("find", "look"), "switching": ("switch",), "closing": ("close",),
+    }.items()
+    for cls in classes
+    for verb, particle in SYNONYMS[cls]
+    if not particle
+}
+"""(lexical unit, task type) -> its synonym class (only verbs without a particle are replaced)."""
+
+_PARTICLES = frozenset({"up", "down", "off", "over", "out", "away", "back", "in", "on"})
+VOCATIVES: tuple[tuple[str, ...], ...] = (
+    ("robot",), ("hey", "robot"), ("um",), ("uh",), ("so",), ("okay", "so"), ("hey", "buddy"), ("so", "i", "was", "thinking"),
+    ("robot", "please"), ("hey",), ("um", "robot"), ("right", "so"), ("listen",), ("erm",),
+)
+"""Openings of spoken requests (vocatives and fillers) a training copy may start with."""
+FILLERS: tuple[str, ...] = ("um", "uh", "like", "erm", "you know")
+_TOKEN = re.compile(r"\w+(?:'\w+)?|n't|'\w+|[^\w\s]")
+_DETERMINERS = frozenset({"the", "a", "an"})
+_PUNCTUATION = frozenset({",", ".", ";", "!", "?", ":"})
+
+
+@dataclass
+class AugmentedInstruction:
+    """A training copy of an annotated instruction, reworded (same tasks, labels and graph)."""
+
+    id: str
+    text: str
+    tasks: list[Task]
+    graph: ControlFlowGraph
+
+    def to_dict(self) -> dict[str, Any]:
+        """The copy as JSON (the shape of an Example's)."""
+        return {"id": self.id, "instruction": self.text, "tasks": [t.to_dict() for t in self.tasks], "graph": self.graph.to_list()}
+
+
+@dataclass
+class _Token:
+    text: str
+    space: bool  # a space before it
+    keep: bool = True
+
+
+def _reword(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstruction | None:
+    """One reworded copy of ``ex``: synonyms and phrasal verbs for task verbs, telegraphic or spoken style.
+
+    Works on word tokens and carries every span along; None if a span does not
+    fall on token boundaries or the copy would lose an argument.
+    """
+    text = ex.text
+    tokens: list[_Token] = []
+    starts: dict[int, int] = {}
+    ends: dict[int, int] = {}
+    for m in _TOKEN.finditer(text):
+        starts[m.start()] = len(tokens)
+        ends[m.end()] = len(tokens)
+        tokens.append(_Token(m.group(), m.start() > 0 and text[m.start() - 1].isspace()))
+    spans: list[tuple[int, int]] = []  # token index ranges [lo, hi] of every lexical unit and argument
+    for t in ex.tasks:
+        bounds: list[Span | Argument] = [t.lexical_unit, *t.arguments]
+        for s in bounds:
+            if s.start not in starts or s.end not in ends:
+                return None
+            spans.append((starts[s.start], ends[s.end]))
+    lus = {starts[t.lexical_unit.start] for t in ex.tasks}
+    inside = {i for lo, hi in spans for i in range(lo, hi + 1)}
+    inserts: dict[int, list[str]] = {}  # words put after token i
+    changed = False
+    for t in ex.tasks:
+        i = starts[t.lexical_unit.start]
+        word = tokens[i].text
+        cls = _VERB_CLASS.get((word.lower(), t.type))
+        following = tokens[i + 1].text.lower() if i + 1 < len(tokens) else ""
+        if cls is None or following in _PARTICLES or not rng.random() < 0.7:
+            continue
+        verb, particle = rng.choice(SYNONYMS[cls])
+        if cls == "look" and following != "for":
+            continue
+        tokens[i].text = verb.capitalize() if word[:1].isupper() else verb
+        if particle and i + 1 < len(tokens) and tokens[i + 1].text.lower() not in ("me", "him", "her", "us", "them", "it"):
+            inserts[i] = list(particle)
+        changed = True
+    style = rng.choice(("telegraphic", "spoken", "spoken", "plain" if changed else "spoken"))
+    sequential = all(t.dependency == "sequential" for t in ex.tasks)
+    if style == "telegraphic":
+        for k, tok in enumerate(tokens):
+            if tok.text.lower() in _DETERMINERS and k not in lus and rng.random() < 0.7:
+                tok.keep = False
+            if tok.text in _PUNCTUATION and rng.random() < 0.5:
+                tok.keep = False
+    elif style == "spoken":
+        for k, tok in enumerate(tokens):
+            tok.text = tok.text.lower()
+            if tok.text in _PUNCTUATION:
+                tok.keep = False
+            elif sequential and k not in inside and tok.text in ("and", "then") and rng.random() < 0.5:
+                tok.keep = False  # commands run together without a connective
+        free = [k for k in range(1, len(tokens)) if k not in inside and tokens[k].keep]
+        if free and rng.random() < 0.4:
+            k = rng.choice(free)
+            inserts.setdefault(k - 1, []).extend(rng.choice(FILLERS).split() if rng.random() < 0.6 else [tokens[k].text])
+    # every span keeps at least one word
+    for lo, hi in spans:
+        if not any(tokens[i].keep for i in range(lo, hi + 1)):
+            return None
+    opening = list(rng.choice(VOCATIVES)) if style == "spoken" and rng.random() < 0.6 else []
+    out = " ".join(opening)
+    begin: dict[int, int] = {}
+    finish: dict[int, int] = {}
+    for k, tok in enumerate(tokens):
+        if tok.keep:
+            if out and (tok.space or not begin):
+                out += " "
+            begin[k] = len(out)
+            out += tok.text
+            finish[k] = len(out)
+        for word in inserts.get(k, ()):
+            out += " " + word
+    if out == text:
+        return None
+
+    def moved(s: Span | Argument) -> tuple[int, int] | None:
+        lo, hi = starts[s.start], ends[s.end]
+        kept = [i for i in range(lo, hi + 1) if tokens[i].keep]
+        return (begin[kept[0]], finish[kept[-1]]) if kept else None
+
+    tasks = []
+    for t in ex.tasks:
+        lo, hi = moved(t.lexical_unit) or (0, 0)
+        arguments = []
+        for a in t.arguments:
+            a_lo, a_hi = moved(a) or (0, 0)
+            resolved = a.resolved.lower() if a.resolved and style == "spoken" else a.resolved
+            arguments.append(replace(a, text=out[a_lo:a_hi], start=a_lo, end=a_hi, resolved=resolved))
+        tasks.append(replace(t, lexical_unit=Span(out[lo:hi], lo, hi), arguments=arguments))
+    return AugmentedInstruction(ex.id + "~aug", out, tasks, ex.graph)
+
+
+def augment(
+    examples: Sequence[AnnotatedInstruction], seed: int = AUGMENT_SEED, share: float = AUGMENT_SHARE
+) -> list[AugmentedInstruction]:
+    """Reworded training copies of a ``share`` of ``examples`` (only ever of the training data).
+
+    The CRFs lean on word identity; copies with the lexicon's synonyms and
+    phrasal verbs in place of the task verbs, without determiners and
+    punctuation, in lower case, with vocatives, fillers and repeated words and
+    with commands run together teach every stage the verb classes and sloppy
+    speech. Deterministic: each example's copy depends on the seed and its id only.
+    """
+    out = []
+    for ex in examples:
+        rng = random.Random(f"{seed}:{ex.id}")
+        if rng.random() >= share or not ex.tasks:
+            continue
+        copy = _reword(ex, rng)
+        if copy is not None:
+            out.append(copy)
+    return out
 
 
 @dataclass
@@ -117,8 +304,13 @@ def train_models(
     output_dir: str | Path | None = None,
     spacy_model: str | None = None,
     params: dict[str, Any] | None = None,
+    augment_share: float = AUGMENT_SHARE,
 ) -> dict[str, Any]:
-    """Train all models on ``examples`` into ``output_dir``; returns the manifest it wrote."""
+    """Train all models on ``examples`` into ``output_dir``; returns the manifest it wrote.
+
+    ``augment_share`` of the examples also train in one reworded copy each
+    (:func:`augment`; 0 trains on the examples alone).
+    """
     if not examples:
         raise CorpusError("no training examples; build the corpus first (python -m decomplex_bt.corpus.build)")
     out = Path(output_dir) if output_dir is not None else DEFAULT_MODELS_DIR
@@ -128,7 +320,8 @@ def train_models(
         raise ModelError(f"cannot create the model directory {out}: {exc}") from exc
     params = {**CRF_PARAMS, **(params or {})}
     t0 = time.perf_counter()
-    data = training_data(examples, spacy_model)
+    copies = augment(examples, share=augment_share) if augment_share > 0 else []
+    data = training_data([*examples, *copies], spacy_model)
     models: dict[str, Any] = {}
     for name in model_files():
         xs, ys = data.sequences.get(name, ([], []))
@@ -142,6 +335,7 @@ def train_models(
     manifest = {
         "corpus_hash": corpus_hash(examples),
         "examples": len(examples),
+        "augmented_copies": len(copies),
         "spacy_model": spacy_model or "default",
         "params": params,
         "models": models,

@@ -44,3 +44,23 @@ def test_hedge_is_a_feature(nlp) -> None:
     df = doc_features(nlp("I think the iron might still be on."))
     (item,) = dependency_items(df, [6], ["check_state"])
     assert "hedge" in item and "hedge_verb" in item
+
+
+def test_dependency_items_see_a_bare_failure_clause_after_a_plain_command(nlp) -> None:
+    df = doc_features(nlp("Try to open the shed door. If that fails, bring me the spare key."))
+    lus = [df.words.index(w) for w in ("open", "bring")]
+    open_, bring = dependency_items(df, lus, ["opening", "bringing"])
+    assert "attempt" in open_ and "bare_next=neg|new" in open_ and "bare_next=failure" in open_
+    assert "bare_prev=neg|new" in bring and "opens_sentence=yes" in bring
+
+
+def test_dependency_items_see_instead_and_the_end_of_a_branch(nlp) -> None:
+    text = "Put the plates on the table, but if it is dirty, leave them on the counter instead. Either way, close the cupboard."
+    df = doc_features(nlp(text))
+    lus = [df.words.index(w) for w in ("put", "is", "leave", "close")]
+    put, is_, leave, close = dependency_items(df, lus, ["placing", "check_state", "placing", "closing"])
+    assert "replaced_later|same" in put and "replaces" in leave and "replaces" not in put
+    assert "ends_branch" in close and "ends_branch" not in leave
+    trailing = doc_features(nlp("If the hose is in the shed, bring it here, and close the shed either way."))
+    lus = [trailing.words.index(w) for w in ("is", "bring", "close")]
+    assert "ends_branch_after" in dependency_items(trailing, lus, ["check_state", "bringing", "closing"])[2]
