@@ -59,8 +59,13 @@ CRF_PARAMS: dict[str, Any] = {
 AUGMENT_SEED = 20261222
 """The seed of the training-data augmentation (the same corpus gives the same copies)."""
 
-AUGMENT_SHARE = 0.5
-"""The share of training examples that get one augmented copy (chosen on cross-validation)."""
+AUGMENT_SHARE = 0.0
+"""The share of training examples that get one augmented copy by default.
+
+0: the shipped models train on the corpus alone. The copies (:func:`augment`)
+have not yet been chosen on cross-validation; ``train_models(augment_share=0.5)``
+trains with them.
+"""
 
 SYNONYMS: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {
     # verb class -> (verb, particle after it) pairs that take the same arguments in the same places
@@ -219,7 +224,7 @@ def _reword(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstructio
 
 
 def augment(
-    examples: Sequence[AnnotatedInstruction], seed: int = AUGMENT_SEED, share: float = AUGMENT_SHARE
+    examples: Sequence[AnnotatedInstruction], seed: int = AUGMENT_SEED, share: float = 0.5
 ) -> list[AugmentedInstruction]:
     """Reworded training copies of a ``share`` of ``examples`` (only ever of the training data).
 
