@@ -151,9 +151,36 @@ HARD_SEED = 20261222
 """The hard kinds' own seed: adding them leaves the other generated examples as they were."""
 
 
+def acts_on_what_was_not_found(example: Example) -> bool:
+    """Whether a task of a negative branch handles the thing that a failed search or fetch did not reach.
+
+    ("..., or leave it on the couch if not", "try to leave a cup in the cupboard;
+    if not, drop it on the counter": the planner cannot know where the thing is.)
+    """
+    missing = {
+        a.value
+        for t in example.tasks
+        if t.type in ("searching", "bringing", "taking", "placing") and t.dependency == "conditional"
+        for a in t.arguments
+        if a.role == "theme"
+    }
+    return any(
+        a.value in missing
+        for t in example.tasks
+        if t.dependency == "dependent_negative" and t.type in ("bringing", "taking", "placing")
+        for a in t.arguments
+        if a.role == "theme"
+    )
+
+
 def generate_hard(nlp: Language, n: int = 1100, seed: int = HARD_SEED) -> list[Example]:
-    """Examples of the hard kinds (:mod:`decomplex_bt.corpus.hard`, ``gh-*`` ids): deterministic for a seed."""
-    return _compose(Composer(random.Random(seed)), nlp, [(hard_case, n, lambda k: 1 <= k <= 7)], "gh")
+    """Examples of the hard kinds (:mod:`decomplex_bt.corpus.hard`, ``gh-*`` ids): deterministic for a seed.
+
+    Examples that handle in a negative branch what was not found are dropped
+    afterwards (without renumbering, so the other ids and splits stay put).
+    """
+    examples = _compose(Composer(random.Random(seed)), nlp, [(hard_case, n, lambda k: 1 <= k <= 7)], "gh")
+    return [e for e in examples if not acts_on_what_was_not_found(e)]
 
 
 def main(argv: list[str] | None = None) -> int:

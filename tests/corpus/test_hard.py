@@ -19,7 +19,8 @@ def hard(nlp):
 
 def test_hard_examples_validate_are_deterministic_and_have_their_own_ids(hard, nlp):
     assert validate_corpus(hard, nlp) == []
-    assert [e.id for e in hard] == [f"gh-{k:05d}" for k in range(1, 81)]
+    ids = [e.id for e in hard]
+    assert len(ids) >= 75 and set(ids) <= {f"gh-{k:05d}" for k in range(1, 81)} and ids == sorted(ids)
     assert [e.to_dict() for e in generate_hard(nlp, n=80, seed=5)] == [e.to_dict() for e in hard]
 
 
@@ -27,6 +28,12 @@ def test_hard_examples_show_the_hard_kinds(hard):
     counts = Counter(t for e in hard for t in phenomena(e.interpretation()))
     for tag in ("negative", "implicit", "out_of_order", "retroactive_else", "unmarked", "merge", "statement", "branch_end"):
         assert counts[tag] >= 5, (tag, counts)
+
+
+def test_no_negative_branch_handles_what_was_not_found(hard):
+    from decomplex_bt.corpus.generator import acts_on_what_was_not_found
+
+    assert not any(acts_on_what_was_not_found(e) for e in hard)
 
 
 def test_a_failure_clause_makes_the_command_before_it_the_conditional(hard):
