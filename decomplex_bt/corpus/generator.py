@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import random
 import sys
+from collections.abc import Callable, Sequence
 
 from spacy.language import Language
 
@@ -24,6 +25,7 @@ from decomplex_bt.corpus.blocks import BLOCK_JOINS, conditional_block, count_tas
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import Item, Piece, assemble, finish, render, same_wording
 from decomplex_bt.corpus.gold import gold_graph
+from decomplex_bt.corpus.hard import hard_case
 from decomplex_bt.corpus.parsing import parse
 from decomplex_bt.corpus.validate import validate_example
 from decomplex_bt.nlu.language import load_language
@@ -105,10 +107,10 @@ def _style(c: Composer, items: list[Item]) -> list[Item]:
     return items
 
 
-def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
-    """The generated corpus: deterministic for a seed; every example passes the validator."""
-    c = Composer(random.Random(seed))
-    wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]
+def _compose(
+    c: Composer, nlp: Language, wanted: Sequence[tuple[Callable[[Composer], list[Item]], int, Callable[[int], bool]]], prefix: str
+) -> list[Example]:
+    """``wanted`` examples from each builder, kept only when the graph rules and the validator agree."""
     examples: list[Example] = []
     seen: set[str] = set()
     for build, n, ok in wanted:
@@ -134,8 +136,51 @@ def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context
             examples.append(example)
             made += 1
     for k, ex in enumerate(examples, 1):
-        ex.id = f"g-{k:05d}"
+        ex.id = f"{prefix}-{k:05d}"
     return examples
+
+
+def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
+    """The generated corpus: deterministic for a seed; every example passes the validator."""
+    c = Composer(random.Random(seed))
+    wanted = [(single, n_single, lambda k: k == 1), (complex_, n_complex, lambda k: 2 <= k <= 7), (no_task, n_context, lambda k: k == 0)]
+    return _compose(c, nlp, wanted, "g")
+
+
+HARD_SEED = 20261222
+"""The hard kinds' own seed: adding them leaves the other generated examples as they were."""
+
+
+def acts_on_what_was_not_found(example: Example) -> bool:
+    """Whether a task of a negative branch handles the thing that a failed search or fetch did not reach.
+
+    ("..., or leave it on the couch if not", "try to leave a cup in the cupboard;
+    if not, drop it on the counter": the planner cannot know where the thing is.)
+    """
+    missing = {
+        a.value
+        for t in example.tasks
+        if t.type in ("searching", "bringing", "taking", "placing") and t.dependency == "conditional"
+        for a in t.arguments
+        if a.role == "theme"
+    }
+    return any(
+        a.value in missing
+        for t in example.tasks
+        if t.dependency == "dependent_negative" and t.type in ("bringing", "taking", "placing")
+        for a in t.arguments
+        if a.role == "theme"
+    )
+
+
+def generate_hard(nlp: Language, n: int = 1100, seed: int = HARD_SEED) -> list[Example]:
+    """Examples of the hard kinds (:mod:`decomplex_bt.corpus.hard`, ``gh-*`` ids): deterministic for a seed.
+
+    Examples that handle in a negative branch what was not found are dropped
+    afterwards (without renumbering, so the other ids and splits stay put).
+    """
+    examples = _compose(Composer(random.Random(seed)), nlp, [(hard_case, n, lambda k: 1 <= k <= 7)], "gh")
+    return [e for e in examples if not acts_on_what_was_not_found(e)]
 
 
 def main(argv: list[str] | None = None) -> int:
