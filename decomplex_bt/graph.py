@@ -30,7 +30,7 @@ branch ends early and nothing is reordered.
 
 The module also holds the words those rules read (:data:`CONDITION_MARKS` and
 the rest, which the features of :mod:`decomplex_bt.nlu` and the phenomenon
-tags of :mod:`decomplex_bt.corpus.phenomena` read too) and the two graph
+tags of :mod:`decomplex_bt.nlu.phenomena` read too) and the two graph
 metrics of the evaluation: :func:`graph_exact_match` and
 :func:`ordering_error_rate`.
 """

@@ -116,7 +116,7 @@ def test_an_installed_wheel_carries_the_worlds_and_finds_them_from_any_directory
     listed = cli("worlds", "--json")
     assert listed.returncode == 0, listed.stderr
     worlds = json.loads(listed.stdout)["worlds"]
-    assert {w["name"] for w in worlds} == {"apartment", "apartment_moved", "office"}
+    assert {w["name"] for w in worlds} == {p.stem for p in (REPO / "worlds").glob("*.yaml")}
     assert all(Path(w["path"]).parent == site / "decomplex_bt" / "worlds" for w in worlds)
 
     planned = cli("plan", "--world", "apartment", "turn on the tv")

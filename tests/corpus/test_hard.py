@@ -8,8 +8,8 @@ import pytest
 
 from decomplex_bt.corpus import load_examples
 from decomplex_bt.corpus.generator import generate_hard
-from decomplex_bt.corpus.phenomena import TAGS, phenomena
 from decomplex_bt.corpus.validate import validate_corpus
+from decomplex_bt.nlu.phenomena import TAGS, phenomena
 
 
 @pytest.fixture(scope="module")

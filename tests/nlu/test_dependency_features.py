@@ -58,7 +58,7 @@ def test_dependency_items_see_instead_and_the_end_of_a_branch(nlp) -> None:
     text = "Put the plates on the table, but if it is dirty, leave them on the counter instead. Either way, close the cupboard."
     df = doc_features(nlp(text))
     lus = [df.words.index(w) for w in ("put", "is", "leave", "close")]
-    put, is_, leave, close = dependency_items(df, lus, ["placing", "check_state", "placing", "closing"])
+    put, _is, leave, close = dependency_items(df, lus, ["placing", "check_state", "placing", "closing"])
     assert "replaced_later|same" in put and "replaces" in leave and "replaces" not in put
     assert "ends_branch" in close and "ends_branch" not in leave
     trailing = doc_features(nlp("If the hose is in the shed, bring it here, and close the shed either way."))

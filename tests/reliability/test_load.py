@@ -20,6 +20,7 @@ from pathlib import Path
 import psutil
 import pytest
 
+from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS
 from decomplex_bt.transport.ports import free_port
 
 pytestmark = pytest.mark.timeout(900)  # a lost instruction must fail the test, not hang it
@@ -191,7 +192,8 @@ def test_a_burst_of_large_instructions_loses_none(make_stack, status_log) -> Non
 
 
 def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_log) -> None:
-    text = ("go to the kitchen and turn on the tv, then bring me the apple. " * 200)[:9999]  # ~1 s each
+    # as long as an instruction may be (longer ones are refused at once, which would prove nothing)
+    text = ("go to the kitchen and turn on the tv, then bring me the apple. " * 200)[:MAX_INSTRUCTION_CHARS]
     with make_stack() as stack:
         log = status_log(stack.session)
         replies = []
@@ -214,3 +216,4 @@ def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_l
     assert answered_before <= 1, f"'received' came after {answered_before} of the 4 interpret answers"
     assert log.terminal("not-held-up")["state"] == "success"
     assert len(replies) == 4 and all(len(r) == 1 and r[0].ok is not None for r in replies)
+    assert all(json.loads(r[0].ok.payload.to_bytes())["tasks"] for r in replies)  # interpreted, not refused
