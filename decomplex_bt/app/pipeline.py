@@ -50,6 +50,7 @@ from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED
 from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD
 from decomplex_bt.planning.wording import human
+from decomplex_bt.recording.recorder import default_recordings_dir
 from decomplex_bt.transport.skill_client import ZenohSkillClient
 from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state
 
@@ -85,7 +86,8 @@ class PipelineConfig:
     state_timeout_s: float = DEFAULT_STATE_TIMEOUT_S  # wall seconds to wait for the world's state
     run_timeout_s: float | None = None  # wall seconds the tree may run (None: no bound beyond each skill's)
     worlds_dir: Path | None = None  # looked in first for a world given by name
-    recordings_dir: Path = Path("recordings")  # the only folder recordings are written to
+    # the only folder recordings are written to: ./recordings in a checkout, else the user's data folder
+    recordings_dir: Path = field(default_factory=default_recordings_dir)
     record: bool = True  # record every run to an MCAP file
     robot: str = DEFAULT_ROBOT  # the robot's name in the key space
 

@@ -20,6 +20,7 @@ from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, valid_robot_name
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
+from decomplex_bt.recording.recorder import default_recordings_dir
 
 #: how far each command goes through the pipeline, shallowest first
 DEPTHS: tuple[str, ...] = ("interpret", "plan", "compile", "run", "serve")
@@ -81,9 +82,10 @@ def add_pipeline_options(parser: argparse.ArgumentParser, depth: str, *, world_d
     robot.add_argument("--run-timeout", "--timeout", dest="run_timeout", type=float, default=run_timeout_default,
                        metavar="S", help=f"give up on the tree after S wall seconds (default: {limit})")
     recordings = parser.add_argument_group("recordings")
-    recordings.add_argument("--recordings", metavar="DIR", default=str(_DEFAULTS.recordings_dir),
-                            help="the recordings folder: the only place a recording is written "
-                                 f"(default: {_DEFAULTS.recordings_dir})")
+    recordings.add_argument("--recordings", metavar="DIR", default=None,
+                            help="the recordings folder: the only place a recording is written (default: "
+                                 "./recordings when it exists, as in a checkout, else "
+                                 "$XDG_DATA_HOME/decomplex_bt/recordings or ~/.local/share/decomplex_bt/recordings)")
     recordings.add_argument("--no-record", action="store_true", help="do not record runs")
 
 
@@ -120,7 +122,7 @@ def pipeline_config(args: argparse.Namespace) -> PipelineConfig:
             raise InputError(f"robot name {args.robot!r} must be 1-64 letters, digits, '_' or '-'")
         _positive(args, "skill_timeout", "state_timeout", "run_timeout")
         values.update(robot=args.robot, skill_timeout_s=args.skill_timeout, state_timeout_s=args.state_timeout,
-                      run_timeout_s=args.run_timeout, recordings_dir=Path(args.recordings),
+                      run_timeout_s=args.run_timeout, recordings_dir=Path(args.recordings) if args.recordings else default_recordings_dir(),
                       record=not args.no_record)
     return PipelineConfig(**values)
 

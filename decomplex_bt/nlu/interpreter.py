@@ -16,7 +16,6 @@ corrections.
 from __future__ import annotations
 
 import dataclasses
-import re
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -25,7 +24,7 @@ from spacy.tokens import Doc
 
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.interpretation import ControlFlowGraph, Interpretation, Task
-from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS  # the one limit of every entry point
+from decomplex_bt.contract.limits import check_instruction_text  # the one input check of every entry point
 from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.coordination import split_coordination
@@ -38,37 +37,6 @@ from decomplex_bt.nlu.spelling import RepairedText, SpellingRepair
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import check_association, check_variant
-
-REFUSED_CATEGORIES: tuple[str, ...] = ("Cc", "Cs", "Co")
-"""Unicode categories an instruction may not contain (tab, newline and carriage return aside)."""
-
-_REFUSED_CHARACTERS = re.compile(
-    "[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f"  # Cc: the C0 and C1 controls
-    "\ud800-\udfff"  # Cs: surrogates
-    "\ue000-\uf8ff\U000f0000-\U000ffffd\U00100000-\U0010fffd]"  # Co: the private use areas
-)
-"""The characters of :data:`REFUSED_CATEGORIES` but tab, newline and carriage return (the
-Unicode stability policy fixes these ranges; a test checks them against ``unicodedata``)."""
-
-
-def check_text(text: object) -> str:
-    """``text`` if it is an instruction the pipeline can read, else InputError saying why.
-
-    Control characters other than tab and newline (binary junk) are refused;
-    any other script or emoji is accepted (it just evokes no task).
-    """
-    if isinstance(text, (bytes, bytearray)):
-        raise InputError("the instruction must be text, not bytes; decode it first (UTF-8)")
-    if not isinstance(text, str):
-        raise InputError(f"the instruction must be a string, not {type(text).__name__}")
-    if len(text) > MAX_INSTRUCTION_CHARS:
-        raise InputError(
-            f"the instruction is {len(text)} characters long; the limit is {MAX_INSTRUCTION_CHARS}: split it up"
-        )
-    found = _REFUSED_CHARACTERS.search(text)
-    if found:
-        raise InputError(f"the instruction contains the control character U+{ord(found[0]):04X}; send plain text")
-    return text
 
 
 class Interpreter:
@@ -187,7 +155,7 @@ class Interpreter:
         ``names``: words the world knows (:func:`decomplex_bt.nlu.spelling.world_words`),
         never corrected and proposed as corrections.
         """
-        text = check_text(text)
+        text = check_instruction_text(text)
         if not text.strip():
             return Interpretation(instruction=text)
         repaired = self.repair(text, names)
@@ -198,7 +166,7 @@ class Interpreter:
         checked = []
         for k, text in enumerate(texts, 1):
             try:
-                checked.append(check_text(text))
+                checked.append(check_instruction_text(text))
             except InputError as exc:
                 raise InputError(f"instruction {k}: {exc}") from None
         names = list(names)

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from decomplex_bt import Interpreter
 from decomplex_bt.contract.errors import InputError, ModelError
 from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, Interpretation
-from decomplex_bt.nlu.interpreter import MAX_INSTRUCTION_CHARS
+from decomplex_bt.contract.limits import MAX_INSTRUCTION_CHARS
 
 DOCS_EXAMPLE_TEXT = "Bring me some coffee if it is hot"
 
@@ -148,12 +148,12 @@ def test_refused_characters_are_the_refused_categories() -> None:
     import sys
     import unicodedata
 
-    from decomplex_bt.nlu.interpreter import _REFUSED_CHARACTERS, REFUSED_CATEGORIES, check_text
+    from decomplex_bt.contract.limits import REFUSED_CATEGORIES, REFUSED_CHARACTERS, check_instruction_text
 
     for cp in range(sys.maxunicode + 1):
         ch = chr(cp)
         refused = ch not in "\t\n\r" and unicodedata.category(ch) in REFUSED_CATEGORIES
-        assert bool(_REFUSED_CHARACTERS.match(ch)) == refused, f"U+{cp:04X}"
+        assert bool(REFUSED_CHARACTERS.match(ch)) == refused, f"U+{cp:04X}"
     with pytest.raises(InputError, match=r"U\+0007"):
-        check_text("ring \x07 the bell \x01")
-    assert check_text("tab\tnew\nline\r ok é 日本 🙂") == "tab\tnew\nline\r ok é 日本 🙂"
+        check_instruction_text("ring \x07 the bell \x01")
+    assert check_instruction_text("tab\tnew\nline\r ok é 日本 🙂") == "tab\tnew\nline\r ok é 日本 🙂"
