@@ -177,7 +177,7 @@ class ArgumentTagger(VariantTagger):
         paths: list[list[list[int] | None]] = [[None] * len(lus) for _, lus, _ in instructions]
         if self.variant == "max_joint":
             sizes = [len(df.words) for df, _, _ in instructions]
-            splits, paths = self._max_joint_splits(emissions, [lus for _, lus, _ in instructions], splits, sizes)
+            splits, paths = self.max_joint_splits(emissions, [lus for _, lus, _ in instructions], splits, sizes)
         outside = model.label_index[OUTSIDE]
         # the labels of each task still without a path, in one batch of Viterbi passes
         regions = [regions_from_splits(lus, sp, len(df.words)) for (df, lus, _), sp in zip(instructions, splits)]
@@ -209,7 +209,7 @@ class ArgumentTagger(VariantTagger):
         shared = arguments_from_labels(df, labels)
         return [list(shared) for _ in lus]
 
-    def _max_joint_splits(
+    def max_joint_splits(
         self,
         emissions: Sequence[list[np.ndarray]],
         lus: Sequence[Sequence[int]],

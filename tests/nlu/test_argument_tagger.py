@@ -149,7 +149,7 @@ def test_windowed_max_joint_equals_brute_force(taggers, nlp) -> None:
         for (lo, hi), lu, tt in zip(windows, lus, types)
     ]
     naive = naive_splits(df, lus)
-    [fast], _ = tagger._max_joint_splits([emissions], [lus], [naive], [n])
+    [fast], _ = tagger.max_joint_splits([emissions], [lus], [naive], [n])
     whole = [model.emissions(association_items(df, lu, tt, lus)) for lu, tt in zip(lus, types)]
     lo = 0
     for j in range(len(lus) - 1):
