@@ -39,7 +39,11 @@ def test_payloads_are_capped_in_bytes() -> None:
         check_payload_size(b"a" * (MAX_PAYLOAD_BYTES + 1))
 
 
-def test_the_interpreter_reads_the_same_limit() -> None:
-    from decomplex_bt.nlu import interpreter
-
-    assert interpreter.MAX_INSTRUCTION_CHARS == MAX_INSTRUCTION_CHARS
+def test_the_interpreter_checks_its_input_with_the_same_check(interpreter) -> None:
+    too_long = "turn on the tv " * (MAX_INSTRUCTION_CHARS // 15 + 1)
+    with pytest.raises(InputError) as by_contract:
+        check_instruction_text(too_long)
+    with pytest.raises(InputError) as by_interpreter:
+        interpreter.interpret(too_long)
+    assert str(by_interpreter.value) == str(by_contract.value)
+    assert interpreter.interpret("turn on the tv" + " " * (MAX_INSTRUCTION_CHARS - 14)).tasks

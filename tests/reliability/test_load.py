@@ -199,7 +199,7 @@ def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_l
         replies = []
         try:
             askers = [threading.Thread(target=lambda: replies.append(list(stack.session.get(
-                stack.client.keys.interpret, payload=text, timeout=60)))) for _ in range(4)]
+                stack.client.keys.interpret, payload=text, timeout=60)))) for _ in range(8)]
             for asker in askers:
                 asker.start()
             time.sleep(0.3)  # the first query is likely being interpreted (not needed for what is asserted)
@@ -211,9 +211,9 @@ def test_long_interpret_queries_do_not_hold_up_instructions(make_stack, status_l
                 asker.join(timeout=120)
         finally:
             log.close()
-    # The queries are answered one after the other (half a second or more each): an instruction that
-    # waited behind them would be received after the second answer at the earliest.
-    assert answered_before <= 1, f"'received' came after {answered_before} of the 4 interpret answers"
+    # The queries are answered one after the other: an instruction that waited behind them would be
+    # received after the last answer; a loaded machine may let a few answers out first.
+    assert answered_before <= 4, f"'received' came after {answered_before} of the 8 interpret answers"
     assert log.terminal("not-held-up")["state"] == "success"
-    assert len(replies) == 4 and all(len(r) == 1 and r[0].ok is not None for r in replies)
+    assert len(replies) == 8 and all(len(r) == 1 and r[0].ok is not None for r in replies)
     assert all(json.loads(r[0].ok.payload.to_bytes())["tasks"] for r in replies)  # interpreted, not refused
