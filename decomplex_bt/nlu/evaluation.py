@@ -3,7 +3,11 @@
 - tasks: type P/R/F1 per type and micro (a task counts when its lexical-unit
   token and its type are right), end to end from text;
 - arguments, given the gold tasks, for each association variant: exact match
-  (all arguments of a task exactly right), token-level and span F1;
+  (all arguments of a task exactly right), token-level, span and head F1 (an
+  argument counts when its role and its head word are right: the word a
+  listener would name, whatever the span's edges);
+- the keyword-and-rule tagger of :mod:`decomplex_bt.nlu.keyword_baseline` on
+  the same tasks and arguments: the floor the CRFs must beat;
 - dependencies, given the gold tasks: P/R/F1 per label and weighted F1 for the
   rule baseline, the -TF model and the full model;
 - control flow graph, end to end from text: exact match and ordering error
@@ -32,7 +36,14 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS, TASK_TYPES, ControlFlowGraph, Interpretation, Task
+from decomplex_bt.contract.interpretation import (
+    DEPENDENCY_LABELS,
+    TASK_TYPES,
+    Argument,
+    ControlFlowGraph,
+    Interpretation,
+    Task,
+)
 from decomplex_bt.graph import build_graph, graph_exact_match, ordering_error_rate
 from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
@@ -40,6 +51,7 @@ from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
+from decomplex_bt.nlu.keyword_baseline import keyword_arguments, keyword_tasks
 from decomplex_bt.nlu.language import load_language
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.phenomena import TAGS, phenomena
@@ -50,6 +62,9 @@ from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 
 DEPENDENCY_SYSTEMS: tuple[str, ...] = ("baseline", "tf", "full")
 """Dependency labellers compared: the rule baseline, -TF and full."""
+
+KEYWORD_BASELINE = "keyword_baseline"
+"""The name under which the keyword-and-rule tagger's task and argument figures are reported."""
 
 PHENOMENON_SYSTEMS: tuple[str, ...] = ("full", "baseline")
 """The dependency systems the per-phenomenon table compares."""
@@ -136,6 +151,26 @@ class _ArgumentCounts:
     tasks: int = 0
     token: dict[str, PRF] = field(default_factory=dict)
     span: dict[str, PRF] = field(default_factory=dict)
+    head: dict[str, PRF] = field(default_factory=dict)
+
+    def count(self, df: DocFeatures, gold: Task, found: Sequence[Argument]) -> None:
+        """Score the arguments ``found`` for one gold task."""
+        self.tasks += 1
+        gold_spans = {((a.start, a.end), a.role) for a in gold.arguments}
+        pred_spans = {((a.start, a.end), a.role) for a in found}
+        self.exact += gold_spans == pred_spans
+        _score_sets(self.span, gold_spans, pred_spans)
+        _score_sets(self.token, _token_roles(df, gold.arguments), _token_roles(df, found))
+        _score_sets(self.head, _head_roles(df, gold.arguments), _head_roles(df, found))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "exact_match": round(self.exact / self.tasks, 4) if self.tasks else 0.0,
+            "token": _micro(self.token),
+            "span": _micro(self.span),
+            "head": _micro(self.head),
+            "tasks": self.tasks,
+        }
 
 
 @dataclass
@@ -167,13 +202,31 @@ class _PhenomenonCounts:
         return out
 
 
-def _token_roles(df: DocFeatures, task: Task) -> set[tuple[int, str]]:
+def _token_roles(df: DocFeatures, arguments: Sequence[Argument]) -> set[tuple[int, str]]:
     out: set[tuple[int, str]] = set()
-    for a in task.arguments:
+    for a in arguments:
         span = token_span(df.doc, a.start, a.end)
         if span:
             out.update((i, a.role) for i in range(*span))
     return out
+
+
+def argument_head(df: DocFeatures, argument: Argument) -> int | None:
+    """The token an argument is about: its span's syntactic root, or a leading preposition's object
+    ("to the kitchen" -> "kitchen")."""
+    span = token_span(df.doc, argument.start, argument.end)
+    if span is None:
+        return None
+    root = df.doc[span[0] : span[1]].root
+    if root.pos_ == "ADP":
+        obj = next((c for c in root.children if c.dep_ in ("pobj", "pcomp") and span[0] <= c.i < span[1]), None)
+        if obj is not None:
+            root = obj
+    return root.i
+
+
+def _head_roles(df: DocFeatures, arguments: Sequence[Argument]) -> set[tuple[int, str]]:
+    return {(h, a.role) for a in arguments if (h := argument_head(df, a)) is not None}
 
 
 @dataclass
@@ -206,6 +259,8 @@ def evaluate(
     nlp = load_language(spacy_model)
     task_counts: dict[str, PRF] = {}
     arg_counts = {a: _ArgumentCounts() for a in ASSOCIATIONS}
+    keyword_task_counts: dict[str, PRF] = {}
+    keyword_arg_counts = _ArgumentCounts()
     dep_counts: dict[str, dict[str, PRF]] = {s: {} for s in DEPENDENCY_SYSTEMS}
     graph_counts = {(s, m): _GraphCounts() for s in DEPENDENCY_SYSTEMS for m in (True, False)}
     tag_counts = {tag: _PhenomenonCounts() for tag in TAGS}
@@ -228,16 +283,17 @@ def evaluate(
             {(t.lexical_unit.start, t.type) for t in gold},
             {(t.lexical_unit.start, t.type) for t in predicted},
         )
+        _score_sets(
+            keyword_task_counts,
+            {(t.lexical_unit.start, t.type) for t in gold},
+            {(df.token_starts[m.token], m.type) for m in keyword_tasks(df.doc)},
+        )
         # 2. arguments given the gold tasks
         for variant, tagger in models.arguments.items():
-            found = arg_counts[variant]
             for g, p in zip(gold, _arguments(tagger, df, gold)):
-                found.tasks += 1
-                gold_spans = {((a.start, a.end), a.role) for a in g.arguments}
-                pred_spans = {((a.start, a.end), a.role) for a in p.arguments}
-                found.exact += gold_spans == pred_spans
-                _score_sets(found.span, gold_spans, pred_spans)
-                _score_sets(found.token, _token_roles(df, g), _token_roles(df, p))
+                arg_counts[variant].count(df, g, p.arguments)
+        for g, found in zip(gold, keyword_arguments(df.doc, gold)):
+            keyword_arg_counts.count(df, g, found)
         # 3. dependencies given the gold tasks
         gold_labels = {(i, t.dependency) for i, t in enumerate(gold)}
         for system in DEPENDENCY_SYSTEMS:
@@ -264,14 +320,7 @@ def evaluate(
                     scored.oer += oer
 
     per_type = {t: task_counts.get(t, PRF()).to_dict() for t in TASK_TYPES if t in task_counts}
-    arguments = {}
-    for variant, c in arg_counts.items():
-        arguments[variant] = {
-            "exact_match": round(c.exact / c.tasks, 4) if c.tasks else 0.0,
-            "token": _micro(c.token),
-            "span": _micro(c.span),
-            "tasks": c.tasks,
-        }
+    arguments = {variant: c.to_dict() for variant, c in arg_counts.items()}
     dependencies = {}
     for system, per_label in dep_counts.items():
         table = {label: per_label.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
@@ -287,6 +336,7 @@ def evaluate(
         "tasks": {"per_type": per_type, "micro": _micro(task_counts)},
         "arguments": arguments,
         "dependencies": dependencies,
+        KEYWORD_BASELINE: {"tasks": _micro(keyword_task_counts), "arguments": keyword_arg_counts.to_dict()},
         "graph": graph,
         "phenomena": {tag: counts.to_dict() for tag, counts in tag_counts.items() if counts.examples},
     }
@@ -304,15 +354,21 @@ def tables(results: dict[str, Any], title: str = "") -> Iterable[Table]:
     for name, d in results["tasks"]["per_type"].items():
         t.add_row(*_prf_row(name, d))
     t.add_row(*_prf_row("micro", results["tasks"]["micro"]))
+    keyword = results.get(KEYWORD_BASELINE)
+    if keyword:
+        t.add_row(*_prf_row("keyword baseline (micro)", keyword["tasks"]))
     yield t
     t = Table(title="Argument identification (gold tasks)")
-    for col in ("association", "exact match", "token P", "token R", "token F1", "span F1"):
+    for col in ("association", "exact match", "token P", "token R", "token F1", "span F1", "head F1"):
         t.add_column(col)
-    for variant, d in results["arguments"].items():
+    rows = dict(results["arguments"])
+    if keyword:
+        rows["keyword baseline"] = keyword["arguments"]
+    for variant, d in rows.items():
         tok = d["token"]
         t.add_row(
             variant, f"{d['exact_match']:.3f}", f"{tok['precision']:.3f}", f"{tok['recall']:.3f}",
-            f"{tok['f1']:.3f}", f"{d['span']['f1']:.3f}",
+            f"{tok['f1']:.3f}", f"{d['span']['f1']:.3f}", f"{d['head']['f1']:.3f}",
         )
     yield t
     t = Table(title="Dependency resolution (gold tasks): F1 per label")

@@ -91,11 +91,16 @@ def test_evaluation_tables_on_the_training_data(trained) -> None:
     out, _ = trained
     results = evaluate(tiny_corpus(), models_dir=out)
     assert results["examples"] == len(tiny_corpus())
-    assert set(results) == {"examples", "tasks", "arguments", "dependencies", "graph", "phenomena"}
+    assert set(results) == {"examples", "tasks", "arguments", "dependencies", "keyword_baseline", "graph", "phenomena"}
     assert results["tasks"]["micro"]["f1"] > 0.8  # it has seen these sentences
     assert set(results["arguments"]) == {"none", "naive", "max_joint"}
     assert results["arguments"]["max_joint"]["tasks"] == 14
     assert results["arguments"]["max_joint"]["span"]["f1"] >= results["arguments"]["none"]["span"]["f1"]
+    # a head is right whenever the span is, so head F1 is never below span F1
+    assert results["arguments"]["max_joint"]["head"]["f1"] >= results["arguments"]["max_joint"]["span"]["f1"]
+    keyword = results["keyword_baseline"]
+    assert keyword["arguments"]["tasks"] == 14
+    assert 0.0 < keyword["tasks"]["f1"] <= 1.0  # the rules find some of these tasks, from the lexicon alone
     assert set(results["dependencies"]) == {"baseline", "tf", "full"}
     for system in results["graph"].values():
         for mode in ("merge", "no_merge"):
@@ -105,6 +110,7 @@ def test_evaluation_tables_on_the_training_data(trained) -> None:
     text = buf.getvalue()
     for title in ("Task identification", "Argument identification", "Dependency resolution", "Control flow graph"):
         assert title in text
+    assert "keyword baseline" in text
 
 
 def test_figures_per_phenomenon_count_the_tagged_examples(trained) -> None:
