@@ -205,12 +205,16 @@ class Pipeline:
                     return load_world(candidate)
         return load_world(name_or_path)
 
-    def interpret(self, text: object) -> Interpretation:
-        """Stage 1: the Interpretation of one instruction (InputError for text no stage accepts)."""
-        interpretation: Interpretation = self.interpreter.interpret(check_instruction_text(text))
+    def interpret(self, text: object, world: WorldModel | None = None) -> Interpretation:
+        """Stage 1: the Interpretation of one instruction (InputError for text no stage accepts).
+
+        With a ``world``, its names are words the spelling repair knows: never
+        "corrected", and offered as corrections ("the kitchn table" -> "kitchen").
+        """
+        interpretation: Interpretation = self.interpreter.interpret(check_instruction_text(text), _names(world))
         return interpretation
 
-    def interpret_batch(self, texts: Sequence[str]) -> list[Interpretation]:
+    def interpret_batch(self, texts: Sequence[str], world: WorldModel | None = None) -> list[Interpretation]:
         """Stage 1 for many instructions at once (parsed together; same result as one by one).
 
         InputError names the first unusable instruction by its place (``instruction 2: ...``).
@@ -220,7 +224,7 @@ class Pipeline:
                 check_instruction_text(text)
             except InputError as exc:
                 raise InputError(f"instruction {place}: {exc}") from None
-        return list(self.interpreter.interpret_batch(texts))
+        return list(self.interpreter.interpret_batch(texts, _names(world)))
 
     def plan(self, interpretation: Interpretation, world: WorldModel, *, answerer: Answerer | None = None,
              state: WorldState | None = None) -> ExecutionPlan:
@@ -324,7 +328,7 @@ class Pipeline:
             if not text.strip():
                 raise InputError("the instruction is empty: say what the robot should do")
 
-            interpretation = run.timed("interpret_ms", self.interpret, text)
+            interpretation = run.timed("interpret_ms", self.interpret, text, world)
             run.interpreted(interpretation)
 
             state = fetch_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
@@ -546,3 +550,12 @@ def _quote(text: str, limit: int = 80) -> str:
     """The instruction in quotes, shortened for a one-line message."""
     text = " ".join(text.split())
     return f'"{text if len(text) <= limit else text[:limit - 3] + "..."}"'
+
+
+def _names(world: WorldModel | None) -> list[str]:
+    """The words of ``world``'s names that spelling repair must know (none without a world)."""
+    if world is None:
+        return []
+    from decomplex_bt.nlu.spelling import world_words
+
+    return world_words(world)

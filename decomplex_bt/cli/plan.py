@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("give either TEXT or --interpretation FILE")
     pipeline = Pipeline(pipeline_config(args))
     world = pipeline.load_world(args.world)
-    interpretation = _load_interpretation(args.interpretation) if args.interpretation else pipeline.interpret(args.text)
+    interpretation = _load_interpretation(args.interpretation) if args.interpretation else pipeline.interpret(args.text, world)
     plan = pipeline.plan(interpretation, world, answerer=answerer_from_args(args))
     print(json.dumps(plan.to_dict(), indent=2) if args.json else format_plan(plan))
     return 0

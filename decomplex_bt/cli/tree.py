@@ -32,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
 
     pipeline = Pipeline(pipeline_config(args))
     world = pipeline.load_world(args.world)
-    plan = pipeline.plan(pipeline.interpret(args.text), world, answerer=answerer_from_args(args))
+    plan = pipeline.plan(pipeline.interpret(args.text, world), world, answerer=answerer_from_args(args))
     tree = pipeline.compile(plan, world)
     print(text_tree(tree.root, unicode=args.unicode and stdout_is_utf8()), end="")
     if args.dot:

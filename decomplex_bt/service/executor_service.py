@@ -105,7 +105,7 @@ class InstructionPipeline(Protocol):
     @property
     def interpreter(self) -> Any: ...
 
-    def interpret(self, text: object) -> Interpretation: ...
+    def interpret(self, text: object, world: WorldModel | None = None) -> Interpretation: ...
 
     def recording(self, world: str, instruction_id: str) -> AbstractContextManager[_Recording]: ...
 
@@ -380,7 +380,7 @@ class ExecutorService:
         payload = query.payload.to_bytes() if query.payload is not None else b""
         try:
             text = check_payload_size(payload, "query payload").decode("utf-8")
-            reply = self.pipeline.interpret(text).to_dict()
+            reply = self.pipeline.interpret(text, self.world).to_dict()
         except UnicodeDecodeError:
             reply = {"error": "query payload is not UTF-8 text"}
         except DecomplexError as exc:

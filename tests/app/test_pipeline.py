@@ -207,3 +207,18 @@ def test_a_recording_path_outside_the_folder_is_refused_before_anything_runs(tmp
             pass
     with Pipeline(PipelineConfig(record=False)).recording("apartment", "x") as off:
         assert off.path is None and off.name is None
+
+
+def test_the_worlds_names_are_words_the_spelling_repair_knows(interpreter):
+    # "keycard" and "kitchenette" are in the office world, not in the shipped word list:
+    # without the world the misspellings stand; with it they are corrected, and reported.
+    p = pipeline(interpreter)
+    text = "bring the keycrd to the kitchenete"
+    assert p.interpret(text).corrections == []
+    interpretation = p.interpret(text, world("office"))
+    assert interpretation.instruction == "bring the keycard to the kitchenette"
+    assert [(c.original, c.corrected) for c in interpretation.corrections] == [
+        ("keycrd", "keycard"), ("kitchenete", "kitchenette")]
+    bringing = interpretation.tasks[0]
+    assert bringing.type == "bringing"
+    assert {a.role: a.text for a in bringing.arguments}["theme"] == "the keycard"
