@@ -1,7 +1,7 @@
 # The apartment with things put away: the mug in the cupboard, the glasses and the pen in the
 # bedroom drawer, the keys in the kitchen drawer, the towel in the bathroom cabinet. Every one
 # of them sits in a closed container, so reaching or finding it means opening and closing it.
-# CONTRACT.md §3 format; read with a YAML 1.2 loader, so `on:` is the string "on".
+# World file format: docs/worlds.md; read with a YAML 1.2 loader, so `on:` is the string "on".
 name: apartment_closed
 robot: {at: living_room}
 

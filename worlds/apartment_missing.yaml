@@ -2,7 +2,7 @@
 # apartment.yaml says, but the milk and the keys are not in the flat at all (actually: none),
 # the mug is in the cupboard and the glasses are in the bedroom drawer. Only the simulation
 # reads `actually` (docs/worlds.md); planning goes by the belief and finds out on the spot.
-# CONTRACT.md §3 format; read with a YAML 1.2 loader, so `on:` is the string "on".
+# World file format: docs/worlds.md; read with a YAML 1.2 loader, so `on:` is the string "on".
 name: apartment_missing
 robot: {at: living_room}
 
