@@ -45,6 +45,7 @@ from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.contract.limits import check_instruction_text
 from decomplex_bt.contract.messages import new_id
+from decomplex_bt.contract.plan import Action
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status
 from decomplex_bt.contract.world_state import WorldState
@@ -352,6 +353,25 @@ class Pipeline:
             return run.end(FAILURE, error=str(exc))
 
 
+def _stopped_task(report: RunReport) -> TaskOutcome | None:
+    """The verdict on the task whose skill failed and stopped the tree, when its goal was never checked.
+
+    A task whose step fails ends before its goal check, so without this the
+    report's ``tasks`` would say nothing of the very task that went wrong.
+    """
+    failed = next((a for a in reversed(report.actions) if a.get("result") not in ("success", "running")), None)
+    if failed is None or report.plan is None:
+        return None
+    action = Action(str(failed["action"]), tuple(str(a) for a in failed.get("args", ())))
+    checked = {t.task for t in report.tasks}
+    for node in report.plan.walk():
+        task = node.plan
+        if task.task_id not in checked and (action in task.actions or action == task.condition):
+            why = failed.get("message") or failed.get("result")
+            return TaskOutcome(task.task_id, False, f"{action.name} failed: {why}", task.description)
+    return None
+
+
 def room_search_verdicts(report: RunReport) -> list[TaskOutcome]:
     """The task outcomes with each plain room search judged as one task: found at any spot, or not at all.
 
@@ -460,10 +480,13 @@ class _Run:
             if result.ok:
                 return self.end(FAILURE, error=str(exc))
         report.tasks[:] = room_search_verdicts(report)
+        missed = report.not_achieved  # goals checked and not reached (a failed step is reported as itself below)
+        stopped = None if result.ok else _stopped_task(report)
+        if stopped is not None:
+            report.tasks.append(stopped)
         for outcome in report.tasks:
             self.log(f"task {outcome.task} {'achieved' if outcome.achieved else 'NOT achieved'}: {outcome.reason}",
                      level=2 if outcome.achieved else 4)
-        missed = report.not_achieved
         if result.ok and not missed:
             return self.end(SUCCESS)
         report.failed_node = result.failed_node

@@ -62,6 +62,18 @@ def test_a_search_that_finds_nothing_is_a_failure_naming_the_task(interpreter):
     assert terminal["state"] == "failure"
 
 
+def test_a_task_whose_step_fails_is_reported_as_not_achieved_with_the_steps_reason(interpreter):
+    # The milk is not in the fridge the robot believes it is in: the pick fails and the tree stops.
+    report, terminal = run("Bring me the milk and switch on the tv", "apartment_missing", interpreter)
+    assert report.status == "failure"
+    assert calls(report)[-1] == ("pick", "milk", "fridge")
+    assert achieved(report) == [("t0", False)]  # the tv was never tried, so it has no verdict
+    assert report.tasks[0].description == "bring the milk to me"
+    assert report.tasks[0].reason.startswith("pick failed: ") and "milk" in report.tasks[0].reason
+    assert report.failed_node == "Pick milk"
+    assert terminal["tasks"] == [t.to_dict() for t in report.tasks]
+
+
 def test_looking_in_the_kitchen_for_the_milk_in_the_fridge_succeeds_only_when_it_is_seen(interpreter):
     report, _ = run("Look for the milk in the kitchen", "apartment", interpreter)
     searches = [a for a in report.actions if a["action"] == "search" and a["args"][0] == "milk"]
