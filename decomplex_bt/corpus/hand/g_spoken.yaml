@@ -636,3 +636,606 @@
   text: "open bathroom window"
   tasks:
     - "opening open s | theme=bathroom window"
+- id: hg-0131
+  text: "chuck the whites in the washing machine and fire the machine up"
+  tasks:
+    - "placing chuck s | theme=the whites | goal=in the washing machine"
+    - "switching fire s | theme=the machine | state=up"
+- id: hg-0132
+  text: "take the clothes out of the dryer and bring em up to my room"
+  tasks:
+    - "taking take s | theme=the clothes | source=out of the dryer"
+    - "bringing bring s | theme=em->the clothes | goal=to my room"
+- id: hg-0133
+  text: "hang the wet jeans on the clothes horse in the laundry"
+  tasks:
+    - "placing hang s | theme=the wet jeans | goal=on the clothes horse in the laundry"
+- id: hg-0134
+  text: "is the washer done yet if it is take the stuff out"
+  tasks:
+    - "check_state is c | theme=the washer | state=done"
+    - "check_state is c | theme=it->the washer"
+    - "taking take dp | theme=the stuff"
+- id: hg-0135
+  text: "fold, no, just pile the towels on top of the dryer"
+  tasks:
+    - "placing pile s | theme=the towels | goal=on top of the dryer"
+- id: hg-0136
+  text: "laundry basket to the bedroom please take it up"
+  tasks:
+    - "bringing take s | theme=it | goal=up"
+  note: "the fronted noun phrase is no argument; 'up' is where to"
+- id: hg-0137
+  text: "trun the iron off its in the laundry room"
+  tasks:
+    - "switching trun s | theme=the iron | state=off"
+  note: "the place remark after the request is plain context"
+- id: hg-0138
+  text: "step out onto the balcony and bring the washing in"
+  tasks:
+    - "motion step s | goal=onto the balcony"
+    - "bringing bring s | theme=the washing | goal=in"
+- id: hg-0139
+  text: "head out to the balcony and close the sunshade"
+  tasks:
+    - "motion head s | goal=to the balcony"
+    - "closing close s | theme=the sunshade"
+- id: hg-0140
+  text: "could you switch the fairy lights on out on the balcony"
+  tasks:
+    - "switching switch s | theme=the fairy lights | state=on | location=on the balcony"
+- id: hg-0141
+  text: "take the herb pots off the balcony railing its getting windy"
+  tasks:
+    - "taking take s | theme=the herb pots | source=off the balcony railing"
+- id: hg-0142
+  text: "shut balcony door"
+  tasks:
+    - "closing shut s | theme=balcony door"
+- id: hg-0143
+  text: "bring the ashtray in from the balcony and chuck it in the sink"
+  tasks:
+    - "bringing bring s | theme=the ashtray | source=from the balcony"
+    - "placing chuck s | theme=it->the ashtray | goal=in the sink"
+- id: hg-0144
+  text: "pop the oven on to two hundred"
+  tasks:
+    - "switching pop s | theme=the oven | state=on"
+- id: hg-0145
+  text: "get the butter out the fridge and leave it on the counter to soften"
+  tasks:
+    - "taking get s | theme=the butter | source=out the fridge"
+    - "placing leave s | theme=it->the butter | goal=on the counter"
+- id: hg-0146
+  text: "bring me a spoon um a teaspoon from the drawer by the sink"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=a teaspoon | source=from the drawer by the sink"
+  note: "the self-correction inside the theme: the corrected phrase is the theme"
+- id: hg-0147
+  text: "turn the hob off the pasta's done"
+  tasks:
+    - "switching turn s | theme=the hob | state=off"
+  note: "the remark is context"
+- id: hg-0148
+  text: "open the fridge n grab me a yoghurt"
+  tasks:
+    - "opening open s | theme=the fridge"
+    - "bringing grab s | beneficiary=me | theme=a yoghurt"
+- id: hg-0149
+  text: "put teh milk bak in the frige"
+  tasks:
+    - "placing put s | theme=teh milk | goal=in the frige"
+- id: hg-0150
+  text: "Could you please set the table, I mean put the plates on the dining table?"
+  tasks:
+    - "placing put s | theme=the plates | goal=on the dining table"
+  note: "'set the table' restated by the speaker: only the put is labelled"
+- id: hg-0151
+  text: "switch off the kettle its boiled and pour, no, just bring me the teapot"
+  tasks:
+    - "switching switch s | state=off | theme=the kettle"
+    - "bringing bring s | beneficiary=me | theme=the teapot"
+- id: hg-0152
+  text: "heat up, uh, turn on the microwave for my soup"
+  tasks:
+    - "switching turn s | state=on | theme=the microwave | beneficiary=for my soup"
+  note: "'heat up' is corrected by the speaker"
+- id: hg-0153
+  text: "shut the cupboard door above the cooker"
+  tasks:
+    - "closing shut s | theme=the cupboard door | location=above the cooker"
+- id: hg-0154
+  text: "go to teh kitchen and fecth the bread knife"
+  tasks:
+    - "motion go s | goal=to teh kitchen"
+    - "bringing fecth s | theme=the bread knife"
+- id: hg-0155
+  text: "plese check if the oven is stil on"
+  tasks:
+    - "check_state check s | theme=the oven | state=on"
+- id: hg-0156
+  text: "serch for my glases in the livng room"
+  tasks:
+    - "searching serch s | theme=my glases | location=in the livng room"
+- id: hg-0157
+  text: "cloes the back door and lcok it"
+  tasks:
+    - "closing cloes s | theme=the back door"
+    - "closing lcok s | theme=it->the back door"
+- id: hg-0158
+  text: "brign the bin bags to the garage"
+  tasks:
+    - "bringing brign s | theme=the bin bags | goal=to the garage"
+- id: hg-0159
+  text: "swtich the heater of in the bedroom"
+  tasks:
+    - "switching swtich s | theme=the heater | state=of | location=in the bedroom"
+  note: "'of' typed for 'off' is the state"
+- id: hg-0160
+  text: "pick up the toy car form the stairs"
+  tasks:
+    - "taking pick s | theme=the toy car | source=form the stairs"
+- id: hg-0161
+  text: "opne the windw in the study pls"
+  tasks:
+    - "opening opne s | theme=the windw | location=in the study"
+- id: hg-0162
+  text: "bring me my phoen its on the sofa i think"
+  tasks:
+    - "bringing bring dp | beneficiary=me | theme=my phoen"
+    - "check_state its c | location=on the sofa"
+  note: "unapostrophed 'its' is one token: the hedge's lexical unit"
+- id: hg-0163
+  text: "go to the garagge and turn the lihgt off"
+  tasks:
+    - "motion go s | goal=to the garagge"
+    - "switching turn s | theme=the lihgt | state=off"
+- id: hg-0164
+  text: "can you tunr on the tv for grandpa"
+  tasks:
+    - "switching tunr s | state=on | theme=the tv | beneficiary=for grandpa"
+- id: hg-0165
+  text: "put the remtoe back on the coffe table"
+  tasks:
+    - "placing put s | theme=the remtoe | goal=on the coffe table"
+- id: hg-0166
+  text: "fnd the dogs lead and bring it to the front door"
+  tasks:
+    - "searching fnd s | theme=the dogs lead"
+    - "bringing bring s | theme=it->the dogs lead | goal=to the front door"
+- id: hg-0167
+  text: "take out the recyling to the bins outside"
+  tasks:
+    - "bringing take s | theme=the recyling | goal=to the bins outside"
+- id: hg-0168
+  text: "if the gate is opne close it"
+  tasks:
+    - "check_state is c | theme=the gate | state=opne"
+    - "closing close dp | theme=it->the gate"
+- id: hg-0169
+  text: "check wether the back windows are locked"
+  tasks:
+    - "check_state check s | theme=the back windows | state=locked"
+- id: hg-0170
+  text: "bring me um a glass of water and a tissue"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=a glass of water and a tissue"
+- id: hg-0171
+  text: "um robot could you like go to the garage and uh see if the car door is locked and if it's not lock it and then oh and bring me the sunglasses from the glovebox"
+  tasks:
+    - "motion go s | goal=to the garage"
+    - "check_state see c | theme=the car door | state=locked"
+    - "check_state 's c | theme=it->the car door"
+    - "closing lock dn | theme=it->the car door"
+    - "bringing bring s | beneficiary=me | theme=the sunglasses | source=from the glovebox"
+- id: hg-0172
+  text: "ok listen turn off the telly in the lounge and also the lamp and then if the back door is open shut it because the cat keeps getting out and after that come find me in the kitchen"
+  tasks:
+    - "switching turn s | state=off | theme=the telly | location=in the lounge"
+    - "check_state is c | theme=the back door | state=open"
+    - "closing shut dp | theme=it->the back door"
+    - "motion come s"
+    - "searching find s | theme=me | location=in the kitchen"
+  note: "'and also the lamp' has no verb of its own; the reason is no task; 'after that' ends the branch"
+- id: hg-0173
+  text: "hey buddy so when you get a sec can you grab my headphones from the desk in the study and if my charger is there too bring that as well and oh and switch the study light off"
+  tasks:
+    - "bringing grab s | theme=my headphones | source=from the desk in the study"
+    - "check_state is c | theme=my charger | location=there->from the desk in the study"
+    - "bringing bring dp | theme=that->my charger"
+    - "switching switch s | theme=the study light | state=off"
+  note: "'when you get a sec' only says when; 'oh and' starts a new request"
+- id: hg-0174
+  text: "right so the plan is you go into the kids room pick up all the dirty clothes off the floor chuck them in the hamper and then if the window's open close it"
+  tasks:
+    - "motion go s | goal=into the kids room"
+    - "taking pick s | theme=all the dirty clothes | source=off the floor"
+    - "placing chuck s | theme=them->all the dirty clothes | goal=in the hamper"
+    - "check_state 's c | theme=the window | state=open"
+    - "closing close dp | theme=it->the window"
+- id: hg-0175
+  text: "could you check the fridge for eggs and if you find some bring me two and if you don't find any just bring me the bread instead and after that switch the grill on"
+  tasks:
+    - "searching check c | location=the fridge | theme=eggs"
+    - "searching find c | theme=some->eggs"
+    - "bringing bring dp | beneficiary=me | theme=two->eggs"
+    - "searching find c | theme=any->eggs"
+    - "bringing bring dn | beneficiary=me | theme=the bread"
+    - "switching switch s | theme=the grill | state=on"
+- id: hg-0176
+  text: "so um yeah can you put the pizza in the oven and and like when it beeps take it out and put it on the board on the counter"
+  tasks:
+    - "placing put s | theme=the pizza | goal=in the oven"
+    - "taking take s | theme=it->the pizza"
+    - "placing put s | theme=it->the pizza | goal=on the board on the counter"
+  note: "'when it beeps' only says when"
+- id: hg-0177
+  text: "go to the office switch on the computer open the window and then come back"
+  tasks:
+    - "motion go s | goal=to the office"
+    - "switching switch s | state=on | theme=the computer"
+    - "opening open s | theme=the window"
+    - "motion come s"
+- id: hg-0178
+  text: "grab the mail from the box by the gate bring it to dad in the garden"
+  tasks:
+    - "taking grab s | theme=the mail | source=from the box by the gate"
+    - "bringing bring s | theme=it->the mail | beneficiary=to dad | location=in the garden"
+- id: hg-0179
+  text: "robot find the cat and if she's in the garage open the cat flap"
+  tasks:
+    - "searching find s | theme=the cat"
+    - "check_state 's c | theme=she->the cat | location=in the garage"
+    - "opening open dp | theme=the cat flap"
+- id: hg-0180
+  text: "turn the lamp off in the lounge turn the heating down and lock the front door im off to bed"
+  tasks:
+    - "switching turn s | theme=the lamp | state=off | location=in the lounge"
+    - "switching turn s | theme=the heating | state=down"
+    - "closing lock s | theme=the front door"
+- id: hg-0181
+  text: "robot um bring me the the big torch from the cupboard under the stairs"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=the big torch | source=from the cupboard under the stairs"
+- id: hg-0182
+  text: "could ya carry the shopping bags in from the car and set them down on the kitchen floor"
+  tasks:
+    - "bringing carry s | theme=the shopping bags | source=from the car"
+    - "placing set s | theme=them->the shopping bags | goal=on the kitchen floor"
+- id: hg-0183
+  text: "hang my jacket up on the peg in the hall"
+  tasks:
+    - "placing hang s | theme=my jacket | goal=on the peg in the hall"
+- id: hg-0184
+  text: "drop the parcel off at number twelve next door"
+  tasks:
+    - "placing drop s | theme=the parcel | goal=at number twelve next door"
+- id: hg-0185
+  text: "turn the wifi box off and on again"
+  tasks:
+    - "switching turn s | theme=the wifi box | state=off"
+  note: "'and on again' has no verb of its own"
+- id: hg-0186
+  text: "restart the tv in the bedroom its frozen"
+  tasks:
+    - "switching restart s | theme=the tv | location=in the bedroom"
+- id: hg-0187
+  text: "please boot up the computer in the office for me"
+  tasks:
+    - "switching boot s | state=up | theme=the computer | location=in the office | beneficiary=for me"
+- id: hg-0188
+  text: "shut down the laptop and unplug the charger"
+  tasks:
+    - "switching shut s | state=down | theme=the laptop"
+    - "switching unplug s | theme=the charger"
+- id: hg-0189
+  text: "whack the heating on would you its freezing"
+  tasks:
+    - "switching whack s | theme=the heating | state=on"
+- id: hg-0190
+  text: "stash the presents in the wardrobe before the kids see them"
+  tasks:
+    - "placing stash s | theme=the presents | goal=in the wardrobe"
+- id: hg-0191
+  text: "nip upstairs and fetch my slippers from under the bed"
+  tasks:
+    - "motion nip s"
+    - "bringing fetch s | theme=my slippers | source=from under the bed"
+- id: hg-0192
+  text: "scoot over to the window and pull the curtains shut"
+  tasks:
+    - "motion scoot s | goal=to the window"
+    - "closing pull s | theme=the curtains"
+- id: hg-0193
+  text: "make your way to the utility room and switch the boiler on"
+  tasks:
+    - "motion make s | goal=to the utility room"
+    - "switching switch s | theme=the boiler | state=on"
+- id: hg-0194
+  text: "swing by the hall and pick up the umbrella from the stand"
+  tasks:
+    - "motion swing s | goal=by the hall"
+    - "taking pick s | theme=the umbrella | source=from the stand"
+- id: hg-0195
+  text: "clear the mugs off the coffee table and stack them by the sink"
+  tasks:
+    - "taking clear s | theme=the mugs | source=off the coffee table"
+    - "placing stack s | theme=them->the mugs | goal=by the sink"
+- id: hg-0196
+  text: "dump the peelings in the compost bin at the bottom of the garden"
+  tasks:
+    - "placing dump s | theme=the peelings | goal=in the compost bin at the bottom of the garden"
+- id: hg-0197
+  text: "bring my wellies round to the back door"
+  tasks:
+    - "bringing bring s | theme=my wellies | goal=to the back door"
+- id: hg-0198
+  text: "pop out to the car and grab the phone charger off the front seat"
+  tasks:
+    - "motion pop s | goal=to the car"
+    - "taking grab s | theme=the phone charger | source=off the front seat"
+- id: hg-0199
+  text: "seal up the biscuit tin and put it back in the pantry"
+  tasks:
+    - "closing seal s | theme=the biscuit tin"
+    - "placing put s | theme=it->the biscuit tin | goal=in the pantry"
+- id: hg-0200
+  text: "zip up my suitcase its on the bed"
+  tasks:
+    - "closing zip s | theme=my suitcase"
+- id: hg-0201
+  text: "prop the back door open for the cat"
+  tasks:
+    - "opening prop s | theme=the back door | beneficiary=for the cat"
+- id: hg-0202
+  text: "slide the patio door shut"
+  tasks:
+    - "closing slide s | theme=the patio door"
+- id: hg-0203
+  text: "carry grandmas chair out onto the terrace"
+  tasks:
+    - "bringing carry s | theme=grandmas chair | goal=onto the terrace"
+- id: hg-0204
+  text: "rummage through the junk drawer for a lighter"
+  tasks:
+    - "searching rummage s | location=through the junk drawer | theme=a lighter"
+- id: hg-0205
+  text: "robot get me cola from fridge"
+  tasks:
+    - "bringing get s | beneficiary=me | theme=cola | source=from fridge"
+- id: hg-0206
+  text: "uh go to bedroom close curtains"
+  tasks:
+    - "motion go s | goal=to bedroom"
+    - "closing close s | theme=curtains"
+- id: hg-0207
+  text: "find keys bring to me"
+  tasks:
+    - "searching find s | theme=keys"
+    - "bringing bring s | beneficiary=to me"
+  note: "the object of 'bring' is elided"
+- id: hg-0208
+  text: "um so yeah bring the uh the blue folder from the office to the dining room"
+  tasks:
+    - "bringing bring s | theme=the blue folder | source=from the office | goal=to the dining room"
+- id: hg-0209
+  text: "turn off tv turn on lamp"
+  tasks:
+    - "switching turn s | state=off | theme=tv"
+    - "switching turn s | state=on | theme=lamp"
+- id: hg-0210
+  text: "hey robot open the front door theres someone at the door"
+  tasks:
+    - "opening open s | theme=the front door"
+- id: hg-0211
+  text: "okay robot pick the towel up off the floor hang it on the rail"
+  tasks:
+    - "taking pick s | theme=the towel | source=off the floor"
+    - "placing hang s | theme=it->the towel | goal=on the rail"
+- id: hg-0212
+  text: "can you like check the back door is it locked"
+  tasks:
+    - "check_state check s | theme=the back door | state=locked"
+  note: "the question repeats the check's content: one task"
+- id: hg-0213
+  text: "robot uh the garage go there and switch off the light"
+  tasks:
+    - "motion go s | goal=there"
+    - "switching switch s | state=off | theme=the light"
+- id: hg-0214
+  text: "take the bins out to the curb after that lock the side gate"
+  tasks:
+    - "bringing take s | theme=the bins | goal=to the curb"
+    - "closing lock s | theme=the side gate"
+- id: hg-0215
+  text: "okay robot go to the garden check if the hose is off if its not turn it off"
+  tasks:
+    - "motion go s | goal=to the garden"
+    - "check_state check c | theme=the hose | state=off"
+    - "check_state its c"
+    - "switching turn dn | theme=it->the hose | state=off@2"
+  note: "unapostrophed 'its' (one token) is the restatement's copula: it merges into the check"
+- id: hg-0216
+  text: "put teh shoes on the rack take the umbrella to the car"
+  tasks:
+    - "placing put s | theme=teh shoes | goal=on the rack"
+    - "bringing take s | theme=the umbrella | goal=to the car"
+- id: hg-0217
+  text: "go upstairs open the window in the spare room close the door behind you"
+  tasks:
+    - "motion go s"
+    - "opening open s | theme=the window | location=in the spare room"
+    - "closing close s | theme=the door"
+- id: hg-0218
+  text: "robot robot hey fetch the the ball from the garden the dog wants it"
+  tasks:
+    - "bringing fetch s | theme=the ball | source=from the garden"
+- id: hg-0219
+  text: "like can you take the dog bowl fill, no, just put it by the back door"
+  tasks:
+    - "taking take s | theme=the dog bowl"
+    - "placing put s | theme=it->the dog bowl | goal=by the back door"
+- id: hg-0220
+  text: "um hey buddy i was wondering if you could switch the fan on in my room"
+  tasks:
+    - "switching switch s | theme=the fan | state=on | location=in my room"
+  note: "'I was wondering if you could' is a polite request, no condition"
+- id: hg-0221
+  text: "bring the hoover from the hall cupboard up to the landing"
+  tasks:
+    - "bringing bring s | theme=the hoover | source=from the hall cupboard | goal=to the landing"
+- id: hg-0222
+  text: "robot turn on the the garden lights"
+  tasks:
+    - "switching turn s | state=on | theme=the garden lights"
+- id: hg-0223
+  text: "hey so the milk put it back in the fridge its been out all day"
+  tasks:
+    - "placing put s | theme=it | goal=in the fridge"
+  note: "the fronted topic is no argument; the pronoun is the theme"
+- id: hg-0224
+  text: "Right, could you take the recycling out to the blue bin, and if the lid of the green bin is open, shut it, and oh and after that bring the empty bottles back in."
+  tasks:
+    - "bringing take s | theme=the recycling | goal=to the blue bin"
+    - "check_state is c | theme=the lid of the green bin | state=open"
+    - "closing shut dp | theme=it->the lid of the green bin"
+    - "bringing bring s | theme=the empty bottles | goal=in"
+- id: hg-0225
+  text: "so basically I need you to go to the office and see if the printer is on and if it is print, no, just turn it off and also close the blinds in there because the sun is on the screen"
+  tasks:
+    - "motion go s | goal=to the office"
+    - "check_state see c | theme=the printer | state=on"
+    - "check_state is c | theme=it->the printer"
+    - "switching turn dp | theme=it->the printer | state=off"
+    - "closing close s | theme=the blinds | location=in there->to the office"
+  note: "'and also' starts an unconditional request; the reason is no task"
+- id: hg-0226
+  text: "Could you go to the playroom, put the blocks back in the tub, and if Max is still awake, switch his night light on and then come back downstairs?"
+  tasks:
+    - "motion go s | goal=to the playroom"
+    - "placing put s | theme=the blocks | goal=in the tub"
+    - "check_state is c | theme=Max | state=awake"
+    - "switching switch dp | theme=his night light | state=on"
+    - "motion come s"
+  note: "'and then' ends the branch"
+- id: hg-0227
+  text: "um ok can you bring me the hammer from the toolbox on the shelf in the garage and if you see the nails in there bring those too oh and switch the garage heater off"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=the hammer | source=from the toolbox on the shelf in the garage"
+    - "searching see c | theme=the nails | location=in there"
+    - "bringing bring dp | theme=those->the nails"
+    - "switching switch s | theme=the garage heater | state=off"
+- id: hg-0228
+  text: "hey robot after you finish the dishes put the clean glasses in the cabinet next to the fridge and then wipe, no, then just turn the kitchen light off"
+  tasks:
+    - "placing put s | theme=the clean glasses | goal=in the cabinet next to the fridge"
+    - "switching turn s | theme=the kitchen light | state=off"
+  note: "'after you finish the dishes' says when; washing is no task type"
+- id: hg-0229
+  text: "Please grab the blanket off the back of the sofa and take it to grandpa in the conservatory, and if he is asleep just lay it over his legs."
+  tasks:
+    - "taking grab s | theme=the blanket | source=off the back of the sofa"
+    - "bringing take s | theme=it->the blanket | beneficiary=to grandpa | location=in the conservatory"
+    - "check_state is c | theme=he | state=asleep"
+    - "placing lay dp | theme=it->the blanket | goal=over his legs"
+- id: hg-0230
+  text: "can you turn the sprinkler off if it's still going and um bring the garden chairs into the shed"
+  tasks:
+    - "switching turn dp | theme=the sprinkler | state=off"
+    - "check_state 's c | theme=it->the sprinkler | state=going"
+    - "bringing bring s | theme=the garden chairs | goal=into the shed"
+- id: hg-0231
+  text: "robot first go to the laundry room then check if the dryer is finished and if so take the sheets out and put them on my bed"
+  tasks:
+    - "motion go s | goal=to the laundry room"
+    - "check_state check c | theme=the dryer | state=finished"
+    - "taking take dp | theme=the sheets"
+    - "placing put dp | theme=them->the sheets | goal=on my bed"
+- id: hg-0232
+  text: "hey buddy um fetch the cushion from the window seat in the study and the throw from the armchair"
+  tasks:
+    - "bringing fetch s | theme=the cushion | source=from the window seat in the study"
+  note: "'and the throw from the armchair' has no verb of its own"
+- id: hg-0233
+  text: "Can you put the cereal back on the top shelf of the cupboard to the left of the cooker?"
+  tasks:
+    - "placing put s | theme=the cereal | goal=on the top shelf of the cupboard to the left of the cooker"
+- id: hg-0234
+  text: "take the lamp from beside the bed in the guest room to the reading corner in the lounge"
+  tasks:
+    - "bringing take s | theme=the lamp | source=from beside the bed in the guest room | goal=to the reading corner in the lounge"
+- id: hg-0235
+  text: "find the spare key its in a little tin on the shelf above the boiler I think"
+  tasks:
+    - "searching find dp | theme=the spare key"
+    - "check_state its c | location=in a little tin on the shelf above the boiler"
+- id: hg-0236
+  text: "grab the packet of crisps from behind the bread bin on the counter"
+  tasks:
+    - "taking grab s | theme=the packet of crisps | source=from behind the bread bin on the counter"
+- id: hg-0237
+  text: "put the plant by the window in the hall on the table next to the stairs"
+  tasks:
+    - "placing put s | theme=the plant | location=by the window in the hall | goal=on the table next to the stairs"
+- id: hg-0238
+  text: "close the drawer under the sink on the left"
+  tasks:
+    - "closing close s | theme=the drawer | location=under the sink on the left"
+- id: hg-0239
+  text: "bring the bowl thats on the floor near the back door to the sink"
+  tasks:
+    - "bringing bring s | theme=the bowl | location=on the floor near the back door | goal=to the sink"
+- id: hg-0240
+  text: "search the shelf above the washing machine and the basket beside it for my blue sock"
+  tasks:
+    - "searching search s | location=the shelf above the washing machine and the basket beside it | theme=my blue sock"
+- id: hg-0241
+  text: "robot hey hang on come here a sec"
+  tasks:
+    - "motion come s | goal=here"
+  note: "'hang on' asks to wait, no task"
+- id: hg-0242
+  text: "ok um now can you shut the um the shed door"
+  tasks:
+    - "closing shut s | theme=the shed door"
+- id: hg-0243
+  text: "bring me like three pegs from the peg bag on the line"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=three pegs | source=from the peg bag on the line"
+- id: hg-0244
+  text: "go to the garage get the drill out the box on the bottom shelf bring it to the hallway"
+  tasks:
+    - "motion go s | goal=to the garage"
+    - "taking get s | theme=the drill | source=out the box on the bottom shelf"
+    - "bringing bring s | theme=it->the drill | goal=to the hallway"
+- id: hg-0245
+  text: "switch the oven off and the hob too oh and open the window the kitchen is full of smoke"
+  tasks:
+    - "switching switch s | theme=the oven | state=off"
+    - "opening open s | theme=the window"
+- id: hg-0246
+  text: "can you chuck me my hoodie its on the chair"
+  tasks:
+    - "bringing chuck s | beneficiary=me | theme=my hoodie"
+  note: "a plain place remark after the request is context"
+- id: hg-0247
+  text: "ok robot lock up the shed and bring the key back to the hook in the kitchen"
+  tasks:
+    - "closing lock s | theme=the shed"
+    - "bringing bring s | theme=the key | goal=to the hook in the kitchen"
+- id: hg-0248
+  text: "hey buddy fire up the coffee machine and set a mug down under it"
+  tasks:
+    - "switching fire s | state=up | theme=the coffee machine"
+    - "placing set s | theme=a mug | goal=under it"
+- id: hg-0249
+  text: "robot can you um go and and check the oven is off in the kitchen"
+  tasks:
+    - "motion go s"
+    - "check_state check s | theme=the oven | state=off | location=in the kitchen"
+  note: "'go and check': the go is a motion task of its own"
+- id: hg-0250
+  text: "haul the christmas tree out of the lounge and dump it by the bins out front"
+  tasks:
+    - "bringing haul s | theme=the christmas tree | source=out of the lounge"
+    - "placing dump s | theme=it->the christmas tree | goal=by the bins out front"
