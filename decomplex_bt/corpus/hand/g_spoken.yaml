@@ -534,8 +534,8 @@
 - id: hg-0109
   text: "find the trowel its somewhere in the veg patch"
   tasks:
-    - "searching find s | theme=the trowel | location=in the veg patch"
-  note: "'somewhere in the veg patch' says where to look: the search's location"
+    - "searching find s | theme=the trowel"
+  note: "the plain statement after the request is context (no hedge, no condition)"
 - id: hg-0110
   text: "if the bird feeder is empty bring me the seed bag from the shed"
   tasks:
@@ -738,7 +738,7 @@
 - id: hg-0152
   text: "heat up, uh, turn on the microwave for my soup"
   tasks:
-    - "switching turn s | state=on | theme=the microwave | beneficiary=for my soup"
+    - "switching turn s | state=on | theme=the microwave"
   note: "'heat up' is corrected by the speaker"
 - id: hg-0153
   text: "shut the cupboard door above the cooker"
@@ -829,19 +829,19 @@
     - "closing lock dn | theme=it->the car door"
     - "bringing bring s | beneficiary=me | theme=the sunglasses | source=from the glovebox"
 - id: hg-0172
-  text: "ok listen turn off the telly in the lounge and also the lamp and then if the back door is open shut it because the cat keeps getting out and after that come find me in the kitchen"
+  text: "ok listen turn off the telly and the lamp in the lounge and then if the back door is open shut it because the cat keeps getting out and after that come find me in the kitchen"
   tasks:
-    - "switching turn s | state=off | theme=the telly | location=in the lounge"
+    - "switching turn s | state=off | theme=the telly and the lamp | location=in the lounge"
     - "check_state is c | theme=the back door | state=open"
     - "closing shut dp | theme=it->the back door"
     - "motion come s"
     - "searching find s | theme=me | location=in the kitchen"
-  note: "'and also the lamp' has no verb of its own; the reason is no task; 'after that' ends the branch"
+  note: "the reason is no task; 'after that' ends the branch"
 - id: hg-0173
   text: "hey buddy so when you get a sec can you grab my headphones from the desk in the study and if my charger is there too bring that as well and oh and switch the study light off"
   tasks:
     - "bringing grab s | theme=my headphones | source=from the desk in the study"
-    - "check_state is c | theme=my charger | location=there->from the desk in the study"
+    - "check_state is c | theme=my charger | location=there"
     - "bringing bring dp | theme=that->my charger"
     - "switching switch s | theme=the study light | state=off"
   note: "'when you get a sec' only says when; 'oh and' starts a new request"
@@ -1107,7 +1107,7 @@
     - "check_state see c | theme=the printer | state=on"
     - "check_state is c | theme=it->the printer"
     - "switching turn dp | theme=it->the printer | state=off"
-    - "closing close s | theme=the blinds | location=in there->to the office"
+    - "closing close s | theme=the blinds | location=in there"
   note: "'and also' starts an unconditional request; the reason is no task"
 - id: hg-0226
   text: "Could you go to the playroom, put the blocks back in the tub, and if Max is still awake, switch his night light on and then come back downstairs?"
@@ -1152,10 +1152,10 @@
     - "taking take dp | theme=the sheets"
     - "placing put dp | theme=them->the sheets | goal=on my bed"
 - id: hg-0232
-  text: "hey buddy um fetch the cushion from the window seat in the study and the throw from the armchair"
+  text: "hey buddy um fetch the cushion from the window seat in the study and grab the throw off the armchair"
   tasks:
     - "bringing fetch s | theme=the cushion | source=from the window seat in the study"
-  note: "'and the throw from the armchair' has no verb of its own"
+    - "taking grab s | theme=the throw | source=off the armchair"
 - id: hg-0233
   text: "Can you put the cereal back on the top shelf of the cupboard to the left of the cooker?"
   tasks:
@@ -1209,9 +1209,9 @@
     - "taking get s | theme=the drill | source=out the box on the bottom shelf"
     - "bringing bring s | theme=it->the drill | goal=to the hallway"
 - id: hg-0245
-  text: "switch the oven off and the hob too oh and open the window the kitchen is full of smoke"
+  text: "switch the oven and the hob off oh and open the window the kitchen is full of smoke"
   tasks:
-    - "switching switch s | theme=the oven | state=off"
+    - "switching switch s | theme=the oven and the hob | state=off"
     - "opening open s | theme=the window"
 - id: hg-0246
   text: "can you chuck me my hoodie its on the chair"

@@ -27,11 +27,10 @@
     - "switching Switch c | theme=the dishwasher | state=on"
     - "placing put dn | theme=the dirty plates | goal=in the sink"
 - id: hh-0004
-  text: "Open the skylight in the loft. If it is stuck, switch on the loft fan."
+  text: "Open the skylight in the loft. If it won't budge, switch on the loft fan."
   tasks:
     - "opening Open c | theme=the skylight | location=in the loft"
     - "switching switch dn | state=on | theme=the loft fan"
-  note: "'if it is stuck' says the opening failed: a bare failure clause"
 - id: hh-0005
   text: "Take the bike down from the hooks in the garage. If you can't reach it, bring me the step ladder."
   tasks:
@@ -60,9 +59,10 @@
 - id: hh-0010
   text: "Carry the paddling pool to the lawn. If it's too heavy for you, just bring the hose."
   tasks:
-    - "bringing Carry c | theme=the paddling pool | goal=to the lawn"
-    - "bringing bring dn | theme=the hose"
-  note: "'too heavy for you' is a failure clause of the carry"
+    - "bringing Carry dn | theme=the paddling pool | goal=to the lawn"
+    - "check_state 's c | theme=it->the paddling pool | state=heavy"
+    - "bringing bring dp | theme=the hose"
+  note: "'too heavy' is a condition of its own (as in the other files), and 'just' makes the carry its else-branch"
 - id: hh-0011
   text: "Open the jar of honey. If the lid won't budge, give it to dad."
   tasks:
@@ -101,7 +101,7 @@
     - "closing Lock c | theme=the shed"
     - "placing put dn | theme=the tools | goal=in the garage"
 - id: hh-0018
-  text: "Open the washing machine door. If it stays locked, switch the machine off and bring me the manual."
+  text: "Open the washing machine door. If it won't open, switch the machine off and bring me the manual."
   tasks:
     - "opening Open c | theme=the washing machine door"
     - "switching switch dn | theme=the machine | state=off"
@@ -138,9 +138,10 @@
 - id: hh-0024
   text: "Hang the shirts in the wardrobe. If there's no room, lay them on the bed."
   tasks:
-    - "placing Hang c | theme=the shirts | goal=in the wardrobe"
+    - "placing Hang dp | theme=the shirts | goal=in the wardrobe"
+    - "check_state 's c | theme=room"
     - "placing lay dn | theme=them->the shirts | goal=on the bed"
-  note: "'if there's no room' says the hanging cannot be done: a failure clause"
+  note: "a negated later condition: is there room? the hang is its positive branch, the lay its negative one"
 - id: hh-0025
   text: "Try to open the attic hatch, otherwise bring the ladder up to the landing."
   tasks:
