@@ -36,10 +36,10 @@ from decomplex_bt.contract.world import WorldModel, load_world
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session, put_reliably
 from decomplex_bt.transport.world_client import call_skill, fetch_world_state
-from decomplex_bt.world.server import WorldServer
 
 REPO = Path(__file__).resolve().parents[1]
 APARTMENT = REPO / "worlds" / "apartment.yaml"

@@ -1,7 +1,7 @@
 """The package's dependency rule: layers import only downward, and the import graph has no cycles.
 
     contract  <-  language (nlu, corpus, graph), planning, bt, world
-              <-  transport, recording
+              <-  transport, recording, skillserver
               <-  app, service
               <-  cli
 
@@ -31,6 +31,7 @@ LAYERS: dict[str, tuple[int, frozenset[str]]] = {
     "world": (1, frozenset()),
     "transport": (2, frozenset()),
     "recording": (2, frozenset()),
+    "skillserver": (2, frozenset()),
     "app": (3, frozenset()),
     "service": (3, frozenset({"app"})),
     "cli": (4, frozenset()),

@@ -34,7 +34,7 @@ class EmbeddedRobot:
     """An executor session and the simulated world on loopback (a context manager).
 
     The executor's peer session listens on a free 127.0.0.1 port; the world
-    (a :class:`~decomplex_bt.world.server.WorldServer` on its own session in
+    (a :class:`~decomplex_bt.skillserver.world.WorldServer` on its own session in
     this process, or with ``world_process=True`` a ``decomplex-bt world``
     child process) connects to it. Entering waits (bounded) until the world
     answers; leaving stops the world and closes both sessions.
@@ -59,7 +59,7 @@ class EmbeddedRobot:
             if self.world_process:
                 self.process = self._spawn_world()
             else:
-                from decomplex_bt.world.server import WorldServer
+                from decomplex_bt.skillserver.world import WorldServer
 
                 world_session = self._enter(open_session(SessionOptions(connect=[self.endpoint])))
                 self._enter(WorldServer(world_session, self.world, robot=self.keys.robot, **self.server_options))

@@ -37,10 +37,10 @@ from decomplex_bt.contract.status import is_terminal
 from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.transport.world_client import fetch_world_state
-from decomplex_bt.world.server import WorldServer
 
 #: alternated so that every run has to move the robot
 SHORT_TEXTS = ("go to the kitchen", "go to the bedroom")
@@ -57,9 +57,8 @@ class TimedWorldServer(WorldServer):
         super().__enter__()
         return self
 
-    def _request(self, sim: Any, query: zenoh.Query) -> None:
+    def _on_request(self, skill: str) -> None:
         self.arrivals.put(time.perf_counter())
-        super()._request(sim, query)
 
 
 @dataclass

@@ -20,9 +20,9 @@ from collections.abc import Callable
 from decomplex_bt.bench import BenchRow
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world import load_world
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.loopback import loopback_pair
 from decomplex_bt.transport.world_client import call_skill, wait_for_world
-from decomplex_bt.world.server import WorldServer
 from decomplex_bt.world.simulation import WorldSimulation
 
 

@@ -57,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     session_options = options_from_args(args)
     with interrupt_on_sigterm(), open_session(session_options) as session, contextlib.ExitStack() as stack:
         if not args.no_world:
-            from decomplex_bt.world.server import WorldServer
+            from decomplex_bt.skillserver.world import WorldServer
 
             stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot,
                                             start_timeout_s=args.world_timeout))

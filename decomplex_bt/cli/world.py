@@ -30,7 +30,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     """Serve the world until SIGINT or SIGTERM; exit code 0 on a clean shutdown."""
     from decomplex_bt.contract.world import load_world
-    from decomplex_bt.world.server import WorldServer
+    from decomplex_bt.skillserver.world import WorldServer
 
     if not valid_robot_name(args.robot):
         raise InputError(f"robot name {args.robot!r} cannot be part of a Zenoh key (use letters, digits, _ and -)")

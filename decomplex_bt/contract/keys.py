@@ -34,9 +34,11 @@ class RobotKeys:
     question/<id>         service → client: a question about instruction <id>
     answer/<id>           client → service: the answer to that question
     alive                 liveliness token of the service
+    service/state         queryable of the service: idle or running, how many queued
     bt/snapshot           executor → viewers: the behaviour tree with node statuses
     world/skill/<skill>   queryable of the world: one skill request, one reply
     world/cancel          executor → world: stop the running skill ``{"request_id"}``
+    world/progress        world → anyone: how far the running skill is (optional)
     world/state           world → anyone: the simulated world's state, at a steady rate
     world/alive           liveliness token of the world
     ====================  =========================================================
@@ -79,6 +81,10 @@ class RobotKeys:
         return f"{self.prefix}/alive"
 
     @property
+    def service_state(self) -> str:
+        return f"{self.prefix}/service/state"
+
+    @property
     def bt_snapshot(self) -> str:
         return f"{self.prefix}/bt/snapshot"
 
@@ -88,6 +94,10 @@ class RobotKeys:
     @property
     def skill_cancel(self) -> str:
         return f"{self.prefix}/world/cancel"
+
+    @property
+    def skill_progress(self) -> str:
+        return f"{self.prefix}/world/progress"
 
     @property
     def world_state(self) -> str:

@@ -123,6 +123,15 @@ class Skill:
         """The names of the parameters, in argument order."""
         return tuple(p.name for p in self.params)
 
+    def argument_problem(self, args: object) -> str | None:
+        """Why ``args`` (as they came over the wire) cannot be this skill's arguments; None when they can."""
+        names = self.param_names
+        if not isinstance(args, (list, tuple)) or not all(isinstance(a, str) for a in args):
+            return f"{self.name} needs a list of {len(names)} names ({', '.join(names)}), got {args!r}"
+        if len(args) != len(names):
+            return f"{self.name} needs {len(names)} argument(s) ({', '.join(names)}), got {len(args)}: {list(args)}"
+        return None
+
     def bind(self, args: tuple[str, ...] | list[str]) -> dict[str, str]:
         """The arguments by parameter name (extra arguments are dropped, missing ones absent)."""
         return dict(zip(self.param_names, args))

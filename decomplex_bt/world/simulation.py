@@ -1,6 +1,6 @@
 """WorldSimulation: the headless PyBullet world, running one skill at a time in simulated time.
 
-The owner (the Zenoh :class:`~decomplex_bt.world.server.WorldServer`, a test,
+The owner (the Zenoh :class:`~decomplex_bt.skillserver.world.WorldServer`, a test,
 a benchmark) starts a skill, then calls :meth:`WorldSimulation.step` until it
 returns the skill's :class:`~decomplex_bt.contract.skills.SkillReply`. Each
 step advances simulated time by ``time_step``; physics is stepped only while

@@ -455,9 +455,7 @@ def check_simulations(simulations: Mapping[str, SkillFunction]) -> None:
 
 def begin(ws: Workspace, row: Skill, simulate: SkillFunction, args: Any) -> Activity:
     """Validate the argument list against the skill's row, then start it (SkillFailure on bad args or preconditions)."""
-    names = row.param_names
-    if not isinstance(args, list) or not all(isinstance(a, str) for a in args):
-        raise SkillFailure(f"{row.name} needs a list of {len(names)} names ({', '.join(names)}), got {args!r}")
-    if len(args) != len(names):
-        raise SkillFailure(f"{row.name} needs {len(names)} argument(s) ({', '.join(names)}), got {len(args)}: {args}")
+    problem = row.argument_problem(args)
+    if problem is not None:
+        raise SkillFailure(problem)
     return simulate(ws, args)

@@ -70,10 +70,10 @@ def test_run_bad_world_is_one_line_not_a_traceback(capfd):
 def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tmp_path):
     from decomplex_bt.contract.keys import RobotKeys
     from decomplex_bt.contract.world import load_world, resolve_world_path
+    from decomplex_bt.skillserver.world import WorldServer
     from decomplex_bt.transport.ports import free_port
     from decomplex_bt.transport.session import SessionOptions, open_session
     from decomplex_bt.transport.world_client import fetch_world_state
-    from decomplex_bt.world.server import WorldServer
 
     port = free_port()
     config = tmp_path / "zenoh.json5"

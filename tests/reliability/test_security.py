@@ -23,10 +23,10 @@ from decomplex_bt.contract.messages import BadRequest, parse_instruction_payload
 from decomplex_bt.contract.world import world_from_yaml
 from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session, options_from_args
 from decomplex_bt.transport.world_client import call_skill, fetch_world_state
-from decomplex_bt.world.server import WorldServer
 
 pytestmark = pytest.mark.timeout(120)  # a refused link must not hang the suite
 

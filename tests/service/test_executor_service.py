@@ -20,7 +20,7 @@ from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
-from decomplex_bt.world.server import WorldServer
+from decomplex_bt.skillserver.world import WorldServer
 
 KEYS = RobotKeys("robot")
 

@@ -9,10 +9,10 @@ import pytest
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.ports import free_endpoint, free_port
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.transport.world_client import fetch_world_state, wait_for_world
-from decomplex_bt.world.server import WorldServer
 
 
 @pytest.fixture

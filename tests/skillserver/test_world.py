@@ -13,9 +13,9 @@ import pytest
 from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.loopback import loopback_pair
 from decomplex_bt.transport.world_client import call_skill, cancel_skill, fetch_world_state, wait_for_world, world_alive
-from decomplex_bt.world.server import WorldServer
 
 KEYS = RobotKeys("robot")
 
