@@ -226,9 +226,10 @@ def service_stack(world: WorldModel, interpreter: Interpreter, recordings: Path,
                 world_ctx.close()
 
 
-def start_process(args: list[str], ready: str, *, cwd: Path = REPO, timeout_s: float = 120.0) -> subprocess.Popen[str]:
-    """Start ``decomplex-bt ARGS`` and wait for the line that says it is ready."""
-    proc = subprocess.Popen(CLI + args, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+def start_process(args: list[str], ready: str, *, cwd: Path = REPO, timeout_s: float = 120.0,
+                  program: list[str] = CLI) -> subprocess.Popen[str]:
+    """Start ``decomplex-bt ARGS`` (or another ``program``) and wait for the line that says it is ready."""
+    proc = subprocess.Popen(program + args, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
     end = time.monotonic() + timeout_s
     seen: list[str] = []
