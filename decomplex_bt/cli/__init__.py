@@ -29,8 +29,10 @@ COMMANDS: tuple[str, ...] = (
     "run",
     "world",
     "worlds",
+    "skills",
     "serve",
     "send",
+    "robots",
     "inspect",
 )
 
