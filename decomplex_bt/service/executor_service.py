@@ -9,7 +9,8 @@ recorded as ``run`` records. The ``interpret`` queryable answers with the
 Interpretation JSON, under the same input limits as every other entry point.
 Questions go out on ``question/<id>`` and their answers come back on
 ``answer/<id>`` (:mod:`.answerer`). A liveliness token on ``alive`` tells
-clients a robot is there. The messages are described in docs/zenoh.md.
+clients a robot is there, and ``service/state`` what it is doing (idle or
+running, how many queued: docs/fleet.md). The messages are described in docs/zenoh.md.
 
 Zenoh callbacks only put what they receive on a Python queue (a callback
 that blocks holds up Zenoh's own threads); everything else happens on the
@@ -35,6 +36,7 @@ from typing import Any, Protocol
 import zenoh
 
 from decomplex_bt.contract.errors import DecomplexError, RecordingError, TransportError
+from decomplex_bt.contract.fleet import ServiceState
 from decomplex_bt.contract.interpretation import Interpretation
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.limits import check_payload_size
@@ -167,6 +169,7 @@ class ExecutorService:
             s.declare_subscriber(self.keys.answer("*"), self._router.on_sample),
             s.declare_queryable(self.keys.interpret, self._queries.put),
             s.declare_queryable(self.keys.status("*"), lambda q: self._inbox.put(("status", q))),
+            s.declare_queryable(self.keys.service_state, lambda q: self._inbox.put(("service_state", q))),
             s.liveliness().declare_token(self.keys.alive),
         ]
         for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop),
@@ -206,6 +209,8 @@ class ExecutorService:
                 self._on_instruction(parse_instruction_payload(item))
             elif kind == "status":
                 self._on_status_query(item)
+            elif kind == "service_state":
+                item.drop()
         while self._jobs:
             job = self._jobs.popleft()
             self._publish(_stopped(job.request.id), job=job)
@@ -225,6 +230,12 @@ class ExecutorService:
                     return True
             time.sleep(0.02)
         return False
+
+    def state(self) -> ServiceState:
+        """What the service does now (``service/state``, docs/fleet.md): idle or running, how many are queued."""
+        with self._jobs_ready:
+            running = self._running.request.id if self._running is not None else None
+            return ServiceState.of(self.keys.robot, running=running, queued=len(self._jobs), world=self.world.name)
 
     # -- status ----------------------------------------------------------------------
 
@@ -268,6 +279,9 @@ class ExecutorService:
                         self._cancel(request.id)
                 elif kind == "status":
                     self._on_status_query(item)
+                elif kind == "service_state":
+                    with item as query:  # finalizes the query once answered
+                        query.reply(self.keys.service_state, json.dumps(self.state().to_dict()))
             except Exception:  # a bug must not stop the service
                 log.exception("error while handling a %s message", kind)
 
