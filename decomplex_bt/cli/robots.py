@@ -38,9 +38,10 @@ def run(args: argparse.Namespace) -> int:
     if not robots:
         print("no robot is serving instructions on this network (is `decomplex-bt serve` running and reachable?)")
         return 0
-    width = max(4, *(len(r.robot) for r in robots))
-    print(f"{'NAME':<{width}}  {'STATE':<8}  {'QUEUED':>6}  WORLD  RUNNING")
-    for r in robots:
-        print(f"{printable(r.robot):<{width}}  {r.state:<8}  {r.queued:>6}  {printable(r.world or '-')}  "
-              f"{printable(r.running or '-')}")
+    rows = [(printable(r.robot), r.state, str(r.queued), printable(r.world or "-"), printable(r.running or "-"))
+            for r in robots]
+    header = ("NAME", "STATE", "QUEUED", "WORLD", "RUNNING")
+    widths = [max(len(row[i]) for row in (header, *rows)) for i in range(len(header) - 1)]
+    for row in (header, *rows):
+        print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)) + "  " + row[-1])
     return 0

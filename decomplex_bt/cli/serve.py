@@ -55,6 +55,8 @@ def run(args: argparse.Namespace) -> int:
     world = pipeline.load_world(args.world)
     _ = pipeline.interpreter  # load the models before saying the robot is there
     session_options = options_from_args(args)
+    if args.connect and args.listen is None and not args.zenoh_config:
+        session_options.listen = []  # a service that connects to a router does not also take the default port
     with interrupt_on_sigterm(), open_session(session_options) as session, contextlib.ExitStack() as stack:
         if not args.no_world:
             from decomplex_bt.skillserver.world import WorldServer
