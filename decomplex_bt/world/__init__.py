@@ -1,4 +1,7 @@
-"""The robot's simulated world: a headless PyBullet scene that serves the robot's skills over Zenoh.
+"""The robot's simulated world: a headless PyBullet scene that simulates the robot's skills.
+
+It knows nothing of Zenoh: :mod:`decomplex_bt.skillserver.world` serves it with
+the skill server SDK.
 
 The world *file* (what is where, what can be opened or switched) is part of
 the contract layer, :mod:`decomplex_bt.contract.world`: planning, the
