@@ -83,3 +83,12 @@ def test_a_running_robot_says_so_while_send_robot_addresses_another(fleet, capsy
     for instruction in (queued_id, long_id):
         r2.cancel(instruction)
     wait_until(lambda: {r.robot: r.state for r in list_robots(client)}["r2"] == "idle", what="r2 to be idle again")
+
+
+def test_robots_on_an_empty_network_says_so_in_one_line(capsys) -> None:
+    endpoint = free_endpoint()
+    with open_session(SessionOptions(mode="router", listen=[endpoint])):
+        assert main(["robots", "-m", "client", "-e", endpoint, "--timeout", "0.5"]) == 0
+        assert capsys.readouterr().out.startswith("no robot is serving instructions on this network")
+        assert main(["robots", "--json", "-m", "client", "-e", endpoint, "--timeout", "0.5"]) == 0
+        assert json.loads(capsys.readouterr().out) == {"robots": []}
