@@ -3,6 +3,8 @@
 * ``check`` over Zenoh (it takes no simulated time, so it measures the
   protocol and the server thread) vs. a bare zenoh-python queryable that
   replies from its callback, on the same pair of loopback sessions;
+* a skill the skill server SDK runs on its worker thread (a handler that
+  does nothing), against the same bare get/reply: what the SDK's threads cost;
 * the real-time factor of a navigate across the apartment (simulated seconds
   per wall second), against real time (1.0);
 * the real-time factor of a place_on, which steps physics until the object
@@ -20,6 +22,7 @@ from collections.abc import Callable
 from decomplex_bt.bench import BenchRow
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.world import load_world
+from decomplex_bt.skillserver.server import SkillServer
 from decomplex_bt.skillserver.world import WorldServer
 from decomplex_bt.transport.loopback import loopback_pair
 from decomplex_bt.transport.world_client import call_skill, wait_for_world
@@ -49,6 +52,34 @@ def _round_trip(quick: bool) -> list[BenchRow]:
             bare.undeclare()
     return [BenchRow("world", "skill request round trip (check) over Zenoh", median * 1e3, "ms",
                      "bare zenoh get/reply", floor * 1e3, f"{repeats} calls each, interleaved; loopback peer sessions")]
+
+
+def _sdk_round_trip(quick: bool) -> list[BenchRow]:
+    """A skill the SDK runs on its worker thread (a no-op navigate) vs. a bare get/reply: the SDK's own cost."""
+    keys = RobotKeys("bench-sdk")
+    repeats = 30 if quick else 300
+    with loopback_pair() as (server_session, client, _):
+        bare_key = f"{keys.prefix}/bench/echo"
+        bare = server_session.declare_queryable(bare_key, lambda q: q.reply(bare_key, q.payload or b"{}"))
+        server = SkillServer(server_session, robot=keys.robot, state=lambda: {"robot": {"at": "kitchen"}})
+        server.add_skill("navigate", lambda run, place: None)
+        try:
+            with server:
+                wait_for_world(client, keys)
+                payload = json.dumps({"request_id": uuid.uuid4().hex, "args": ["kitchen"]})
+
+                def bare_get() -> None:
+                    assert list(client.get(bare_key, payload=payload, timeout=5))
+
+                def skill_get() -> None:
+                    assert call_skill(client, keys, "navigate", ["kitchen"], timeout_s=5)["result"] == "success"
+
+                floor, median = _interleaved(bare_get, skill_get, repeats)
+        finally:
+            bare.undeclare()
+    return [BenchRow("world", "skill request round trip through the SDK's worker thread (no-op navigate)",
+                     median * 1e3, "ms", "bare zenoh get/reply", floor * 1e3,
+                     f"{repeats} calls each, interleaved; loopback peer sessions; SkillServer without a simulator")]
 
 
 def _interleaved(first: Callable[[], None], second: Callable[[], None], repeats: int) -> tuple[float, float]:
@@ -86,7 +117,7 @@ def _real_time_factor(setup: list[tuple[str, list[str]]], skill: str, args: list
 
 def measure(quick: bool = False) -> list[BenchRow]:
     """The world's benchmark rows."""
-    rows = _round_trip(quick)
+    rows = _round_trip(quick) + _sdk_round_trip(quick)
     navigate = _real_time_factor([], "navigate", ["bathroom_shelf"], quick)
     rows.append(BenchRow("world", "navigate living room -> bathroom shelf, real-time factor", navigate, "x",
                          "real time", 1.0, "kinematic drive, no physics steps"))
