@@ -92,3 +92,34 @@ def test_robots_on_an_empty_network_says_so_in_one_line(capsys) -> None:
         assert capsys.readouterr().out.startswith("no robot is serving instructions on this network")
         assert main(["robots", "--json", "-m", "client", "-e", endpoint, "--timeout", "0.5"]) == 0
         assert json.loads(capsys.readouterr().out) == {"robots": []}
+
+
+def test_a_robot_that_does_not_say_what_it_does_is_listed_as_unknown(wait_until) -> None:
+    endpoint = free_endpoint()
+    with open_session(SessionOptions(mode="router", listen=[endpoint])) as router, \
+            open_session(SessionOptions(mode="client", connect=[endpoint])) as client:
+        token = router.liveliness().declare_token("decomplex/old/alive")  # a service without service/state
+        try:
+            listed = wait_until(lambda: list_robots(client, timeout_s=0.5), what="the old robot's token")
+        finally:
+            token.undeclare()
+    assert listed == [ServiceState("old", "unknown")]
+
+
+def test_three_serve_processes_on_one_router_are_listed_and_addressed(processes, capsys) -> None:
+    """The recipe of docs/fleet.md: every ``serve --robot NAME -m client -e ROUTER`` only connects."""
+    start, stop = processes
+    endpoint = free_endpoint()
+    with open_session(SessionOptions(mode="router", listen=[endpoint])):
+        services = []
+        try:
+            for name in ROBOTS:
+                services.append(start(["serve", "--robot", name, "--world", "apartment", "-m", "client", "-e", endpoint,
+                                       "--no-record"], "serving"))
+            listed = robots_json(capsys, endpoint)
+            assert sorted(listed) == sorted(ROBOTS) and {r["state"] for r in listed.values()} == {"idle"}
+            assert main(["send", "--robot", "r1", "-m", "client", "-e", endpoint, "--json", "open the fridge"]) == 0
+            assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["state"] == "success"
+        finally:
+            codes = [stop(service) for service in services]
+    assert codes == [0] * len(ROBOTS)

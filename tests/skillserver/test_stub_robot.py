@@ -98,6 +98,10 @@ SCENARIOS: dict[str, tuple[str, Callable[[dict[str, Any]], bool]]] = {
 }
 
 
+def test_the_stub_robot_is_under_a_hundred_lines() -> None:
+    assert len((REPO / "examples" / "stub_robot.py").read_text(encoding="utf-8").splitlines()) < 100
+
+
 @pytest.mark.parametrize("scenario", sorted(SCENARIOS))
 def test_the_same_instruction_succeeds_on_either_robot(robot, scenario, wait_until) -> None:
     client, published = robot
