@@ -1,10 +1,11 @@
 """One instruction service, two robots: the PyBullet world and examples/stub_robot.py pass the same scenarios.
 
 ``decomplex-bt serve --no-world`` runs as a child process on a free loopback
-port; each test starts a fresh robot process connected to it (``decomplex-bt
-world``, or the stub robot of plain dictionaries), sends one instruction and
-checks the run's ``success`` against the world state the robot publishes on
-``world/state``.
+port (one per world file); each test starts a fresh robot process connected
+to it (``decomplex-bt world``, or the stub robot of plain dictionaries), sends
+one instruction and checks the run's ``success`` against the world state the
+robot publishes on ``world/state``. In ``apartment_missing`` the world file's
+belief is wrong and only the robot knows (its ``actually:``).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import json
 import sys
 import threading
 from collections.abc import Callable, Iterator
+from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
 
@@ -25,22 +27,29 @@ from decomplex_bt.transport.ports import free_port
 from decomplex_bt.transport.session import SessionOptions, open_session
 
 REPO = Path(__file__).resolve().parents[2]
-WORLD = "worlds/apartment.yaml"
-#: how each backend is started (the arguments after the program; both connect to the service's endpoint)
+#: how each backend is started: the program and its arguments (it connects to the service's endpoint)
 BACKENDS: dict[str, tuple[list[str], list[str]]] = {
-    "pybullet": ([sys.executable, "-m", "decomplex_bt"], ["world", "--world", WORLD]),
-    "stub": ([sys.executable, str(REPO / "examples" / "stub_robot.py")], ["--world", WORLD]),
+    "pybullet": ([sys.executable, "-m", "decomplex_bt"], ["world"]),
+    "stub": ([sys.executable, str(REPO / "examples" / "stub_robot.py")], []),
 }
 
 
 @pytest.fixture(scope="module")
-def service(processes) -> Iterator[str]:
-    """``decomplex-bt serve --no-world`` on a free port; its endpoint."""
+def service_for(processes) -> Iterator[Callable[[str], str]]:
+    """``service_for(world)``: the endpoint of a ``decomplex-bt serve --no-world`` for that world (started once)."""
     start, stop = processes
-    endpoint = f"tcp/127.0.0.1:{free_port()}"
-    proc = start(["serve", "--world", WORLD, "--no-world", "-l", endpoint, "--no-record"], "serving")
+    running: dict[str, tuple[str, Any]] = {}
+
+    def endpoint(world: str) -> str:
+        if world not in running:
+            listen = f"tcp/127.0.0.1:{free_port()}"
+            running[world] = (listen, start(["serve", "--world", world, "--no-world", "-l", listen, "--no-record"],
+                                            "serving"))
+        return running[world][0]
+
     yield endpoint
-    assert stop(proc) == 0
+    codes = [stop(proc) for _, proc in running.values()]
+    assert codes == [0] * len(codes)
 
 
 class PublishedState:
@@ -65,36 +74,47 @@ class PublishedState:
 
 
 @pytest.fixture(params=sorted(BACKENDS))
-def robot(request, service, processes) -> Iterator[tuple[InstructionClient, PublishedState]]:
-    """A fresh robot of one backend behind the service, and a client with the robot's published state."""
+def robot_in(request, service_for, processes) -> Iterator[Callable[[str], tuple[InstructionClient, PublishedState]]]:
+    """``client, published = robot_in(world)``: a fresh robot of one backend in ``world`` behind its service."""
     start, stop = processes
     program, args = BACKENDS[request.param]
-    proc = start([*args, "-e", service], "ready", program=program)
-    try:
-        with open_session(SessionOptions(connect=[service])) as session:
+    with ExitStack() as stack:
+        def connect(world: str) -> tuple[InstructionClient, PublishedState]:
+            endpoint = service_for(world)
+            proc = start([*args, "--world", world, "-e", endpoint], "ready", program=program)
+
+            def stop_cleanly() -> None:
+                assert stop(proc) == 0, f"the {request.param} robot did not stop cleanly"
+
+            stack.callback(stop_cleanly)
+            session = stack.enter_context(open_session(SessionOptions(connect=[endpoint])))
             published = PublishedState(session)
-            try:
-                client = InstructionClient(session)
-                assert client.robot_present(30.0), "the service is not visible"
-                yield client, published
-            finally:
-                published.close()
-    finally:
-        assert stop(proc) == 0
+            stack.callback(published.close)
+            client = InstructionClient(session)
+            assert client.robot_present(30.0), "the service is not visible"
+            return client, published
+
+        yield connect
 
 
 GLASSES = "Bring me my glasses if you can find them on the nightstand; if you cannot, search the desk. Then switch off the lamp."
 
-SCENARIOS: dict[str, tuple[str, Callable[[dict[str, Any]], bool]]] = {
-    "bring the glasses": ("Bring me my glasses.", lambda s: s["objects"]["glasses"] == {"holder": "user"}),
-    "switch off the lamp": ("Switch off the lamp.", lambda s: s["objects"]["lamp"]["powered"] is False),
-    "conditional search": (GLASSES, lambda s: s["objects"]["glasses"] == {"holder": "user"}
+SCENARIOS: dict[str, tuple[str, str, Callable[[dict[str, Any]], bool]]] = {
+    "bring the glasses": ("apartment", "Bring me my glasses.", lambda s: s["objects"]["glasses"] == {"holder": "user"}),
+    "switch off the lamp": ("apartment", "Switch off the lamp.", lambda s: s["objects"]["lamp"]["powered"] is False),
+    "conditional search": ("apartment", GLASSES, lambda s: s["objects"]["glasses"] == {"holder": "user"}
                            and s["objects"]["lamp"]["powered"] is False),
-    "condition checked": ("If the coffee is hot, bring it to me.", lambda s: s["objects"]["coffee"] == {"holder": "user"}),
-    "else branch": ("If the mug is on the table bring it to me, otherwise look for it in the kitchen.",
-                    lambda s: s["objects"]["mug"] == {"holder": "user"}),
-    "container closed again": ("Take the milk from the fridge.",
+    "condition checked": ("apartment", "If the coffee is hot, bring it to me.",
+                          lambda s: s["objects"]["coffee"] == {"holder": "user"}),
+    "container closed again": ("apartment", "Take the milk from the fridge.",
                                lambda s: s["robot"]["holding"] == "milk" and s["places"]["fridge"] == {"open": False}),
+    "else branch, the mug moved": ("apartment_moved", "If the mug is on the table bring it to me, otherwise look for it "
+                                   "in the kitchen.", lambda s: s["objects"]["mug"] == {"holder": "user"}
+                                   and s["places"]["cupboard"] == {"open": False}),
+    "other branch, the glasses moved": ("apartment_moved", GLASSES, lambda s: s["objects"]["glasses"] == {"holder": "user"}
+                                        and s["objects"]["lamp"]["powered"] is False),
+    "wrong belief, not found": ("apartment_missing", GLASSES, lambda s: s["objects"]["glasses"] == {"in": "bedroom_drawer"}
+                                and s["objects"]["lamp"]["powered"] is False),
 }
 
 
@@ -103,9 +123,9 @@ def test_the_stub_robot_is_under_a_hundred_lines() -> None:
 
 
 @pytest.mark.parametrize("scenario", sorted(SCENARIOS))
-def test_the_same_instruction_succeeds_on_either_robot(robot, scenario, wait_until) -> None:
-    client, published = robot
-    text, done = SCENARIOS[scenario]
+def test_the_same_instruction_succeeds_on_either_robot(robot_in, scenario, wait_until) -> None:
+    world, text, done = SCENARIOS[scenario]
+    client, published = robot_in(world)
     final = client.run(text, timeout_s=180.0)
     assert final["state"] == "success", final
     assert done(final["final_state"]), final["final_state"]
