@@ -5,7 +5,9 @@ The pipeline (each stage its own subpackage): :mod:`decomplex_bt.nlu`
 (control flow graph), :mod:`decomplex_bt.planning` (grounding and PDDL
 planning), :mod:`decomplex_bt.bt` (behaviour trees and their execution),
 :mod:`decomplex_bt.world` (world model and PyBullet simulation),
-:mod:`decomplex_bt.transport` (Zenoh) and :mod:`decomplex_bt.recording` (MCAP).
+:mod:`decomplex_bt.transport` (Zenoh), :mod:`decomplex_bt.skillserver` (serving
+a robot's skills over Zenoh: the SDK, and the PyBullet world served with it) and
+:mod:`decomplex_bt.recording` (MCAP).
 """
 
 from __future__ import annotations

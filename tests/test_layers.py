@@ -134,3 +134,14 @@ def test_the_import_graph_has_no_cycles() -> None:
         if state.get(module) is None and visit(module, [module]):
             break
     assert not cycle, "import cycle: " + " -> ".join(cycle)
+
+
+def test_the_simulated_world_knows_nothing_of_zenoh() -> None:
+    """The world simulates; the skill server SDK (``skillserver``) serves it, as it serves any robot."""
+    wrong = []
+    for path in sorted((PACKAGE / "world").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else (
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            wrong += [f"{_module_name(path)} imports {n}" for n in names if n.split(".")[0] == "zenoh"]
+    assert not wrong, wrong
