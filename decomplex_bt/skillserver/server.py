@@ -317,8 +317,8 @@ class SkillServer:
                 if current is not None and current[0].deadline is not None and time.monotonic() >= current[0].deadline:
                     current[0].stop(f"timed out after {current[0].timeout_s:g} s")
                 if time.monotonic() >= next_publish:
-                    self._publish()
                     next_publish = time.monotonic() + self.state_period
+                    self._publish()
             except Exception:  # a bug must not stop the server
                 log.exception("error while handling a %s message", kind)
         self._shutdown()
@@ -401,6 +401,8 @@ class SkillServer:
             publisher.put(json.dumps(dict(self._state())))
         except zenoh.ZError:  # the session was closed under us; the loop ends with the next "stop"
             pass
+        except Exception as exc:  # the integrator's state function broke: say so, keep serving
+            log.warning("the world state could not be published: %s: %s", type(exc).__name__, exc)
 
     def _progress(self, run: SkillRun, fraction: float | None, message: str) -> None:
         publisher = self._publishers.get(self.keys.skill_progress)

@@ -191,3 +191,19 @@ def test_a_skill_added_to_the_table_is_served_without_changes_to_the_server(sess
             wait_for_world(client, KEYS)
             assert call_skill(client, KEYS, "wave", ["user"], timeout_s=10)["result"] == "success"
             assert call_skill(client, KEYS, "wave", [], timeout_s=10)["message"].startswith("wave needs 1 argument(s)")
+
+
+def test_a_broken_state_function_does_not_stop_the_skills(sessions, wait_until) -> None:
+    _, client = sessions
+
+    def no_state() -> dict[str, Any]:
+        raise RuntimeError("the map is not loaded")
+
+    server = SkillServer(sessions[0], robot=KEYS.robot, state=no_state, state_rate_hz=50.0)
+    server.add_skill("navigate", lambda run, place: None)
+    with server:
+        wait_until(lambda: world_alive(client, KEYS, timeout_s=0.5), what="the server's token")
+        assert call_skill(client, KEYS, "navigate", ["kitchen"], timeout_s=10)["result"] == "success"
+        with pytest.raises(TransportError, match="no world answered"):
+            fetch_world_state(client, KEYS, timeout_s=0.5)
+        assert call_skill(client, KEYS, "navigate", ["hall"], timeout_s=10)["result"] == "success"
