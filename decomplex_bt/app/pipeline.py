@@ -16,7 +16,8 @@ configuration (:class:`PipelineConfig`) and the same input limits
 :meth:`Pipeline.run` reports progress as :class:`~decomplex_bt.contract.status.Status`
 messages (received, planned, running, then success / failure / rejected),
 records every stage to the run's event sink on the topics of
-:class:`~decomplex_bt.contract.keys.RobotKeys`, and returns a
+:class:`~decomplex_bt.contract.keys.RobotKeys` (each world state followed by
+the 3D scene it shows, :mod:`decomplex_bt.recording.scene3d`), and returns a
 :class:`RunReport` whose ``to_dict()`` is the run JSON (docs/run-report.md).
 An instruction that cannot be carried out (unusable text, an argument that
 cannot be grounded, a task with no plan) is a ``rejected`` report, never an
@@ -45,7 +46,7 @@ from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.contract.limits import check_instruction_text
 from decomplex_bt.contract.messages import new_id
-from decomplex_bt.contract.sink import EventSink, NullSink
+from decomplex_bt.contract.sink import EventSink, NullSink, fan_out
 from decomplex_bt.contract.status import EXIT_CODES, FAILURE, RECEIVED, REJECTED, SUCCESS, Status
 from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD
@@ -164,10 +165,13 @@ class RunRecording:
 class Pipeline:
     """The stages from text to a finished run, configured once; the interpreter is loaded on first use."""
 
-    def __init__(self, config: PipelineConfig | None = None, *, interpreter: Any = None) -> None:
+    def __init__(self, config: PipelineConfig | None = None, *, interpreter: Any = None,
+                 observers: Sequence[EventSink] = ()) -> None:
         self.config = config or PipelineConfig()
         self._interpreter = interpreter
         self._lock = threading.Lock()
+        #: live viewers (a terminal view, a Foxglove server) that see every run's events beside its recording
+        self.observers: list[EventSink] = list(observers)
 
     @property
     def keys(self) -> RobotKeys:
@@ -287,11 +291,12 @@ class Pipeline:
     def recording(self, world: str, instruction_id: str, *, path: str | Path | None = None) -> Iterator[RunRecording]:
         """Open one run's recording (``<recordings>/<time>_<world>_<id>.mcap``, or ``path`` inside the folder).
 
-        A NullSink when recording is off. RecordingError (before anything
-        runs) when the file cannot be written or ``path`` leaves the folder.
+        The sink also feeds the pipeline's :attr:`observers`; it is a NullSink
+        when recording is off and nobody watches. RecordingError (before
+        anything runs) when the file cannot be written or ``path`` leaves the folder.
         """
         if not self.config.record:
-            yield RunRecording(NullSink(), None)
+            yield RunRecording(fan_out(*self.observers), None)
             return
         from decomplex_bt.recording.recorder import McapRecorder, default_recording_path, safe_recording_path
 
@@ -300,7 +305,7 @@ class Pipeline:
                 else default_recording_path(f"{world}_{instruction_id}", directory=root))
         with McapRecorder(file, metadata={"instruction_id": instruction_id, "world": world,
                                           "robot": self.config.robot}) as recorder:
-            yield RunRecording(recorder, file)
+            yield RunRecording(fan_out(recorder, *self.observers), file)
 
     def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Answerer | None = None,
             sink: EventSink | None = None, recording: str | None = None, on_status: StatusHook | None = None,
@@ -315,7 +320,12 @@ class Pipeline:
         with its queue position), recorded instead of a new one.
         """
         instruction_id = instruction_id or (received.id if received is not None else new_id())
-        run = _Run(self, world, session, sink or NullSink(), on_status, cancel or threading.Event(),
+        sink = sink or NullSink()
+        if not isinstance(sink, NullSink):  # every recorded world state is drawn as a 3D scene too
+            from decomplex_bt.recording.scene3d import SceneChannels
+
+            sink = SceneChannels(sink, world, self.config.keys)
+        run = _Run(self, world, session, sink, on_status, cancel or threading.Event(),
                    RunReport(RECEIVED, text if isinstance(text, str) else repr(text), instruction_id,
                              recording=recording))
         run.say(received or Status.received(instruction_id, run.report.instruction))

@@ -12,6 +12,10 @@ PipelineConfig, checking every value once for all of them.
 from __future__ import annotations
 
 import argparse
+import logging
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -132,3 +136,63 @@ def answerer_from_args(args: argparse.Namespace) -> Any:
     from decomplex_bt.planning.questions import RefuseAnswerer, TerminalAnswerer
 
     return TerminalAnswerer() if getattr(args, "ask", False) else RefuseAnswerer()
+
+
+#: ``serve --log-level`` choices, quietest last
+LOG_LEVELS: tuple[str, ...] = ("debug", "info", "warning", "error")
+
+
+def add_live_options(parser: argparse.ArgumentParser, command: str) -> None:
+    """The options of what ``run`` and ``serve`` show while they work: ``--quiet``, ``--foxglove [PORT]``
+    (and for ``serve`` ``--log-level``)."""
+    from decomplex_bt.recording.foxglove import DEFAULT_HOST, DEFAULT_PORT
+
+    live = parser.add_argument_group("live progress and Foxglove")
+    if command == "serve":
+        live.add_argument("--log-level", choices=LOG_LEVELS, default="info",
+                          help="what to log on stderr: info logs one line per status of every instruction "
+                               "(received, planned, running ..., how it ended); default info")
+        live.add_argument("--quiet", action="store_true",
+                          help="log only failures, rejections and problems (--log-level warning)")
+    else:
+        live.add_argument("--quiet", action="store_true",
+                          help="no live progress and no tree: print only how the run ended")
+    live.add_argument("--foxglove", nargs="?", type=int, const=DEFAULT_PORT, default=None, metavar="PORT",
+                      help="stream the run live to the Foxglove app (3D scene, tree, log, statuses) through a "
+                           f"WebSocket server on PORT (default {DEFAULT_PORT}); put it after the instruction "
+                           "or give the port, e.g. --foxglove 8765 (docs/foxglove.md)")
+    live.add_argument("--foxglove-host", default=DEFAULT_HOST, metavar="HOST",
+                      help=f"address the Foxglove server listens on (default {DEFAULT_HOST}: this machine only)")
+
+
+@contextmanager
+def foxglove_from_args(args: argparse.Namespace) -> Iterator[Any]:
+    """The Foxglove server ``--foxglove`` asks for (None without it), stopped on leaving."""
+    if getattr(args, "foxglove", None) is None:
+        yield None
+        return
+    if not 0 <= args.foxglove <= 65535:
+        raise InputError(f"--foxglove {args.foxglove}: a port is a number from 0 to 65535 (0: any free one)")
+    from decomplex_bt.recording.foxglove import FoxgloveServer
+
+    with FoxgloveServer(host=args.foxglove_host, port=args.foxglove) as server:
+        print(f"Foxglove: open {server.url} (Open connection → Foxglove WebSocket; layout docs/foxglove-layout.json)",
+              file=sys.stderr, flush=True)
+        yield server
+
+
+class _PrintableFormatter(logging.Formatter):
+    """Log lines with control characters escaped: they quote instructions that came over the network."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        from decomplex_bt.cli.terminal import printable
+
+        return printable(super().format(record), keep_newlines=True)
+
+
+def configure_logging(args: argparse.Namespace) -> None:
+    """Log to stderr at the level ``--log-level`` / ``--quiet`` ask for (``serve``: a line per status)."""
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(_PrintableFormatter("%(asctime)s %(levelname)s %(message)s"))
+    logging.basicConfig(level=logging.WARNING if args.quiet else getattr(logging, args.log_level.upper()),
+                        handlers=[handler])

@@ -1,8 +1,11 @@
 """``decomplex-bt run --world WORLD.yaml TEXT``: one instruction, end to end, against the simulated world.
 
 Exit code 0 success, 1 failure, 2 rejected (docs/run-report.md). ``--json``
-prints the run's JSON; otherwise the behaviour tree is shown live with each
-node's status, then a summary.
+prints the run's JSON. On a terminal the run is shown live (each status and
+finished action as a line, the simulated clock, the behaviour tree with each
+node's status as it changes), then a summary; when stdout is not a terminal,
+the tree as it ended and the summary; ``--quiet`` prints only how it ended.
+``--foxglove [PORT]`` streams the run to the Foxglove app (docs/foxglove.md).
 """
 
 from __future__ import annotations
@@ -21,14 +24,20 @@ from typing import Any
 import zenoh
 
 from decomplex_bt.app.pipeline import Pipeline, RunReport
-from decomplex_bt.cli.options import add_pipeline_options, answerer_from_args, pipeline_config
+from decomplex_bt.cli.options import (
+    add_live_options,
+    add_pipeline_options,
+    answerer_from_args,
+    foxglove_from_args,
+    pipeline_config,
+)
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.cli.terminal import printable, quote, shorten
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
-from decomplex_bt.contract.status import PLANNED, RUNNING, Status
 from decomplex_bt.contract.world import WorldModel
+from decomplex_bt.recording.progress import RunProgress
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 
@@ -51,6 +60,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--pace", type=float, default=None, metavar="X",
                    help="run the embedded world at most X times real time, to watch it (default: as fast as it can)")
     add_pipeline_options(p, "run")
+    add_live_options(p, "run")
     add_session_arguments(p)
     p.set_defaults(func=run)
 
@@ -66,22 +76,28 @@ def run(args: argparse.Namespace) -> int:
     if args.record and ".." in Path(args.record).parts:
         raise InputError(f"--record {quote(args.record)} has '..' in it; give a file name inside the recordings "
                          f"folder ({args.recordings}), e.g. --record run.mcap")
-    pipeline = Pipeline(pipeline_config(args))
+    progress = RunProgress()
+    pipeline = Pipeline(pipeline_config(args), observers=[] if args.json or args.quiet else [progress])
     world = pipeline.load_world(args.world)
     instruction_id = new_id()
     with interrupt_on_sigterm(), contextlib.ExitStack() as stack:
+        foxglove = stack.enter_context(foxglove_from_args(args))
+        if foxglove is not None:
+            pipeline.observers.append(foxglove)
         with _native_stdout_to_stderr():
             session = stack.enter_context(_robot(args, pipeline, world))
         recording = stack.enter_context(pipeline.recording(world.name, instruction_id, path=args.record))
-        view = None if args.json else stack.enter_context(_LiveTree())
+        if not args.json and not args.quiet and sys.stdout.isatty():
+            stack.enter_context(_LiveProgress(progress))
         report = _run_interruptibly(
             pipeline, args.text, world=world, session=session, answerer=answerer_from_args(args),
-            sink=recording.sink, recording=recording.name, instruction_id=instruction_id,
-            on_tick=view.update if view is not None else None, on_status=view.status if view is not None else None)
+            sink=recording.sink, recording=recording.name, instruction_id=instruction_id)
+        if not args.json and not args.quiet and not sys.stdout.isatty():  # as it ended, once
+            print("\n".join(printable(line) for line in progress.tree))
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:
-        _print_summary(report)
+        _print_summary(report, quiet=args.quiet)
         if report.status == "rejected" and "no answer" in (report.error or "") and not args.ask:
             print("hint: rerun with --ask to answer the robot's questions at the terminal")
     return report.exit_code
@@ -148,62 +164,50 @@ def _run_interruptibly(pipeline: Pipeline, text: str, **kwargs: Any) -> RunRepor
     return box["report"]
 
 
-class _LiveTree:
-    """The stage of the run and the tree with node statuses, redrawn in place (rich.live) while it runs."""
+class _LiveProgress:
+    """``run`` on a terminal: each status and finished action as a line, under them the simulated clock,
+    the stage and the tree with every node's status, redrawn in place (rich.live) as the run's events come."""
 
-    def __init__(self) -> None:
+    def __init__(self, progress: RunProgress) -> None:
         from rich.console import Console
-
-        from decomplex_bt.bt.display import stdout_is_utf8
-
-        self.console = Console(file=sys.stdout)
-        self.live: Any = None
-        self.stage = "interpreting and planning the instruction ..."
-        self.unicode = stdout_is_utf8()
-        self.tree = ""
-
-    def __enter__(self) -> _LiveTree:
         from rich.live import Live
 
-        self.live = Live(console=self.console, refresh_per_second=8, auto_refresh=self.console.is_terminal,
-                         transient=False)
+        self.progress = progress
+        self.console = Console(file=sys.stdout)
+        self.live = Live(console=self.console, refresh_per_second=8, transient=False)
+
+    def __enter__(self) -> _LiveProgress:
         self.live.__enter__()
-        if self.console.is_terminal:
-            self._draw()
+        self.progress.on_line, self.progress.on_change = self.line, self.draw
+        self.draw()
         return self
 
-    def status(self, status: Status) -> None:
-        """Show the stage a status message reports."""
-        if status.state == RUNNING:
-            self.stage = f"running: {status.get('node')}" if status.get("node") else "running"
-            self._draw()
-        elif status.state == PLANNED:
-            self.stage = "planned"
-        elif status.terminal:
-            self.stage = status.state
-            self._draw()
+    def line(self, text: str) -> None:
+        """A line above the live view: a status, or an action that finished."""
+        from rich.text import Text
 
-    def update(self, tree: Any, ticks: int) -> None:
-        from decomplex_bt.bt.display import text_tree
+        self.live.console.print(Text(printable(text)))
 
-        text = text_tree(tree.root, show_status=True, unicode=self.unicode)
-        if text != self.tree:
-            self.tree = text
-            self._draw()
-
-    def _draw(self) -> None:
+    def draw(self) -> None:
+        """Redraw the clock, the stage and the tree (shown at the next refresh)."""
         from rich.console import Group
         from rich.text import Text
 
-        parts = [Text(self.stage, style="bold")] if self.console.is_terminal else []
-        self.live.update(Group(*parts, Text(self.tree)), refresh=not self.console.is_terminal)
+        tree = "\n".join(printable(line) for line in self.progress.tree)
+        self.live.update(Group(Text(printable(self.progress.header()), style="bold"), Text(tree)))
 
     def __exit__(self, *exc: object) -> None:
+        self.progress.on_line = self.progress.on_change = None
+        self.draw()
         self.live.__exit__(None, None, None)
 
 
-def _print_summary(report: RunReport) -> None:
+def _print_summary(report: RunReport, *, quiet: bool = False) -> None:
     print(f"{report.status.upper()}: {shorten(report.instruction)}")
+    if quiet:
+        if report.error:
+            print(f"why: {printable(report.error)}")
+        return
     for action in report.actions:
         mark = "ok " if action["result"] == "success" else "ERR"
         outcome = f" -> {action['outcome']}" if "outcome" in action else ""

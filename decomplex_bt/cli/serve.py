@@ -4,18 +4,27 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import logging
 import sys
 import threading
 
-from decomplex_bt.cli.options import add_pipeline_options, pipeline_config
+from decomplex_bt.cli.options import (
+    add_live_options,
+    add_pipeline_options,
+    configure_logging,
+    foxglove_from_args,
+    pipeline_config,
+)
 from decomplex_bt.cli.signals import interrupt_on_sigterm
 from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
+from decomplex_bt.recording.progress import log_status
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S
 from decomplex_bt.service.executor_service import DEFAULT_RUN_TIMEOUT_S, ExecutorService, ServiceOptions
 from decomplex_bt.transport.session import DEFAULT_ENDPOINT, add_session_arguments, open_session, options_from_args
 
 _DEFAULTS = ServiceOptions()
+_log = logging.getLogger("decomplex_bt.serve")  # one line per status of every instruction
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -40,6 +49,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"seconds the embedded world's scene may take to build (default {WORLD_START_TIMEOUT_S:g}); "
                         "a world of thousands of objects needs more")
     add_pipeline_options(p, "serve", run_timeout_default=DEFAULT_RUN_TIMEOUT_S)
+    add_live_options(p, "serve")
     add_session_arguments(p, listen_default=[DEFAULT_ENDPOINT])
     p.set_defaults(func=run)
 
@@ -55,13 +65,18 @@ def run(args: argparse.Namespace) -> int:
     world = pipeline.load_world(args.world)
     _ = pipeline.interpreter  # load the models before saying the robot is there
     session_options = options_from_args(args)
+    configure_logging(args)
     with interrupt_on_sigterm(), open_session(session_options) as session, contextlib.ExitStack() as stack:
+        foxglove = stack.enter_context(foxglove_from_args(args))
+        if foxglove is not None:
+            pipeline.observers.append(foxglove)
         if not args.no_world:
             from decomplex_bt.world.server import WorldServer
 
             stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot,
                                             start_timeout_s=args.world_timeout))
-        stack.enter_context(ExecutorService(session, world, pipeline, options=options))
+        stack.enter_context(ExecutorService(session, world, pipeline, options=options,
+                                            on_status=lambda status: log_status(status, _log)))
         where = ", ".join(session_options.listen or session_options.connect) or str(session_options.config_file)
         print(f"serving robot {pipeline.config.robot!r} in world {world.name!r} on {where}; Ctrl-C to stop", flush=True)
         try:

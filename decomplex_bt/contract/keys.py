@@ -43,8 +43,10 @@ class RobotKeys:
 
     Recordings (and the in-process event sink) add topics that are not Zenoh
     traffic: ``interpretation``, ``graph``, ``plan``, ``bt/tree``,
-    ``world/skill/<skill>/request`` and ``.../reply``, and ``log``
-    (``foxglove.Log``-shaped).
+    ``world/skill/<skill>/request`` and ``.../reply``, ``log``
+    (``foxglove.Log``-shaped), and the 3D scene drawn from the world's state:
+    ``scene/world`` and ``scene/objects`` (``foxglove.SceneUpdate``) and
+    ``tf`` (``foxglove.FrameTransform``), docs/foxglove.md.
     """
 
     robot: str = DEFAULT_ROBOT
@@ -125,3 +127,18 @@ class RobotKeys:
     @property
     def log(self) -> str:
         return f"{self.prefix}/log"
+
+    @property
+    def scene_world(self) -> str:
+        """Rooms, walls, furniture, fixtures and people (``foxglove.SceneUpdate``), sent when they change."""
+        return f"{self.prefix}/scene/world"
+
+    @property
+    def scene_objects(self) -> str:
+        """The robot and the things it can move (``foxglove.SceneUpdate``), sent when they change."""
+        return f"{self.prefix}/scene/objects"
+
+    @property
+    def tf(self) -> str:
+        """Where the robot is: the ``world`` → ``robot`` frame transform (``foxglove.FrameTransform``)."""
+        return f"{self.prefix}/tf"

@@ -4,13 +4,15 @@ The executor, the runner and the service do not know about MCAP: they call
 ``sink.record(topic, message)`` with a topic named like the Zenoh key the
 message belongs to (``decomplex/robot/bt/snapshot``, ...) and a JSON-able
 dict. The MCAP recorder is one sink; :class:`MemorySink` keeps messages for
-tests and :class:`NullSink` drops them.
+tests, :class:`NullSink` drops them, and :class:`FanoutSink` hands every
+message to several (a recording and the live viewers of a run).
 """
 
 from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Iterable
 from typing import Any, Protocol
 
 
@@ -43,3 +45,23 @@ class MemorySink:
         """Messages recorded on ``topic``, in order."""
         with self._lock:
             return [m for _, t, m in self.events if t == topic]
+
+
+class FanoutSink:
+    """A sink that hands every message to each of ``sinks``, in order (a recording and live viewers)."""
+
+    def __init__(self, sinks: Iterable[EventSink]) -> None:
+        self.sinks: tuple[EventSink, ...] = tuple(s for s in sinks if not isinstance(s, NullSink))
+
+    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
+        now = log_time_ns or time.time_ns()  # one log time for every sink
+        for sink in self.sinks:
+            sink.record(topic, message, log_time_ns=now)
+
+
+def fan_out(*sinks: EventSink) -> EventSink:
+    """One sink for all of ``sinks``: a NullSink when none records, the sink itself when one does."""
+    live = [s for s in sinks if not isinstance(s, NullSink)]
+    if not live:
+        return NullSink()
+    return live[0] if len(live) == 1 else FanoutSink(live)

@@ -16,6 +16,7 @@ from typing import Any
 
 from decomplex_bt.contract.errors import RecordingError
 from decomplex_bt.contract.status import TERMINAL_STATES
+from decomplex_bt.recording.progress import tree_lines
 from decomplex_bt.recording.reader import Recording
 
 
@@ -175,27 +176,6 @@ def format_summary(summary: RunSummary) -> str:
     return "\n".join(lines)
 
 
-_MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "*", "INVALID": "-"}
-
-
-def _tree_lines(nodes: list[dict[str, Any]]) -> list[str]:
-    """One snapshot's nodes as indented ``[mark] name -- message`` lines, parents before children."""
-    by_id = {n.get("id"): n for n in nodes}
-    lines: list[str] = []
-
-    def walk(node: dict[str, Any], depth: int) -> None:
-        status = str(node.get("status", "INVALID")).upper()
-        lines.append(f"{'    ' * depth}[{_MARK.get(status, '?')}] {node.get('name', '?')}"
-                     + (f"  -- {node['message']}" if node.get("message") else ""))
-        for child in node.get("children", []):
-            if child in by_id:
-                walk(by_id[child], depth + 1)
-
-    for root in (n for n in nodes if n.get("parent") in (None, "")):
-        walk(root, 0)
-    return lines
-
-
 def replay_tree(recording: Recording) -> str:
     """The behaviour tree's status after each recorded change, as indented text blocks."""
     snapshots = recording.on("bt/snapshot")
@@ -204,7 +184,7 @@ def replay_tree(recording: Recording) -> str:
     t0 = recording.start_ns
     blocks = []
     for msg in snapshots:
-        lines = [f"--- t = {(msg.log_time_ns - t0) / 1e9:.2f} s", *_tree_lines(msg.data.get("nodes", []))]
+        lines = [f"--- t = {(msg.log_time_ns - t0) / 1e9:.2f} s", *tree_lines(msg.data.get("nodes", []))]
         blocks.append("\n".join(lines))
     return "\n".join(blocks)
 

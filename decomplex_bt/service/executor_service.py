@@ -129,11 +129,13 @@ class ExecutorService:
     ``pipeline.recording`` (a :class:`~decomplex_bt.app.pipeline.Pipeline`),
     as ``decomplex-bt run`` does; the statuses it publishes are the ones the
     recording holds. The robot is the pipeline's (``pipeline.keys``).
+    ``on_status`` is called with every status the service publishes, after it went out.
     """
 
     def __init__(self, session: zenoh.Session, world: WorldModel, pipeline: InstructionPipeline, *,
-                 options: ServiceOptions | None = None) -> None:
+                 options: ServiceOptions | None = None, on_status: Callable[[Status], None] | None = None) -> None:
         self.session = session
+        self.on_status = on_status  # called with every status the service publishes (serve logs each one)
         self.world = world
         self.pipeline = pipeline
         self.options = options or ServiceOptions()
@@ -250,6 +252,8 @@ class ExecutorService:
             put_reliably(self.session, topic, payload)
         except Exception as exc:  # the session is closing; the recording still has it
             log.warning("could not publish %s for %s: %s", status.state, instruction_id, exc)
+        if self.on_status is not None:
+            self.on_status(status)
 
     # -- threads ---------------------------------------------------------------------
 

@@ -25,6 +25,11 @@ SLOT_PITCH = 1.5  # distance between slot centres along a wall
 MIN_ROOM_SIZE = 6.0
 APPROACH_GAP = 0.65  # how far in front of furniture the robot stops: clear of an open drawer front
 
+# The bodies the simulation builds and the 3D scene draws (world/scene.py, recording/scene3d.py)
+OBJECT_HALF = (0.035, 0.035, 0.05)  # half sizes of a movable thing's box
+ROBOT_RADIUS = 0.25
+ROBOT_HEIGHT = 0.4
+
 Point = tuple[float, float]
 
 # (width along the wall, depth, height) by furniture type; unknown types get a default

@@ -49,15 +49,22 @@ def _import_pybullet() -> ModuleType:
 
 p = _import_pybullet()
 from decomplex_bt.contract.world import WorldModel  # noqa: E402  (after pybullet's quiet import)
-from decomplex_bt.world.layout import WALL_HEIGHT, WALL_THICKNESS, FloorPlan, Footprint, Pose2D, plan_floor  # noqa: E402
+from decomplex_bt.world.layout import (  # noqa: E402
+    OBJECT_HALF,
+    ROBOT_HEIGHT,
+    ROBOT_RADIUS,
+    WALL_HEIGHT,
+    WALL_THICKNESS,
+    FloorPlan,
+    Footprint,
+    Pose2D,
+    plan_floor,
+)
 
-OBJECT_HALF = (0.035, 0.035, 0.05)
 OBJECT_MASS = 0.2
 PANEL = 0.03  # thickness of container walls and doors
 DOOR_OPEN_ANGLE = 1.6  # rad
 DRAWER_TRAVEL = 0.35  # m
-ROBOT_RADIUS = 0.25
-ROBOT_HEIGHT = 0.4
 GRIPPER_OFFSET = (0.35, 0.0, 0.85)  # from the base centre, in the robot's frame
 HAND_HEIGHT = 1.0  # where a person holds what they are handed
 SPOT_PITCH = 0.12

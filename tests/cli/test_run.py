@@ -57,7 +57,7 @@ def test_run_without_json_shows_the_tree_and_a_summary(capfd):
     code = main(["run", "--world", "apartment", "--no-record", "--robot", "r2", "Switch on the fan"])
     out = capfd.readouterr().out
     assert code == 0
-    assert "Switch on fan" in out and "✓" in out  # the tree with its statuses
+    assert "[✔] Switch on fan" in out  # the tree as it ended, with its statuses
     assert "SUCCESS: Switch on the fan" in out and "ok  switch_on(fan)" in out
 
 

@@ -1,0 +1,149 @@
+"""Live to the Foxglove app: the official foxglove-sdk WebSocket server, fed as an event sink.
+
+:class:`FoxgloveServer` starts the SDK's WebSocket server (loopback unless a
+host is given) and puts every event a run records on a channel of the same
+topic, schema and JSON as in the MCAP recording (:mod:`.schemas`): the 3D
+scene (``scene/world``, ``scene/objects``, ``tf``, :mod:`.scene3d`), the
+behaviour tree's snapshots, ``foxglove.Log`` lines, instruction statuses,
+skill requests and replies, world states. Each instruction status is also
+shown in Foxglove's problems list (``publish_status``). A viewer that
+connects late gets the latest scene and transform at once. Nothing is
+encoded for a channel nobody subscribes to. docs/foxglove.md.
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import threading
+import time
+from typing import Any
+
+import foxglove
+from foxglove.websocket import ServerListener
+
+from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.status import FAILURE, REJECTED, Status
+from decomplex_bt.recording.progress import status_line
+from decomplex_bt.recording.schemas import schema_for
+
+DEFAULT_PORT = 8765
+"""The port Foxglove's app connects to by default (``ws://localhost:8765``)."""
+
+DEFAULT_HOST = "127.0.0.1"
+"""Loopback: only this machine can watch unless another host is given."""
+
+#: topics whose latest message a viewer that subscribes late is sent at once (the scene, not a history)
+_LATEST = ("/scene/world", "/scene/objects", "/tf", "/bt/snapshot", "/bt/tree")
+
+#: instruction status channels kept open (one per instruction); older ones are closed
+STATUS_CHANNELS_KEPT = 32
+
+
+class FoxgloveServer:
+    """The foxglove-sdk WebSocket server as an event sink (a context manager; thread-safe).
+
+    ``port=0`` takes a free port (see :attr:`port`). Entering raises
+    TransportError when the server cannot listen (the port is taken).
+    """
+
+    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT, name: str = "decomplex_bt") -> None:
+        self.host, self.requested_port, self.name = host, port, name
+        self._lock = threading.Lock()
+        self._channels: dict[str, Any] = {}
+        self._statuses: collections.OrderedDict[str, Any] = collections.OrderedDict()
+        self._latest: dict[str, tuple[bytes, int]] = {}
+        self._context: Any = None
+        self._server: Any = None
+
+    def __enter__(self) -> FoxgloveServer:
+        self._context = foxglove.Context()
+        try:
+            self._server = foxglove.start_server(name=self.name, host=self.host, port=self.requested_port,
+                                                 context=self._context, server_listener=_LateViewers(self))
+        except Exception as exc:  # the SDK raises its own error types for a taken or bad address
+            raise TransportError(f"cannot start the Foxglove server on {self.host}:{self.requested_port}: {exc}; "
+                                 "give another port with --foxglove PORT") from exc
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def port(self) -> int:
+        """The port the server listens on."""
+        return int(self._server.port) if self._server is not None else self.requested_port
+
+    @property
+    def url(self) -> str:
+        """What to open in Foxglove (Open connection → Foxglove WebSocket)."""
+        return f"ws://{'localhost' if self.host in ('127.0.0.1', '::1', 'localhost') else self.host}:{self.port}"
+
+    def close(self) -> None:
+        """Stop the server (idempotent)."""
+        with self._lock:
+            server, self._server = self._server, None
+            for channel in [*self._channels.values(), *self._statuses.values()]:
+                channel.close()
+            self._channels.clear()
+            self._statuses.clear()
+        if server is not None:
+            server.stop()
+
+    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
+        """Send ``message`` on the channel of ``topic`` to every viewer subscribed to it."""
+        now = log_time_ns or time.time_ns()
+        with self._lock:
+            if self._server is None:
+                return
+            channel = self._channel(topic)
+            keep = topic.endswith(_LATEST)
+            data = json.dumps(message, default=str, separators=(",", ":")).encode() \
+                if keep or channel.has_sinks() else b""
+            if keep:
+                self._latest[topic] = (data, now)
+            if data and channel.has_sinks():
+                channel.log(data, log_time=now)
+            if "/status/" in topic:
+                self._problem(message)
+
+    def _channel(self, topic: str) -> Any:
+        channel = self._channels.get(topic) or self._statuses.get(topic)
+        if channel is None:
+            channel = foxglove.Channel(topic, schema=schema_for(topic), context=self._context)
+            if "/status/" in topic:  # one per instruction: a long-running server keeps the latest few
+                self._statuses[topic] = channel
+                while len(self._statuses) > STATUS_CHANNELS_KEPT:
+                    self._statuses.popitem(last=False)[1].close()
+            else:
+                self._channels[topic] = channel
+        return channel
+
+    def _problem(self, message: dict[str, Any]) -> None:
+        """Show the instruction's status in Foxglove's problems list (a warning when it failed)."""
+        try:
+            status = Status.from_dict(message)
+        except ValueError:
+            return
+        level = foxglove.StatusLevel.Warning if status.state in (FAILURE, REJECTED) else foxglove.StatusLevel.Info
+        self._server.publish_status(status_line(status), level, id=f"instruction/{status.id}")
+
+    def resend_latest(self, topic: str) -> None:
+        """Send the latest scene message of ``topic`` again (a viewer just subscribed to it)."""
+        with self._lock:
+            latest = self._latest.get(topic)
+            channel = self._channels.get(topic)
+        if latest is not None and channel is not None:
+            channel.log(latest[0], log_time=time.time_ns())
+
+
+class _LateViewers(ServerListener):
+    """The server listener that hands a new subscriber the latest scene (called on the SDK's thread)."""
+
+    def __init__(self, server: FoxgloveServer) -> None:
+        self.server = server
+
+    def on_subscribe(self, client: Any, channel: Any) -> None:
+        """A viewer subscribed to ``channel``: send it the latest message of a scene topic at once."""
+        threading.Thread(target=self.server.resend_latest, args=(channel.topic,), daemon=True,
+                         name="decomplex-foxglove-late-viewer").start()
