@@ -170,7 +170,7 @@ class Pipeline:
         self.config = config or PipelineConfig()
         self._interpreter = interpreter
         self._lock = threading.Lock()
-        #: live viewers (a terminal view, a Foxglove server) that see every run's events beside its recording
+        #: live viewers (a terminal view, a Foxglove server): every run's :meth:`recording` sink feeds them too
         self.observers: list[EventSink] = list(observers)
 
     @property

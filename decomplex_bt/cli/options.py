@@ -22,7 +22,7 @@ from typing import Any
 from decomplex_bt.app.pipeline import PipelineConfig
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S
 from decomplex_bt.contract.errors import InputError
-from decomplex_bt.contract.keys import DEFAULT_ROBOT, valid_robot_name
+from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys, valid_robot_name
 from decomplex_bt.nlu.variants import ASSOCIATIONS, DEPENDENCY_MODELS
 from decomplex_bt.recording.recorder import default_recordings_dir
 
@@ -175,7 +175,7 @@ def foxglove_from_args(args: argparse.Namespace) -> Iterator[Any]:
         raise InputError(f"--foxglove {args.foxglove}: a port is a number from 0 to 65535 (0: any free one)")
     from decomplex_bt.recording.foxglove import FoxgloveServer
 
-    with FoxgloveServer(host=args.foxglove_host, port=args.foxglove) as server:
+    with FoxgloveServer(host=args.foxglove_host, port=args.foxglove, keys=RobotKeys(args.robot)) as server:
         print(f"Foxglove: open {server.url} (Open connection → Foxglove WebSocket; layout docs/foxglove-layout.json)",
               file=sys.stderr, flush=True)
         yield server

@@ -98,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(report.to_dict(), indent=2))
     else:
         _print_summary(report, quiet=args.quiet)
-        if report.status == "rejected" and "no answer" in (report.error or "") and not args.ask:
+        if report.status == "rejected" and "no answer" in (report.error or "") and not args.ask and not args.quiet:
             print("hint: rerun with --ask to answer the robot's questions at the terminal")
     return report.exit_code
 

@@ -23,6 +23,7 @@ import foxglove
 from foxglove.websocket import ServerListener
 
 from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.status import FAILURE, REJECTED, Status
 from decomplex_bt.recording.progress import status_line
 from decomplex_bt.recording.schemas import schema_for
@@ -47,8 +48,10 @@ class FoxgloveServer:
     TransportError when the server cannot listen (the port is taken).
     """
 
-    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT, name: str = "decomplex_bt") -> None:
+    def __init__(self, *, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT, name: str = "decomplex_bt",
+                 keys: RobotKeys | None = None) -> None:
         self.host, self.requested_port, self.name = host, port, name
+        self.keys = keys or RobotKeys()
         self._lock = threading.Lock()
         self._channels: dict[str, Any] = {}
         self._statuses: collections.OrderedDict[str, Any] = collections.OrderedDict()
@@ -64,7 +67,17 @@ class FoxgloveServer:
         except Exception as exc:  # the SDK raises its own error types for a taken or bad address
             raise TransportError(f"cannot start the Foxglove server on {self.host}:{self.requested_port}: {exc}; "
                                  "give another port with --foxglove PORT") from exc
+        with self._lock:  # the robot's fixed topics, advertised to every viewer as it connects
+            for topic in self.topics:
+                self._channel(topic)
         return self
+
+    @property
+    def topics(self) -> tuple[str, ...]:
+        """The topics every run has, offered before the first run (the layout's panels show them at once)."""
+        k = self.keys
+        return (k.scene_world, k.scene_objects, k.tf, k.bt_snapshot, k.bt_tree, k.log, k.world_state,
+                k.instruction, k.interpretation, k.plan)
 
     def __exit__(self, *exc: object) -> None:
         self.close()
@@ -133,8 +146,12 @@ class FoxgloveServer:
         with self._lock:
             latest = self._latest.get(topic)
             channel = self._channels.get(topic)
-        if latest is not None and channel is not None:
-            channel.log(latest[0], log_time=time.time_ns())
+        if latest is None or channel is None:
+            return
+        end = time.monotonic() + 2.0
+        while not channel.has_sinks() and time.monotonic() < end:  # the subscription may not be in effect yet
+            time.sleep(0.01)
+        channel.log(latest[0], log_time=time.time_ns())
 
 
 class _LateViewers(ServerListener):
