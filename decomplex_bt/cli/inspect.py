@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from decomplex_bt.recording.inspect import format_summary, plot_timeline, replay_tree, summarize
+from decomplex_bt.recording.inspect import format_summary, plot_scene, plot_timeline, replay_tree, summarize
 from decomplex_bt.recording.reader import read_recording
 
 
@@ -21,6 +21,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--topic", metavar="TOPIC",
                    help="print one channel's messages as JSON lines (a full topic or its ending, e.g. bt/snapshot)")
     p.add_argument("--plot", metavar="FILE.png", help="draw a timeline of the run's actions into a PNG")
+    p.add_argument("--scene", metavar="FILE.png",
+                   help="draw the recorded 3D scene (as Foxglove's 3D panel shows it) into a PNG")
+    p.add_argument("--at", type=float, metavar="S", default=None,
+                   help="with --scene: the moment to draw, in seconds since the recording's start (default: its end)")
     p.set_defaults(func=run)
 
 
@@ -33,6 +37,9 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.tree:
         print(replay_tree(recording))
+        return 0
+    if args.scene:
+        print(f"scene written to {plot_scene(recording, args.scene, at_s=args.at)}")
         return 0
     summary = summarize(recording)
     print(format_summary(summary))

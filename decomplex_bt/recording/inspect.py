@@ -222,3 +222,75 @@ def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def _latest(recording: Recording, suffix: str, until_ns: int) -> dict[str, Any] | None:
+    found = [m for m in recording.on(suffix) if m.log_time_ns <= until_ns]
+    return found[-1].data if found else None
+
+
+def _box_faces(pose: dict[str, Any], size: dict[str, float]) -> list[list[tuple[float, float, float]]]:
+    """The six faces of a box primitive (yawed about z, as every box of the scene is)."""
+    import math
+
+    p, q = pose["position"], pose["orientation"]
+    yaw = 2 * math.atan2(q.get("z", 0.0), q.get("w", 1.0))
+    c, s = math.cos(yaw), math.sin(yaw)
+    hx, hy, hz = size["x"] / 2, size["y"] / 2, size["z"] / 2
+    corners = [(p["x"] + c * x - s * y, p["y"] + s * x + c * y, p["z"] + z)
+               for z in (-hz, hz) for x, y in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+    bottom, top = corners[:4], corners[4:]
+    sides = [[bottom[i], bottom[(i + 1) % 4], top[(i + 1) % 4], top[i]] for i in range(4)]
+    return [bottom, top, *sides]
+
+
+def plot_scene(recording: Recording, path: str | Path, *, at_s: float | None = None,
+               label: tuple[str, ...] = ("room/", "person/")) -> Path:
+    """Draw the recorded 3D scene (``scene/world``, ``scene/objects``, ``tf``) as it was ``at_s`` seconds
+    into the run (default: its end) into a PNG, headless, as Foxglove's 3D panel shows it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    until = recording.end_ns if at_s is None else recording.start_ns + int(at_s * 1e9)
+    world, objects = _latest(recording, "scene/world", until), _latest(recording, "scene/objects", until)
+    transform = _latest(recording, "/tf", until)
+    if world is None:
+        raise RecordingError(f"{recording.path} has no 3D scene (scene/world) to draw")
+    tx, ty = (transform["translation"]["x"], transform["translation"]["y"]) if transform else (0.0, 0.0)
+    fig = plt.figure(figsize=(8, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    faces, colours = [], []
+    for entity in [*world["entities"], *(objects or {}).get("entities", [])]:
+        offset = (tx, ty) if entity.get("frame_id") == "robot" else (0.0, 0.0)
+        shapes = [*entity.get("cubes", []), *entity.get("cylinders", [])]
+        for shape in shapes:
+            pose = {"position": {**shape["pose"]["position"]}, "orientation": shape["pose"]["orientation"]}
+            pose["position"]["x"] += offset[0]
+            pose["position"]["y"] += offset[1]
+            colour = shape["color"]
+            for face in _box_faces(pose, shape["size"]):
+                faces.append(face)
+                colours.append((colour["r"], colour["g"], colour["b"], min(1.0, colour.get("a", 1.0))))
+        if entity["id"].startswith(label) or entity["id"] == "robot":
+            for text in entity.get("texts", [])[:1]:
+                p = text["pose"]["position"]
+                ax.text(p["x"] + offset[0], p["y"] + offset[1], p["z"] + 0.3, text["text"], fontsize=7, ha="center")
+    ax.add_collection3d(Poly3DCollection(faces, facecolors=colours, edgecolors=(0, 0, 0, 0.15), linewidths=0.2))
+    xs = [v[0] for f in faces for v in f]
+    ys = [v[1] for f in faces for v in f]
+    ax.set_xlim(min(xs), max(xs))
+    ax.set_ylim(min(ys), max(ys))
+    ax.set_zlim(0, 3)
+    ax.set_box_aspect((max(xs) - min(xs), max(ys) - min(ys), 3))
+    ax.view_init(elev=55, azim=-60)
+    ax.set_axis_off()
+    when = (until - recording.start_ns) / 1e9
+    fig.suptitle(f"{recording.path.name}: the 3D scene at t = {when:.1f} s", fontsize=9)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out

@@ -75,11 +75,11 @@ _MOVED = 0.01  # metres a thing must move for the objects topic to be sent again
 
 
 def _vector(x: float, y: float, z: float) -> dict[str, float]:
-    return {"x": x, "y": y, "z": z}
+    return {"x": round(x, 4), "y": round(y, 4), "z": round(z, 4)}  # a tenth of a millimetre: short JSON
 
 
 def _quaternion(yaw: float) -> dict[str, float]:
-    return {"x": 0.0, "y": 0.0, "z": math.sin(yaw / 2), "w": math.cos(yaw / 2)}
+    return {"x": 0.0, "y": 0.0, "z": round(math.sin(yaw / 2), 6), "w": round(math.cos(yaw / 2), 6)}
 
 
 def _pose(x: float = 0.0, y: float = 0.0, z: float = 0.0, yaw: float = 0.0) -> dict[str, Any]:

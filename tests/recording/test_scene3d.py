@@ -184,5 +184,16 @@ def test_opened_containers_and_powered_appliances_are_drawn_so(apartment) -> Non
     assert {e["id"] for e in second[KEYS.scene_world]["entities"]} == {e["id"] for e in first[KEYS.scene_world]["entities"]}
     transform = second[KEYS.tf]
     assert transform["translation"] == {"x": 1.0, "y": 2.0, "z": 0.0}
-    assert math.isclose(2 * math.atan2(transform["rotation"]["z"], transform["rotation"]["w"]), 0.5)
+    assert math.isclose(2 * math.atan2(transform["rotation"]["z"], transform["rotation"]["w"]), 0.5, abs_tol=1e-5)
     assert json.dumps(second)  # plain JSON
+
+
+def test_inspect_draws_the_recorded_scene_headless(headline, tmp_path: Path, capsys) -> None:
+    from decomplex_bt.cli import main
+
+    picture = tmp_path / "scene.png"
+    assert main(["inspect", str(headline), "--scene", str(picture), "--at", "0.5"]) == 0
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and "scene written to" in capsys.readouterr().out
+    older = Path(__file__).resolve().parents[2] / "recordings" / "examples" / "rejected.mcap"  # made before the scene
+    assert main(["inspect", str(older), "--scene", str(tmp_path / "none.png")]) == 2
+    assert "has no 3D scene" in capsys.readouterr().err
