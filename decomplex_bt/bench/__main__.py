@@ -16,7 +16,7 @@ from pathlib import Path
 
 from decomplex_bt.bench import BenchRow
 
-AREAS: tuple[str, ...] = ("interpret", "planning", "bt", "world", "service", "recording")
+AREAS: tuple[str, ...] = ("interpret", "planning", "bt", "world", "service", "recording", "live")
 
 
 def format_table(rows: list[BenchRow]) -> str:

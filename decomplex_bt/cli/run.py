@@ -37,7 +37,7 @@ from decomplex_bt.contract.errors import InputError
 from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.recording.progress import RunProgress
+from decomplex_bt.recording.progress import LiveView, RunProgress
 from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
 
 
@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
             session = stack.enter_context(_robot(args, pipeline, world))
         recording = stack.enter_context(pipeline.recording(world.name, instruction_id, path=args.record))
         if not args.json and not args.quiet and sys.stdout.isatty():
-            stack.enter_context(_LiveProgress(progress))
+            stack.enter_context(LiveView(progress, printable=printable))
         report = _run_interruptibly(
             pipeline, args.text, world=world, session=session, answerer=answerer_from_args(args),
             sink=recording.sink, recording=recording.name, instruction_id=instruction_id)
@@ -162,44 +162,6 @@ def _run_interruptibly(pipeline: Pipeline, text: str, **kwargs: Any) -> RunRepor
     if "error" in box:
         raise box["error"]
     return box["report"]
-
-
-class _LiveProgress:
-    """``run`` on a terminal: each status and finished action as a line, under them the simulated clock,
-    the stage and the tree with every node's status, redrawn in place (rich.live) as the run's events come."""
-
-    def __init__(self, progress: RunProgress) -> None:
-        from rich.console import Console
-        from rich.live import Live
-
-        self.progress = progress
-        self.console = Console(file=sys.stdout)
-        self.live = Live(console=self.console, refresh_per_second=8, transient=False)
-
-    def __enter__(self) -> _LiveProgress:
-        self.live.__enter__()
-        self.progress.on_line, self.progress.on_change = self.line, self.draw
-        self.draw()
-        return self
-
-    def line(self, text: str) -> None:
-        """A line above the live view: a status, or an action that finished."""
-        from rich.text import Text
-
-        self.live.console.print(Text(printable(text)))
-
-    def draw(self) -> None:
-        """Redraw the clock, the stage and the tree (shown at the next refresh)."""
-        from rich.console import Group
-        from rich.text import Text
-
-        tree = "\n".join(printable(line) for line in self.progress.tree)
-        self.live.update(Group(Text(printable(self.progress.header()), style="bold"), Text(tree)))
-
-    def __exit__(self, *exc: object) -> None:
-        self.progress.on_line = self.progress.on_change = None
-        self.draw()
-        self.live.__exit__(None, None, None)
 
 
 def _print_summary(report: RunReport, *, quiet: bool = False) -> None:

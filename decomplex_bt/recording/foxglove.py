@@ -8,7 +8,10 @@ behaviour tree's snapshots, ``foxglove.Log`` lines, instruction statuses,
 skill requests and replies, world states. Each instruction status is also
 shown in Foxglove's problems list (``publish_status``). A viewer that
 connects late gets the latest scene and transform at once. Nothing is
-encoded for a channel nobody subscribes to. docs/foxglove.md.
+encoded for a channel nobody subscribes to, and nothing is encoded or sent
+on the run's own thread: :meth:`FoxgloveServer.record` queues the message
+for the server's sender thread, so a viewer never slows the robot down.
+docs/foxglove.md.
 """
 
 from __future__ import annotations
@@ -40,6 +43,9 @@ _LATEST = ("/scene/world", "/scene/objects", "/tf", "/bt/snapshot", "/bt/tree")
 #: instruction status channels kept open (one per instruction); older ones are closed
 STATUS_CHANNELS_KEPT = 32
 
+#: messages waiting to be sent at most; a sender that falls this far behind drops the oldest
+PENDING_KEPT = 10_000
+
 
 class FoxgloveServer:
     """The foxglove-sdk WebSocket server as an event sink (a context manager; thread-safe).
@@ -58,6 +64,10 @@ class FoxgloveServer:
         self._latest: dict[str, tuple[bytes, int]] = {}
         self._context: Any = None
         self._server: Any = None
+        # what the run recorded, waiting for the sender thread (bounded: a stalled sender drops the oldest)
+        self._pending: collections.deque[tuple[str, dict[str, Any], int]] = collections.deque(maxlen=PENDING_KEPT)
+        self._wake = threading.Event()
+        self._sender: threading.Thread | None = None
 
     def __enter__(self) -> FoxgloveServer:
         self._context = foxglove.Context()
@@ -70,6 +80,8 @@ class FoxgloveServer:
         with self._lock:  # the robot's fixed topics, advertised to every viewer as it connects
             for topic in self.topics:
                 self._channel(topic)
+        self._sender = threading.Thread(target=self._send_loop, name="decomplex-foxglove-sender", daemon=True)
+        self._sender.start()
         return self
 
     @property
@@ -93,7 +105,11 @@ class FoxgloveServer:
         return f"ws://{'localhost' if self.host in ('127.0.0.1', '::1', 'localhost') else self.host}:{self.port}"
 
     def close(self) -> None:
-        """Stop the server (idempotent)."""
+        """Send what is still queued, then stop the server (idempotent)."""
+        sender, self._sender = self._sender, None
+        if sender is not None:
+            self._wake.set()
+            sender.join(timeout=30)
         with self._lock:
             server, self._server = self._server, None
             for channel in [*self._channels.values(), *self._statuses.values()]:
@@ -104,8 +120,22 @@ class FoxgloveServer:
             server.stop()
 
     def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
-        """Send ``message`` on the channel of ``topic`` to every viewer subscribed to it."""
-        now = log_time_ns or time.time_ns()
+        """Queue ``message`` for every viewer subscribed to ``topic`` (sent on the server's own thread)."""
+        if self._sender is None:
+            return
+        self._pending.append((topic, message, log_time_ns or time.time_ns()))
+        self._wake.set()
+
+    def _send_loop(self) -> None:
+        while True:
+            self._wake.wait(0.5)
+            self._wake.clear()
+            while self._pending:
+                self._send(*self._pending.popleft())
+            if self._sender is None:  # closing: everything queued before it went out
+                return
+
+    def _send(self, topic: str, message: dict[str, Any], now: int) -> None:
         with self._lock:
             if self._server is None:
                 return

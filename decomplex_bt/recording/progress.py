@@ -8,12 +8,13 @@ becomes (``serve`` logs it), :func:`action_line` the one line of a finished
 action, :func:`tree_lines` a snapshot's tree, :func:`clock` the simulated
 time. :class:`RunProgress` is an event sink that keeps the latest of each
 and calls back on every change, so a view redraws on events, never by
-polling.
+polling; :class:`LiveView` is that view on a terminal (rich.live).
 """
 
 from __future__ import annotations
 
 import logging
+import sys
 import threading
 from collections.abc import Callable
 from typing import Any
@@ -25,6 +26,9 @@ from decomplex_bt.contract.status import FAILURE, PLANNED, RECEIVED, REJECTED, R
 MARKS: dict[str, str] = {"success": "✔", "failure": "✘", "running": "*", "invalid": "-"}
 
 _QUOTE_LIMIT = 80
+
+#: how often the terminal view is redrawn at most (changes in between are drawn together)
+REDRAWS_PER_S = 8
 
 
 def _short(text: object, limit: int = _QUOTE_LIMIT) -> str:
@@ -166,3 +170,66 @@ class RunProgress:
         """The live view's first line: the stage and the simulated clock."""
         with self._lock:
             return f"{clock(self.sim_time)}  {self.stage}"
+
+
+class LiveView:
+    """A run on a terminal (a context manager): each status and finished action as a line, under them the
+    simulated clock, the stage and the tree with every node's status, redrawn in place (rich.live) as the
+    run's events come to ``progress``.
+
+    ``printable`` makes text safe for the terminal (the CLI escapes control characters); ``console`` is a
+    ``rich.console.Console`` (default: one on stdout). Drawing happens on the view's own thread: the
+    run's thread only notes that something changed.
+    """
+
+    def __init__(self, progress: RunProgress, *, console: Any = None,
+                 printable: Callable[[str], str] = str) -> None:
+        from rich.console import Console
+        from rich.live import Live
+
+        self.progress, self.printable = progress, printable
+        self.console = console or Console(file=sys.stdout)
+        self.live = Live(console=self.console, auto_refresh=False, transient=False)
+        self._lines: list[str] = []
+        self._lock = threading.Lock()
+        self._changed = threading.Event()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._draw_loop, name="decomplex-live-view", daemon=True)
+
+    def __enter__(self) -> LiveView:
+        self.live.__enter__()
+        self.progress.on_line, self.progress.on_change = self._line, self._changed.set
+        self._thread.start()
+        self._changed.set()
+        return self
+
+    def _line(self, text: str) -> None:
+        with self._lock:
+            self._lines.append(text)
+
+    def _draw_loop(self) -> None:
+        while not self._stop.is_set():
+            if self._changed.wait(0.5):
+                self._changed.clear()
+                self.draw()
+                self._stop.wait(1 / REDRAWS_PER_S)  # what changes meanwhile is drawn together
+
+    def draw(self) -> None:
+        """Print the lines that came since the last call above the view, and redraw it."""
+        from rich.console import Group
+        from rich.text import Text
+
+        with self._lock:
+            lines, self._lines = self._lines, []
+        for line in lines:
+            self.live.console.print(Text(self.printable(line)))
+        tree = "\n".join(self.printable(line) for line in self.progress.tree)
+        self.live.update(Group(Text(self.printable(self.progress.header()), style="bold"), Text(tree)), refresh=True)
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._changed.set()
+        self._thread.join(timeout=30)
+        self.progress.on_line = self.progress.on_change = None
+        self.draw()
+        self.live.__exit__(None, None, None)
