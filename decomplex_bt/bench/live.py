@@ -1,12 +1,12 @@
 """Live progress and Foxglove benchmark: what watching a run costs the run.
 
 A paced 5-task run in-process (as ``decomplex-bt run --pace 20`` makes it,
-recorded to MCAP), with the live terminal view (rich.live on a terminal
-console writing to memory) and the Foxglove WebSocket server streaming to a
-connected viewer subscribed to every channel, against the same run with
-neither; turn about, each in a fresh world (aim: under 5 % more). The
-viewer is a plain WebSocket client speaking the Foxglove protocol (the
-``websockets`` package of the ``[test]`` extra).
+recorded to MCAP), with the live terminal view (drawn into memory) and the
+Foxglove WebSocket server streaming to a connected viewer subscribed to
+every channel, against the same run with neither; turn about, each in a
+fresh world (aim: under 5 % more). The viewer is a plain WebSocket client
+speaking the Foxglove protocol (the ``websockets`` package of the
+``[test]`` extra).
 """
 
 from __future__ import annotations
@@ -74,8 +74,6 @@ class _Viewer:
 
 def _one_run(pipeline: Pipeline, world: Any, watched: bool) -> tuple[float, int]:
     """Wall seconds of one recorded run (interpret → terminal status) and how many messages a viewer got."""
-    from rich.console import Console
-
     with ExitStack() as stack:
         robot = stack.enter_context(EmbeddedRobot(world, server_options={"pace": PACE}))
         viewer = None
@@ -84,8 +82,7 @@ def _one_run(pipeline: Pipeline, world: Any, watched: bool) -> tuple[float, int]
             server = stack.enter_context(FoxgloveServer(port=0, keys=pipeline.keys))
             viewer = stack.enter_context(_Viewer(server.url))
             progress = RunProgress()
-            console = Console(file=io.StringIO(), force_terminal=True, width=120)
-            stack.enter_context(LiveView(progress, console=console))
+            stack.enter_context(LiveView(progress, stream=io.StringIO()))
             pipeline.observers.extend([progress, server])
         recording = stack.enter_context(pipeline.recording(world.name, new_id()))
         t0 = time.perf_counter()

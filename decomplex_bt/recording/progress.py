@@ -8,7 +8,7 @@ becomes (``serve`` logs it), :func:`action_line` the one line of a finished
 action, :func:`tree_lines` a snapshot's tree, :func:`clock` the simulated
 time. :class:`RunProgress` is an event sink that keeps the latest of each
 and calls back on every change, so a view redraws on events, never by
-polling; :class:`LiveView` is that view on a terminal (rich.live).
+polling; :class:`LiveView` is that view on a terminal.
 """
 
 from __future__ import annotations
@@ -174,30 +174,27 @@ class RunProgress:
 
 class LiveView:
     """A run on a terminal (a context manager): each status and finished action as a line, under them the
-    simulated clock, the stage and the tree with every node's status, redrawn in place (rich.live) as the
-    run's events come to ``progress``.
+    simulated clock, the stage and the tree with every node's status, redrawn in place as the run's events
+    come to ``progress``.
 
-    ``printable`` makes text safe for the terminal (the CLI escapes control characters); ``console`` is a
-    ``rich.console.Console`` (default: one on stdout). Drawing happens on the view's own thread: the
-    run's thread only notes that something changed.
+    ``stream`` is the terminal (default stdout); ``printable`` makes text safe for it (the CLI escapes
+    control characters). The view is redrawn with two ANSI sequences (cursor up, clear to the end), each
+    line cut to the terminal's width, at most :data:`REDRAWS_PER_S` times a second and on the view's own
+    thread: the run's thread only notes that something changed.
     """
 
-    def __init__(self, progress: RunProgress, *, console: Any = None,
+    def __init__(self, progress: RunProgress, *, stream: Any = None,
                  printable: Callable[[str], str] = str) -> None:
-        from rich.console import Console
-        from rich.live import Live
-
         self.progress, self.printable = progress, printable
-        self.console = console or Console(file=sys.stdout)
-        self.live = Live(console=self.console, auto_refresh=False, transient=False)
+        self.stream = stream if stream is not None else sys.stdout
         self._lines: list[str] = []
+        self._shown = 0  # lines of the live part now on the screen
         self._lock = threading.Lock()
         self._changed = threading.Event()
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._draw_loop, name="decomplex-live-view", daemon=True)
 
     def __enter__(self) -> LiveView:
-        self.live.__enter__()
         self.progress.on_line, self.progress.on_change = self._line, self._changed.set
         self._thread.start()
         self._changed.set()
@@ -215,16 +212,20 @@ class LiveView:
                 self._stop.wait(1 / REDRAWS_PER_S)  # what changes meanwhile is drawn together
 
     def draw(self) -> None:
-        """Print the lines that came since the last call above the view, and redraw it."""
-        from rich.console import Group
-        from rich.text import Text
+        """Print the lines that came since the last call above the view, and redraw the view under them."""
+        import shutil
 
+        width = max(20, shutil.get_terminal_size((100, 24)).columns - 1)
         with self._lock:
             lines, self._lines = self._lines, []
-        for line in lines:
-            self.live.console.print(Text(self.printable(line)))
-        tree = "\n".join(self.printable(line) for line in self.progress.tree)
-        self.live.update(Group(Text(self.printable(self.progress.header()), style="bold"), Text(tree)), refresh=True)
+        live = [self.printable(self.progress.header()), *(self.printable(t) for t in self.progress.tree)]
+        out = [f"\x1b[{self._shown}A\r\x1b[J" if self._shown else ""]
+        out += [self.printable(line) + "\n" for line in lines]
+        out.append(f"\x1b[1m{live[0][:width]}\x1b[0m\n")
+        out += [line[:width] + "\n" for line in live[1:]]
+        self._shown = len(live)
+        self.stream.write("".join(out))
+        self.stream.flush()
 
     def __exit__(self, *exc: object) -> None:
         self._stop.set()
@@ -232,4 +233,3 @@ class LiveView:
         self._thread.join(timeout=30)
         self.progress.on_line = self.progress.on_change = None
         self.draw()
-        self.live.__exit__(None, None, None)
