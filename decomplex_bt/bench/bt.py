@@ -16,7 +16,7 @@ from __future__ import annotations
 import statistics
 import time
 from functools import partial
-from typing import cast
+from typing import Any, cast
 
 import py_trees
 
@@ -33,6 +33,18 @@ from decomplex_bt.transport.world_client import fetch_world_state
 
 FIVE_TASKS = ("Go to the kitchen and bring me the milk. Then switch on the radio, "
               "bring me the apple and switch off the lamp.")
+
+
+def recorded_run_s(pipeline: Pipeline, world: Any, session: Any, instruction_id: str,
+                   text: str = FIVE_TASKS) -> float:
+    """Wall seconds of one recorded ``pipeline.run`` of ``text`` on the robot of ``session`` (ExecutionError unless it succeeds)."""
+    with pipeline.recording(world.name, instruction_id) as recording:
+        t0 = time.perf_counter()
+        report = pipeline.run(text, world=world, session=session, sink=recording.sink, recording=recording.name)
+        wall = time.perf_counter() - t0
+    if report.status != "success":
+        raise ExecutionError(f"benchmark instruction ended {report.status}: {report.error}")
+    return wall
 
 
 def _task(task_id: str, description: str, *actions: tuple[str, ...]) -> TaskPlan:

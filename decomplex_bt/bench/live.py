@@ -24,7 +24,7 @@ from typing import Any
 from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.bench import BenchRow
-from decomplex_bt.bench.bt import FIVE_TASKS
+from decomplex_bt.bench.bt import recorded_run_s
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.world import load_world, resolve_world_path
 from decomplex_bt.recording.foxglove import FoxgloveServer
@@ -84,13 +84,7 @@ def _one_run(pipeline: Pipeline, world: Any, watched: bool) -> tuple[float, int]
             progress = RunProgress()
             stack.enter_context(LiveView(progress, stream=io.StringIO()))
             pipeline.observers.extend([progress, server])
-        recording = stack.enter_context(pipeline.recording(world.name, new_id()))
-        t0 = time.perf_counter()
-        report = pipeline.run(FIVE_TASKS, world=world, session=robot.session, sink=recording.sink,
-                              recording=recording.name)
-        wall = time.perf_counter() - t0
-        if report.status != "success":
-            raise RuntimeError(f"the benchmark run did not succeed: {report.error}")
+        wall = recorded_run_s(pipeline, world, robot.session, new_id())
         time.sleep(0.2)  # let the viewer read what is on its way
         return wall, viewer.messages if viewer is not None else 0
 

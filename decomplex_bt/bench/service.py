@@ -31,7 +31,7 @@ import zenoh
 from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.bench import BenchRow, median_time
-from decomplex_bt.bench.bt import FIVE_TASKS
+from decomplex_bt.bench.bt import FIVE_TASKS, recorded_run_s
 from decomplex_bt.contract.errors import ExecutionError, TransportError
 from decomplex_bt.contract.status import is_terminal
 from decomplex_bt.contract.world import WorldModel, load_world, resolve_world_path
@@ -169,14 +169,8 @@ def _first_request_row(world: WorldModel, interpreter: Any, recordings: Path, qu
 def _in_process_run(world: WorldModel, interpreter: Any, recordings: Path) -> float:
     """Wall seconds of the same run without the service: Pipeline.run on an embedded robot, recorded."""
     pipeline = Pipeline(PipelineConfig(recordings_dir=recordings), interpreter=interpreter)
-    with EmbeddedRobot(world) as robot, pipeline.recording(world.name, f"in-process-{next(_ids)}") as recording:
-        t0 = time.perf_counter()
-        report = pipeline.run(FIVE_TASKS, world=world, session=robot.session, sink=recording.sink,
-                              recording=recording.name)
-        wall = time.perf_counter() - t0
-    if report.status != "success":
-        raise ExecutionError(f"benchmark instruction ended {report.status}: {report.error}")
-    return wall
+    with EmbeddedRobot(world) as robot:
+        return recorded_run_s(pipeline, world, robot.session, f"in-process-{next(_ids)}")
 
 
 def _whole_run_row(world: WorldModel, interpreter: Any, recordings: Path, quick: bool) -> BenchRow:

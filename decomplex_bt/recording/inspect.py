@@ -189,6 +189,17 @@ def replay_tree(recording: Recording) -> str:
     return "\n".join(blocks)
 
 
+def _save(fig: Any, path: str | Path, *, dpi: int) -> Path:
+    """Lay out, write and close a matplotlib figure."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)
+    return out
+
+
 def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     """Draw the run's actions (and the tasks they serve) on a time axis into a PNG."""
     import matplotlib
@@ -217,11 +228,7 @@ def plot_timeline(summary: RunSummary, path: str | Path) -> Path:
     ax.set_xlabel("simulated seconds (the robot's time)" if simulated else "seconds since the instruction (wall clock)")
     title = summary.instruction if len(summary.instruction) < 90 else summary.instruction[:87] + "..."
     ax.set_title(f"{title}\noutcome: {summary.outcome}", fontsize=9)
-    fig.tight_layout()
-    out = Path(path)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, path, dpi=110)
 
 
 def _latest(recording: Recording, suffix: str, until_ns: int) -> dict[str, Any] | None:
@@ -289,8 +296,4 @@ def plot_scene(recording: Recording, path: str | Path, *, at_s: float | None = N
     ax.set_axis_off()
     when = (until - recording.start_ns) / 1e9
     fig.suptitle(f"{recording.path.name}: the 3D scene at t = {when:.1f} s", fontsize=9)
-    fig.tight_layout()
-    out = Path(path)
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
+    return _save(fig, path, dpi=100)
