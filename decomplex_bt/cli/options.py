@@ -157,10 +157,11 @@ def add_live_options(parser: argparse.ArgumentParser, command: str) -> None:
     else:
         live.add_argument("--quiet", action="store_true",
                           help="no live progress and no tree: print only how the run ended")
+    where = "; put it after the instruction or give the port, e.g. --foxglove 8765" if command == "run" else ""
     live.add_argument("--foxglove", nargs="?", type=int, const=DEFAULT_PORT, default=None, metavar="PORT",
-                      help="stream the run live to the Foxglove app (3D scene, tree, log, statuses) through a "
-                           f"WebSocket server on PORT (default {DEFAULT_PORT}); put it after the instruction "
-                           "or give the port, e.g. --foxglove 8765 (docs/foxglove.md)")
+                      help="stream runs live to the Foxglove app (3D scene, tree, log, statuses) through a "
+                           f"WebSocket server on PORT (default {DEFAULT_PORT}; 0: any free port){where} "
+                           "(docs/foxglove.md)")
     live.add_argument("--foxglove-host", default=DEFAULT_HOST, metavar="HOST",
                       help=f"address the Foxglove server listens on (default {DEFAULT_HOST}: this machine only)")
 

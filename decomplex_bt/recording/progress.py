@@ -218,11 +218,15 @@ class LiveView:
         width = max(20, shutil.get_terminal_size((100, 24)).columns - 1)
         with self._lock:
             lines, self._lines = self._lines, []
-        live = [self.printable(self.progress.header()), *(self.printable(t) for t in self.progress.tree)]
+        # The clock and tree only once there is a tree: while the run is planned, a question asked on the
+        # terminal (run --ask) stays where it is, never under a block that is redrawn over it.
+        tree = self.progress.tree
+        live = [self.printable(self.progress.header()), *(self.printable(t) for t in tree)] if tree else []
         out = [f"\x1b[{self._shown}A\r\x1b[J" if self._shown else ""]
         out += [self.printable(line) + "\n" for line in lines]
-        out.append(f"\x1b[1m{live[0][:width]}\x1b[0m\n")
-        out += [line[:width] + "\n" for line in live[1:]]
+        if live:
+            out.append(f"\x1b[1m{live[0][:width]}\x1b[0m\n")
+            out += [line[:width] + "\n" for line in live[1:]]
         self._shown = len(live)
         self.stream.write("".join(out))
         self.stream.flush()
