@@ -192,8 +192,9 @@ class _PrintableFormatter(logging.Formatter):
 
 
 def configure_logging(args: argparse.Namespace) -> None:
-    """Log to stderr at the level ``--log-level`` / ``--quiet`` ask for (``serve``: a line per status)."""
+    """Log decomplex_bt's lines to stderr at the level ``--log-level`` / ``--quiet`` ask for (``serve``: a line
+    per status); the libraries under it (the planner, Zenoh, the Foxglove SDK) only their warnings."""
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(_PrintableFormatter("%(asctime)s %(levelname)s %(message)s"))
-    logging.basicConfig(level=logging.WARNING if args.quiet else getattr(logging, args.log_level.upper()),
-                        handlers=[handler])
+    logging.basicConfig(level=logging.WARNING, handlers=[handler])
+    logging.getLogger("decomplex_bt").setLevel(logging.WARNING if args.quiet else getattr(logging, args.log_level.upper()))

@@ -109,6 +109,8 @@ def test_serve_logs_one_line_per_status_of_each_instruction(spawn) -> None:
                     "running Switch on fan: switch_on(fan)", "success (2 action(s))"], log
     rejected = [line for line in log if f" {refused} rejected: " in line]
     assert len(rejected) == 1 and " WARNING " in rejected[0] and "unicorn" in rejected[0], log
+    # nothing else at info: the libraries underneath (the planner, the Foxglove SDK) log only their warnings
+    assert all(f" INFO {done} " in line or f" INFO {refused} " in line for line in log if " INFO " in line), log
 
 
 def test_serve_quiet_logs_only_what_went_wrong(spawn) -> None:
