@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import os
 import queue
 import subprocess
 import sys
@@ -36,6 +37,7 @@ from decomplex_bt.contract.world import WorldModel, load_world
 from decomplex_bt.nlu.interpreter import Interpreter
 from decomplex_bt.service.client import InstructionClient, latest_status
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
+from decomplex_bt.transport.credentials import CREDENTIALS_ENV, Credential, create_credential
 from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session, put_reliably
 from decomplex_bt.transport.world_client import call_skill, fetch_world_state
@@ -66,6 +68,25 @@ def wait_until(condition: Callable[[], T], *, what: str, timeout_s: float = PATI
         if time.monotonic() >= end:
             raise AssertionError(f"gave up after {timeout_s:g} s waiting for {what}")
         time.sleep(interval_s)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def test_credential(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Credential]:
+    """The tests' own robot credential (never the user's): every session and child process picks it up.
+
+    ``serve`` and ``world`` children inherit ``$DECOMPLEX_BT_CREDENTIALS``, so the
+    suite runs secure by default, as a user's machine does.
+    """
+    path = tmp_path_factory.mktemp("credential") / "credentials"
+    previous = os.environ.get(CREDENTIALS_ENV)
+    os.environ[CREDENTIALS_ENV] = str(path)
+    try:
+        yield create_credential(path)
+    finally:
+        if previous is None:
+            os.environ.pop(CREDENTIALS_ENV, None)
+        else:
+            os.environ[CREDENTIALS_ENV] = previous
 
 
 @pytest.fixture(scope="session")

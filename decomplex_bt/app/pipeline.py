@@ -52,7 +52,7 @@ from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD
 from decomplex_bt.planning.wording import human
 from decomplex_bt.recording.recorder import default_recordings_dir
 from decomplex_bt.transport.skill_client import ZenohSkillClient
-from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state
+from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state, request_world_state
 
 if TYPE_CHECKING:
     import py_trees
@@ -324,10 +324,12 @@ class Pipeline:
             if not text.strip():
                 raise InputError("the instruction is empty: say what the robot should do")
 
+            # the world's state is asked for now and read after interpreting: the question travels meanwhile
+            world_state = request_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
             interpretation = run.timed("interpret_ms", self.interpret, text)
             run.interpreted(interpretation)
 
-            state = fetch_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
+            state = world_state()
             run.sink.record(self.config.keys.world_state, state.to_dict())
             plan = run.timed("plan_ms", self.plan, interpretation, world, answerer=answerer, state=state)
             run.planned(plan)

@@ -19,6 +19,7 @@ import zenoh
 
 from decomplex_bt.contract.errors import TransportError, WorldError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
+from decomplex_bt.transport.credentials import Credential
 from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
 from decomplex_bt.transport.world_client import wait_for_world
@@ -49,19 +50,23 @@ class EmbeddedRobot:
         self.server_options = server_options or {}
         self.endpoint = free_endpoint()
         self.session: zenoh.Session = None  # type: ignore[assignment]
+        self.credential: Credential | None = None
         self.process: subprocess.Popen[bytes] | None = None
         self._stderr: Any = None
         self._contexts: list[Any] = []
 
     def __enter__(self) -> EmbeddedRobot:
         try:
-            self.session = self._enter(open_session(SessionOptions(listen=[self.endpoint])))
+            # the user's credential, when there is one: a stranger's link to this port is refused
+            self.credential = SessionOptions().resolved_credential()
+            self.session = self._enter(open_session(SessionOptions(listen=[self.endpoint], credential=self.credential)))
             if self.world_process:
                 self.process = self._spawn_world()
             else:
                 from decomplex_bt.world.server import WorldServer
 
-                world_session = self._enter(open_session(SessionOptions(connect=[self.endpoint])))
+                world_session = self._enter(open_session(SessionOptions(connect=[self.endpoint],
+                                                                        credential=self.credential)))
                 self._enter(WorldServer(world_session, self.world, robot=self.keys.robot, **self.server_options))
             process = self.process
             wait_for_world(self.session, self.keys, timeout_s=self.ready_timeout_s,
@@ -85,6 +90,7 @@ class EmbeddedRobot:
             raise WorldError("a world child process needs a world loaded from a file")
         command = [sys.executable, "-m", "decomplex_bt", "world", "--world", str(self.world.source),
                    "--robot", self.keys.robot, "--connect", self.endpoint]
+        command += ["--credentials", str(self.credential.path)] if self.credential is not None else ["--insecure"]
         for option, value in self.server_options.items():
             if option not in _WORLD_FLAGS:
                 raise WorldError(f"the world process has no option {option!r} (known: {', '.join(_WORLD_FLAGS)})")

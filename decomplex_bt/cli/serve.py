@@ -40,7 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"seconds the embedded world's scene may take to build (default {WORLD_START_TIMEOUT_S:g}); "
                         "a world of thousands of objects needs more")
     add_pipeline_options(p, "serve", run_timeout_default=DEFAULT_RUN_TIMEOUT_S)
-    add_session_arguments(p, listen_default=[DEFAULT_ENDPOINT])
+    add_session_arguments(p, listen_default=[DEFAULT_ENDPOINT], owner=True)
     p.set_defaults(func=run)
 
 
@@ -59,11 +59,16 @@ def run(args: argparse.Namespace) -> int:
         if not args.no_world:
             from decomplex_bt.world.server import WorldServer
 
+            # local_only: the embedded world's skills answer the executor on this session, nobody else
             stack.enter_context(WorldServer(session, world, robot=pipeline.config.robot,
-                                            start_timeout_s=args.world_timeout))
+                                            start_timeout_s=args.world_timeout, local_only=True))
         stack.enter_context(ExecutorService(session, world, pipeline, options=options))
         where = ", ".join(session_options.listen or session_options.connect) or str(session_options.config_file)
-        print(f"serving robot {pipeline.config.robot!r} in world {world.name!r} on {where}; Ctrl-C to stop", flush=True)
+        credential = session_options.resolved_credential()
+        guard = (f"credential {credential.path}" if credential is not None
+                 else "security as configured" if session_options.config_file else "INSECURE")
+        print(f"serving robot {pipeline.config.robot!r} in world {world.name!r} on {where} ({guard}); "
+              "Ctrl-C to stop", flush=True)
         try:
             threading.Event().wait()
         except KeyboardInterrupt:

@@ -10,8 +10,9 @@ from __future__ import annotations
 import json
 import queue
 import time
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any, Literal
 
 import zenoh
 
@@ -20,7 +21,8 @@ from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.limits import MAX_MESSAGE_DEPTH, load_json
 from decomplex_bt.contract.messages import REJECTION_SUFFIX, AnswerMessage, CancelRequest, InstructionRequest, new_id
 from decomplex_bt.contract.status import is_terminal
-from decomplex_bt.transport.session import put_reliably
+from decomplex_bt.transport.credentials import Credential
+from decomplex_bt.transport.session import AUTO, DEFAULT_ENDPOINT, SessionOptions, open_session, put_reliably
 
 #: seconds without a status message after which the client asks for the latest one
 QUIET_BEFORE_ASKING_S = 2.0
@@ -56,6 +58,19 @@ class InstructionClient:
     def __init__(self, session: zenoh.Session, robot: str = "robot") -> None:
         self.session = session
         self.keys = RobotKeys(robot)
+
+    @classmethod
+    @contextmanager
+    def open(cls, robot: str = "robot", *, connect: Sequence[str] = (DEFAULT_ENDPOINT,),
+             credential: Credential | Literal["auto"] | None = AUTO) -> Iterator[InstructionClient]:
+        """A client on its own session to the robot at ``connect``, closed on exit.
+
+        The user's credential is picked up as ``send`` picks it up (``"auto"``:
+        the default credential file, when there is one); None opens a plain
+        session, for a robot served with ``--insecure``.
+        """
+        with open_session(SessionOptions(connect=list(connect), credential=credential)) as session:
+            yield cls(session, robot)
 
     def robot_present(self, timeout_s: float = 3.0) -> bool:
         """True when the robot's service liveliness token is visible within ``timeout_s``."""

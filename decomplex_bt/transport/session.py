@@ -7,37 +7,75 @@ standard Zenoh JSON5 file given with ``--zenoh-config`` replaces the default
 wholesale, so a deployment can use a router, TLS and access control; the
 ``--listen/-l`` and ``--connect/-e`` flags (zenoh-python's example
 convention) are applied on top of either.
+
+Secure by default (:mod:`.credentials`): ``serve`` makes the user's credential
+on its first start and its session authenticates every link and enables
+access control; every other session picks the credential up (``credential``
+``"auto"``: the default credential file, when there is one) and authenticates
+with it. ``--insecure`` opens plain sessions, and says so on stderr.
 """
 
 from __future__ import annotations
 
 import json
+import sys
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import zenoh
 
 from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.transport.credentials import (
+    INSECURE_WARNING,
+    Credential,
+    apply_secure_config,
+    create_credential,
+    default_credential_path,
+    load_credential,
+)
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 #: where a session listens when no endpoint is given: loopback, a port the kernel picks
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 
 
+#: ``SessionOptions.credential``: the default credential file when it exists, else none
+AUTO: Literal["auto"] = "auto"
+
+
 @dataclass
 class SessionOptions:
-    """How to open a session: mode, endpoints and an optional config file."""
+    """How to open a session: mode, endpoints, an optional config file and the credential.
+
+    ``credential``: a :class:`~.credentials.Credential` to authenticate with,
+    None for a plain session, or ``"auto"`` (the default): the user's default
+    credential file when it exists (and no ``config_file`` is given). ``owner``:
+    this is the robot's own session, which also enables access control.
+    """
 
     mode: str = "peer"
     listen: Sequence[str] = field(default_factory=list)
     connect: Sequence[str] = field(default_factory=list)
     config_file: str | Path | None = None
     multicast_scouting: bool = False
+    credential: Credential | Literal["auto"] | None = AUTO
+    owner: bool = False
+
+    def resolved_credential(self) -> Credential | None:
+        """The credential the session will use (``"auto"`` resolved; TransportError on a bad file)."""
+        if self.credential != AUTO:
+            return self.credential
+        if self.config_file is not None:
+            return None  # a config file says everything, authentication included
+        path = default_credential_path()
+        return load_credential(path) if path.exists() else None
 
     def to_config(self) -> zenoh.Config:
         """The zenoh.Config these options describe (raises TransportError on a bad file)."""
+        credential = self.resolved_credential()
         try:
             if self.config_file is not None:
                 path = Path(self.config_file)
@@ -56,6 +94,11 @@ class SessionOptions:
                 conf.insert_json5("listen/endpoints", json.dumps([LOOPBACK_ANY_PORT]))
             if self.connect:
                 conf.insert_json5("connect/endpoints", json.dumps(list(self.connect)))
+            if credential is not None:
+                # Access control names the peers by the user they authenticated as, and usrpwd
+                # authenticates only the side that dials: an owner that dials out (serve --no-world
+                # -e WORLD) could not name the world it reached, so it relies on authentication alone.
+                apply_secure_config(conf, credential, owner=self.owner and not self.connect)
         except TransportError:
             raise
         except Exception as exc:  # zenoh raises ZError with the parser's message
@@ -63,8 +106,13 @@ class SessionOptions:
         return conf
 
 
-def add_session_arguments(parser, *, listen_default: Sequence[str] = (), connect_default: Sequence[str] = ()) -> None:
-    """Add zenoh-python's usual flags (``-m``, ``-e``, ``-l``, ``-c``) to an argparse parser."""
+def add_session_arguments(parser, *, listen_default: Sequence[str] = (), connect_default: Sequence[str] = (),
+                          owner: bool = False) -> None:
+    """Add zenoh-python's usual flags (``-m``, ``-e``, ``-l``, ``-c``), ``--credentials`` and ``--insecure``.
+
+    ``owner``: the command serves the robot (``serve``): it makes the credential
+    when there is none yet, and its session enables access control.
+    """
     parser.add_argument("--mode", "-m", choices=["peer", "client", "router"], default="peer",
                         help="Zenoh session mode (default: peer)")
     parser.add_argument("--connect", "-e", action="append", default=None, metavar="ENDPOINT",
@@ -73,14 +121,38 @@ def add_session_arguments(parser, *, listen_default: Sequence[str] = (), connect
                         help=f"endpoint to listen on, repeatable (default: {', '.join(listen_default) or 'none'})")
     parser.add_argument("--zenoh-config", "--config", "-c", dest="zenoh_config", default=None, metavar="FILE",
                         help="a Zenoh JSON5 config file; replaces the loopback default")
-    parser.set_defaults(_listen_default=list(listen_default), _connect_default=list(connect_default))
+    made = "made on the first start of `serve`, mode 0600" if owner else "made by `serve`"
+    parser.add_argument("--credentials", metavar="FILE", default=None,
+                        help=f"the robot's credential file ({made}; default: ${{DECOMPLEX_BT_CREDENTIALS}}, else "
+                             "$XDG_CONFIG_HOME/decomplex_bt/credentials or ~/.config/decomplex_bt/credentials)")
+    parser.add_argument("--insecure", action="store_true",
+                        help="no authentication and no access control (any local process can drive the robot): "
+                             "for tests and demos only")
+    parser.set_defaults(_listen_default=list(listen_default), _connect_default=list(connect_default),
+                        _session_owner=owner)
 
 
 def options_from_args(args) -> SessionOptions:
-    """SessionOptions from the flags added by :func:`add_session_arguments`."""
+    """SessionOptions from the flags added by :func:`add_session_arguments`.
+
+    Secure unless ``--insecure`` (which prints :data:`INSECURE_WARNING` on
+    stderr) or ``--zenoh-config`` (the file then says how links are secured):
+    the owner makes the credential when there is none; every other command
+    needs it (TransportError naming the file when it is missing).
+    """
     listen = args.listen if args.listen is not None else ([] if args.zenoh_config else args._listen_default)
     connect = args.connect if args.connect is not None else ([] if args.zenoh_config else args._connect_default)
-    return SessionOptions(mode=args.mode, listen=listen, connect=connect, config_file=args.zenoh_config)
+    owner = bool(getattr(args, "_session_owner", False))
+    credential: Credential | None = None
+    path = Path(args.credentials).expanduser() if getattr(args, "credentials", None) else None
+    if getattr(args, "insecure", False):
+        if args.credentials:
+            raise TransportError("give --credentials FILE or --insecure, not both")
+        print(INSECURE_WARNING, file=sys.stderr, flush=True)
+    elif args.zenoh_config is None:
+        credential = create_credential(path) if owner else load_credential(path)
+    return SessionOptions(mode=args.mode, listen=listen, connect=connect, config_file=args.zenoh_config,
+                          credential=credential, owner=owner and credential is not None)
 
 
 @contextmanager

@@ -41,19 +41,37 @@ DEFAULT_SKILL_CALL_TIMEOUT_S = 30.0
 _REPLY_GRACE_S = 2.0
 
 
+def request_world_state(session: zenoh.Session, keys: RobotKeys, *,
+                        timeout_s: float = DEFAULT_STATE_TIMEOUT_S) -> Callable[[], WorldState]:
+    """Ask the world for its state now, read the answer later: call the returned function for it.
+
+    The question travels while the caller does other work (the pipeline
+    interprets the instruction meanwhile); the function raises TransportError
+    as :func:`fetch_world_state` does.
+    """
+    try:
+        replies = session.get(keys.world_state, timeout=timeout_s)
+    except zenoh.ZError as exc:
+        raise TransportError(f"could not ask the world for its state: {exc}") from exc
+
+    def answer() -> WorldState:
+        try:
+            for reply in replies:
+                if reply.ok is not None:
+                    return WorldState.from_dict(json.loads(reply.ok.payload.to_bytes()))
+        except ValueError as exc:
+            raise TransportError(f"the world's state on {keys.world_state} is not a state message ({exc})") from exc
+        except zenoh.ZError as exc:
+            raise TransportError(f"could not ask the world for its state: {exc}") from exc
+        raise TransportError(f"no world answered on {keys.world_state} within {timeout_s:.1f} s; "
+                             "is `decomplex-bt world` running for this robot?")
+    return answer
+
+
 def fetch_world_state(session: zenoh.Session, keys: RobotKeys, *,
                       timeout_s: float = DEFAULT_STATE_TIMEOUT_S) -> WorldState:
     """The world's current state (a get on ``world/state``); TransportError when no world answers in time."""
-    try:
-        for reply in session.get(keys.world_state, timeout=timeout_s):
-            if reply.ok is not None:
-                return WorldState.from_dict(json.loads(reply.ok.payload.to_bytes()))
-    except ValueError as exc:
-        raise TransportError(f"the world's state on {keys.world_state} is not a state message ({exc})") from exc
-    except zenoh.ZError as exc:
-        raise TransportError(f"could not ask the world for its state: {exc}") from exc
-    raise TransportError(f"no world answered on {keys.world_state} within {timeout_s:.1f} s; "
-                         "is `decomplex-bt world` running for this robot?")
+    return request_world_state(session, keys, timeout_s=timeout_s)()
 
 
 def wait_for_world(session: zenoh.Session, keys: RobotKeys, *, timeout_s: float = 15.0,

@@ -77,18 +77,23 @@ class WorldServer:
     default every registered one) are passed to the :class:`WorldSimulation`.
     ``pace`` caps simulated seconds per wall second while a skill runs (10
     means ten times real time); None runs the simulation as fast as it can.
+    ``local_only``: the skill queryable and the skill cancel subscriber take
+    only queries and samples from this very session (Zenoh locality
+    SESSION_LOCAL): an embedded world, on the robot's own session, is then
+    driven by its executor and by nobody else on the network.
     """
 
     def __init__(self, session: zenoh.Session, world: WorldModel, *, robot: str = DEFAULT_ROBOT,
                  state_rate_hz: float = 5.0, speed: float = 1.0, time_step: float = 1 / 60,
                  pace: float | None = None, simulations: Mapping[str, SkillFunction] = SIMULATIONS,
-                 start_timeout_s: float = START_TIMEOUT_S) -> None:
+                 start_timeout_s: float = START_TIMEOUT_S, local_only: bool = False) -> None:
         if state_rate_hz <= 0:
             raise WorldError(f"the state rate must be positive, got {state_rate_hz}")
         if pace is not None and pace <= 0:
             raise WorldError(f"the pace must be positive (or None for as fast as possible), got {pace}")
         self.pace = pace
         self.start_timeout_s = start_timeout_s  # wall seconds the scene may take to build
+        self.skill_origin = zenoh.Locality.SESSION_LOCAL if local_only else zenoh.Locality.ANY
         self._anchor = (0.0, 0.0)  # (wall, sim) time when the running skill started, for pacing
         self.session = session
         self.world = world
@@ -129,9 +134,11 @@ class WorldServer:
         try:
             self._publisher = self.session.declare_publisher(self.keys.world_state)
             enqueue = self._inbox.put
-            self._declared.append(self.session.declare_queryable(self.keys.skill("*"), lambda q: enqueue(("skill", q))))
+            self._declared.append(self.session.declare_queryable(self.keys.skill("*"), lambda q: enqueue(("skill", q)),
+                                                                 allowed_origin=self.skill_origin))
             self._declared.append(self.session.declare_queryable(self.keys.world_state, lambda q: enqueue(("state", q))))
-            self._declared.append(self.session.declare_subscriber(self.keys.skill_cancel, lambda s: enqueue(("cancel", s))))
+            self._declared.append(self.session.declare_subscriber(self.keys.skill_cancel, lambda s: enqueue(("cancel", s)),
+                                                                  allowed_origin=self.skill_origin))
             self._declared.append(self.session.liveliness().declare_token(self.keys.world_alive))
         except Exception as exc:
             self.close()

@@ -80,7 +80,8 @@ def test_run_with_a_zenoh_config_uses_the_world_already_on_the_network(capfd, tm
     config.write_text(json.dumps({"mode": "peer", "connect": {"endpoints": [f"tcp/127.0.0.1:{port}"]},
                                   "scouting": {"multicast": {"enabled": False}}}))
     world = load_world(resolve_world_path("apartment"))
-    with open_session(SessionOptions(listen=[f"tcp/127.0.0.1:{port}"])) as session, \
+    # the config file names no credential: the world on the network is a plain one too
+    with open_session(SessionOptions(listen=[f"tcp/127.0.0.1:{port}"], credential=None)) as session, \
             WorldServer(session, world, robot="netbot"):
         code = main(["run", "--world", "apartment", "--json", "--no-record", "--robot", "netbot",
                      "--zenoh-config", str(config), "Switch on the radio"])
