@@ -339,7 +339,7 @@ class Pipeline:
             if run.cancel.is_set():
                 return run.end(FAILURE, error="cancelled before it started")
 
-            run.say(Status.running(instruction_id, plan=plan.to_dict()))
+            run.say(Status.running(instruction_id, plan=run.plan_dict))
             result = self.execute(tree, session, sink=run.sink, cancel=run.cancel, on_action=run.action_started,
                                   on_tick=on_tick, snapshot_extra={"id": instruction_id},
                                   outcomes=run.report.tasks)
@@ -403,6 +403,7 @@ class _Run:
         self.pipeline, self.world, self.session, self.sink = pipeline, world, session, sink
         self.keys = pipeline.config.keys
         self.on_status, self.cancel, self.report = on_status, cancel, report
+        self.plan_dict: dict[str, Any] = {}
         self.sink.record(self.keys.instruction, {"id": report.id, "text": report.instruction})
 
     def timed(self, name: str, stage: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
@@ -429,8 +430,9 @@ class _Run:
 
     def planned(self, plan: ExecutionPlan) -> None:
         self.report.plan = plan
-        self.sink.record(self.keys.plan, plan.to_dict())
-        self.say(Status.planned(self.report.id, plan.to_dict()))
+        self.plan_dict = plan.to_dict()  # made once: recorded, and in the planned and running statuses
+        self.sink.record(self.keys.plan, self.plan_dict)
+        self.say(Status.planned(self.report.id, self.plan_dict))
         self.log(f"planned {sum(len(n.plan.actions) for n in plan.walk())} action(s)")
 
     def compiled(self, tree: py_trees.trees.BehaviourTree) -> None:
@@ -523,14 +525,20 @@ class _StateSamples:
         self.subscriber: Any = None
 
     def __enter__(self) -> _StateSamples:
-        if not isinstance(self.sink, NullSink):
-            self.subscriber = self.session.declare_subscriber(
-                self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
         return self
 
     def drain(self) -> None:
-        """Record the samples received since the last call (on the caller's thread)."""
+        """Record the samples received since the last call (on the caller's thread).
+
+        The subscription is declared on the first call, after the tree's first
+        tick has sent its first skill request (declaring costs ~0.3 ms that the
+        person would wait for); the state before is recorded by the run itself.
+        """
         import json
+
+        if self.subscriber is None and not isinstance(self.sink, NullSink):
+            self.subscriber = self.session.declare_subscriber(
+                self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
 
         while self.queue:
             try:
@@ -541,7 +549,7 @@ class _StateSamples:
     def __exit__(self, *exc: object) -> None:
         if self.subscriber is not None:
             self.subscriber.undeclare()
-        self.drain()
+            self.drain()
 
 
 def _quote(text: str, limit: int = 80) -> str:

@@ -31,7 +31,7 @@ from decomplex_bt.nlu.coordination import split_coordination
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
-from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.language import load_language, parsing_zone
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
 from decomplex_bt.nlu.spelling import RepairedText, SpellingRepair
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
@@ -159,7 +159,9 @@ class Interpreter:
         if not text.strip():
             return Interpretation(instruction=text)
         repaired = self.repair(text, names)
-        return _with_corrections(self.interpret_doc(repaired.corrected, self.nlp(repaired.corrected)), repaired)
+        with parsing_zone(self.nlp):  # nothing of the parse outlives it: the Interpretation is plain data
+            interpretation = self.interpret_doc(repaired.corrected, self.nlp(repaired.corrected))
+        return _with_corrections(interpretation, repaired)
 
     def interpret_batch(self, texts: Iterable[str], names: Iterable[str] = ()) -> list[Interpretation]:
         """Interpretations of many instructions, parsed together with ``nlp.pipe`` (order kept)."""
@@ -178,8 +180,10 @@ class Interpreter:
         out: list[Interpretation] = []
         for lo in range(0, len(repaired), size):
             chunk = [r.corrected for r in repaired[lo : lo + size]]
-            docs = list(self.nlp.pipe(chunk))
-            out.extend(self.interpret_docs(chunk, docs))
+            with parsing_zone(self.nlp):
+                docs = list(self.nlp.pipe(chunk))
+                out.extend(self.interpret_docs(chunk, docs))
+                del docs
         return [_with_corrections(interp, r) for interp, r in zip(out, repaired)]
 
 

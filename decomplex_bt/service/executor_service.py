@@ -47,7 +47,7 @@ from decomplex_bt.contract.messages import (
     rejection_id,
 )
 from decomplex_bt.contract.sink import EventSink, NullSink
-from decomplex_bt.contract.status import FAILURE, REJECTED, SUCCESS, Status
+from decomplex_bt.contract.status import FAILURE, REJECTED, SUCCESS, Status, is_terminal
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
 from decomplex_bt.transport.session import put_reliably
@@ -151,9 +151,14 @@ class ExecutorService:
         self._latest: collections.OrderedDict[str, str] = collections.OrderedDict()
         self._latest_lock = threading.Lock()
         self._stop = threading.Event()
+        self._world_alive = threading.Event()  # the world's liveliness token is there
         self._router = AnswerRouter()
         self._declared: list[Any] = []
         self._threads: list[threading.Thread] = []
+        # Statuses go out on a thread of their own, in order: a put can wait for the GIL for
+        # milliseconds, which the instruction's way to its first skill request must not.
+        self._outbox: queue.SimpleQueue[tuple[str, str] | None] = queue.SimpleQueue()
+        self._sender: threading.Thread | None = None
         self.completed = 0
 
     # -- lifecycle -----------------------------------------------------------------
@@ -168,7 +173,11 @@ class ExecutorService:
             s.declare_queryable(self.keys.interpret, self._queries.put),
             s.declare_queryable(self.keys.status("*"), lambda q: self._inbox.put(("status", q))),
             s.liveliness().declare_token(self.keys.alive),
+            # the world's presence, followed rather than asked for before every instruction
+            s.liveliness().declare_subscriber(self.keys.world_alive, self._on_world_liveliness, history=True),
         ]
+        self._sender = threading.Thread(target=self._send_loop, name="decomplex-service-send", daemon=True)
+        self._sender.start()
         for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop),
                              ("interpret", self._interpret_loop)):
             thread = threading.Thread(target=target, name=f"decomplex-service-{name}", daemon=True)
@@ -209,6 +218,10 @@ class ExecutorService:
         while self._jobs:
             job = self._jobs.popleft()
             self._publish(_stopped(job.request.id), job=job)
+        if self._sender is not None:  # every status is out before the token goes
+            self._outbox.put(None)
+            self._sender.join(timeout=30)
+            self._sender = None
         for declared in reversed(self._declared):
             try:
                 declared.undeclare()
@@ -246,10 +259,16 @@ class ExecutorService:
             self._latest.move_to_end(instruction_id)
             while len(self._latest) > LATEST_STATUSES_KEPT:
                 self._latest.popitem(last=False)
-        try:
-            put_reliably(self.session, topic, payload)
-        except Exception as exc:  # the session is closing; the recording still has it
-            log.warning("could not publish %s for %s: %s", status.state, instruction_id, exc)
+        self._outbox.put((topic, payload))
+
+    def _send_loop(self) -> None:
+        """Put every status on its key, in the order they were published, until close() says stop."""
+        while (item := self._outbox.get()) is not None:
+            topic, payload = item
+            try:
+                put_reliably(self.session, topic, payload)
+            except Exception as exc:  # the session is closing; the recording still has it
+                log.warning("could not publish on %s: %s", topic, exc)
 
     # -- threads ---------------------------------------------------------------------
 
@@ -313,10 +332,10 @@ class ExecutorService:
             # The received status is made before the worker can see the job: the run records this one.
             position = len(self._jobs) + 1 + (1 if self._running else 0)
             job.received = Status.received(request.id, request.text, queue_position=position)
+            self._publish(job.received, job=job)  # before the worker can publish the job's next status
             self._active[request.id] = job
             self._jobs.append(job)
             self._jobs_ready.notify()
-        self._publish(job.received, job=job)
 
     def _reject(self, request: BadRequest) -> None:
         """One ``rejected`` status for a payload that is not run, owned by a job of its own.
@@ -408,7 +427,17 @@ class ExecutorService:
                 with self._jobs_ready:
                     self._running = None
 
+    def _on_world_liveliness(self, sample: zenoh.Sample) -> None:
+        """The world's liveliness token came or went (on Zenoh's thread: only a flag is set)."""
+        if sample.kind == zenoh.SampleKind.PUT:
+            self._world_alive.set()
+        else:
+            self._world_alive.clear()
+
     def _world_present(self) -> bool:
+        """True when a world serves this robot: its liveliness token is known, or it answers within the wait."""
+        if self._world_alive.is_set():
+            return True
         try:
             wait_for_world(self.session, self.keys, timeout_s=self.options.world_wait_s,
                            alive=lambda: not self._stop.is_set())
@@ -439,13 +468,19 @@ class ExecutorService:
         try:
             with self.pipeline.recording(self.world.name, rid) as recording:
                 sink: EventSink = recording.sink
+                held: _HeldSink | None = None
                 if not isinstance(sink, NullSink):
-                    sink = _StoppingSink(sink, self.keys.status(rid), self._if_stopped)
+                    held = _HeldSink(sink, release_on=self.keys.bt_snapshot, status_topic=self.keys.status(rid))
+                    sink = _StoppingSink(held, self.keys.status(rid), self._if_stopped)
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
                                          timeout_s=self.options.question_timeout_s, sink=sink, stop=job.cancel)
-                self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
-                                  sink=sink, recording=recording.name, on_status=on_status,
-                                  cancel=job.cancel, instruction_id=rid, received=job.received)
+                try:
+                    self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
+                                      sink=sink, recording=recording.name, on_status=on_status,
+                                      cancel=job.cancel, instruction_id=rid, received=job.received)
+                finally:
+                    if held is not None:
+                        held.release()
         except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
             log.warning("%s", exc)
             ending.append(Status.ended(rid, FAILURE, error=str(exc)))
@@ -461,6 +496,44 @@ class ExecutorService:
         if not self._stop.is_set() or not status.terminal or status.state == SUCCESS:
             return status
         return Status(status.id, FAILURE, {**status.details, "error": STOPPED, "cancelled": True}, status.time)
+
+
+class _HeldSink:
+    """The run's recording, written from the tree's first tick on: what comes before waits in memory.
+
+    What a run records before its first skill request (instruction, statuses,
+    interpretation, plan, tree) costs about a millisecond to write, which the
+    person would wait for; it is kept, with its own log times, until the first
+    behaviour-tree snapshot (recorded right after the first tick has sent the
+    request), the run's end, or :meth:`release`, and written then in order.
+    From there on every message is written as it comes (unchunked, flushed:
+    a SIGKILL loses nothing already recorded).
+    """
+
+    def __init__(self, sink: EventSink, *, release_on: str, status_topic: str) -> None:
+        self.sink, self.release_on, self.status_topic = sink, release_on, status_topic
+        self._held: list[tuple[str, dict[str, Any], int]] | None = []
+        self._lock = threading.Lock()
+
+    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
+        """Hold ``message`` until the tree runs (or the run ends); write it as it comes from then on."""
+        with self._lock:
+            if self._held is not None:
+                self._held.append((topic, message, log_time_ns or time.time_ns()))
+                if topic == self.release_on or (topic == self.status_topic and is_terminal(message.get("state"))):
+                    self._write_held()
+                return
+        self.sink.record(topic, message, log_time_ns=log_time_ns)
+
+    def release(self) -> None:
+        """Write everything held, in order, and write through from now on (idempotent)."""
+        with self._lock:
+            self._write_held()
+
+    def _write_held(self) -> None:
+        held, self._held = self._held, None
+        for topic, message, at in held or ():
+            self.sink.record(topic, message, log_time_ns=at)
 
 
 class _StoppingSink:
