@@ -30,6 +30,10 @@ from decomplex_bt.transport.session import put_reliably
 DEFAULT_QUESTION_TIMEOUT_S = 60.0
 
 
+#: answers kept waiting for one open question (a flood of answers must not grow without bound)
+ANSWERS_KEPT = 16
+
+
 class AnswerRouter:
     """Delivers answers received on ``answer/*`` to the instruction that is waiting for them.
 
@@ -43,7 +47,7 @@ class AnswerRouter:
     def open(self, instruction_id: str) -> queue.Queue[bytes]:
         """The queue the answers about ``instruction_id`` arrive on (made on first use)."""
         with self._lock:
-            return self._waiting.setdefault(instruction_id, queue.Queue())
+            return self._waiting.setdefault(instruction_id, queue.Queue(maxsize=ANSWERS_KEPT))
 
     def close(self, instruction_id: str) -> None:
         """Stop delivering answers about ``instruction_id``."""
@@ -56,7 +60,10 @@ class AnswerRouter:
         with self._lock:
             q = self._waiting.get(instruction_id)
         if q is not None:
-            q.put(sample.payload.to_bytes()[:MAX_ANSWER_BYTES])
+            try:
+                q.put_nowait(sample.payload.to_bytes()[:MAX_ANSWER_BYTES])
+            except queue.Full:  # a flood of answers to one question: the first ones are read, the rest dropped
+                pass
 
 
 class ZenohAnswerer:

@@ -2,8 +2,11 @@
 
 Instructions arrive on ``instruction`` and are answered on ``status/<id>``
 (received → planned → running → success / failure / rejected). They run one
-at a time in arrival order; the queue is unbounded, so none is dropped, and
-each ends in exactly one terminal status, also when the run itself breaks.
+at a time in arrival order; none is dropped: each ends in exactly one terminal
+status, also when the run itself breaks, and one that finds
+:data:`MAX_QUEUED_INSTRUCTIONS` waiting is rejected at once (as is an
+interpret query that finds :data:`MAX_PENDING_QUERIES` waiting), so memory
+stays bounded under any traffic.
 Each instruction runs through the one :class:`~decomplex_bt.app.pipeline.Pipeline`,
 recorded as ``run`` records. The ``interpret`` queryable answers with the
 Interpretation JSON, under the same input limits as every other entry point.
@@ -62,6 +65,12 @@ EARLY_CANCELS_KEPT = 1024
 
 #: how many instructions' latest statuses the ``status/<id>`` queryable remembers
 LATEST_STATUSES_KEPT = 4096
+
+#: instructions waiting in the queue at most; one more is rejected at once ("the queue is full")
+MAX_QUEUED_INSTRUCTIONS = 2000
+
+#: interpret queries waiting at most; one more is answered at once with an error ("busy")
+MAX_PENDING_QUERIES = 64
 
 
 #: wall seconds one instruction may execute at the service before it fails (``serve --run-timeout``)
@@ -140,7 +149,7 @@ class ExecutorService:
         self.keys = pipeline.keys
         self._inbox: queue.Queue[tuple[str, Any]] = queue.Queue()
         # Interpret queries wait apart: a long one must not hold up instructions and cancels.
-        self._queries: queue.Queue[zenoh.Query] = queue.Queue()
+        self._queries: queue.Queue[zenoh.Query] = queue.Queue(maxsize=MAX_PENDING_QUERIES)
         self._jobs: collections.deque[_Job] = collections.deque()
         self._jobs_ready = threading.Condition()
         self._active: dict[str, _Job] = {}  # queued or running, by id
@@ -170,7 +179,7 @@ class ExecutorService:
             s.declare_subscriber(self.keys.instruction, lambda smp: self._inbox.put(("instruction", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.cancel, lambda smp: self._inbox.put(("cancel", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.answer("*"), self._router.on_sample),
-            s.declare_queryable(self.keys.interpret, self._queries.put),
+            s.declare_queryable(self.keys.interpret, self._on_interpret_query),
             s.declare_queryable(self.keys.status("*"), lambda q: self._inbox.put(("status", q))),
             s.liveliness().declare_token(self.keys.alive),
             # the world's presence, followed rather than asked for before every instruction
@@ -215,6 +224,8 @@ class ExecutorService:
                 self._on_instruction(parse_instruction_payload(item))
             elif kind == "status":
                 self._on_status_query(item)
+            elif kind == "busy":
+                item.drop()
         while self._jobs:
             job = self._jobs.popleft()
             self._publish(_stopped(job.request.id), job=job)
@@ -287,8 +298,25 @@ class ExecutorService:
                         self._cancel(request.id)
                 elif kind == "status":
                     self._on_status_query(item)
+                elif kind == "busy":
+                    self._answer_busy(item)
             except Exception:  # a bug must not stop the service
                 log.exception("error while handling a %s message", kind)
+
+    def _on_interpret_query(self, query: zenoh.Query) -> None:
+        """The Zenoh callback of ``interpret``: queue the query, or have the dispatcher say "busy" when too many wait."""
+        try:
+            self._queries.put_nowait(query)
+        except queue.Full:
+            self._inbox.put(("busy", query))
+
+    def _answer_busy(self, query: zenoh.Query) -> None:
+        """Answer an interpret query that found the queue of queries full."""
+        try:
+            query.reply(self.keys.interpret, json.dumps({"error": f"busy: {MAX_PENDING_QUERIES} interpret queries "
+                                                                  "are waiting; ask again later"}))
+        finally:
+            query.drop()
 
     def _on_status_query(self, query: zenoh.Query) -> None:
         """Answer ``get status/<id>`` with the instruction's latest status (nothing if unknown)."""
@@ -327,6 +355,11 @@ class ExecutorService:
         if self._early_cancels.pop(request.id, None) is not None:
             self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
             self._publish(_cancelled_before_start(request.id), job=job)
+            return
+        if len(self._jobs) >= MAX_QUEUED_INSTRUCTIONS:
+            self._publish(Status.received(request.id, request.text, queue_position=len(self._jobs) + 1), job=job)
+            self._publish(Status.ended(request.id, REJECTED, error=f"the robot's queue is full ({len(self._jobs)} "
+                                       "instructions are waiting); send it again later"), job=job)
             return
         with self._jobs_ready:
             # The received status is made before the worker can see the job: the run records this one.
