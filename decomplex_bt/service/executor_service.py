@@ -503,7 +503,8 @@ class ExecutorService:
                 sink: EventSink = recording.sink
                 held: _HeldSink | None = None
                 if not isinstance(sink, NullSink):
-                    held = _HeldSink(sink, release_on=self.keys.bt_snapshot, status_topic=self.keys.status(rid))
+                    held = _HeldSink(sink, release_on=(self.keys.bt_snapshot, self.keys.question(rid)),
+                                     status_topic=self.keys.status(rid))
                     sink = _StoppingSink(held, self.keys.status(rid), self._if_stopped)
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
                                          timeout_s=self.options.question_timeout_s, sink=sink, stop=job.cancel)
@@ -538,12 +539,13 @@ class _HeldSink:
     interpretation, plan, tree) costs about a millisecond to write, which the
     person would wait for; it is kept, with its own log times, until the first
     behaviour-tree snapshot (recorded right after the first tick has sent the
-    request), the run's end, or :meth:`release`, and written then in order.
+    request), a question to the person (which may wait long), the run's end,
+    or :meth:`release`, and written then in order.
     From there on every message is written as it comes (unchunked, flushed:
     a SIGKILL loses nothing already recorded).
     """
 
-    def __init__(self, sink: EventSink, *, release_on: str, status_topic: str) -> None:
+    def __init__(self, sink: EventSink, *, release_on: tuple[str, ...], status_topic: str) -> None:
         self.sink, self.release_on, self.status_topic = sink, release_on, status_topic
         self._held: list[tuple[str, dict[str, Any], int]] | None = []
         self._lock = threading.Lock()
@@ -553,7 +555,7 @@ class _HeldSink:
         with self._lock:
             if self._held is not None:
                 self._held.append((topic, message, log_time_ns or time.time_ns()))
-                if topic == self.release_on or (topic == self.status_topic and is_terminal(message.get("state"))):
+                if topic in self.release_on or (topic == self.status_topic and is_terminal(message.get("state"))):
                     self._write_held()
                 return
         self.sink.record(topic, message, log_time_ns=log_time_ns)
