@@ -39,7 +39,7 @@ from decomplex_bt.service.client import InstructionClient
 from decomplex_bt.service.executor_service import ExecutorService, ServiceOptions
 from decomplex_bt.transport.ports import free_endpoint
 from decomplex_bt.transport.session import SessionOptions, open_session
-from decomplex_bt.transport.world_client import fetch_world_state
+from decomplex_bt.transport.world_client import fetch_world_state, wait_for_world
 from decomplex_bt.world.server import WorldServer
 
 #: alternated so that every run has to move the robot
@@ -115,7 +115,7 @@ def service_stack(world: WorldModel, interpreter: Any, recordings_dir: Path, *, 
         client = InstructionClient(client_session, robot)
         if not client.robot_present(10.0):
             raise TransportError("the benchmark's service did not come up")
-        fetch_world_state(client_session, client.keys, timeout_s=10.0)
+        wait_for_world(client_session, client.keys, timeout_s=30.0)  # the client's own link to the world
         statuses = StatusInbox(client_session, client.keys.status("*"))
         try:
             yield ServiceStack(service, world_server, client, statuses)

@@ -4,8 +4,7 @@
 unique random words (every one new to spaCy's string store), payloads as large as
 the cap allows, deeply nested JSON, and some real instructions the robot carries
 out. The service's resident memory, sampled every 500 messages after a warm-up,
-stays within :data:`RSS_GROWTH_BOUND_MB` of what it was after the warm-up
-(measured: see the README's "What is guaranteed").
+stays within :data:`RSS_GROWTH_BOUND_MB` of what it was after the warm-up.
 """
 
 from __future__ import annotations
@@ -29,8 +28,10 @@ pytestmark = [pytest.mark.slow, pytest.mark.timeout(3600)]
 KEYS = RobotKeys()
 MESSAGES = 5000
 WARM_UP = 500
-#: MB the service's RSS may grow past its size after the warm-up (measured growth ~MEASURED MB; without
-#: memory zones spaCy alone grew ~40 MB per 1,000 instructions of new words)
+#: MB the service's RSS may grow past its size after the warm-up. Measured (2026-12-22, a loaded 2-core
+#: machine): 345 MB after the warm-up, 376 MB at the end, growth 32 MB, most of it the remembered latest
+#: statuses, which stop at LATEST_STATUSES_KEPT; the bound leaves ~4x margin. Without memory zones spaCy's
+#: string store alone grew ~40 MB per 1,000 interpretations of new words, linearly.
 RSS_GROWTH_BOUND_MB = 120
 
 
