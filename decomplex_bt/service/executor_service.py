@@ -18,8 +18,11 @@ Zenoh callbacks only put what they receive on a Python queue (a callback
 that blocks holds up Zenoh's own threads); everything else happens on the
 service's own threads: one takes instructions and cancels, one runs
 instructions, one answers interpret queries (so a long one holds up nothing
-else). Messages go out with blocking
+else), and one puts the statuses, in order (so no put holds up an instruction
+on its way to the robot). Messages go out with blocking
 congestion control, so a burst is never thinned out by dropped samples.
+The world's presence is followed through its liveliness token, not asked for
+before each instruction.
 """
 
 from __future__ import annotations
