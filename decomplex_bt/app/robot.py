@@ -13,7 +13,7 @@ import signal
 import subprocess
 import sys
 import tempfile
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import zenoh
 
@@ -21,7 +21,7 @@ from decomplex_bt.contract.errors import TransportError, WorldError
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.transport.credentials import Credential
 from decomplex_bt.transport.ports import free_endpoint
-from decomplex_bt.transport.session import SessionOptions, open_session
+from decomplex_bt.transport.session import AUTO, SessionOptions, open_session
 from decomplex_bt.transport.world_client import wait_for_world
 
 if TYPE_CHECKING:
@@ -38,11 +38,13 @@ class EmbeddedRobot:
     (a :class:`~decomplex_bt.world.server.WorldServer` on its own session in
     this process, or with ``world_process=True`` a ``decomplex-bt world``
     child process) connects to it. Entering waits (bounded) until the world
-    answers; leaving stops the world and closes both sessions.
+    answers; leaving stops the world and closes both sessions. ``credential``
+    secures both sessions (``"auto"``: the user's credential, when there is one).
     """
 
     def __init__(self, world: WorldModel, *, robot: str = DEFAULT_ROBOT, world_process: bool = False,
-                 ready_timeout_s: float = 20.0, server_options: dict[str, Any] | None = None) -> None:
+                 ready_timeout_s: float = 20.0, server_options: dict[str, Any] | None = None,
+                 credential: Credential | Literal["auto"] | None = AUTO) -> None:
         self.world = world
         self.keys = RobotKeys(robot)
         self.world_process = world_process
@@ -51,14 +53,15 @@ class EmbeddedRobot:
         self.endpoint = free_endpoint()
         self.session: zenoh.Session = None  # type: ignore[assignment]
         self.credential: Credential | None = None
+        self._credential_option = credential
         self.process: subprocess.Popen[bytes] | None = None
         self._stderr: Any = None
         self._contexts: list[Any] = []
 
     def __enter__(self) -> EmbeddedRobot:
         try:
-            # the user's credential, when there is one: a stranger's link to this port is refused
-            self.credential = SessionOptions().resolved_credential()
+            # the user's credential (by default, when there is one): a stranger's link to this port is refused
+            self.credential = SessionOptions(credential=self._credential_option).resolved_credential()
             self.session = self._enter(open_session(SessionOptions(listen=[self.endpoint], credential=self.credential)))
             if self.world_process:
                 self.process = self._spawn_world()

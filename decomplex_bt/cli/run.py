@@ -29,7 +29,7 @@ from decomplex_bt.contract.limits import WORLD_START_TIMEOUT_S
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.status import PLANNED, RUNNING, Status
 from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.transport.session import add_session_arguments, open_session, options_from_args
+from decomplex_bt.transport.session import add_session_arguments, embedded_credential, open_session, options_from_args
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -102,7 +102,7 @@ def _robot(args: argparse.Namespace, pipeline: Pipeline, world: WorldModel) -> I
         if args.pace is not None:
             options["pace"] = args.pace
         with EmbeddedRobot(world, robot=pipeline.config.robot, world_process=args.world_process,
-                           server_options=options) as robot:
+                           server_options=options, credential=embedded_credential(args)) as robot:
             yield robot.session
 
 

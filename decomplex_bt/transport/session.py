@@ -143,16 +143,30 @@ def options_from_args(args) -> SessionOptions:
     listen = args.listen if args.listen is not None else ([] if args.zenoh_config else args._listen_default)
     connect = args.connect if args.connect is not None else ([] if args.zenoh_config else args._connect_default)
     owner = bool(getattr(args, "_session_owner", False))
-    credential: Credential | None = None
-    path = Path(args.credentials).expanduser() if getattr(args, "credentials", None) else None
-    if getattr(args, "insecure", False):
-        if args.credentials:
-            raise TransportError("give --credentials FILE or --insecure, not both")
-        print(INSECURE_WARNING, file=sys.stderr, flush=True)
-    elif args.zenoh_config is None:
-        credential = create_credential(path) if owner else load_credential(path)
+    insecure = getattr(args, "insecure", False)
+    credential = None if args.zenoh_config is not None and not insecure else _args_credential(args, create=owner)
     return SessionOptions(mode=args.mode, listen=listen, connect=connect, config_file=args.zenoh_config,
                           credential=credential, owner=owner and credential is not None)
+
+
+def _args_credential(args, *, create: bool) -> Credential | None:
+    """The credential ``--credentials`` (or the default place) names, made first when ``create``;
+    None with ``--insecure``, which prints :data:`INSECURE_WARNING` on stderr."""
+    path = Path(args.credentials).expanduser() if getattr(args, "credentials", None) else None
+    if getattr(args, "insecure", False):
+        if path is not None:
+            raise TransportError("give --credentials FILE or --insecure, not both")
+        print(INSECURE_WARNING, file=sys.stderr, flush=True)
+        return None
+    return create_credential(path) if create else load_credential(path)
+
+
+def embedded_credential(args) -> Credential | Literal["auto"] | None:
+    """The credential of a robot a command starts for itself (``run``): as ``--credentials`` or
+    ``--insecure`` say, else ``"auto"`` (the user's, when there is one)."""
+    if getattr(args, "insecure", False) or getattr(args, "credentials", None):
+        return _args_credential(args, create=False)
+    return AUTO
 
 
 @contextmanager

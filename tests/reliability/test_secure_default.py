@@ -143,3 +143,11 @@ def test_insecure_serve_warns_once_and_its_world_still_answers_only_its_executor
     finally:
         serve.terminate()
         serve.communicate(timeout=60)
+
+
+def test_run_insecure_says_so_once_and_still_runs(tmp_path: Path) -> None:
+    done = subprocess.run(CLI + ["run", "--world", "apartment", "--insecure", "--no-record", "--json", "turn on the tv"],
+                          cwd=REPO, capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.count(INSECURE_WARNING) == 1, done.stderr
+    assert json.loads(done.stdout)["status"] == "success"
