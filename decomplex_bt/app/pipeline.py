@@ -54,7 +54,7 @@ from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD
 from decomplex_bt.planning.wording import human
 from decomplex_bt.recording.recorder import default_recordings_dir
 from decomplex_bt.transport.skill_client import ZenohSkillClient
-from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state
+from decomplex_bt.transport.world_client import DEFAULT_STATE_TIMEOUT_S, fetch_world_state, request_world_state
 
 if TYPE_CHECKING:
     import py_trees
@@ -339,10 +339,12 @@ class Pipeline:
             if not text.strip():
                 raise InputError("the instruction is empty: say what the robot should do")
 
+            # the world's state is asked for now and read after interpreting: the question travels meanwhile
+            world_state = request_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
             interpretation = run.timed("interpret_ms", self.interpret, text, world)
             run.interpreted(interpretation)
 
-            state = fetch_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
+            state = world_state()
             run.sink.record(self.config.keys.world_state, state.to_dict())
             plan = run.timed("plan_ms", self.plan, interpretation, world, answerer=answerer, state=state)
             run.planned(plan)
@@ -352,7 +354,7 @@ class Pipeline:
             if run.cancel.is_set():
                 return run.end(FAILURE, error="cancelled before it started")
 
-            run.say(Status.running(instruction_id, plan=plan.to_dict()))
+            run.say(Status.running(instruction_id, plan=run.plan_dict))
             result = self.execute(tree, session, sink=run.sink, cancel=run.cancel, on_action=run.action_started,
                                   on_tick=on_tick, snapshot_extra={"id": instruction_id},
                                   outcomes=run.report.tasks)
@@ -435,6 +437,7 @@ class _Run:
         self.pipeline, self.world, self.session, self.sink = pipeline, world, session, sink
         self.keys = pipeline.config.keys
         self.on_status, self.cancel, self.report = on_status, cancel, report
+        self.plan_dict: dict[str, Any] = {}
         self.sink.record(self.keys.instruction, {"id": report.id, "text": report.instruction})
 
     def timed(self, name: str, stage: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
@@ -461,8 +464,9 @@ class _Run:
 
     def planned(self, plan: ExecutionPlan) -> None:
         self.report.plan = plan
-        self.sink.record(self.keys.plan, plan.to_dict())
-        self.say(Status.planned(self.report.id, plan.to_dict()))
+        self.plan_dict = plan.to_dict()  # made once: recorded, and in the planned and running statuses
+        self.sink.record(self.keys.plan, self.plan_dict)
+        self.say(Status.planned(self.report.id, self.plan_dict))
         self.log(f"planned {sum(len(n.plan.actions) for n in plan.walk())} action(s)")
 
     def compiled(self, tree: py_trees.trees.BehaviourTree) -> None:
@@ -558,14 +562,20 @@ class _StateSamples:
         self.subscriber: Any = None
 
     def __enter__(self) -> _StateSamples:
-        if not isinstance(self.sink, NullSink):
-            self.subscriber = self.session.declare_subscriber(
-                self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
         return self
 
     def drain(self) -> None:
-        """Record the samples received since the last call (on the caller's thread)."""
+        """Record the samples received since the last call (on the caller's thread).
+
+        The subscription is declared on the first call, after the tree's first
+        tick has sent its first skill request (declaring costs ~0.3 ms that the
+        person would wait for); the state before is recorded by the run itself.
+        """
         import json
+
+        if self.subscriber is None and not isinstance(self.sink, NullSink):
+            self.subscriber = self.session.declare_subscriber(
+                self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
 
         while self.queue:
             try:
@@ -576,7 +586,7 @@ class _StateSamples:
     def __exit__(self, *exc: object) -> None:
         if self.subscriber is not None:
             self.subscriber.undeclare()
-        self.drain()
+            self.drain()
 
 
 def _quote(text: str, limit: int = 80) -> str:

@@ -163,12 +163,16 @@ class SkillServer:
     advance over the skill. ``skills`` is the table requests are checked
     against (the one :data:`~decomplex_bt.contract.skills.SKILLS` by default).
     ``on_request(skill)`` is called (on the dispatch thread) as each request
-    arrives, for benchmarks.
+    arrives, for benchmarks. ``local_only``: skill requests and skill
+    cancels are taken only from this very session (Zenoh locality
+    SESSION_LOCAL), so a robot served on its executor's own session is
+    driven by that executor and by nobody else on the network.
     """
 
     def __init__(self, session: zenoh.Session, *, state: StateProvider, robot: str = DEFAULT_ROBOT,
                  state_rate_hz: float = 5.0, clock: Callable[[], float] | None = None,
-                 skills: SkillTable = SKILLS, on_request: Callable[[str], None] | None = None) -> None:
+                 skills: SkillTable = SKILLS, on_request: Callable[[str], None] | None = None,
+                 local_only: bool = False) -> None:
         if not valid_robot_name(robot):
             raise DecomplexError(f"robot name {robot!r} cannot be part of a Zenoh key (use letters, digits, _ and -)")
         if state_rate_hz <= 0:
@@ -181,6 +185,7 @@ class SkillServer:
         started = time.monotonic()
         self.clock: Callable[[], float] = clock or (lambda: time.monotonic() - started)
         self._on_request = on_request
+        self.skill_origin = zenoh.Locality.SESSION_LOCAL if local_only else zenoh.Locality.ANY
         self._handlers: dict[str, _Handler] = {}
         self._inbox: queue.SimpleQueue[tuple[str, Any]] = queue.SimpleQueue()
         self._jobs: queue.SimpleQueue[tuple[SkillRun, _Pending, _Handler] | None] = queue.SimpleQueue()
@@ -248,9 +253,11 @@ class SkillServer:
             self._publishers = {key: self.session.declare_publisher(key)
                                 for key in (self.keys.world_state, self.keys.skill_progress)}
             self._declared += [
-                self.session.declare_queryable(self.keys.skill("*"), lambda q: enqueue(("skill", q))),
+                self.session.declare_queryable(self.keys.skill("*"), lambda q: enqueue(("skill", q)),
+                                               allowed_origin=self.skill_origin),
                 self.session.declare_queryable(self.keys.world_state, lambda q: enqueue(("state", q))),
-                self.session.declare_subscriber(self.keys.skill_cancel, lambda s: enqueue(("cancel", s))),
+                self.session.declare_subscriber(self.keys.skill_cancel, lambda s: enqueue(("cancel", s)),
+                                                allowed_origin=self.skill_origin),
                 self.session.liveliness().declare_token(self.keys.world_alive),
             ]
         except Exception as exc:

@@ -45,18 +45,21 @@ class WorldServer:
     default every registered one) are passed to the :class:`WorldSimulation`.
     ``pace`` caps simulated seconds per wall second while a skill runs (10
     means ten times real time); None runs the simulation as fast as it can.
+    ``local_only`` is the :class:`SkillServer`'s: an embedded world, on the
+    robot's own session, takes skill requests from its executor alone.
     """
 
     def __init__(self, session: zenoh.Session, world: WorldModel, *, robot: str = DEFAULT_ROBOT,
                  state_rate_hz: float = 5.0, speed: float = 1.0, time_step: float = 1 / 60,
                  pace: float | None = None, simulations: Mapping[str, SkillFunction] = SIMULATIONS,
-                 start_timeout_s: float = START_TIMEOUT_S) -> None:
+                 start_timeout_s: float = START_TIMEOUT_S, local_only: bool = False) -> None:
         if state_rate_hz <= 0:
             raise WorldError(f"the state rate must be positive, got {state_rate_hz}")
         if pace is not None and pace <= 0:
             raise WorldError(f"the pace must be positive (or None for as fast as possible), got {pace}")
         self.pace = pace
         self.start_timeout_s = start_timeout_s  # wall seconds the scene may take to build
+        self.local_only = local_only
         self.session = session
         self.world = world
         self.keys = RobotKeys(robot)
@@ -80,7 +83,7 @@ class WorldServer:
         """Build the simulation (bounded by ``start_timeout_s``), then serve it."""
         sim = self.sim = self._build()
         server = SkillServer(self.session, robot=self.keys.robot, state=self._state, state_rate_hz=self.state_rate_hz,
-                             clock=lambda: sim.sim_time, on_request=self._on_request)
+                             clock=lambda: sim.sim_time, on_request=self._on_request, local_only=self.local_only)
         for name in sim.simulations:
             server.add_skill(name, self._serve, instant=name in INSTANT_SKILLS)
         try:
