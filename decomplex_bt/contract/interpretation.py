@@ -28,6 +28,9 @@ TASK_TYPES: tuple[str, ...] = (
 CORE_ROLES: tuple[str, ...] = ("theme", "goal", "source", "beneficiary", "location", "state")
 """The six core argument roles of docs/interpretation.md."""
 
+MOTION_ROLES: tuple[str, ...] = ("direction", "distance", "angle")
+"""The roles of a relative motion ("turn **left**", "back up **a little**", "turn **90 degrees**")."""
+
 DEPENDENCY_LABELS: tuple[str, ...] = (
     "conditional",
     "dependent_positive",

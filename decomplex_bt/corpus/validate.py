@@ -13,13 +13,13 @@ from collections.abc import Iterable
 from spacy.language import Language
 from spacy.tokens import Doc
 
-from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, TASK_TYPES, Argument, Span
+from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, MOTION_ROLES, TASK_TYPES, Argument, Span
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.parsing import parse, parse_all
 
-EXTRA_ROLES: tuple[str, ...] = ("direction", "path", "manner")
+EXTRA_ROLES: tuple[str, ...] = (*MOTION_ROLES, "path", "manner")
 """Roles beyond the six core ones that the corpus may use."""
 
 ROLES: tuple[str, ...] = CORE_ROLES + EXTRA_ROLES

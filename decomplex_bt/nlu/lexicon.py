@@ -12,14 +12,17 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-# The condition words live with the graph rules, which read them too (one definition).
+# The condition words live with the graph rules, which read them too (one definition);
+# the words of a relative motion with the contract that says what they amount to.
+from decomplex_bt.contract.motion import DIRECTION_WORDS, MEASURE_WORDS
 from decomplex_bt.graph import BRANCH_WORDS, CONDITION_MARKS
 
 TASK_VERBS: dict[str, frozenset[str]] = {
     "motion": frozenset(
         "go move come head walk drive navigate proceed return run step travel enter approach "
         "follow turn back wander roll rush hurry advance reach visit exit leave drive steer "
-        "continue stroll pop nip dash race cross climb descend ascend meet join".split()
+        "continue stroll pop nip dash race cross climb descend ascend meet join "
+        "spin rotate pivot swivel twirl scoot shift sidestep slide budge inch reverse retreat face".split()
     ),
     "bringing": frozenset(
         "bring fetch get give hand deliver carry pass transport take serve return retrieve "
@@ -169,6 +172,8 @@ def lexicon_features(lemma: str) -> tuple[str, ...]:
         ("alt", ALTERNATIVES),
         ("hedge", HEDGES),
         ("seq", SEQUENCE_WORDS),
+        ("direction", DIRECTION_WORDS),
+        ("measure", MEASURE_WORDS),
     ):
         if w in words:
             out.append(f"lex:{name}")

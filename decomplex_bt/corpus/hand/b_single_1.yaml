@@ -40,7 +40,7 @@
 - id: hb-0010
   text: "Turn all the way around."
   tasks:
-    - "motion Turn s | direction=around"
+    - "motion Turn s | angle=all the way around"
 - id: hb-0011
   text: "Fetch me the remote."
   tasks:
