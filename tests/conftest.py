@@ -73,6 +73,39 @@ def interpreter() -> Interpreter:
     return Interpreter.load()
 
 
+#: the extension pack the repository ships (docs/extensions.md)
+HOUSEHOLD_PACK = REPO / "examples" / "extensions" / "household"
+
+
+@pytest.fixture(scope="session")
+def household_models(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Models trained with ``decomplex-bt train --extra`` on the corpus and the household pack, once per session.
+
+    It takes minutes (the whole corpus is parsed and six CRFs are trained: about
+    2 min on an idle machine, 6 on a loaded one). Besides the pack's task types
+    these models know the relative-motion roles (direction, distance, angle),
+    which the shipped models learn only when they are next retrained.
+    """
+    out = tmp_path_factory.mktemp("household_models")
+    result = subprocess.run([*CLI, "train", "--extra", str(HOUSEHOLD_PACK), "--output", str(out)],
+                            capture_output=True, text=True, cwd=REPO, timeout=3600)
+    assert result.returncode == 0, result.stderr
+    assert "of them from household" in result.stdout, result.stdout
+    return out
+
+
+@pytest.fixture(scope="session")
+def household_interpreter(household_models: Path) -> Interpreter:
+    """The interpreter of :func:`household_models`."""
+    return Interpreter.load(models_dir=household_models)
+
+
+@pytest.fixture(scope="session")
+def household_pack_dir() -> Path:
+    """Where the household extension pack is."""
+    return HOUSEHOLD_PACK
+
+
 @pytest.fixture(scope="session")
 def apartment() -> WorldModel:
     return load_world(APARTMENT)

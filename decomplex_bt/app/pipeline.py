@@ -41,6 +41,7 @@ import zenoh
 from decomplex_bt.bt.context import DEFAULT_SKILL_TIMEOUT_S, ActionRecord, SkillContext
 from decomplex_bt.bt.executor import ExecutionResult, TickHook
 from decomplex_bt.contract.errors import DecomplexError, GroundingError, InputError, PlanningError, TransportError
+from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
 from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
 from decomplex_bt.contract.limits import check_instruction_text
@@ -422,8 +423,10 @@ class _Run:
                                            "graph": interpretation.graph.to_list()})
         self.log(f"interpreted {len(interpretation.tasks)} task(s)")
         if not interpretation.tasks:
+            added = [s.verbs[0] for s in TASK_TYPE_SPECS.values() if s.verbs]  # the installed packs' verbs
+            also = f"; with the installed extension packs also {', '.join(added)}" if added else ""
             raise InputError(f"I found nothing to do in {_quote(interpretation.instruction)}: say what the robot "
-                             "should do (go, bring, take, put, find, check, switch, open or close something)")
+                             f"should do (go, bring, take, put, find, check, switch, open or close something{also})")
 
     def planned(self, plan: ExecutionPlan) -> None:
         self.report.plan = plan

@@ -10,7 +10,9 @@ GoalCheck ends every task's sequence: it reads the world's reported state
 (not the planner's belief) and records whether the task reached its goal
 (:func:`~decomplex_bt.contract.goals.check_goal`); a goal not reached fails
 the task. The search or check that decides a conditional notes its answer
-the same way: a negative outcome is an answer, not a failure.
+the same way: a negative outcome is an answer, not a failure. A task whose
+goal is relative to where the robot stood (a relative motion) begins with a
+StartState that notes the state its GoalCheck compares with.
 """
 
 from __future__ import annotations
@@ -35,7 +37,19 @@ Status = py_trees.common.Status
 _GRACE_S = 1.0
 
 
-class SkillAction(py_trees.behaviour.Behaviour):
+class _RunBehaviour(py_trees.behaviour.Behaviour):
+    """A behaviour that acts through the run's :class:`SkillContext`, handed to it by ``tree.setup(context=...)``."""
+
+    _context: SkillContext | None = None
+
+    def setup(self, **kwargs: Any) -> None:
+        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
+        context = kwargs.get("context")
+        if context is not None:
+            self._context = context
+
+
+class SkillAction(_RunBehaviour):
     """Ask the world to run ``action``; SUCCESS/FAILURE when it replies, FAILURE after a bounded wait.
 
     With ``outcome_key`` (the search/check of a conditional task) the reply's
@@ -53,17 +67,10 @@ class SkillAction(py_trees.behaviour.Behaviour):
         self.decides = decides
         self._board = (attach_outcome_client(self, outcome_key, py_trees.common.Access.WRITE)
                        if outcome_key else None)
-        self._context: SkillContext | None = None
         self._call: SkillCall | None = None
         self._send_error: str | None = None
         self._record: ActionRecord | None = None
         self._deadline = 0.0
-
-    def setup(self, **kwargs: Any) -> None:
-        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
-        context = kwargs.get("context")
-        if context is not None:
-            self._context = context
 
     def initialise(self) -> None:
         """Send the skill request (never waits)."""
@@ -154,45 +161,90 @@ class SkillAction(py_trees.behaviour.Behaviour):
         return Status.FAILURE
 
 
-class GoalCheck(py_trees.behaviour.Behaviour):
+class _StateReading:
+    """One read of the world's reported state on a helper thread (a get through ``read_state``), so no tick waits."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.state: WorldState | None = None
+        self.error: str | None = None
+        self._thread: threading.Thread | None = None
+
+    def start(self, reader: Any) -> None:
+        """Begin reading (a previous result is dropped)."""
+        self.state, self.error = None, None
+
+        def read() -> None:
+            try:
+                self.state = reader()
+            except Exception as exc:  # a world that went away: the verdict says so
+                self.error = str(exc) or type(exc).__name__
+
+        self._thread = threading.Thread(target=read, name=self.name, daemon=True)
+        self._thread.start()
+
+    @property
+    def reading(self) -> bool:
+        """True while the read has not ended."""
+        return self._thread is not None and self._thread.is_alive()
+
+
+class StartState(_RunBehaviour):
+    """Before a task that moves the robot relative to where it stands ("back up a little"), note the world's
+    state, so that its :class:`GoalCheck` can tell how far the robot moved. Never fails: a state that cannot
+    be read leaves the goal check to say so."""
+
+    def __init__(self, plan: TaskPlan, *, name: str | None = None) -> None:
+        super().__init__(name=name or "Note where the robot stands")
+        self.plan = plan
+        self._reading = _StateReading(f"start-{plan.task_id}")
+
+    @property
+    def state(self) -> WorldState | None:
+        """The state when the task began (None before it was read, or when it could not be)."""
+        return self._reading.state
+
+    def initialise(self) -> None:
+        """Start reading the world's state (when goals are checked at all)."""
+        ctx = self._context
+        if ctx is not None and ctx.read_state is not None:
+            self._reading.start(ctx.read_state)
+            self.feedback_message = "reading the world's state"
+
+    def update(self) -> Status:
+        """RUNNING while the state is being read, then SUCCESS."""
+        if self._reading.reading:
+            return Status.RUNNING
+        self.feedback_message = "noted" if self._reading.state is not None else f"not noted: {self._reading.error}"
+        return Status.SUCCESS
+
+
+class GoalCheck(_RunBehaviour):
     """After a task's actions, check its goal against the world's reported state and record the verdict.
 
     The state is read on a helper thread (a get on ``world/state`` through the
     context's ``read_state``), so ``tick()`` never waits. SUCCESS when the goal
     holds, FAILURE (with the reason as feedback) when it does not or the state
     cannot be read; with no ``read_state`` in the context nothing is checked.
+    ``start`` is the task's :class:`StartState`, for a goal that compares with
+    where the robot stood when the task began.
     """
 
-    def __init__(self, plan: TaskPlan, *, name: str | None = None) -> None:
+    def __init__(self, plan: TaskPlan, *, name: str | None = None, start: StartState | None = None) -> None:
         super().__init__(name=name or f"Goal of {plan.task_id} reached?")
         self.plan = plan
-        self._context: SkillContext | None = None
-        self._reading: threading.Thread | None = None
-        self._state: WorldState | None = None
-        self._error: str | None = None
-
-    def setup(self, **kwargs: Any) -> None:
-        """Take the run's :class:`SkillContext` from ``tree.setup(context=...)``."""
-        context = kwargs.get("context")
-        if context is not None:
-            self._context = context
+        self.start = start
+        self._reading = _StateReading(f"goal-{plan.task_id}")
+        self._started = False
 
     def initialise(self) -> None:
         """Start reading the world's state (only when there is a goal to check)."""
-        self._state, self._error, self._reading = None, None, None
+        self._started = False
         ctx = self._context
         if ctx is None or ctx.read_state is None or not self.plan.goal:
             return
-        reader = ctx.read_state
-
-        def read() -> None:
-            try:
-                self._state = reader()
-            except Exception as exc:  # a world that went away: the verdict says so
-                self._error = str(exc) or type(exc).__name__
-
-        self._reading = threading.Thread(target=read, name=f"goal-{self.plan.task_id}", daemon=True)
-        self._reading.start()
+        self._reading.start(ctx.read_state)
+        self._started = True
         self.feedback_message = "reading the world's state"
 
     def update(self) -> Status:
@@ -202,17 +254,17 @@ class GoalCheck(py_trees.behaviour.Behaviour):
             return Status.SUCCESS
         if not self.plan.goal:
             return self._verdict(ctx, True, "done (nothing in the world to check)")
-        if self._reading is not None and self._reading.is_alive():
+        if self._reading.reading:
             return Status.RUNNING
-        if self._state is None:
-            return self._verdict(ctx, False, f"could not read the world's state to check it: {self._error}")
+        state = self._reading.state if self._started else None
+        if state is None:
+            return self._verdict(ctx, False, f"could not read the world's state to check it: {self._reading.error}")
         searches = [Search(r.args[0], r.args[-1], bool(r.outcome)) for r in ctx.log.records()
                     if r.action == "search" and r.result == "success" and r.args]
-        achieved, reason = check_goal(self.plan.goal, self._state, searches)
+        achieved, reason = check_goal(self.plan.goal, state, searches, self.start.state if self.start else None)
         return self._verdict(ctx, achieved, reason)
 
     def _verdict(self, ctx: SkillContext, achieved: bool, reason: str) -> Status:
         ctx.outcomes.append(TaskOutcome(self.plan.task_id, achieved, reason, self.plan.description))
         self.feedback_message = reason
         return Status.SUCCESS if achieved else Status.FAILURE
-

@@ -16,7 +16,8 @@ the other branch. An empty branch succeeds.
 
 Every plain task with a goal ends in a GoalCheck (its goal against the
 world's reported state; a goal not reached fails the task, see
-:func:`goal_steps`); a conditional's deciding search or check notes its
+:func:`goal_steps`), and one whose goal is a relative motion begins by noting
+where the robot stands; a conditional's deciding search or check notes its
 answer, which is never a failure.
 """
 
@@ -26,11 +27,12 @@ from typing import TYPE_CHECKING
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction, StartState
 from decomplex_bt.bt.blackboard import new_namespace, outcome_key
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.names import Preposition, condition_question, outcome_labels, task_label
 from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.goals import MOVED
 from decomplex_bt.contract.plan import CONDITION_SKILLS, ExecutionPlan, PlanNode, TaskPlan
 
 if TYPE_CHECKING:
@@ -60,9 +62,9 @@ class _Compiler:
     def node(self, node: PlanNode) -> Behaviour:
         if node.is_conditional:
             return self.conditional(node)
+        start, check = goal_steps(node.plan)
         return py_trees.composites.Sequence(name=task_label(node.plan), memory=True,
-                                            children=[*(SkillAction(a) for a in node.plan.actions),
-                                                      *goal_steps(node.plan)])
+                                            children=[*start, *(SkillAction(a) for a in node.plan.actions), *check])
 
     def conditional(self, node: PlanNode) -> Behaviour:
         plan = node.plan
@@ -87,9 +89,15 @@ class _Compiler:
                                             children=[test, *(self.node(n) for n in nodes)])
 
 
-def goal_steps(plan: TaskPlan) -> list[Behaviour]:
-    """What ends a plain task: the check of its goal against the world (nothing when it has no goal)."""
-    return [GoalCheck(plan)] if plan.goal else []
+def goal_steps(plan: TaskPlan) -> tuple[list[Behaviour], list[Behaviour]]:
+    """What begins and what ends a plain task: noting the world's state when its goal compares with where the
+    robot stood (a relative motion), and the check of its goal against the world (nothing without a goal)."""
+    if not plan.goal:
+        return [], []
+    if any(c.kind == MOVED for c in plan.goal.conditions):
+        start = StartState(plan)
+        return [start], [GoalCheck(plan, start=start)]
+    return [], [GoalCheck(plan)]
 
 
 def _root_name(instruction: str) -> str:

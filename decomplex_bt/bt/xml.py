@@ -15,10 +15,11 @@ from dataclasses import dataclass
 
 import py_trees
 
-from decomplex_bt.bt.behaviours import GoalCheck, SkillAction
+from decomplex_bt.bt.behaviours import GoalCheck, SkillAction, StartState
 from decomplex_bt.bt.conditions import OutcomeIs
 from decomplex_bt.bt.snapshot import node_kind
 from decomplex_bt.contract.errors import ExecutionError
+from decomplex_bt.contract.skills import SKILLS
 
 Behaviour = py_trees.behaviour.Behaviour
 MAIN_TREE = "MainTree"
@@ -50,14 +51,19 @@ SKILL_MODELS: dict[str, NodeModel] = {
 }
 OUTCOME_IS = NodeModel("OutcomeIs", "Condition", ("outcome", "expected"))
 GOAL_REACHED = NodeModel("GoalReached", "Condition", ("task",))
+START_STATE = NodeModel("NoteStartState", "Action", ("task",))
 
 
 def skill_model(skill: str, arity: int) -> NodeModel:
-    """The node model of ``skill`` (a generic one, ports arg0..argN, for a skill not in the table)."""
+    """The node model of ``skill``: its ports are the table row's parameters (a generic one, ports arg0..argN,
+    for a skill not in the table)."""
     known = SKILL_MODELS.get(skill)
     if known is not None and len(known.inputs) == arity:
         return known
     tag = "".join(part.capitalize() for part in skill.split("_")) or "Skill"
+    row = SKILLS.get(skill)
+    if row is not None and len(row.params) == arity:  # a row added later (drive, turn, an extension's)
+        return NodeModel(tag, "Action", row.param_names, ("outcome",) if row.condition else ())
     return NodeModel(tag, "Action", tuple(f"arg{i}" for i in range(arity)), ("outcome",))
 
 
@@ -93,6 +99,9 @@ def _element(node: Behaviour, models: dict[str, NodeModel]) -> ET.Element:
     if isinstance(node, GoalCheck):
         models[GOAL_REACHED.id] = GOAL_REACHED
         return ET.Element(GOAL_REACHED.id, {"name": node.name, "task": node.plan.task_id})
+    if isinstance(node, StartState):
+        models[START_STATE.id] = START_STATE
+        return ET.Element(START_STATE.id, {"name": node.name, "task": node.plan.task_id})
     kind = node_kind(node)
     if kind not in ("sequence", "selector"):
         raise ExecutionError(f"cannot export node '{node.name}' ({type(node).__name__}) to BehaviorTree.CPP XML")

@@ -14,7 +14,8 @@ import argparse
 import importlib
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 
 from decomplex_bt.cli.terminal import printable
 from decomplex_bt.contract.errors import DecomplexError
@@ -58,6 +59,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+@contextmanager
+def _extensions(args: argparse.Namespace) -> Iterator[None]:
+    """Install the extension packs the command works with: those of installed Python packages, and those its
+    ``--models`` were trained with (docs/extensions.md), so language, planning and world all know them."""
+    from decomplex_bt.app.extensions import entry_point_packs, installed, packs_of_models
+
+    packs = entry_point_packs()
+    if hasattr(args, "models"):
+        packs += [p for p in packs_of_models(args.models) if p.name not in {q.name for q in packs}]
+    with installed(*packs):
+        yield
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``decomplex-bt`` console script."""
     parser = build_parser()
@@ -66,7 +80,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.func(args) or 0)
+        with _extensions(args):
+            return int(args.func(args) or 0)
     except DecomplexError as exc:
         if args.debug:
             raise

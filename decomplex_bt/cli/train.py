@@ -1,4 +1,4 @@
-"""``decomplex-bt train [--hrc DIR] [--output DIR]``: train every language model from the corpus."""
+"""``decomplex-bt train [--hrc DIR] [--extra DIR]... [--output DIR]``: train every language model from the corpus."""
 
 from __future__ import annotations
 
@@ -21,12 +21,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--split", choices=("train", "dev", "test", "all"), default="train",
                    help="corpus split to train on (default: train)")
     p.add_argument("--spacy-model", default=None, help=f"spaCy pipeline name (default: {SPACY_MODEL})")
+    p.add_argument("--extra", metavar="DIR", action="append", default=[],
+                   help="also train on the examples of the extension pack in DIR (repeatable; needs --output): "
+                        "the models then understand its task types, and every command given --models with them "
+                        "installs the pack (docs/extensions.md)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from decomplex_bt.app.extensions import load_pack, train_with_packs
     from decomplex_bt.corpus import load_examples
-    from decomplex_bt.nlu.training import train_models
 
     if args.hrc_only and not args.hrc:
         raise InputError("--hrc-only needs --hrc DIR")
@@ -37,9 +41,11 @@ def run(args: argparse.Namespace) -> int:
         from decomplex_bt.corpus.huric import read_hrc_dir
 
         examples += read_hrc_dir(args.hrc)
-    manifest = train_models(examples, output_dir=args.output, spacy_model=args.spacy_model)
+    packs = [load_pack(d) for d in args.extra]
+    manifest = train_with_packs(examples, packs, output_dir=args.output, spacy_model=args.spacy_model)
+    with_packs = f", {manifest['extension_examples']} of them from {', '.join(p.name for p in packs)}" if packs else ""
     print(
-        f"trained {len(manifest['models'])} models on {manifest['examples']} examples "
+        f"trained {len(manifest['models'])} models on {manifest['examples']} examples{with_packs} "
         f"({manifest['total_bytes'] / 1024:.0f} KiB) in {manifest['seconds']:.1f} s"
     )
     return 0

@@ -22,13 +22,17 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from decomplex_bt.contract.motion import moved_failure, moved_words
 from decomplex_bt.contract.world_state import WorldState
 
 ROBOT_AT, HOLDER, ON, IN, POWERED, OPEN, SEEN = "robot_at", "holder", "on", "in", "powered", "open", "seen"
+MOVED, STATE = "moved", "state"
 
-GOAL_KINDS: tuple[str, ...] = (ROBOT_AT, HOLDER, ON, IN, POWERED, OPEN, SEEN)
+GOAL_KINDS: tuple[str, ...] = (ROBOT_AT, HOLDER, ON, IN, POWERED, OPEN, SEEN, MOVED, STATE)
 """What a goal condition can ask: the robot at a place; an object held by someone (``robot`` for the robot),
-on or in a place; an appliance powered (``value`` true/false); a place open (true/false); an object seen at a place."""
+on or in a place; an appliance powered (``value`` true/false); a place open (true/false); an object seen at a place;
+the robot moved from where the task began by ``value`` = [forward m, left m, turned degrees] (a relative motion);
+an object is in the state ``value`` ("full": an extension's state change, from the world's ``states`` of the object)."""
 
 
 @dataclass(frozen=True)
@@ -36,12 +40,13 @@ class GoalCondition:
     """One fact a task's goal asks of the world: ``kind`` of ``subject`` is ``value``.
 
     ``robot_at``: subject is the place (value None); ``holder``/``on``/``in``/``seen``:
-    subject is the object, value the person or place; ``powered``/``open``: value is a bool.
+    subject is the object, value the person or place; ``powered``/``open``: value is a bool;
+    ``moved``: subject is ``robot``, value (forward m, left m, turned degrees) in the frame the task began in.
     """
 
     kind: str
     subject: str
-    value: str | bool | None = None
+    value: str | bool | tuple[float, ...] | None = None
     preposition: str | None = None  # "on" / "in" a place, for the words only ("not found in the kitchen")
 
     def __post_init__(self) -> None:
@@ -52,7 +57,7 @@ class GoalCondition:
         """``{"kind", "subject", "value"}`` (value left out when None)."""
         d: dict[str, Any] = {"kind": self.kind, "subject": self.subject}
         if self.value is not None:
-            d["value"] = self.value
+            d["value"] = list(self.value) if isinstance(self.value, tuple) else self.value
         if self.preposition is not None:
             d["preposition"] = self.preposition
         return d
@@ -60,7 +65,9 @@ class GoalCondition:
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> GoalCondition:
         """A condition from its JSON (ValueError for an unknown kind)."""
-        return cls(str(d["kind"]), str(d["subject"]), d.get("value"), d.get("preposition"))
+        value = d.get("value")
+        return cls(str(d["kind"]), str(d["subject"]), tuple(float(v) for v in value) if isinstance(value, list) else value,
+                   d.get("preposition"))
 
 
 @dataclass(frozen=True)
@@ -144,16 +151,31 @@ def _people(state: WorldState) -> frozenset[str]:
     return frozenset(h for h in holders if h not in ("robot", "user") and h not in state.places)
 
 
-def condition_failure(condition: GoalCondition, state: WorldState, searches: Sequence[Search] = ()) -> str | None:
+def condition_failure(condition: GoalCondition, state: WorldState, searches: Sequence[Search] = (),
+                      start: WorldState | None = None) -> str | None:
     """None when ``condition`` holds in ``state``, else why not, in words.
 
     ``seen`` is decided by what the robot saw (``searches``, in the order
     they ran: the last one of the object counts), not by where the world
-    has the object: a thing the robot did not see was not found.
+    has the object: a thing the robot did not see was not found. ``moved``
+    compares the robot's pose in ``state`` with its pose in ``start``, the
+    state when the task began.
     """
     words = _Words(state, _people(state))
     kind, subject, value = condition.kind, condition.subject, condition.value
     thing = words.name(subject)
+    if kind == MOVED:
+        return moved_failure(value if isinstance(value, tuple) else (0.0, 0.0, 0.0),
+                             start.robot.pose if start is not None else None, state.robot.pose)
+    if kind == STATE:
+        entry = state.objects.get(subject)
+        if entry is None:
+            return f"the world does not report {thing}"
+        states = entry.extra.get("states")
+        states = [str(v) for v in states] if isinstance(states, list) else []
+        if value in states:
+            return None
+        return f"{thing} is not {value} ({'it is ' + ', '.join(states) if states else 'the world reports no state of it'})"
     if kind == ROBOT_AT:
         at = state.robot.at
         return None if at == subject else f"the robot is at {words.name(at)}, not at {thing}"
@@ -186,9 +208,13 @@ def condition_failure(condition: GoalCondition, state: WorldState, searches: Seq
     return f"{thing} is not {kind} {words.name(str(value))} ({words.where(subject)})"
 
 
-def check_goal(goal: Goal, state: WorldState, searches: Sequence[Search] = ()) -> tuple[bool, str]:
-    """Whether every condition of ``goal`` holds in ``state``, and the reason (what is not so, or what is)."""
-    failures = [why for c in goal.conditions if (why := condition_failure(c, state, searches)) is not None]
+def check_goal(goal: Goal, state: WorldState, searches: Sequence[Search] = (),
+               start: WorldState | None = None) -> tuple[bool, str]:
+    """Whether every condition of ``goal`` holds in ``state``, and the reason (what is not so, or what is).
+
+    ``start`` is the state when the task began (what a ``moved`` condition compares with).
+    """
+    failures = [why for c in goal.conditions if (why := condition_failure(c, state, searches, start)) is not None]
     if failures:
         return False, "; ".join(failures)
     return True, "; ".join(_achieved(c, _Words(state, _people(state))) for c in goal.conditions) or "nothing to check"
@@ -202,6 +228,10 @@ def _state_word(kind: str, value: bool) -> str:
 
 def _achieved(c: GoalCondition, words: _Words) -> str:
     thing = words.name(c.subject)
+    if c.kind == MOVED and isinstance(c.value, tuple):
+        return f"the robot {moved_words(c.value)}"
+    if c.kind == STATE:
+        return f"{thing} is {c.value}"
     if c.kind == ROBOT_AT:
         return f"the robot is at {thing}"
     if c.kind == SEEN:

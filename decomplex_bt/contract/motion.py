@@ -102,7 +102,7 @@ def _words(text: str) -> list[str]:
 
 
 def _quantity(words: list[str]) -> float | None:
-    """The number a list of words says ("two", "1.5", "half a", "a couple of"), None without one."""
+    """The number a list of words says ("two", "1.5", "half a", "a couple of"), None unless every word is one."""
     total: float | None = None
     for w in words:
         if w in ("of", "like", "about", "around", "roughly", "approximately", "or", "so", "for", "by", "just"):
@@ -112,7 +112,7 @@ def _quantity(words: list[str]) -> float | None:
         elif w in NUMBER_WORDS:
             value = NUMBER_WORDS[w]
         else:
-            return total
+            return None  # a word that is no number: "a lot of" says no amount
         if total is None:
             total = value
         elif total < 1:  # "half a meter"

@@ -40,7 +40,9 @@ class Param:
     """One argument of a skill: its name (used in wording and messages) and its type.
 
     Types of PDDL arguments are the domain's types (``place``, ``item``,
-    ``person``); a ``word`` is free text (check's relation and value).
+    ``person``); a ``word`` is free text (check's relation and value, a
+    direction); a ``number`` is a decimal in the unit the skill's summary
+    names (drive's metres, turn's degrees).
     """
 
     name: str
@@ -56,6 +58,7 @@ class EffectKind(StrEnum):
     GIVE = "give"  # the held ``args[0]`` is now held by the person ``args[1]``, the gripper is empty
     OPEN = "open"  # the place ``args[0]`` is now open (value True) or closed (False)
     POWER = "power"  # the appliance ``args[0]`` is now powered (value True) or not (False)
+    LEAVE = "leave"  # the robot has moved off the place it was at: it is at no named place
 
 
 @dataclass(frozen=True)
@@ -100,8 +103,8 @@ class Skill:
 
     ``pddl_args`` are the positions, among its PDDL operator's parameters,
     of the skill's arguments (the others only tie the robot's place in); None
-    for a skill that is not a PDDL operator (``check``: the planner builds it
-    from a goal, never searches for it). ``condition`` skills reply with an
+    for a skill that is not a PDDL operator (``check``, ``drive``, ``turn``:
+    the planner builds them from a task, never searches for them). ``condition`` skills reply with an
     outcome; ``outcomes`` name its positive and negative value in trees.
     ``effects`` are what success changes in the planner's state (a
     condition's change comes from its outcome, not from here).
@@ -172,6 +175,9 @@ def _power(appliance: str, value: bool) -> Effect:
     return Effect(EffectKind.POWER, (appliance,), value)
 
 
+_LEAVE = Effect(EffectKind.LEAVE, ())
+
+
 _OBJECT = Param("object", "item")
 
 BUILTIN_SKILLS: tuple[Skill, ...] = (
@@ -202,6 +208,12 @@ BUILTIN_SKILLS: tuple[Skill, ...] = (
           variants=(Wording("Check {object} {relation} {value}", "Is {object} {relation} {value}?",
                             when=("relation", ("on", "in"))),
                     Wording("Check {object} {value}", "Does {value} hold {object}?", when=("relation", ("holder",))))),
+    Skill("drive", (Param("distance", "number"), Param("direction", "word")),
+          "drive straight from where the robot stands: distance in metres, direction forward or back",
+          pddl_args=None, label="Drive {distance} m {direction}", effects=(_LEAVE,)),
+    Skill("turn", (Param("angle", "number"), Param("direction", "word")),
+          "turn on the spot: angle in degrees, direction left (counter-clockwise) or right",
+          pddl_args=None, label="Turn {angle} degrees {direction}"),
 )
 
 

@@ -190,6 +190,8 @@ class WorldModel:
             entry: dict[str, Any] = {"on": o.on} if o.on else {"in": o.inside or o.room}
             if o.switchable:
                 entry["powered"] = bool(o.powered)
+            if o.states:  # as the world reports them: sorted words
+                entry["states"] = sorted(o.states)
             objects[o.name] = entry
         places = {p.name: {"open": bool(p.open)} for p in self.places.values() if p.openable}
         return {"robot": {"at": self.robot_at, "holding": None}, "objects": objects, "places": places}

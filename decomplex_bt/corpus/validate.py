@@ -13,7 +13,8 @@ from collections.abc import Iterable
 from spacy.language import Language
 from spacy.tokens import Doc
 
-from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, MOTION_ROLES, TASK_TYPES, Argument, Span
+from decomplex_bt.contract.extensions import extension_roles, task_types
+from decomplex_bt.contract.interpretation import CORE_ROLES, DEPENDENCY_LABELS, MOTION_ROLES, Argument, Span
 from decomplex_bt.corpus import Example
 from decomplex_bt.corpus.composition import same_wording
 from decomplex_bt.corpus.gold import gold_graph
@@ -23,6 +24,7 @@ EXTRA_ROLES: tuple[str, ...] = (*MOTION_ROLES, "path", "manner")
 """Roles beyond the six core ones that the corpus may use."""
 
 ROLES: tuple[str, ...] = CORE_ROLES + EXTRA_ROLES
+"""The built-in roles; an installed extension pack adds its own (:func:`~decomplex_bt.contract.extensions.extension_roles`)."""
 
 
 def _span_problems(text: str, what: str, span: Span | Argument) -> list[str]:
@@ -66,9 +68,10 @@ def validate_example(example: Example, nlp: Language, check_graph: bool = True, 
                 earlier_values.append((arg.start, arg.resolved))
 
     previous_start = -1
+    types, roles = task_types(), ROLES + extension_roles()  # with the installed extension packs'
     for task in example.tasks:
         name = f"{task.id} ({task.lexical_unit.text})"
-        if task.type not in TASK_TYPES:
+        if task.type not in types:
             problems.append(f"{name}: unknown task type {task.type!r}")
         if task.dependency not in DEPENDENCY_LABELS:
             problems.append(f"{name}: unknown dependency {task.dependency!r}")
@@ -86,7 +89,7 @@ def validate_example(example: Example, nlp: Language, check_graph: bool = True, 
 
         for arg in task.arguments:
             what = f"{arg.role}={arg.text!r}"
-            if arg.role not in ROLES:
+            if arg.role not in roles:
                 problems.append(f"{name}: unknown role {arg.role!r}")
             arg_problems = _span_problems(text, "argument", arg)
             problems.extend(f"{name}: {p}" for p in arg_problems)

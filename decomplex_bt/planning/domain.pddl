@@ -5,6 +5,10 @@
 ; test); parameters that are not the skill's own arguments (?from of navigate,
 ; the ?p of switch_on/switch_off/hand_over) only tie the robot's place in and
 ; are dropped when an operator becomes a skill call (the row's pddl_args).
+; Three skills are no operators: check (built from a check_state task or a
+; goal), and drive and turn (a relative motion: "back up a little" is the
+; drive itself, there is nothing to search for; planning/goals.py builds them
+; from the words, and their effect on the planner's state is the table's).
 (define (domain home-robot)
   (:requirements :strips :typing)
   (:types

@@ -1,6 +1,7 @@
 """Goal templates: what each grounded task type asks of the world, as PDDL goal facts.
 
-motion → the robot is at the goal (a person's place for a person);
+motion → the robot is at the goal (a person's place for a person), or, for a relative
+motion ("back up a little"), has moved so from where it stood (:func:`relative_goal`);
 bringing → the beneficiary has the object, or it is on/in the goal place
 (brought to a room: the robot stands there holding it); taking → the robot
 holds it (taken *to* someone or somewhere, as bringing); placing → it is on/in the goal; searching → the robot has searched
@@ -13,7 +14,9 @@ against the world afterwards (:mod:`decomplex_bt.contract.goals`).
 from __future__ import annotations
 
 from decomplex_bt.contract.errors import PlanningError
-from decomplex_bt.contract.goals import Goal, GoalCondition
+from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
+from decomplex_bt.contract.goals import MOVED, STATE, Goal, GoalCondition
+from decomplex_bt.contract.motion import RelativeMotion
 from decomplex_bt.contract.plan import Action
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.planning import state as st
@@ -98,6 +101,9 @@ def _on_or_in(world: WorldModel, obj: str, place: str) -> list[Fact]:
 def goal_facts(gt: GroundedTask, world: WorldModel, state: st.State) -> list[Fact]:
     """The PDDL goal of a grounded task (empty for check_state, which is not planned)."""
     r, t = gt.roles, gt.type
+    spec = TASK_TYPE_SPECS.get(t)
+    if spec is not None:  # an extension's task type: its goal templates over the grounded roles
+        return spec.goal_facts(r)
     if t == "motion":
         return [("robot-at", place_of_target(world, r["goal"]))] if "goal" in r else []
     if t == "bringing" or (t == "taking" and ("beneficiary" in r or "goal" in r)):
@@ -123,6 +129,11 @@ def goal_facts(gt: GroundedTask, world: WorldModel, state: st.State) -> list[Fac
     if t == "closing":
         return [("closed", r["theme"])]
     return []
+
+
+def relative_goal(motion: RelativeMotion) -> Goal:
+    """The goal of a relative motion: the robot has moved so from where the task began (checked on its pose)."""
+    return Goal((GoalCondition(MOVED, "robot", motion.expected()),))
 
 
 def check_action(gt: GroundedTask, world: WorldModel) -> Action:
@@ -207,4 +218,11 @@ def task_goal(world: WorldModel, facts: list[Fact]) -> Goal:
             conditions.append(GoalCondition("open", args[0], name == "is-open"))
         elif name == "searched":
             conditions.append(GoalCondition("seen", args[0], args[1], preposition=preposition(world, args[1])))
+        elif (word := _state_of(name)) is not None:  # an extension's predicate the world reports as a state
+            conditions.append(GoalCondition(STATE, args[0], word))
     return Goal(tuple(conditions))
+
+
+def _state_of(predicate: str) -> str | None:
+    """The state word an installed extension says a goal predicate is ("filled" -> "full"), or None."""
+    return next((s.states[predicate] for s in TASK_TYPE_SPECS.values() if predicate in s.states), None)

@@ -21,7 +21,9 @@ import re
 from dataclasses import dataclass, field
 
 from decomplex_bt.contract.errors import GroundingError
-from decomplex_bt.contract.interpretation import Argument, Task
+from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
+from decomplex_bt.contract.interpretation import MOTION_ROLES, Argument, Task
+from decomplex_bt.contract.motion import RelativeMotion, relative_motion
 from decomplex_bt.contract.world import WorldModel, normalize, word_forms
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.phrases import (
@@ -59,7 +61,7 @@ THEME_VERBS = {
 
 #: the roles each task type can use; an argument of another role would be ignored, so it is refused instead
 USABLE_ROLES: dict[str, frozenset[str]] = {
-    "motion": frozenset({"goal", "theme", "beneficiary", "location", "source"}),
+    "motion": frozenset({"goal", "theme", "beneficiary", "location", "source", *MOTION_ROLES}),
     "bringing": frozenset({"theme", "beneficiary", "goal", "source", "location"}),
     "taking": frozenset({"theme", "source", "goal", "beneficiary", "location"}),
     "placing": frozenset({"theme", "goal", "source", "location"}),
@@ -77,11 +79,16 @@ PLACE_ROLES = ("source", "location")
 
 @dataclass
 class GroundedTask:
-    """A task with its arguments tied to world entities (``roles``) and the words they came from."""
+    """A task with its arguments tied to world entities (``roles``) and the words they came from.
+
+    ``motion`` is what a relative motion ("back up a little") amounts to: a
+    motion task with a direction, distance or angle and no place to go to.
+    """
 
     task: Task
     roles: dict[str, str] = field(default_factory=dict)
     texts: dict[str, str] = field(default_factory=dict)
+    motion: RelativeMotion | None = None
 
     @property
     def id(self) -> str:
@@ -92,8 +99,27 @@ class GroundedTask:
         return self.task.type
 
 
+def usable_roles(task_type: str) -> frozenset[str] | None:
+    """The roles a task type can use (an extension's type: the roles it declares); None: any."""
+    spec = TASK_TYPE_SPECS.get(task_type)
+    return frozenset(spec.roles) if spec is not None else USABLE_ROLES.get(task_type)
+
+
+def entity_roles(task_type: str) -> tuple[str, ...]:
+    """The roles of a task type whose value is an entity of the world, in the order they are chosen."""
+    spec = TASK_TYPE_SPECS.get(task_type)
+    return spec.entity_roles() if spec is not None else ENTITY_ROLES
+
+
+_EXTENSION_KINDS = {"object": frozenset({"object"}), "place": frozenset({"room", "furniture"}),
+                    "person": frozenset({"person"})}
+
+
 def allowed_kinds(task_type: str, role: str) -> frozenset[str]:
     """The kinds of entity (room, furniture, object, person) a role of a task type can be."""
+    spec = TASK_TYPE_SPECS.get(task_type)
+    if spec is not None and role in spec.roles:
+        return _EXTENSION_KINDS.get(spec.roles[role], frozenset())
     if role == "beneficiary":
         return frozenset({"person"})
     if role == "goal":
@@ -142,14 +168,20 @@ class Grounder:
         gt = GroundedTask(task)
         candidates: dict[str, list[str]] = {}
         phrases: dict[str, Phrase] = {}
+        grounded = entity_roles(task.type)
         for arg in self.usable_arguments(task):
-            if arg.role in ENTITY_ROLES and arg.role not in phrases:
+            if arg.role in grounded and arg.role not in phrases:
                 gt.texts[arg.role] = arg.value
                 phrases[arg.role] = parse_phrase(arg.value)
                 candidates[arg.role] = self._candidates(task, arg.role, phrases[arg.role], state)
             elif arg.role == "state" and "state" not in gt.roles:
                 gt.texts["state"] = arg.value
                 gt.roles["state"] = self._state_word(task, arg.value)
+            elif arg.role in MOTION_ROLES and arg.role not in gt.texts:
+                gt.texts[arg.role] = arg.value
+            elif task.type in TASK_TYPE_SPECS and arg.role not in gt.texts:  # an extension's word ("water")
+                gt.texts[arg.role] = arg.value
+                gt.roles[arg.role] = " ".join(parse_phrase(arg.value).whole) or arg.value.strip().lower()
         unresolved = "theme" in candidates and not candidates["theme"] and is_pronoun(phrases["theme"])
         if ("theme" not in candidates or unresolved) and implied_theme and task.type in THEME_VERBS:
             fitting = self._fitting(task, "theme", [implied_theme], state)
@@ -160,7 +192,7 @@ class Grounder:
         self._narrow(gt, candidates, phrases, state)
         if self._prefer(candidates, phrases, state):
             self._narrow(gt, candidates, phrases, state)
-        for role in sorted(candidates, key=lambda r: ENTITY_ROLES.index(r)):
+        for role in sorted(candidates, key=grounded.index):
             gt.roles[role] = self._choose(gt, role, phrases[role], candidates[role], state)
         self._fill_missing(gt, state)
         return gt
@@ -168,7 +200,7 @@ class Grounder:
     def usable_arguments(self, task: Task) -> list[Argument]:
         """The task's arguments with one per role: a second, different one of a role is asked about
         (which one?), an argument of a role the task type cannot use is a GroundingError."""
-        usable = USABLE_ROLES.get(task.type)
+        usable = usable_roles(task.type)
         verb = task.lexical_unit.text
         if usable is not None:
             for arg in task.arguments:
@@ -386,6 +418,17 @@ class Grounder:
     def _fill_missing(self, gt: GroundedTask, state: st.State) -> None:
         roles, t = gt.roles, gt.type
         held = state["robot"].get("holding")
+        if t == "motion" and self._relative(gt):
+            return
+        spec = TASK_TYPE_SPECS.get(t)
+        if spec is not None:  # an extension's task type: its defaults, then ask for what it cannot do without
+            for role, value in spec.defaults.items():
+                roles.setdefault(role, value)
+            for role in spec.required:
+                if role not in roles:
+                    roles[role] = self._ask_what(gt, role, f'What should "{gt.task.lexical_unit.text}" '
+                                                 f"({spec.name}) have as its {role}?", state)
+            return
         if t == "motion" and "goal" not in roles:
             for alt in ("theme", "beneficiary", "location"):
                 if alt in roles:
@@ -424,6 +467,24 @@ class Grounder:
                 text = f"What should I check about the {human(roles['theme'])}?"
                 answer = self._ask(Question(gt.id, "state", "what", text, []))
                 roles["state"] = self._state_word(gt.task, answer)
+
+    def _relative(self, gt: GroundedTask) -> bool:
+        """A motion from where the robot stands ("turn left", "back up a little"): it has a direction,
+        distance or angle and no place (a "for me" is only courtesy); its amounts go to ``gt.motion``.
+        With a place the direction only describes the way there ("turn right at the end of the hall")."""
+        if not any(r in gt.texts for r in MOTION_ROLES):
+            return False
+        if any(r in gt.roles for r in ("goal", "theme", "location", "source")):
+            return False
+        if gt.roles.get("beneficiary", "user") != "user":
+            return False
+        gt.roles.pop("beneficiary", None)
+        try:
+            gt.motion = relative_motion(gt.task.lexical_unit.text, gt.texts.get("direction"),
+                                        gt.texts.get("distance"), gt.texts.get("angle"))
+        except GroundingError as exc:
+            raise GroundingError(f"{exc} (task {gt.id})") from None
+        return True
 
     def _state_word(self, task: Task, text: str) -> str:
         words = [w for w in re.findall(r"[a-z]+", text.lower()) if w not in DETERMINERS and w not in ("is", "be", "not")]

@@ -31,7 +31,8 @@ import re
 import time
 
 from decomplex_bt.contract.errors import GroundingError, PlanningError
-from decomplex_bt.contract.interpretation import TASK_TYPES, Argument, GraphNode, Interpretation, Task
+from decomplex_bt.contract.extensions import task_types
+from decomplex_bt.contract.interpretation import Argument, GraphNode, Interpretation, Task
 from decomplex_bt.contract.plan import Action, ExecutionPlan, PlanNode, TaskPlan
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.contract.world_state import WorldState
@@ -49,12 +50,13 @@ from decomplex_bt.planning.goals import (
     effect_check,
     goal_facts,
     outcome_states,
+    relative_goal,
     search_place,
     seeing_place,
     spots_of,
     task_goal,
 )
-from decomplex_bt.planning.grounding import ENTITY_ROLES, GroundedTask, Grounder
+from decomplex_bt.planning.grounding import GroundedTask, Grounder, entity_roles
 from decomplex_bt.planning.problem import problem_text, scope_of
 from decomplex_bt.planning.questions import Answerer, Question, RefuseAnswerer
 from decomplex_bt.planning.search import SearchTimeout, solve
@@ -517,8 +519,9 @@ class _Planner:
             except PlanningError as exc:
                 raise PlanningError(f"cannot plan '{self.describe(gt)}' (task {gt.id}): {exc}") from None
         description = self.describe(gt)
-        if gt.type not in TASK_TYPES:
-            raise PlanningError(f"task {gt.id} has type {gt.type!r}, which is none of {', '.join(TASK_TYPES)}")
+        if gt.type not in task_types():
+            raise PlanningError(f"task {gt.id} has type {gt.type!r}, which is none of {', '.join(task_types())} "
+                                "(a task type of an extension pack needs the pack installed: docs/extensions.md)")
         plan = TaskPlan(task_id=gt.id, task_type=gt.type, description=description, grounded=dict(gt.roles))
         if gt.type == "check_state":
             check = check_action(gt, world)
@@ -530,13 +533,18 @@ class _Planner:
             plan.actions, after = self._leave_as_found(gt, state, [*self._go_to_see(state, look), look], True)
             plan.condition = look if conditional else None
             return plan, after
+        if gt.motion is not None:  # "back up a little": the turn and drive calls themselves
+            steps = [Action(name, args) for name, args in gt.motion.steps()]
+            plan.actions, after = self._leave_as_found(gt, state, steps, False)
+            plan.goal = relative_goal(gt.motion)
+            return plan, after
         state = self._believe_the_source(gt, state)
         self._require_known_place(gt, state, description)
         goal = goal_facts(gt, world, state)
         plan.goal = task_goal(world, goal)
         if not goal:  # a motion with no destination among other tasks: theirs move the robot
             return plan, state
-        entities = {v for r, v in gt.roles.items() if r in ENTITY_ROLES} | {a for f in goal for a in f[1:]}
+        entities = {v for r, v in gt.roles.items() if r in entity_roles(gt.type)} | {a for f in goal for a in f[1:]}
         problem = problem_text(world, state, scope_of(world, state, entities), goal, name=gt.id)
         try:
             operators = solve(problem, self.deadline_s)
@@ -573,6 +581,8 @@ class _Planner:
         return steps
 
     def describe(self, gt: GroundedTask) -> str:
+        if gt.motion is not None:
+            return gt.motion.describe()
         return task_phrase(self.world, gt.type, gt.roles, "user")
 
     def _believe_the_source(self, gt: GroundedTask, state: st.State) -> st.State:

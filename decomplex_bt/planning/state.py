@@ -155,6 +155,10 @@ def _move(state: State, world: WorldModel, args: tuple[str, ...], value: bool | 
     state["robot"]["at"] = args[0]
 
 
+def _leave(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
+    state["robot"]["at"] = SOMEWHERE
+
+
 def _take(state: State, world: WorldModel, args: tuple[str, ...], value: bool | None) -> None:
     give(state, args[0], "robot")
     state["robot"]["holding"] = args[0]
@@ -186,6 +190,7 @@ EFFECTS: dict[EffectKind, Callable[[State, WorldModel, tuple[str, ...], bool | N
     EffectKind.GIVE: _hand,
     EffectKind.OPEN: _open,
     EffectKind.POWER: _power,
+    EffectKind.LEAVE: _leave,
 }
 
 

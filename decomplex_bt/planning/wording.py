@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
 from decomplex_bt.contract.world import WorldModel
 
 
@@ -62,6 +63,9 @@ def task_phrase(world: WorldModel, task_type: str, roles: dict[str, str], speake
             return ""
         return f" {preposition(world, roles[role])} {entity(world, roles[role], speaker)}"
 
+    spec = TASK_TYPE_SPECS.get(task_type)
+    if spec is not None:  # an extension's type: its phrase, "pour water into the glass for me"
+        return spec.describe({r: (e(r) if kind != "word" else roles[r]) for r, kind in spec.roles.items() if r in roles})
     theme = e("theme")
     if task_type == "motion":
         return f"go to {e('goal')}" if "goal" in roles else "move on (the next task says where)"

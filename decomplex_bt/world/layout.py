@@ -179,6 +179,29 @@ class FloorPlan:
                 route.append(p)
         return route
 
+    def free_run(self, start: Point, heading: float, distance: float, margin: float) -> tuple[float, str | None]:
+        """How far the robot can drive straight from ``start`` along ``heading`` (up to ``distance``), and
+        what stops it there: a wall, or the name of a piece of furniture (None when nothing does).
+
+        ``margin`` is the robot's radius. What already touches the robot at ``start`` does not stop it
+        (it can always back away); doorways are gaps in the walls, so the robot drives through them.
+        """
+        ux, uy = math.cos(heading), math.sin(heading)
+        walls = [w for w in self.walls if _to_segment(start, w) >= margin]
+        bodies = [f for f in self.footprints.values() if not f.covers(start[0], start[1], margin)]
+        step = 0.02
+        travelled = 0.0
+        while travelled < distance:
+            ahead = min(distance, travelled + step)
+            x, y = start[0] + ux * ahead, start[1] + uy * ahead
+            if any(_to_segment((x, y), w) < margin for w in walls) or not any(r.contains(x, y) for r in self.rooms.values()):
+                return travelled, "wall"
+            hit = next((f.name for f in bodies if f.covers(x, y, margin)), None)
+            if hit is not None:
+                return travelled, hit
+            travelled = ahead
+        return distance, None
+
     def _room_path(self, start: str, goal: str) -> list[str]:
         previous: dict[str, str | None] = {start: None}
         queue = deque([start])
@@ -198,6 +221,15 @@ class FloorPlan:
         while previous[path[-1]] is not None:
             path.append(previous[path[-1]])  # type: ignore[arg-type]
         return path[::-1]
+
+
+def _to_segment(point: Point, wall: Wall) -> float:
+    """The distance from a point to a wall segment."""
+    (ax, ay), (bx, by) = wall.start, wall.end
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((point[0] - ax) * dx + (point[1] - ay) * dy) / length2))
+    return math.dist(point, (ax + t * dx, ay + t * dy))
 
 
 def footprint_size(kind: str, *, surface: bool = False, container: bool = False, fixture: bool = False) -> tuple[float, float, float]:

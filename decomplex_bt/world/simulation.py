@@ -64,7 +64,8 @@ class WorldSimulation:
         self.speed = speed
         self.scene = Scene(world, time_step=time_step)
         powered = {o.name: bool(o.powered) for o in world.objects.values() if o.switchable}
-        self.workspace = Workspace(world, self.scene, world.robot_at, powered, speed)
+        states = {o.name: set(o.states) for o in world.objects.values() if o.states}
+        self.workspace = Workspace(world, self.scene, world.robot_at, powered, speed, states)
         self.sim_time = 0.0
         self._stepped_sim = 0.0
         self._stepped_wall = 0.0
@@ -202,6 +203,8 @@ class WorldSimulation:
             entry: dict[str, Any] = self.scene.locate(name).as_state()
             if name in self.powered:
                 entry["powered"] = self.powered[name]
+            if self.workspace.states.get(name):
+                entry["states"] = sorted(self.workspace.states[name])
             entry["pose"] = [round(v, 4) for v in self.scene.object_position(name)]
             objects[name] = entry
         return {

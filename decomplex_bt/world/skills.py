@@ -26,9 +26,10 @@ from decomplex_bt.contract.errors import WorldError
 from decomplex_bt.contract.skills import SKILLS, Skill
 from decomplex_bt.contract.world import WorldModel
 from decomplex_bt.world.layout import Pose2D
-from decomplex_bt.world.scene import Location, Scene
+from decomplex_bt.world.scene import ROBOT_RADIUS, Location, Scene
 
 ROBOT_SPEED = 0.8  # m/s
+TURN_SPEED = 90.0  # degrees/s, turning on the spot
 MANIPULATION_S = 1.5
 SWITCH_S = 0.5
 SEARCH_S = 1.0
@@ -68,7 +69,9 @@ class Activity:
 class Workspace:
     """What a skill acts on: the world file, the PyBullet scene, where the robot is, the appliances' power.
 
-    ``speed`` scales how fast the robot works (driving and manipulation).
+    ``speed`` scales how fast the robot works (driving and manipulation);
+    ``states`` are the objects' states (the world file's, changed by skills
+    such as an extension's ``pour``).
     """
 
     world: WorldModel
@@ -76,6 +79,7 @@ class Workspace:
     robot_at: str
     powered: dict[str, bool]
     speed: float = 1.0
+    states: dict[str, set[str]] = field(default_factory=dict)  # each object's states ("hot"; "full" once poured)
 
     @property
     def holding(self) -> str | None:
@@ -224,6 +228,64 @@ def navigate(ws: Workspace, args: Sequence[str]) -> Activity:
         ws.robot_at = ws.scene.plan.room_at(pose.x, pose.y)
 
     return Activity(length / (ROBOT_SPEED * ws.speed), advance, finish, on_cancel=stopped)
+
+
+def _amount(text: str, what: str, unit: str) -> float:
+    """A skill's number argument (drive's metres, turn's degrees): a decimal of at least zero."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise SkillFailure(f"the {what} must be a number of {unit}, not {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise SkillFailure(f"the {what} must be a number of {unit} of at least 0, not {text!r}")
+    return value
+
+
+def _way(text: str, ways: tuple[str, str], skill_name: str) -> float:
+    """+1 for the first of two directions, -1 for the second (SkillFailure naming both for anything else)."""
+    if text not in ways:
+        raise SkillFailure(f"{skill_name} goes {' or '.join(ways)}, not {text!r}")
+    return 1.0 if text == ways[0] else -1.0
+
+
+@simulates("drive")
+def drive(ws: Workspace, args: Sequence[str]) -> Activity:
+    """Drive straight forward or back by a distance in metres, keeping the heading; a wall or furniture
+    in the way stops it before it starts (the robot does not bump into things)."""
+    distance = _amount(args[0], "distance", "metres")
+    sign = _way(args[1], ("forward", "back"), "drive")
+    start = ws.scene.robot_pose()
+    heading = start.yaw if sign > 0 else start.yaw + math.pi
+    clear, obstacle = ws.scene.plan.free_run((start.x, start.y), heading, distance, ROBOT_RADIUS)
+    if obstacle is not None:
+        what = "a wall" if obstacle == "wall" else f"the {spoken(obstacle)}"
+        raise SkillFailure(f"cannot drive {args[0]} m {args[1]}: {what} is in the way after {clear:.2f} m")
+    dx, dy = math.cos(heading) * distance, math.sin(heading) * distance
+
+    def advance(fraction: float) -> None:
+        ws.scene.set_robot_pose(Pose2D(start.x + dx * fraction, start.y + dy * fraction, start.yaw))
+
+    def stopped() -> None:
+        pose = ws.scene.robot_pose()
+        ws.robot_at = ws.scene.plan.room_at(pose.x, pose.y)  # off the place it was at, in whatever room
+
+    def finish() -> None:
+        advance(1.0)
+        stopped()
+
+    return Activity(distance / (ROBOT_SPEED * ws.speed), advance, finish, on_cancel=stopped)
+
+
+@simulates("turn")
+def turn(ws: Workspace, args: Sequence[str]) -> Activity:
+    """Turn on the spot by an angle in degrees, left (counter-clockwise) or right; the robot stays where it is."""
+    angle = math.radians(_amount(args[0], "angle", "degrees")) * _way(args[1], ("left", "right"), "turn")
+    start = ws.scene.robot_pose()
+
+    def advance(fraction: float) -> None:
+        ws.scene.set_robot_pose(Pose2D(start.x, start.y, start.yaw + angle * fraction))
+
+    return Activity(abs(math.degrees(angle)) / (TURN_SPEED * ws.speed), advance, lambda: advance(1.0))
 
 
 @simulates("pick")
@@ -434,7 +496,7 @@ def _fact(ws: Workspace, subject: str, relation: str, value: str) -> bool:
     if relation == "holder":
         return loc.relation == "holder" and loc.place == value
     if relation == "state":
-        return loc.relation != "nowhere" and value in info.states
+        return loc.relation != "nowhere" and value in ws.states.get(obj, set())
     raise SkillFailure(f"cannot check {relation!r}: known relations are on, in, state, powered, open, holder")
 
 

@@ -27,7 +27,7 @@ from decomplex_bt.contract.skills import (
 )
 from decomplex_bt.planning.domain import action_of_operator, domain_text, extra_operators, parsed_domain
 from decomplex_bt.planning.search import solve
-from decomplex_bt.planning.state import apply_action
+from decomplex_bt.planning.state import SOMEWHERE, apply_action
 from decomplex_bt.transport.skill_client import ZenohSkillClient
 from decomplex_bt.world.simulation import WorldSimulation
 from decomplex_bt.world.skills import SIMULATIONS, Activity, SkillFailure, Workspace, reaches
@@ -52,8 +52,9 @@ def assert_domain_matches_table() -> None:
 
 def test_the_domain_file_and_the_table_agree():
     assert_domain_matches_table()
-    # the one skill that is not an operator is a condition the planner builds from a goal
-    assert [name for name, row in SKILLS.items() if row.pddl_args is None] == ["check"]
+    # the skills that are no operators the planner builds from a task: a condition (check) and the
+    # calls of a relative motion ("back up a little" is the drive itself: there is nothing to search)
+    assert [name for name, row in SKILLS.items() if row.pddl_args is None] == ["check", "drive", "turn"]
 
 
 def test_condition_skills_are_the_tables_and_reply_with_an_outcome():
@@ -66,7 +67,7 @@ def test_condition_skills_are_the_tables_and_reply_with_an_outcome():
 def test_lookup_names_the_known_skills():
     assert skill("pick").param_names == ("object", "place")
     assert SKILLS.get("fly") is None
-    with pytest.raises(UnknownSkill, match="unknown skill 'fly' \\(known: check, close, hand_over"):
+    with pytest.raises(UnknownSkill, match=r"unknown skill 'fly' \(known: check, close, drive, hand_over"):
         skill("fly")
     with pytest.raises(DecomplexError, match="already in the table"), SKILLS.extend(skill("pick")):
         pass
@@ -86,6 +87,8 @@ def test_lookup_names_the_known_skills():
     (Action("check", ("mug", "on", "desk")), "Check mug on desk"),
     (Action("check", ("coffee", "state", "hot")), "Check coffee hot"),
     (Action("check", ("milk", "holder", "user")), "Check milk user"),
+    (Action("drive", ("0.3", "back")), "Drive 0.3 m back"),
+    (Action("turn", ("90", "left")), "Turn 90 degrees left"),
     (Action("pick", ("mug",)), "Pick mug"),  # too few arguments: the name and the arguments
     (Action("fly_to", ("moon",)), "Fly to moon"),
 ])
@@ -121,6 +124,9 @@ def test_the_planner_state_changes_as_each_row_says(apartment):
     assert apply_action(state, apartment, Action("switch_on", ("tv",)))["objects"]["tv"]["powered"] is True
     for condition in (Action("search", ("pen", "desk")), Action("check", ("tv", "powered", "on"))):
         assert apply_action(state, apartment, condition) == state
+    # a drive takes the robot off the place it was at; a turn on the spot leaves it there
+    assert apply_action(moved, apartment, Action("drive", ("0.3", "back")))["robot"]["at"] == SOMEWHERE
+    assert apply_action(moved, apartment, Action("turn", ("90", "left")))["robot"]["at"] == "kitchen_table"
 
 
 # ---------------------------------------------------------------------------- the wire

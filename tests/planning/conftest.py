@@ -116,6 +116,12 @@ class Sim:
             need(self.accessible(p), f"{p} closed")
         elif a.name == "check":
             need(len(args) == 3 and args[1] in ("on", "in", "state", "powered", "open", "holder"), "bad check")
+        elif a.name in ("drive", "turn"):
+            amount, way = args
+            need(float(amount) > 0, "no amount")
+            need(way in (("forward", "back") if a.name == "drive" else ("left", "right")), f"bad way {way}")
+            if a.name == "drive":
+                self.at = "nowhere in particular"  # off the place it was at: the next task must navigate
         else:
             pytest.fail(f"unknown skill {a}")
 

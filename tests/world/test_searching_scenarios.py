@@ -133,7 +133,7 @@ def test_a_condition_is_checked_where_the_robot_can_see_it(run) -> None:
     assert calls(report)[:2] == ["navigate(counter)", "check(coffee, state, hot)=yes"]
     check = report.actions[1]
     assert check["sim_time"] > report.actions[0]["sim_time"] - 1e-9 > 0  # the drive took simulated time
-    assert report.final_state["objects"]["coffee"] == {"holder": "user"}
+    assert report.final_state["objects"]["coffee"] == {"holder": "user", "states": ["hot"]}
 
 
 GLASSES = "Bring me my glasses if you can find them on the nightstand; if you cannot, search the desk. Then switch off the lamp."
