@@ -34,6 +34,9 @@ from decomplex_bt.world.skills import SIMULATIONS
 
 POUR_AND_FOLLOW = "Pour me a glass of water and then follow me"
 
+#: the first test to use ``household_models`` trains them (minutes on a loaded machine): a deadline against a hang
+pytestmark = pytest.mark.timeout(1800)
+
 
 @pytest.fixture
 def household(household_pack_dir: Path) -> Iterator[ExtensionPack]:
@@ -146,8 +149,8 @@ def test_wait_here_until_i_come_back_waits_a_bounded_time(household, household_i
     assert report.status == "success", report.error
     (wait,) = report.actions
     assert wait["action"] == "wait" and wait["result"] == "success"
-    household_module = sys.modules["decomplex_bt_extension_household"]
-    assert wait["sim_time"] == pytest.approx(household_module.WAIT_S, abs=0.1)  # the bound, in simulated time
+    bound = household.simulations["wait"].__globals__["WAIT_S"]  # the pack module's bound
+    assert wait["sim_time"] == pytest.approx(bound, abs=0.1)  # a fresh world's clock: the wait took the bound
 
 
 def test_pouring_into_a_full_glass_fails_in_the_world(household, household_interpreter, home):

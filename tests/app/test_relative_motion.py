@@ -17,6 +17,9 @@ from decomplex_bt.bt.snapshot import preorder
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.transport.world_client import fetch_world_state
 
+#: the first test to use ``household_models`` trains them (minutes on a loaded machine): a deadline against a hang
+pytestmark = pytest.mark.timeout(1800)
+
 
 @pytest.mark.parametrize(("text", "calls", "moved"), [
     ("back up a little", [("drive", "0.3", "back")], "the robot moved 0.3 m back"),
@@ -56,13 +59,13 @@ def test_turn_around_and_come_here(household_interpreter, apartment_moved):
 
 
 def test_a_condition_chooses_whether_the_robot_moves(household_interpreter, apartment):
-    text = "if the door is open go forward two meters otherwise back up a bit"
+    text = "if the door is open go forward two meters otherwise turn around"
     pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
     with EmbeddedRobot(apartment) as robot:
         report = pipeline.run(text, world=apartment, session=robot.session, sink=MemorySink())
     assert report.status == "success", report.error
     # the front door is closed in the apartment: the else branch runs
-    assert [(a["action"], *a["args"]) for a in report.actions][-1] == ("drive", "0.3", "back")
+    assert [(a["action"], *a["args"]) for a in report.actions][-1] == ("turn", "180", "left")
 
 
 def test_a_motion_the_world_refuses_fails_with_its_reason(household_interpreter, apartment):
