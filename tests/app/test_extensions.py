@@ -163,11 +163,12 @@ def test_pouring_into_a_full_glass_fails_in_the_world(household, household_inter
 
 
 def test_without_the_pack_the_instruction_is_rejected_with_the_reason(interpreter, home):
-    # the shipped models know no pouring or following: nothing in the sentence is a task they know
+    # the shipped models know no pouring or following: they find no task in the sentence (models trained on
+    # the corpus since read "follow" as a motion and ask where to go); nothing runs either way
     report = run(POUR_AND_FOLLOW, home, interpreter)
-    assert report.status == "rejected"
-    assert report.error == (f'I found nothing to do in "{POUR_AND_FOLLOW}": say what the robot should do (go, bring, '
-                            "take, put, find, check, switch, open or close something)")
+    assert report.status == "rejected" and not report.actions
+    assert report.error.startswith((f'I found nothing to do in "{POUR_AND_FOLLOW}": say what the robot should do',
+                                    "Where should I go? — no answer")), report.error
 
 
 def test_the_pack_trained_models_without_the_pack_installed_say_to_install_it(household_interpreter, home):
