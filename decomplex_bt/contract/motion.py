@@ -167,6 +167,12 @@ def direction_of(text: str) -> str:
 # ---------------------------------------------------------------------------- the motion
 
 
+class WhichWay(GroundingError):
+    """The words say how far but not which way ("turn 45 degrees", "scoot over a bit"): ``ways`` are the answers."""
+
+    ways: tuple[str, str] = (LEFT, RIGHT)
+
+
 def amount_text(value: float) -> str:
     """An amount as a skill argument: the shortest decimal ("0.3", "2", "90")."""
     return f"{round(value, 3):g}"
@@ -218,8 +224,8 @@ def relative_motion(verb: str, direction: str | None = None, distance: str | Non
     "turn left" 90 degrees left; "turn around" 180; "back up a little" 0.3 m
     back; "go forward one meter" 1 m; "move to your right" a sideways 0.5 m
     (one step, when no distance is said). GroundingError when a word says no
-    amount or way this module knows, or when a turn by degrees does not say
-    which way ("turn 45 degrees").
+    amount or way this module knows; :class:`WhichWay` (a GroundingError) when
+    a turn by degrees or a sideways move does not say which way ("turn 45 degrees").
     """
     verb = verb.lower()
     way = direction_of(direction) if direction else None
@@ -229,7 +235,7 @@ def relative_motion(verb: str, direction: str | None = None, distance: str | Non
     if way == BACK and turning:  # "turn back"
         way = AROUND
     if way is None and verb in SIDEWAYS_VERBS and angle is None:
-        raise GroundingError(f'"{verb}" which way: to the left or to the right?')
+        raise WhichWay(f'"{verb}" which way: to the left or to the right?')
     if angle is not None or way == AROUND or (turning and distance is None):
         degrees = angle_deg(angle) if angle is not None else (ANGLE_PHRASES[AROUND] if way == AROUND else TURN_DEG)
         if way in (LEFT, RIGHT):
@@ -237,7 +243,7 @@ def relative_motion(verb: str, direction: str | None = None, distance: str | Non
         if way in (None, AROUND, BACK) and degrees % 360 in (0.0, 180.0):
             return RelativeMotion(turn_deg=degrees)  # a half or full turn is the same either way
         if way is None:
-            raise GroundingError(f'"{verb} {angle}": which way should I turn, left or right?')
+            raise WhichWay(f'"{verb} {angle}": which way should I turn, left or right?')
         raise GroundingError(f'I cannot turn {way}: say left, right or around')
     metres = distance_m(distance) if distance is not None else STEP_M
     if way in (None, FORWARD):
@@ -310,6 +316,7 @@ __all__ = [
     "STEP_M",
     "TURN_DEG",
     "RelativeMotion",
+    "WhichWay",
     "amount_text",
     "angle_deg",
     "direction_of",

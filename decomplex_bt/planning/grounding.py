@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from decomplex_bt.contract.errors import GroundingError
 from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
 from decomplex_bt.contract.interpretation import MOTION_ROLES, Argument, Task
-from decomplex_bt.contract.motion import RelativeMotion, relative_motion
+from decomplex_bt.contract.motion import RelativeMotion, WhichWay, relative_motion
 from decomplex_bt.contract.world import WorldModel, normalize, word_forms
 from decomplex_bt.planning import state as st
 from decomplex_bt.planning.phrases import (
@@ -479,10 +479,18 @@ class Grounder:
         if gt.roles.get("beneficiary", "user") != "user":
             return False
         gt.roles.pop("beneficiary", None)
+        verb = gt.task.lexical_unit.text
         try:
-            gt.motion = relative_motion(gt.task.lexical_unit.text, gt.texts.get("direction"),
-                                        gt.texts.get("distance"), gt.texts.get("angle"))
+            try:
+                gt.motion = relative_motion(verb, gt.texts.get("direction"), gt.texts.get("distance"),
+                                            gt.texts.get("angle"))
+            except WhichWay as exc:  # "turn 45 degrees": ask which way
+                answer = self._ask(Question(gt.id, "direction", "which", str(exc), list(exc.ways))).lower()
+                gt.texts["direction"] = answer
+                gt.motion = relative_motion(verb, answer, gt.texts.get("distance"), gt.texts.get("angle"))
         except GroundingError as exc:
+            if f"(task {gt.id}" in str(exc):
+                raise
             raise GroundingError(f"{exc} (task {gt.id})") from None
         return True
 

@@ -8,6 +8,7 @@ from decomplex_bt.contract.errors import GroundingError
 from decomplex_bt.contract.goals import MOVED, GoalCondition
 from decomplex_bt.contract.plan import Action, ExecutionPlan
 from decomplex_bt.planning.planner import plan_interpretation
+from decomplex_bt.planning.questions import FixedAnswerer
 from decomplex_bt.planning.samples import make_interpretation
 
 
@@ -114,7 +115,19 @@ def test_a_relative_motion_in_a_branch(apartment, check_plan):
 def test_words_that_say_no_amount_or_way_are_rejected_with_what_to_say(apartment, text, lu, args, message):
     with pytest.raises(GroundingError, match=message) as caught:
         plan_interpretation(motion(text, lu, **args), apartment)
-    assert "(task t0)" in str(caught.value)
+    assert "(task t0" in str(caught.value)
+
+
+@pytest.mark.parametrize(("text", "lu", "args", "expected"), [
+    ("turn 45 degrees", "turn", {"angle": "45 degrees"}, ["turn(45, right)"]),
+    ("scoot over a bit", "scoot", {"distance": "a bit"}, ["turn(90, right)", "drive(0.3, forward)", "turn(90, left)"]),
+])
+def test_which_way_is_asked_when_the_words_do_not_say(apartment, text, lu, args, expected):
+    answerer = FixedAnswerer({"direction": "right"})
+    plan = plan_interpretation(motion(text, lu, **args), apartment, answerer=answerer)
+    assert calls(plan) == expected
+    (question,) = answerer.asked
+    assert (question.role, question.kind, question.candidates) == ("direction", "which", ["left", "right"])
 
 
 def test_the_calls_are_the_skill_tables(apartment):
