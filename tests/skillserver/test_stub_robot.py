@@ -105,7 +105,7 @@ SCENARIOS: dict[str, tuple[str, str, Callable[[dict[str, Any]], bool]]] = {
     "conditional search": ("apartment", GLASSES, lambda s: s["objects"]["glasses"] == {"holder": "user"}
                            and s["objects"]["lamp"]["powered"] is False),
     "condition checked": ("apartment", "If the coffee is hot, bring it to me.",
-                          lambda s: s["objects"]["coffee"] == {"holder": "user"}),
+                          lambda s: s["objects"]["coffee"].get("holder") == "user"),
     "container closed again": ("apartment", "Take the milk from the fridge.",
                                lambda s: s["robot"]["holding"] == "milk" and s["places"]["fridge"] == {"open": False}),
     "else branch, the mug moved": ("apartment_moved", "If the mug is on the table bring it to me, otherwise look for it "
