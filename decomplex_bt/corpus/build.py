@@ -36,7 +36,7 @@ def compile_corpus(hand_dir: Path = HAND_DIR) -> list[Example]:
     if problems:
         raise CorpusError(f"{len(problems)} problems in the hand files:\n" + "\n".join(problems))
     written = {same_wording(e.text) for e in examples}
-    # Dropped, not regenerated: the other generated ids (and so their splits) stay put.
+    # Dropped, not regenerated (generated ids come from the text: the others keep theirs).
     for generated in (generate(nlp), generate_hard(nlp)):
         kept = [g for g in generated if same_wording(g.text) not in written]
         written |= {same_wording(g.text) for g in kept}

@@ -12,6 +12,7 @@ Run ``python -m decomplex_bt.corpus.generator [N]`` to print N samples.
 
 from __future__ import annotations
 
+import hashlib
 import random
 import sys
 from collections.abc import Callable, Sequence
@@ -135,9 +136,21 @@ def _compose(
             seen.add(same_wording(example.text))
             examples.append(example)
             made += 1
-    for k, ex in enumerate(examples, 1):
-        ex.id = f"{prefix}-{k:05d}"
+    for ex in examples:
+        ex.id = content_id(prefix, ex.text)
     return examples
+
+
+def content_id(prefix: str, text: str) -> str:
+    """A generated example's id, from its text alone: ``g-`` plus 8 hex digits of sha1(text).
+
+    The split follows the id (:func:`decomplex_bt.corpus.split_of`), so an
+    example keeps its split whatever else the generator makes before or after
+    it, and a text that changes gets a new id (and split) instead of taking
+    over another text's: a model trained on one build is never tested on its
+    own training texts in a later build.
+    """
+    return f"{prefix}-{hashlib.sha1(text.encode('utf-8')).hexdigest()[:8]}"
 
 
 def generate(nlp: Language, n_single: int = 250, n_complex: int = 450, n_context: int = 15, seed: int = SEED) -> list[Example]:
@@ -177,7 +190,7 @@ def generate_hard(nlp: Language, n: int = 1100, seed: int = HARD_SEED) -> list[E
     """Examples of the hard kinds (:mod:`decomplex_bt.corpus.hard`, ``gh-*`` ids): deterministic for a seed.
 
     Examples that handle in a negative branch what was not found are dropped
-    afterwards (without renumbering, so the other ids and splits stay put).
+    afterwards (ids come from the text, so the others keep theirs).
     """
     examples = _compose(Composer(random.Random(seed)), nlp, [(hard_case, n, lambda k: 1 <= k <= 7)], "gh")
     return [e for e in examples if not acts_on_what_was_not_found(e)]

@@ -10,7 +10,8 @@ import pytest
 from decomplex_bt.corpus.blocks import condition_clause, dependents, restatement
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import TaskSpec, assemble, finish
-from decomplex_bt.corpus.generator import generate
+from decomplex_bt.corpus import split_of
+from decomplex_bt.corpus.generator import content_id, generate
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.stats import PHENOMENA
 from decomplex_bt.corpus.validate import validate_corpus
@@ -26,8 +27,17 @@ def test_generated_examples_validate_and_have_the_asked_sizes(sample, nlp):
     sizes = [len(e.tasks) for e in sample]
     assert sizes.count(1) == 30 and sizes.count(0) == 4
     assert sum(2 <= n <= 7 for n in sizes) == 60
-    assert [e.id for e in sample] == [f"g-{k:05d}" for k in range(1, 95)]
+    assert [e.id for e in sample] == [content_id("g", e.text) for e in sample]
+    assert len({e.id for e in sample}) == len(sample) and all(re.fullmatch(r"g-[0-9a-f]{8}", e.id) for e in sample)
     assert all(e.source == "generated" for e in sample)
+
+
+def test_an_example_keeps_its_id_and_split_whatever_is_generated_around_it(sample, nlp):
+    fewer = generate(nlp, n_single=10, n_complex=0, n_context=0, seed=7)  # the sample's first ten, alone
+    ids = {e.text: e.id for e in sample}
+    assert [e.id for e in fewer] == [ids[e.text] for e in fewer]
+    assert content_id("g", "Bring me the cup.") == content_id("g", "Bring me the cup.") != content_id("g", "Bring me a cup.")
+    assert split_of(content_id("g", "Bring me the cup.")) == split_of(content_id("g", "Bring me the cup."))
 
 
 def test_the_same_seed_gives_the_same_corpus_and_another_seed_does_not(sample, nlp):

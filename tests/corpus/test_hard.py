@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 
 import pytest
@@ -20,7 +21,7 @@ def hard(nlp):
 def test_hard_examples_validate_are_deterministic_and_have_their_own_ids(hard, nlp):
     assert validate_corpus(hard, nlp) == []
     ids = [e.id for e in hard]
-    assert len(ids) >= 75 and set(ids) <= {f"gh-{k:05d}" for k in range(1, 81)} and ids == sorted(ids)
+    assert len(ids) >= 75 and len(set(ids)) == len(ids) and all(re.fullmatch(r"gh-[0-9a-f]{8}", i) for i in ids)
     assert [e.to_dict() for e in generate_hard(nlp, n=80, seed=5)] == [e.to_dict() for e in hard]
 
 
