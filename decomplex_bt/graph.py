@@ -6,19 +6,26 @@ the nodes the robot executes in order:
 
 1. ``sequential`` and ``conditional`` tasks become top-level nodes in textual
    order, except a conditional that restates an earlier conditional (same task
-   type, no argument value that differs after co-reference): it is *merged*
-   into the earlier node (its id goes in ``merged``) and appears nowhere else.
+   type, no argument value that differs after co-reference, from it or from
+   any conditional already merged into it): it is *merged* into the earlier
+   node (its id goes in ``merged``) and appears nowhere else.
 2. Each dependent task goes, in textual order, to ``then`` (positive) or
    ``else`` (negative) of one conditional: the conditional of the dependent it
    directly follows in its sentence, when that one has the same label, no
-   condition word stands between them and no condition closes the sentence
-   right after it ("if X, do A and B; if Y, ...": B goes with A); otherwise
-   the nearest one in the same sentence (the preceding one on a tie), else
-   the nearest preceding one in the instruction, else the nearest following
-   one. A merged conditional stands for the node it merged into.
+   condition word or branch-end cue stands between them and no condition
+   closes the sentence right after it ("if X, do A and B; if Y, ...": B goes
+   with A); otherwise the nearest one in the same sentence (the preceding one
+   on a tie, except in "A if C, and B if D", where each condition follows its
+   own dependent: B goes with D), else the nearest preceding one in the
+   instruction, else the nearest following one. A merged conditional stands
+   for the node it merged into. A condition said after its own dependent
+   ("A if C") closes that clause: a dependent joined to it by "then" ("A if
+   C, and then B") is top-level.
 3. A dependent task with no conditional anywhere is treated as sequential, and
    so is one that a branch-end cue ("either way", "in any case", "afterwards",
-   ...) separates from the earlier conditional it would hang under.
+   ...) or "and also" separates from the earlier conditional it would hang
+   under, and one whose clause closes with a branch-end word ("..., and walk
+   to the kitchen either way").
 4. Order words reorder sibling nodes: "A after you B", "A once you have B",
    "A, but first B", "A. Before that, B", "A, and if C, B first" run B's node
    before A's, and "Before you B, A" runs A before B. The tasks keep their
@@ -72,11 +79,18 @@ BRANCH_END_CUES: tuple[tuple[str, ...], ...] = tuple(
     tuple(cue.split())
     for cue in (
         "in any case", "in either case", "in both cases", "in any event", "either way", "whatever happens",
-        "no matter what", "regardless", "afterwards", "afterward", "after that",
+        "no matter what", "regardless", "anyway", "anyhow", "whichever way", "afterwards", "afterward", "after that",
     )
 )
 """Words that end the branches of the conditions said before them: the tasks after them run whatever
 the outcome ("either way, switch off the lamp")."""
+
+TRAILING_BRANCH_ENDS: tuple[str, ...] = ("either way", "in any case", "anyway", "regardless", "no matter what", "whatever happens")
+"""The same said after the task they free, closing its clause ("... and head to the lounge anyway")."""
+
+NEW_REQUEST_CUES: tuple[tuple[str, ...], ...] = (("and", "also"),)
+"""Words that start another request after a branch ("if there is, bring it to me and also turn on the kettle"):
+what follows them is not in the branch before them."""
 
 _SENTENCE_MARKS = frozenset(",;:.!?")
 _INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this", "the"})
@@ -113,15 +127,40 @@ def has_condition_word(text: str) -> bool:
     return False
 
 
+_CLAUSE_JOINS = frozenset({"and", "then", "but", "so"})
+
+
 def _ends_branch(text: str) -> bool:
-    """Whether ``text`` holds a branch-end cue with no condition word after it."""
+    """Whether ``text`` holds a branch-end cue (or "and also") with no condition word after it.
+
+    A branch-end cue counts where it opens a clause (after a mark or "and",
+    "then", "but"): "if you're in the kitchen anyway, ..." says no branch end.
+    """
     words = _words(text)
     last = None
     for i, w in enumerate(words):
-        for cue in BRANCH_END_CUES:
+        opens = i == 0 or words[i - 1] in _SENTENCE_MARKS or words[i - 1] in _CLAUSE_JOINS
+        for cue in (*(BRANCH_END_CUES if opens else ()), *NEW_REQUEST_CUES):
             if cue[0] == w and _starts_with(words, i, cue):
                 last = i + len(cue)
     return last is not None and not has_condition_word(" ".join(words[last:]))
+
+
+_TRAILING_END = re.compile(
+    r"^[^,;:.!?]*\b(?:" + "|".join(c.replace(" ", r"\s+") for c in TRAILING_BRANCH_ENDS) + r")\s*[,;:.!?]"
+)
+
+
+def _freed_by_trailing_end(text: str | None, task: Task, following: Task | None) -> bool:
+    """Whether ``task``'s clause closes with a branch-end word ("... and walk to the kitchen either way.").
+
+    The word must close the clause (a mark or the end of the text after it):
+    before the next task's words it opens that task's clause instead.
+    """
+    if text is None:
+        return False
+    rest = text[task.lexical_unit.end : following.lexical_unit.start if following is not None else len(text)]
+    return _TRAILING_END.search(rest.lower() + ("." if following is None else "")) is not None
 
 
 # Order cues, matched on the lower-cased text between two tasks. A cue that opens a task's
@@ -237,6 +276,56 @@ def _trailing_condition(position: int, tasks: list[Task]) -> bool:
     return not any(t.sentence == sentence and t.dependency in _DEPENDENT for t in tasks[position + 1 :])
 
 
+def _opens_next_pair(position: int, tasks: list[Task], hosts: dict[int, int | None], text: str | None) -> bool:
+    """Whether ``tasks[position]`` is the B of "A if C, and B if D" (each condition after its own dependent).
+
+    The conditional before it (C) trails its own dependent (A, hosted there,
+    with the condition word between them), the conditional after it (D) opens
+    with a condition word in its sentence, and no condition word stands between
+    C and B: B is D's dependent, not C's (the nearest-conditional tie would
+    give it to C).
+    """
+    if text is None or position < 2 or position + 1 >= len(tasks):
+        return False
+    condition, task, later = tasks[position - 1], tasks[position], tasks[position + 1]
+    return (
+        later.dependency == "conditional"
+        and condition.sentence == task.sentence == later.sentence
+        and _trails_own_dependent(position - 1, tasks, hosts, text)
+        and not has_condition_word(_between(text, condition, task))
+        and has_condition_word(_between(text, task, later))
+    )
+
+
+def _trails_own_dependent(position: int, tasks: list[Task], hosts: dict[int, int | None], text: str | None) -> bool:
+    """Whether the conditional at ``position`` closes the clause of the dependent right before it ("A if C")."""
+    if text is None or position < 1:
+        return False
+    dependent, condition = tasks[position - 1], tasks[position]
+    return (
+        hosts.get(position - 1) == position
+        and dependent.sentence == condition.sentence
+        and has_condition_word(_between(text, dependent, condition))
+    )
+
+
+_THEN_JOINED = re.compile(r"^[^,;:.!?]*?[,;]?\s*(?:and\s+)?then\b")
+
+
+def _after_trailing_condition(position: int, tasks: list[Task], hosts: dict[int, int | None], text: str | None) -> bool:
+    """Whether ``tasks[position]`` follows "A if C" joined by "then" ("... if it's on, and then come back").
+
+    A condition said after its task closes that task's clause; a step joined
+    to it by "then" is the next step of the request, not part of the branch.
+    """
+    if text is None or position < 1 or not _trails_own_dependent(position - 1, tasks, hosts, text):
+        return False
+    between = _between(text, tasks[position - 1], tasks[position]).lower()
+    return tasks[position - 1].sentence == tasks[position].sentence and bool(_THEN_JOINED.match(between)) and not (
+        has_condition_word(between)
+    )
+
+
 def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict[int, int | None]:
     """Each dependent's position -> the position of its conditional (None: a top-level node)."""
     hosts: dict[int, int | None] = {}
@@ -246,17 +335,26 @@ def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict
         if not conditionals:
             hosts[i] = None  # rule 3
             continue
+        if _freed_by_trailing_end(text, task, tasks[i + 1] if i + 1 < len(tasks) else None):
+            hosts[i] = None  # rule 3: "..., and walk to the kitchen either way"
+            continue
         before = tasks[i - 1] if i else None
         if (
             before is not None
             and before.dependency == task.dependency
             and before.sentence == task.sentence
             and not has_condition_word(_between(text, before, task))
+            and not _ends_branch(_between(text, before, task))
             and not _trailing_condition(i + 1, tasks)
         ):
             hosts[i] = hosts[i - 1]  # coordinated with the dependent it follows, wherever that one went
             continue
         host = _nearest_conditional(i, tasks, conditionals)
+        if host == i - 1 and _after_trailing_condition(i, tasks, hosts, text):
+            hosts[i] = None  # "switch off the radio if it's on and then come back": the condition was A's
+            continue
+        if host == i - 1 and _opens_next_pair(i, tasks, hosts, text):
+            host = i + 1  # "A if C, and B if D": B goes with D, as A went with C
         if host < i and _ends_branch(_between(text, tasks[host], task)):
             hosts[i] = None  # a branch-end cue stands between: the branch was over
         else:
@@ -311,10 +409,20 @@ def build_graph(tasks: list[Task], merge: bool = True, text: str | None = None) 
 def _merge_target(
     position: int, tasks: list[Task], conditionals: list[int], node_of: dict[int, GraphNode]
 ) -> GraphNode | None:
-    """The node of the nearest earlier conditional that ``tasks[position]`` restates, if any."""
-    for c in reversed([c for c in conditionals if c < position]):
+    """The node of the nearest earlier conditional that ``tasks[position]`` restates, if any.
+
+    It must restate every conditional already merged there, not only the
+    first: "check if there's milk ... and switch off the radio if it's on"
+    does not merge the radio's check into a milk check whose first word
+    carried no argument.
+    """
+    earlier = [c for c in conditionals if c < position]
+    for c in reversed(earlier):
         node = node_of[c]
-        if node.task == tasks[c].id and same_condition(tasks[c], tasks[position]):
+        if node.task != tasks[c].id:
+            continue
+        members = [tasks[j] for j in earlier if node_of.get(j) is node]
+        if all(same_condition(m, tasks[position]) for m in members):
             return node
     return None
 

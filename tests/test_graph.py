@@ -25,8 +25,9 @@ DOCS_EXAMPLE_TEXT = (
 
 
 def span_of(text: str, word: str, occurrence: int = 1) -> Span:
-    """The ``occurrence``-th whole-word ``word`` in ``text``."""
-    found = list(re.finditer(rf"(?<!\w){re.escape(word)}(?!\w)", text))[occurrence - 1]
+    """The ``occurrence``-th whole-word ``word`` in ``text`` (a clitic like "'s" after its word)."""
+    before = "" if word.startswith("'") else r"(?<!\w)"
+    found = list(re.finditer(rf"{before}{re.escape(word)}(?!\w)", text))[occurrence - 1]
     return Span(word, found.start(), found.end())
 
 
@@ -369,6 +370,111 @@ def test_a_branch_end_leaves_a_later_condition_its_dependent() -> None:
     text = "If the tv is on, switch it off. Either way close the door, otherwise open the window."
     tasks = labelled(text, "is check_state c", "switch switching dp", "close closing s", "open opening dn")
     assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch"], ["open"])}, "close"]
+
+
+def test_a_branch_end_between_two_dependents_of_one_sentence_ends_the_branch() -> None:
+    text = "If the door is open close it, in any case switch off the light."
+    tasks = labelled(text, "is check_state c the door", "close closing dp", "switch switching dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["close"], [])}, "switch"]
+
+
+@pytest.mark.parametrize("end", ["anyway", "either way", "in any case", "regardless", "no matter what"])
+def test_a_branch_end_word_closing_a_dependent_clause_frees_that_task(end: str) -> None:
+    text = f"Please get me the scarf if there is an umbrella in the bag, and can you head to the lounge {end}?"
+    tasks = labelled(text, "get bringing dp", "is check_state c", "head motion dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["get"], [])}, "head"]
+    # the same words before a task open its clause: "either way, close ..." is the other rule's
+    text = f"If the tv is on, switch it off and {end} close the door."
+    tasks = labelled(text, "is check_state c", "switch switching dp", "close closing dp")
+    assert words_of(build_graph(tasks, text=text), tasks)[0] == {"is": (["switch"], [])}
+
+
+def test_two_conditions_each_after_its_own_dependent_in_one_sentence() -> None:
+    text = "Bring me the tea if it is hot and close the window if it is cold."
+    tasks = labelled(text, "Bring bringing dp", "is check_state c the tea", "close closing dp",
+                     "is@2 check_state c the window")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["Bring"], [])}, {"is": (["close"], [])}]
+    # said the other way round, the rule of the dependent before a closing condition gives the same
+    text = "If it is hot bring me the tea and close the window if it is cold."
+    tasks = labelled(text, "is check_state c the tea", "bring bringing dp", "close closing dp",
+                     "is@2 check_state c the window")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["bring"], [])}, {"is": (["close"], [])}]
+
+
+def test_or_if_not_after_a_trailing_condition_is_its_else_branch() -> None:
+    text = "Give the tablet to Anna if she is awake, or put it on the shelf if she is not."
+    tasks = labelled(text, "Give bringing dp", "is check_state c Anna", "put placing dn", "is@2 check_state c")
+    graph = build_graph(tasks, text=text)
+    assert words_of(graph, tasks) == [{"is": (["Give"], ["put"])}] and graph.nodes[0].merged == ["t3"]
+    # without merging the second check is a node of its own and the put goes with it
+    assert words_of(build_graph(tasks, merge=False, text=text), tasks) == [
+        {"is": (["Give"], [])}, {"is": ([], ["put"])}]
+
+
+def test_a_step_joined_by_then_after_a_trailing_condition_is_not_in_its_branch() -> None:
+    text = "Switch off the radio if it's on and then come back to the living room."
+    tasks = labelled(text, "Switch switching dp", "'s check_state c", "come motion dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"'s": (["Switch"], [])}, "come"]
+    # a condition said first governs both steps
+    text = "If the radio is on, switch it off and then come back to the living room."
+    tasks = labelled(text, "is check_state c", "switch switching dp", "come motion dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch", "come"], [])}]
+    # and a step joined by a bare "and" may still be the condition's ("take the pizza out if it's ready and cut it")
+    text = "Take the pizza out of the oven if it's ready and cut it."
+    tasks = labelled(text, "Take taking dp", "'s check_state c", "cut placing dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"'s": (["Take", "cut"], [])}]
+
+
+def test_and_also_starts_another_request_after_a_branch() -> None:
+    text = "If there is milk in the fridge, bring it to me and also turn on the kettle."
+    tasks = labelled(text, "is check_state c milk", "bring bringing dp", "turn switching dp")
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["bring"], [])}, "turn"]
+
+
+def test_a_restatement_must_match_every_condition_merged_before_it() -> None:
+    text = "Check if there's milk in the fridge and if there is bring it, then switch off the radio if it's on."
+    tasks = labelled(text, "Check check_state c", "'s check_state c milk", "is check_state c", "bring bringing dp",
+                     "switch switching dp", "'s@2 check_state c the radio")
+    graph = build_graph(tasks, text=text)
+    assert words_of(graph, tasks) == [{"Check": (["bring"], [])}, {"'s": (["switch"], [])}]
+    assert graph.nodes[0].merged == ["t1", "t2"]
+
+
+RUN_ON = (
+    "Hey robot, so I was thinking, could you go to the kitchen and check if there's milk in the fridge and if "
+    "there is bring it to me and also turn on the kettle because I want to make tea and after that switch off "
+    "the radio if it's on and then come back to the living room"
+)
+
+
+def test_the_run_on_request_labelled_as_a_person_hears_it_gives_the_graph_they_mean() -> None:
+    tasks = labelled(RUN_ON, "go motion s", "check check_state c milk", "is check_state c", "bring bringing dp",
+                     "turn switching s", "switch switching dp", "'s@2 check_state c the radio", "come motion s")
+    assert words_of(build_graph(tasks, text=RUN_ON), tasks) == [
+        "go", {"check": (["bring"], [])}, "turn", {"'s": (["switch"], [])}, "come"]
+
+
+def test_the_run_on_request_parses_to_what_a_person_means(interpreter) -> None:
+    interp = interpreter.interpret(RUN_ON)
+    by_id = {t.id: t for t in interp.tasks}
+
+    def said(node) -> object:
+        task = by_id[node.task]
+        name = f"{task.type} {task.lexical_unit.text}"
+        if not node.is_conditional:
+            return name
+        return {name: ([said(n) for n in node.then or []], [said(n) for n in node.else_ or []])}
+
+    assert [said(n) for n in interp.graph.nodes] == [
+        "motion go",
+        {"check_state check": (["bringing bring"], [])},
+        "switching turn",
+        {"check_state 's": (["switching switch"], [])},
+        "motion come",
+    ]
+    milk = interp.graph.nodes[1]
+    checked = [by_id[node] for node in (milk.task, *milk.merged)]
+    assert {a.value for t in checked for a in t.arguments if a.role == "theme"} == {"milk"}
 
 
 ORDERS = [

@@ -41,6 +41,7 @@ from decomplex_bt.corpus.blocks import (
 )
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import QUESTION, Clause, Item, Mention, Piece, TaskSpec
+from decomplex_bt.graph import TRAILING_BRANCH_ENDS
 
 FAILURES: tuple[tuple[tuple[str, ...], int], ...] = (
     ((".", "if", "that", "fails", ","), 4),
@@ -99,8 +100,8 @@ BRANCH_ENDS: tuple[tuple[tuple[str, ...], int], ...] = (
 )
 """Words that close every open branch: what follows is at top level again."""
 
-TRAILING_ENDS: tuple[str, ...] = ("either way", "in any case", "anyway", "regardless", "no matter what", "whatever happens")
-"""The same said after the task they free ("... and bring it here either way")."""
+TRAILING_ENDS: tuple[str, ...] = TRAILING_BRANCH_ENDS
+"""The same said after the task they free ("... and bring it here either way"): the words the graph rules read."""
 
 
 def _plain_action(c: Composer, spec: TaskSpec, form: str = "base") -> Clause:

@@ -7,10 +7,10 @@ import re
 
 import pytest
 
+from decomplex_bt.corpus import split_of
 from decomplex_bt.corpus.blocks import condition_clause, dependents, restatement
 from decomplex_bt.corpus.clauses import Composer
 from decomplex_bt.corpus.composition import TaskSpec, assemble, finish
-from decomplex_bt.corpus import split_of
 from decomplex_bt.corpus.generator import content_id, generate
 from decomplex_bt.corpus.gold import gold_graph
 from decomplex_bt.corpus.stats import PHENOMENA
