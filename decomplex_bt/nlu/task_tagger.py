@@ -40,10 +40,53 @@ def task_labels(doc: Doc, tasks: list[Task]) -> list[str]:
     return labels
 
 
+CHECK_COMPLEMENT_MARKS = frozenset({"if", "whether"})
+"""The words that open what a check verb checks ("check **if** the door is open")."""
+
+
+def _checked_copula(df: DocFeatures, i: int, checks: Sequence[int]) -> bool:
+    """Whether token ``i`` is the copula of what an earlier check_state verb checks.
+
+    "check if there's milk", "see whether the lamp is on", "find out if the
+    door is locked": the check verb is the one task (docs/annotation.md), its
+    complement's copula none. The copula's own clause opens with "if" /
+    "whether" right after the check verb (a particle aside), in the same
+    clause of the same sentence; a restatement ("..., and if it is, ...") is
+    a task of its own.
+    """
+    for c in checks:
+        if c >= i or c not in df.ancestors[i] or df.sentence_of[c] != df.sentence_of[i]:
+            continue
+        if any(w in _CLAUSE_BREAKS for w in df.words[c + 1 : i]):
+            continue
+        chain = [i, *df.ancestors[i][: df.ancestors[i].index(c)]]
+        if any(df.deps[t] == "conj" for t in chain):
+            continue
+        own = [i, *(df.ancestors[i][:1] if df.deps[i] in ("aux", "auxpass") else ())]
+        marks = [k for t in own for k in df.children[t] if df.deps[k] == "mark" and df.words[k] in CHECK_COMPLEMENT_MARKS]
+        if any(c < k and all(df.deps[j] == "prt" for j in range(c + 1, k)) for k in marks):
+            return True
+    return False
+
+
+_CLAUSE_BREAKS = frozenset({".", ";", "!", "?", ","})
+
+
+def one_task_per_check(df: DocFeatures, mentions: list[TaskMention]) -> list[TaskMention]:
+    """``mentions`` without the copulas of what a check verb checks (:func:`_checked_copula`)."""
+    checks = [m.token for m in mentions if m.type == "check_state"]
+    if len(checks) < 2:
+        return mentions
+    return [m for m in mentions if m.type != "check_state" or not _checked_copula(df, m.token, checks)]
+
+
 def mention_tasks(df: DocFeatures, mentions: list[TaskMention]) -> list[Task]:
-    """Tasks (ids t0.., textual order, no arguments yet) for the tagged mentions."""
+    """Tasks (ids t0.., textual order, no arguments yet) for the tagged mentions.
+
+    "check if X is Y" is one task, the check verb's (:func:`one_task_per_check`).
+    """
     tasks = []
-    for k, m in enumerate(mentions):
+    for k, m in enumerate(one_task_per_check(df, mentions)):
         i = m.token
         tasks.append(
             Task(

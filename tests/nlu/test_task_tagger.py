@@ -120,3 +120,28 @@ def test_mentions_have_ids_sentences_and_confidences(tagger, nlp) -> None:
     assert [t.id for t in tasks] == ["t0", "t1"]
     assert [t.sentence for t in tasks] == [0, 1]
     assert all(t.type in TASK_TYPES and 0.0 <= t.confidence["type"] <= 1.0 for t in tasks)
+
+
+def _checks(nlp, text: str, words: list[str]) -> list[str]:
+    """The check_state tasks left of mentions on ``words`` (each word's first occurrence after the last)."""
+    from decomplex_bt.nlu.task_tagger import TaskMention
+
+    df = doc_features(nlp(text))
+    mentions, at = [], 0
+    for word in words:
+        at = next(i for i in range(at, len(df.words)) if df.words[i] == word)
+        mentions.append(TaskMention(at, "check_state", 1.0))
+        at += 1
+    return [t.lexical_unit.text for t in mention_tasks(df, mentions)]
+
+
+@pytest.mark.parametrize(("text", "tagged", "kept"), [
+    ("Could you check if there's milk in the fridge?", ["check", "'s"], ["check"]),
+    ("see whether the lamp is on in the bedroom", ["see", "is"], ["see"]),
+    ("Find out if the fridge is still open, close it if so.", ["find", "is"], ["Find"]),
+    # a restatement is a task of its own, and so is a test in another sentence
+    ("See if the garden gate is locked. If it is not, close it.", ["see", "is", "is"], ["See", "is"]),
+    ("Check whether the stove is off and if it is not, turn it off.", ["check", "is", "is"], ["Check", "is"]),
+])
+def test_check_if_x_is_y_is_one_task_the_check_verbs(nlp, text: str, tagged: list[str], kept: list[str]) -> None:
+    assert _checks(nlp, text, [w.lower() for w in tagged]) == kept

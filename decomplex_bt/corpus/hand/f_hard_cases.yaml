@@ -246,7 +246,7 @@
   tasks:
     - "motion Go s | goal=to the porch"
     - "check_state see c | theme=the parcel | location=on the bench"
-    - "check_state is c | theme=it->the parcel"
+    - "check_state is@2 c | theme=it->the parcel"
     - "bringing bring dp | theme=it->the parcel | goal=inside"
     - "closing shut s | theme=the front door"
 - id: hf-0041
@@ -276,7 +276,7 @@
   text: "Check whether the garage light is still on. If it is not, come back to me. If it is, switch it off."
   tasks:
     - "check_state Check c | theme=the garage light | state=on"
-    - "check_state is c | theme=it->the garage light"
+    - "check_state is@2 c | theme=it->the garage light"
     - "motion come dn | goal=to me"
     - "check_state is c | theme=it->the garage light"
     - "switching switch dp | theme=it->the garage light | state=off"
@@ -300,7 +300,7 @@
   text: "See if the garden gate is locked. If it isn't, close it properly."
   tasks:
     - "check_state See c | theme=the garden gate | state=locked"
-    - "check_state is c | theme=it->the garden gate"
+    - "check_state is@2 c | theme=it->the garden gate"
     - "closing close dn | theme=it->the garden gate"
 - id: hf-0048
   text: "Maybe the remote is under a cushion. If it is there, hand it to grandpa; if it's not, look on the bookshelf."
