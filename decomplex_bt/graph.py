@@ -194,7 +194,7 @@ _DETERMINERS = frozenset(
 )
 # Pronoun-like argument texts that co-reference could not resolve: they name
 # *something* earlier, so they are no evidence that two conditionals differ.
-_PRONOUNS = frozenset("it them one that this those there here him her they ones any some none".split())
+_PRONOUNS = frozenset("it them one that this those there here him her they ones".split())
 
 _POSITIVE = "dependent_positive"
 _NEGATIVE = "dependent_negative"

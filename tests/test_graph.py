@@ -176,9 +176,6 @@ def test_merge_uses_resolved_values_and_ignores_unresolved_pronouns() -> None:
     assert len(build_graph(resolved_elsewhere).nodes) == 2
     unresolved = [tk(0, "conditional", args=[theme("my pen")]), tk(1, "conditional", args=[theme("one")])]
     assert build_graph(unresolved).nodes[0].merged == ["t1"]
-    for word in ("any", "some", "none"):  # "if you don't find any": no other thing named
-        unresolved = [tk(0, "conditional", args=[theme("the scissors")]), tk(1, "conditional", args=[theme(word)])]
-        assert build_graph(unresolved).nodes[0].merged == ["t1"], word
 
 
 def test_dependent_of_merged_conditional_goes_to_the_node_it_merged_into() -> None:
@@ -418,7 +415,7 @@ def test_a_step_joined_by_then_after_a_trailing_condition_is_not_in_its_branch()
     text = "Switch off the radio if it's on and then come back to the living room."
     tasks = labelled(text, "Switch switching dp", "'s check_state c", "come motion dp")
     assert words_of(build_graph(tasks, text=text), tasks) == [{"'s": (["Switch"], [])}, "come"]
-    # labelled as dependents of a condition said first, both steps stay in its branch
+    # a condition said first governs both steps
     text = "If the radio is on, switch it off and then come back to the living room."
     tasks = labelled(text, "is check_state c", "switch switching dp", "come motion dp")
     assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch", "come"], [])}]
