@@ -415,7 +415,7 @@ def test_a_step_joined_by_then_after_a_trailing_condition_is_not_in_its_branch()
     text = "Switch off the radio if it's on and then come back to the living room."
     tasks = labelled(text, "Switch switching dp", "'s check_state c", "come motion dp")
     assert words_of(build_graph(tasks, text=text), tasks) == [{"'s": (["Switch"], [])}, "come"]
-    # a condition said first governs both steps
+    # labelled as dependents of a condition said first, both steps stay in its branch
     text = "If the radio is on, switch it off and then come back to the living room."
     tasks = labelled(text, "is check_state c", "switch switching dp", "come motion dp")
     assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["switch", "come"], [])}]
