@@ -4,7 +4,7 @@
 ``resolved = "my phone"``, so grounding and the graph's merge rule see the
 phone. The rules are deliberately small and deterministic:
 
-- it / them / one / that / this / those / they / both / some: the nearest
+- it / them / one / that / this / those / they / both / some / any: the nearest
   earlier theme argument of another task, preferring one whose number agrees
   (spaCy's morphology; "them" and "those" want a plural, "it" anything not
   plural); only plural pronouns may refer to people. Some themes come first:
@@ -47,7 +47,7 @@ from decomplex_bt.nlu.features import DocFeatures
 _THING: dict[str, str | None] = {
     "it": "Sing", "one": "Sing", "that": "Sing", "this": "Sing",
     "them": "Plur", "those": "Plur", "these": "Plur", "they": "Plur", "ones": "Plur", "both": "Plur",
-    "some": None,
+    "some": None, "any": None,
 }
 _PLACE = frozenset({"there"})
 _SPEAKER_PLACE = frozenset({"here"})

@@ -88,6 +88,21 @@ def test_chain_takes_the_first_antecedent_and_one_resolves(parse: Parse) -> None
     assert out[("t3", "the drawer")] is None
 
 
+def test_any_and_some_name_what_was_looked_for(parse: Parse) -> None:
+    text = "Look for the scissors in the drawer. If you find them, bring them to me. If you don't find any, search the desk."
+    tasks = [task(text, "t0", "searching", "Look", ("theme", "the scissors"), ("location", "in the drawer")),
+             task(text, "t1", "searching", "find", ("theme", "them")),
+             task(text, "t2", "bringing", "bring", ("theme", "them")),
+             task(text, "t3", "searching", "find", ("theme", "any"), nth=2),
+             task(text, "t4", "searching", "search", ("location", "the desk"))]
+    out = resolve_references(parse(text), tasks)
+    assert out[3].argument("theme").resolved == "the scissors"
+    text = "Bring me a yogurt if there are any left."
+    tasks = [task(text, "t0", "bringing", "Bring", ("beneficiary", "me"), ("theme", "a yogurt")),
+             task(text, "t1", "check_state", "are", ("theme", "any"))]
+    assert resolve_references(parse(text), tasks)[1].argument("theme").resolved == "a yogurt"
+
+
 def test_there_takes_the_nearest_place_with_its_preposition(parse: Parse) -> None:
     text = "Go to the kitchen, take the mug from the shelf and put it back there"
     tasks = [task(text, "t0", "motion", "Go", ("goal", "to the kitchen")),
