@@ -87,7 +87,8 @@ def household_models(tmp_path_factory: pytest.TempPathFactory) -> Path:
     which the shipped models learn only when they are next retrained.
     """
     out = tmp_path_factory.mktemp("household_models")
-    result = subprocess.run([*CLI, "train", "--extra", str(HOUSEHOLD_PACK), "--output", str(out)],
+    # no training copies: half the training time, and these tests read task types and motion roles, not sloppy speech
+    result = subprocess.run([*CLI, "train", "--extra", str(HOUSEHOLD_PACK), "--output", str(out), "--augment-share", "0"],
                             capture_output=True, text=True, cwd=REPO, timeout=3600)
     assert result.returncode == 0, result.stderr
     assert "of them from household" in result.stdout, result.stdout

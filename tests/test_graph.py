@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, Span, Task
+from decomplex_bt.contract.interpretation import Argument, ControlFlowGraph, GraphNode, Interpretation, Span, Task
 from decomplex_bt.graph import (
     build_graph,
     graph_exact_match,
@@ -454,18 +454,45 @@ def test_the_run_on_request_labelled_as_a_person_hears_it_gives_the_graph_they_m
         "go", {"check": (["bring"], [])}, "turn", {"'s": (["switch"], [])}, "come"]
 
 
+def said(interp: Interpretation) -> list:
+    """The graph of an Interpretation with each task as "type word" (what a person can check at a glance)."""
+    by_id = {t.id: t for t in interp.tasks}
+
+    def node(n: GraphNode) -> object:
+        task = by_id[n.task]
+        name = f"{task.type} {task.lexical_unit.text}"
+        if not n.is_conditional:
+            return name
+        return {name: ([node(c) for c in n.then or []], [node(c) for c in n.else_ or []])}
+
+    return [node(n) for n in interp.graph.nodes]
+
+
+HARD_SAMPLES = [
+    # issue 16's samples of each hard kind that the shipped models and the graph rules read as a person means
+    # (the others, "If that fails", "try to ..., otherwise", "instead" / "just", "or ... if not", "if you don't
+    # find any", need models trained on the hard-case corpus)
+    ("Start the washing machine. If it won't start, bring me the manual.",
+     [{"switching Start": ([], ["bringing bring"])}]),
+    ("See whether the oven is on. If it is not, switch it on.", [{"check_state See": ([], ["switching switch"])}]),
+    ("There may be milk in the fridge. If there is some, bring it.", [{"check_state be": (["bringing bring"], [])}]),
+    ("Someone left the window open. Close it, please.", ["closing Close"]),
+    ("If the door is open close it, in any case switch off the light.",
+     [{"check_state is": (["closing close"], [])}, "switching switch"]),
+    ("Close the window if it is open, otherwise turn on the heater. Either way, bring me my book.",
+     [{"check_state is": (["closing Close"], ["switching turn"])}, "bringing bring"]),
+]
+
+
+@pytest.mark.parametrize(("text", "meant"), HARD_SAMPLES, ids=[s[0][:40] for s in HARD_SAMPLES])
+def test_the_hard_samples_parse_to_what_a_person_means(interpreter, text: str, meant: list) -> None:
+    assert said(interpreter.interpret(text)) == meant
+
+
 def test_the_run_on_request_parses_to_what_a_person_means(interpreter) -> None:
     interp = interpreter.interpret(RUN_ON)
     by_id = {t.id: t for t in interp.tasks}
-
-    def said(node) -> object:
-        task = by_id[node.task]
-        name = f"{task.type} {task.lexical_unit.text}"
-        if not node.is_conditional:
-            return name
-        return {name: ([said(n) for n in node.then or []], [said(n) for n in node.else_ or []])}
-
-    assert [said(n) for n in interp.graph.nodes] == [
+    assert said(interp) == [
         "motion go",
         {"check_state check": (["bringing bring"], [])},
         "switching turn",

@@ -304,17 +304,22 @@ def pack_examples(pack: ExtensionPack) -> list[Any]:
 
 
 def train_with_packs(examples: Sequence[Any], packs: Sequence[ExtensionPack], output_dir: str | Path | None,
-                     spacy_model: str | None = None) -> dict[str, Any]:
-    """Train the models on ``examples`` plus every pack's examples; the manifest lists the packs."""
+                     spacy_model: str | None = None, augment_share: float | None = None) -> dict[str, Any]:
+    """Train the models on ``examples`` plus every pack's examples; the manifest lists the packs.
+
+    ``augment_share``: the share of examples that also train in a reworded copy
+    (None: :data:`decomplex_bt.nlu.training.AUGMENT_SHARE`, the cross-validated one).
+    """
     from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR, MANIFEST_FILE
-    from decomplex_bt.nlu.training import train_models
+    from decomplex_bt.nlu.training import AUGMENT_SHARE, train_models
 
     if packs and output_dir is None:
         raise ExtensionError("train the models with an extension pack into a directory of their own (--output DIR): "
                              "the shipped models stay as they are")
     with installed(*packs):
         extra = [e for pack in packs for e in pack_examples(pack)]
-        manifest = train_models([*examples, *extra], output_dir=output_dir, spacy_model=spacy_model)
+        manifest = train_models([*examples, *extra], output_dir=output_dir, spacy_model=spacy_model,
+                                augment_share=AUGMENT_SHARE if augment_share is None else augment_share)
     manifest[MANIFEST_KEY] = [p.to_manifest() for p in packs]
     manifest["extension_examples"] = len(extra)
     path = Path(output_dir if output_dir is not None else DEFAULT_MODELS_DIR) / MANIFEST_FILE

@@ -25,6 +25,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="also train on the examples of the extension pack in DIR (repeatable; needs --output): "
                         "the models then understand its task types, and every command given --models with them "
                         "installs the pack (docs/extensions.md)")
+    p.add_argument("--augment-share", type=float, default=None, metavar="SHARE",
+                   help="share of the examples that also train in one reworded copy, 0-1 (default: the "
+                        "cross-validated share of decomplex_bt.nlu.training.AUGMENT_SHARE; 0: none)")
     p.set_defaults(func=run)
 
 
@@ -41,8 +44,11 @@ def run(args: argparse.Namespace) -> int:
         from decomplex_bt.corpus.huric import read_hrc_dir
 
         examples += read_hrc_dir(args.hrc)
+    if args.augment_share is not None and not 0.0 <= args.augment_share <= 1.0:
+        raise InputError(f"--augment-share must be between 0 and 1, not {args.augment_share:g}")
     packs = [load_pack(d) for d in args.extra]
-    manifest = train_with_packs(examples, packs, output_dir=args.output, spacy_model=args.spacy_model)
+    manifest = train_with_packs(examples, packs, output_dir=args.output, spacy_model=args.spacy_model,
+                                augment_share=args.augment_share)
     with_packs = f", {manifest['extension_examples']} of them from {', '.join(p.name for p in packs)}" if packs else ""
     print(
         f"trained {len(manifest['models'])} models on {manifest['examples']} examples{with_packs} "

@@ -59,12 +59,15 @@ CRF_PARAMS: dict[str, Any] = {
 AUGMENT_SEED = 20261222
 """The seed of the training-data augmentation (the same corpus gives the same copies)."""
 
-AUGMENT_SHARE = 0.0
-"""The share of training examples that get one augmented copy by default.
+AUGMENT_SHARE = 0.5
+"""The share of training examples that get one augmented copy by default (:func:`augment`).
 
-0: the shipped models train on the corpus alone. The copies (:func:`augment`)
-have not yet been chosen on cross-validation; ``train_models(augment_share=0.5)``
-trains with them.
+Chosen by 3-fold cross-validation on the train split alone
+(``python -m decomplex_bt.nlu.cross_validation``, 2376 examples; mean of task
+F1, argument span F1, dependency F1 and graph exact match): no copies 0.9282,
+a quarter 0.9297, half 0.9318, all 0.9301. Checked afterwards (never tuned
+on it) on the stranger blind set against the models shipped before: half
+does not lose there, all would have lost task F1 (0.898 -> 0.893).
 """
 
 SYNONYMS: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {

@@ -72,7 +72,9 @@ def test_training_writes_every_model_and_a_manifest(trained) -> None:
     assert on_disk == manifest
     assert manifest["examples"] == len(tiny_corpus())
     assert len(manifest["corpus_hash"]) == 16 and manifest["params"]["c1"] > 0
-    assert manifest["models"]["task.crfsuite"]["sequences"] == 2 * len(tiny_corpus())  # plus the identity-free copy
+    # each example and each reworded training copy (AUGMENT_SHARE of them by default), plus the identity-free copy
+    assert 0 < manifest["augmented_copies"] <= len(tiny_corpus())
+    assert manifest["models"]["task.crfsuite"]["sequences"] == 2 * (len(tiny_corpus()) + manifest["augmented_copies"])
 
 
 def test_training_is_deterministic(trained, tmp_path) -> None:

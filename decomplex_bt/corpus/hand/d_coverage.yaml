@@ -1492,3 +1492,73 @@
   tasks:
     - "taking Grab s | theme=the umbrella | source=from the hall"
     - "motion meet s | goal=at the front door"
+- id: hcv-0309
+  text: "If the front door is locked, unlock it and let the cat in."
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening unlock dp | theme=it->the front door"
+  note: "'let the cat in' is no task the robot has"
+- id: hcv-0310
+  text: "if the front door is locked unlock it please"
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening unlock dp | theme=it->the front door"
+- id: hcv-0311
+  text: "Go to the hallway. If the front door is locked, open it for the plumber."
+  tasks:
+    - "motion Go s | goal=to the hallway"
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening open dp | theme=it->the front door"
+- id: hcv-0312
+  text: "If the front door is still locked when you get there, unlock it, otherwise close it properly."
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening unlock dp | theme=it->the front door"
+    - "closing close dn | theme=it->the front door"
+- id: hcv-0313
+  text: "Unlock the front door if it is locked, then come back to the kitchen."
+  tasks:
+    - "opening Unlock dp | theme=the front door"
+    - "check_state is c | theme=it->the front door | state=locked"
+    - "motion come s | goal=to the kitchen"
+- id: hcv-0314
+  text: "If the back door is locked, unlock it; if it isn't, shut it."
+  tasks:
+    - "check_state is c | theme=the back door | state=locked"
+    - "opening unlock dp | theme=it->the back door"
+    - "check_state is c | theme=it->the back door"
+    - "closing shut dn | theme=it->the back door"
+- id: hcv-0315
+  text: "In case the front door is locked, unlock it before the guests arrive."
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening unlock dp | theme=it->the front door"
+- id: hcv-0316
+  text: "If the garage door is locked, please unlock it and bring me the drill from the shelf."
+  tasks:
+    - "check_state is c | theme=the garage door | state=locked"
+    - "opening unlock dp | theme=it->the garage door"
+    - "bringing bring dp | beneficiary=me | theme=the drill | source=from the shelf"
+- id: hcv-0317
+  text: "When the front door is locked, switch off the porch light."
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "switching switch dp | state=off | theme=the porch light"
+- id: hcv-0318
+  text: "the front door might be locked, if it is unlock it"
+  tasks:
+    - "check_state be c | theme=the front door | state=locked"
+    - "check_state is c | theme=it->the front door"
+    - "opening unlock dp | theme=it->the front door"
+- id: hcv-0319
+  text: "If the front door is locked, unlock it. Then turn on the hallway light."
+  tasks:
+    - "check_state is c | theme=the front door | state=locked"
+    - "opening unlock dp | theme=it->the front door"
+    - "switching turn s | state=on | theme=the hallway light"
+- id: hcv-0320
+  text: "Is the front door locked? If it is, unlock it for me."
+  tasks:
+    - "check_state Is c | theme=the front door | state=locked"
+    - "check_state is c | theme=it->the front door"
+    - "opening unlock dp | theme=it->the front door"
