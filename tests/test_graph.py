@@ -469,13 +469,24 @@ def said(interp: Interpretation) -> list:
 
 
 HARD_SAMPLES = [
-    # issue 16's samples of each hard kind that the shipped models and the graph rules read as a person means
-    # (the others, "If that fails", "try to ..., otherwise", "instead" / "just", "or ... if not", "if you don't
-    # find any", need models trained on the hard-case corpus)
+    # issue 16's samples of each hard kind, and the graph a person means
     ("Start the washing machine. If it won't start, bring me the manual.",
      [{"switching Start": ([], ["bringing bring"])}]),
+    ("Open the garage door. If that fails, switch on the porch light.",
+     [{"opening Open": ([], ["switching switch"])}]),
+    ("Try to close the blinds, otherwise switch off the lamp.", [{"closing close": ([], ["switching switch"])}]),
+    ("Put the flowers on the table, but if the vase is broken, leave them in the sink instead.",
+     [{"check_state is": (["placing leave"], ["placing Put"])}]),
+    ("Carry the laundry basket upstairs. If it's too heavy, just bring me the socks.",
+     [{"check_state 's": (["bringing bring"], ["bringing Carry"])}]),
+    ("Bring me the newspaper. If you can't find it, bring me a magazine instead.",
+     [{"searching find": (["bringing Bring"], ["bringing bring"])}]),
+    ("Give the tablet to Anna if she is awake, or put it on the shelf if she is not.",
+     [{"check_state is": (["bringing Give"], ["placing put"])}]),
     ("See whether the oven is on. If it is not, switch it on.", [{"check_state See": ([], ["switching switch"])}]),
     ("There may be milk in the fridge. If there is some, bring it.", [{"check_state be": (["bringing bring"], [])}]),
+    ("Look for the scissors in the drawer. If you find them, bring them to me. If you don't find any, search the desk.",
+     [{"searching Look": (["bringing bring"], ["searching search"])}]),
     ("Someone left the window open. Close it, please.", ["closing Close"]),
     ("If the door is open close it, in any case switch off the light.",
      [{"check_state is": (["closing close"], [])}, "switching switch"]),
