@@ -72,7 +72,7 @@ WORLD_WORD_COUNT = 50
 MIN_PAIR_COUNT = 2
 """Word pairs seen fewer times than this in the corpus are left out of the word list (keeps it small)."""
 
-TYPO_MAX_COUNT = 2
+TYPO_MAX_COUNT = 10
 """A corpus word seen at most this often may be one of the corpus' own typos (:func:`corpus_typos`)."""
 
 TYPO_RATIO = 10

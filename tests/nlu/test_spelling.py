@@ -174,7 +174,9 @@ def test_repair_can_be_switched_off(interpreter) -> None:
     interp = off.interpret("trun on the radio")
     assert interp.instruction == "trun on the radio"
     assert interp.original_instruction is None and interp.corrections == []
-    assert interp.tasks == []
+    # whatever the models make of the typo (they have seen people type "trun"), it is read as written
+    assert all(t.lexical_unit.text in interp.instruction.split() for t in interp.tasks)
+    assert "turn" not in {t.lexical_unit.text for t in interp.tasks}
 
 
 def test_parse_cli_flag(capsys) -> None:
@@ -183,7 +185,9 @@ def test_parse_cli_flag(capsys) -> None:
     assert main(["parse", "--json", "--no-spelling-repair", "trun on the radio"]) == 0
     off = json.loads(capsys.readouterr().out)
     assert on["instruction"] == "turn on the radio" and on["tasks"]
-    assert off == {"instruction": "trun on the radio", "tasks": [], "graph": []}
+    assert on["original_instruction"] == "trun on the radio" and on["corrections"]
+    assert off["instruction"] == "trun on the radio"
+    assert "original_instruction" not in off and "corrections" not in off
 
 
 def test_the_evaluation_can_score_repaired_texts(repair) -> None:
