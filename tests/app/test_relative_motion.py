@@ -1,8 +1,6 @@
 """Relative motion end to end: language -> plan -> tree -> the PyBullet world over Zenoh, the robot's pose checked.
 
-These use the models trained in the session on the corpus with its relative-motion examples
-(``household_interpreter``, see tests/conftest.py). Once the shipped models are retrained on
-that corpus, switch them to the shipped ``interpreter`` fixture: nothing else changes.
+These use the shipped models, trained on the corpus with its relative-motion examples.
 """
 
 from __future__ import annotations
@@ -17,9 +15,6 @@ from decomplex_bt.bt.snapshot import preorder
 from decomplex_bt.contract.sink import MemorySink
 from decomplex_bt.transport.world_client import fetch_world_state
 
-#: the first test to use ``household_models`` trains them (minutes on a loaded machine): a deadline against a hang
-pytestmark = pytest.mark.timeout(1800)
-
 
 @pytest.mark.parametrize(("text", "calls", "moved"), [
     ("back up a little", [("drive", "0.3", "back")], "the robot moved 0.3 m back"),
@@ -29,8 +24,8 @@ pytestmark = pytest.mark.timeout(1800)
     ("move to your right", [("turn", "90", "right"), ("drive", "0.5", "forward"), ("turn", "90", "left")],
      "the robot moved 0.5 m to its right"),
 ])
-def test_a_relative_motion_moves_the_robot_by_what_was_said(household_interpreter, apartment, text, calls, moved):
-    pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
+def test_a_relative_motion_moves_the_robot_by_what_was_said(interpreter, apartment, text, calls, moved):
+    pipeline = Pipeline(PipelineConfig(record=False), interpreter=interpreter)
     interpretation = pipeline.interpret(text)
     assert [t.type for t in interpretation.tasks] == ["motion"]
     tree = pipeline.compile(pipeline.plan(interpretation, apartment), apartment)
@@ -44,8 +39,8 @@ def test_a_relative_motion_moves_the_robot_by_what_was_said(household_interprete
     assert outcome.achieved and outcome.reason == moved
 
 
-def test_turn_around_and_come_here(household_interpreter, apartment_moved):
-    pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
+def test_turn_around_and_come_here(interpreter, apartment_moved):
+    pipeline = Pipeline(PipelineConfig(record=False), interpreter=interpreter)
     # first send the robot away, so that "come here" has somewhere to come from
     with EmbeddedRobot(apartment_moved) as robot:
         away = pipeline.run("go to the kitchen", world=apartment_moved, session=robot.session, sink=MemorySink())
@@ -58,9 +53,9 @@ def test_turn_around_and_come_here(household_interpreter, apartment_moved):
     assert report.final_state["robot"]["at"] == user_at
 
 
-def test_a_condition_chooses_whether_the_robot_moves(household_interpreter, apartment):
+def test_a_condition_chooses_whether_the_robot_moves(interpreter, apartment):
     text = "if the door is open go forward two meters otherwise turn around"
-    pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
+    pipeline = Pipeline(PipelineConfig(record=False), interpreter=interpreter)
     with EmbeddedRobot(apartment) as robot:
         report = pipeline.run(text, world=apartment, session=robot.session, sink=MemorySink())
     assert report.status == "success", report.error
@@ -68,16 +63,16 @@ def test_a_condition_chooses_whether_the_robot_moves(household_interpreter, apar
     assert [(a["action"], *a["args"]) for a in report.actions][-1] == ("turn", "180", "left")
 
 
-def test_a_motion_the_world_refuses_fails_with_its_reason(household_interpreter, apartment):
-    pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
+def test_a_motion_the_world_refuses_fails_with_its_reason(interpreter, apartment):
+    pipeline = Pipeline(PipelineConfig(record=False), interpreter=interpreter)
     with EmbeddedRobot(apartment) as robot:
         report = pipeline.run("go forward twenty meters", world=apartment, session=robot.session, sink=MemorySink())
     assert report.status == "failure"
     assert "cannot drive 20 m forward: a wall is in the way" in report.error
 
 
-def test_the_pose_in_the_world_state_is_what_changed(household_interpreter, apartment):
-    pipeline = Pipeline(PipelineConfig(record=False), interpreter=household_interpreter)
+def test_the_pose_in_the_world_state_is_what_changed(interpreter, apartment):
+    pipeline = Pipeline(PipelineConfig(record=False), interpreter=interpreter)
     with EmbeddedRobot(apartment) as robot:
         before = fetch_world_state(robot.session, robot.keys).robot.pose
         report = pipeline.run("turn left and go forward one meter", world=apartment, session=robot.session,
