@@ -42,6 +42,9 @@ DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 
 
+#: how a default session's gossip dials the peers it learns of (``scouting/gossip/autoconnect_strategy``)
+GOSSIP_AUTOCONNECT_STRATEGY = {"peer": {"to_peer": "greater-zid", "to_router": "always"}}
+
 #: ``SessionOptions.credential``: the default credential file when it exists, else none
 AUTO: Literal["auto"] = "auto"
 
@@ -86,6 +89,13 @@ class SessionOptions:
                 conf = zenoh.Config()
                 conf.insert_json5("mode", json.dumps(self.mode))
                 conf.insert_json5("scouting/multicast/enabled", json.dumps(self.multicast_scouting))
+                # Peers do not forward one peer's traffic to another: two sessions connected to the
+                # same peer (a robot and a viewer, both connected to serve) exchange samples only on
+                # the direct link gossip makes them open. With Zenoh's "always" both dial at once,
+                # and the duplicate is resolved by closing both links (often, once the usrpwd
+                # handshake makes the two overlap), with no retry: the viewer never hears the robot.
+                # "greater-zid": only one of the two dials.
+                conf.insert_json5("scouting/gossip/autoconnect_strategy", json.dumps(GOSSIP_AUTOCONNECT_STRATEGY))
             if self.listen:
                 conf.insert_json5("listen/endpoints", json.dumps(list(self.listen)))
             elif self.config_file is None:
