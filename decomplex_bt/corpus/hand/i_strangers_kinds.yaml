@@ -1801,3 +1801,515 @@
     - "opening open s | theme=the garage door"
     - "placing put s | theme=the bikes | goal=to one side"
     - "switching turn s | theme=the garage light | state=on"
+- id: hi-0370
+  text: "switch the garden fountain on and if it doesnt do anything bring me the instructions from the kitchen drawer"
+  tasks:
+    - "switching switch c | theme=the garden fountain | state=on"
+    - "bringing bring dn | beneficiary=me | theme=the instructions | source=from the kitchen drawer"
+- id: hi-0371
+  text: "Open the lid of the chest freezer. If you can't manage it, come and find me."
+  tasks:
+    - "opening Open c | theme=the lid of the chest freezer"
+    - "motion come dn"
+    - "searching find dn | theme=me"
+- id: hi-0372
+  text: "robot close the big gate at the end of the drive if that's no good lock the small one"
+  tasks:
+    - "closing close c | theme=the big gate at the end of the drive"
+    - "closing lock dn | theme=the small one"
+- id: hi-0373
+  text: "hang the hammock up between the trees, if you cant get it to reach just leave it on the garden bench"
+  tasks:
+    - "placing hang c | theme=the hammock | goal=between the trees"
+    - "placing leave dn | theme=it->the hammock | goal=on the garden bench"
+- id: hi-0374
+  text: "boot the laptop up for me and if it wont turn on plug it in"
+  tasks:
+    - "switching boot c | theme=the laptop | state=up | beneficiary=for me"
+    - "switching plug dn | theme=it->the laptop"
+  note: "'turn on' inside the failure clause is no task"
+- id: hi-0375
+  text: "Lock the conservatory. In case that doesn't work, pull the blinds down in there."
+  tasks:
+    - "closing Lock c | theme=the conservatory"
+    - "closing pull dn | theme=the blinds | location=in there->the conservatory"
+- id: hi-0376
+  text: "get the lid off the pickle jar, no luck? give it to aunt rosa she's got strong hands"
+  tasks:
+    - "taking get c | theme=the lid | source=off the pickle jar"
+    - "bringing give dn | theme=it | beneficiary=to aunt rosa"
+- id: hi-0377
+  text: "could u get the heater going in the garage if you cant bring it in here"
+  tasks:
+    - "switching get c | theme=the heater | state=going | location=in the garage"
+    - "bringing bring dn | theme=it->the heater | goal=in here"
+- id: hi-0378
+  text: "close the velux in the bathroom with the pole and if you cant, just shut the bathroom door"
+  tasks:
+    - "closing close c | theme=the velux | location=in the bathroom"
+    - "closing shut dn | theme=the bathroom door"
+- id: hi-0379
+  text: "unlock the bike shed. if the key won't turn, bring the bikes round to the front garden"
+  tasks:
+    - "opening unlock c | theme=the bike shed"
+    - "bringing bring dn | theme=the bikes | goal=to the front garden"
+- id: hi-0380
+  text: "try to find my work badge in the car, otherwise have a look in the hall"
+  tasks:
+    - "searching find c | theme=my work badge | location=in the car"
+    - "searching look dn | location=in the hall"
+- id: hi-0381
+  text: "have a go at switching the old radio on otherwise turn the smart speaker on"
+  tasks:
+    - "switching switching c | theme=the old radio | state=on"
+    - "switching turn dn | theme=the smart speaker | state=on"
+- id: hi-0382
+  text: "try and get the cat off the bed if she wont move just close the bedroom door"
+  tasks:
+    - "taking get c | theme=the cat | source=off the bed"
+    - "closing close dn | theme=the bedroom door"
+- id: hi-0383
+  text: "Try opening the loft hatch with the pole. If that doesn't work, bring me the tall ladder from the garage."
+  tasks:
+    - "opening opening c | theme=the loft hatch"
+    - "bringing bring dn | beneficiary=me | theme=the tall ladder | source=from the garage"
+- id: hi-0384
+  text: "see if you can get the wifi box working otherwise bring my phone to the study"
+  tasks:
+    - "switching get c | theme=the wifi box | state=working"
+    - "bringing bring dn | theme=my phone | goal=to the study"
+- id: hi-0385
+  text: "Try to close the shed door properly, otherwise put a brick against it."
+  tasks:
+    - "closing close c | theme=the shed door"
+    - "placing put dn | theme=a brick | goal=against it->the shed door"
+- id: hi-0386
+  text: "try to grab the frisbee off the shed roof failing that come and tell me"
+  tasks:
+    - "taking grab c | theme=the frisbee | source=off the shed roof"
+    - "motion come dn"
+- id: hi-0387
+  text: "put the bread in the bread bin and if the bin's full just leave it on the side instead"
+  tasks:
+    - "placing put dn | theme=the bread | goal=in the bread bin"
+    - "check_state 's c | theme=the bin | state=full"
+    - "placing leave dp | theme=it->the bread | goal=on the side"
+- id: hi-0388
+  text: "Bring the blow-up pool into the garden. If the grass is wet, just put it on the patio instead."
+  tasks:
+    - "bringing Bring dn | theme=the blow-up pool | goal=into the garden"
+    - "check_state is c | theme=the grass | state=wet"
+    - "placing put dp | theme=it->the blow-up pool | goal=on the patio"
+- id: hi-0389
+  text: "take the dog's bed up to our room but if the dog's asleep in it just leave it"
+  tasks:
+    - "bringing take dn | theme=the dog's bed | goal=to our room"
+    - "check_state 's@2 c | theme=the dog | state=asleep | location=in it->the dog's bed"
+  note: "'just leave it' is no task: the take is the else-branch, nothing happens otherwise"
+- id: hi-0390
+  text: "open the kitchen window for the smell but if it's pouring with rain just turn the extractor on instead"
+  tasks:
+    - "opening open dn | theme=the kitchen window"
+    - "check_state 's c | theme=it | state=pouring"
+    - "switching turn dp | theme=the extractor | state=on"
+- id: hi-0391
+  text: "Put the shopping in the boot. If the boot is full of junk, just put it on the back seat instead."
+  tasks:
+    - "placing Put dn | theme=the shopping | goal=in the boot"
+    - "check_state is c | theme=the boot | state=full"
+    - "placing put dp | theme=it->the shopping | goal=on the back seat"
+- id: hi-0392
+  text: "get me the thick duvet from the airing cupboard, if it's still damp bring me two blankets instead"
+  tasks:
+    - "bringing get dn | beneficiary=me | theme=the thick duvet | source=from the airing cupboard"
+    - "check_state 's c | theme=it->the thick duvet | state=damp"
+    - "bringing bring dp | beneficiary=me | theme=two blankets"
+- id: hi-0393
+  text: "Set the birthday cake on the dining table. If the kids are in there, hide it in the pantry instead."
+  tasks:
+    - "placing Set dn | theme=the birthday cake | goal=on the dining table"
+    - "check_state are c | theme=the kids | location=in there"
+    - "placing hide dp | theme=it->the birthday cake | goal=in the pantry"
+- id: hi-0394
+  text: "Bring me my reading glasses. If you can't see them anywhere, just bring the magnifier instead."
+  tasks:
+    - "bringing Bring dp | beneficiary=me | theme=my reading glasses"
+    - "searching see c | theme=them->my reading glasses"
+    - "bringing bring dn | theme=the magnifier"
+- id: hi-0395
+  text: "hang my suit in the wardrobe and if there's no space just hook it on the back of the door"
+  tasks:
+    - "placing hang dp | theme=my suit | goal=in the wardrobe"
+    - "check_state 's c | theme=space"
+    - "placing hook dn | theme=it->my suit | goal=on the back of the door"
+  note: "a negated later condition: is there space? the hang is its positive branch, the hook its negative one"
+- id: hi-0396
+  text: "give the dog his dinner if he's in the kitchen or put the bowl on the floor by the back door if he isn't"
+  tasks:
+    - "bringing give dp | beneficiary=the dog | theme=his dinner"
+    - "check_state 's c | theme=he->the dog | location=in the kitchen"
+    - "placing put dn | theme=the bowl | goal=on the floor by the back door"
+    - "check_state is c | theme=he->the dog"
+- id: hi-0397
+  text: "take the post up to Sam if he's home or leave it on the stairs if not"
+  tasks:
+    - "bringing take dp | theme=the post | beneficiary=to Sam"
+    - "check_state 's c | theme=he | state=home"
+    - "placing leave dn | theme=it->the post | goal=on the stairs"
+- id: hi-0398
+  text: "Open the skylight if the sun's out, or shut it if it isn't."
+  tasks:
+    - "opening Open dp | theme=the skylight"
+    - "check_state 's c | theme=the sun | state=out"
+    - "closing shut dn | theme=it->the skylight"
+    - "check_state is c | theme=it->the sun"
+- id: hi-0399
+  text: "switch the hallway heater on if the front door is shut or close the front door if it's not"
+  tasks:
+    - "switching switch dp | theme=the hallway heater | state=on"
+    - "check_state is c | theme=the front door | state=shut"
+    - "closing close dn | theme=the front door"
+    - "check_state 's c | theme=it->the front door"
+- id: hi-0400
+  text: "put the cheese back in the fridge if it's still wrapped or bin it if not"
+  tasks:
+    - "placing put dp | theme=the cheese | goal=in the fridge"
+    - "check_state 's c | theme=it->the cheese | state=wrapped"
+    - "placing bin dn | theme=it->the cheese"
+- id: hi-0401
+  text: "Pass grandma her cardigan if she's chilly, or open the window a bit if she isn't."
+  tasks:
+    - "bringing Pass dp | beneficiary=grandma | theme=her cardigan"
+    - "check_state 's c | theme=she->grandma | state=chilly"
+    - "opening open dn | theme=the window"
+    - "check_state is c | theme=she->grandma"
+- id: hi-0402
+  text: "bring the washing basket up if the dryer's done or switch the dryer back on if it isn't"
+  tasks:
+    - "bringing bring dp | theme=the washing basket | goal=up"
+    - "check_state 's c | theme=the dryer | state=done"
+    - "switching switch dn | theme=the dryer | state=on"
+    - "check_state is c | theme=it->the dryer"
+- id: hi-0403
+  text: "if the dog's water bowl is empty bring it to the sink, and anyway afterwards shut the back door"
+  tasks:
+    - "check_state is c | theme=the dog's water bowl | state=empty"
+    - "bringing bring dp | theme=it->the dog's water bowl | goal=to the sink"
+    - "closing shut s | theme=the back door"
+- id: hi-0404
+  text: "Look for the spare remote in the drawer under the telly; if you find it, give it to Luca. Whichever way, switch the telly on."
+  tasks:
+    - "searching Look c | theme=the spare remote | location=in the drawer under the telly"
+    - "searching find c | theme=it->the spare remote"
+    - "bringing give dp | theme=it->the spare remote | beneficiary=to Luca"
+    - "switching switch s | theme=the telly | state=on"
+- id: hi-0405
+  text: "if the blinds in the study are up put them down, no matter what switch the desk lamp on"
+  tasks:
+    - "check_state are c | theme=the blinds in the study | state=up"
+    - "closing put dp | theme=them->the blinds in the study"
+    - "switching switch s | theme=the desk lamp | state=on"
+  note: "'put the blinds down' closes them"
+- id: hi-0406
+  text: "if there's any post bring it up, if not never mind, and after that shut the front door"
+  tasks:
+    - "check_state 's c | theme=any post"
+    - "bringing bring dp | theme=it->any post | goal=up"
+    - "closing shut s | theme=the front door"
+- id: hi-0407
+  text: "check the chickens have food, if they don't bring the feed bag from the shed, then regardless shut the coop"
+  tasks:
+    - "check_state check c | theme=the chickens"
+    - "check_state do c | theme=they->the chickens"
+    - "bringing bring dn | theme=the feed bag | source=from the shed"
+    - "closing shut s | theme=the coop"
+- id: hi-0408
+  text: "If Ravi's in the garden, take him his sun hat. Otherwise put it on the hook. Either way close the back door afterwards."
+  tasks:
+    - "check_state 's c | theme=Ravi | location=in the garden"
+    - "bringing take dp | beneficiary=him->Ravi | theme=his sun hat"
+    - "placing put dn | theme=it->his sun hat | goal=on the hook"
+    - "closing close s | theme=the back door"
+- id: hi-0409
+  text: "when the washing's done hang it out and either way put the dishwasher on"
+  tasks:
+    - "check_state 's c | theme=the washing | state=done"
+    - "placing hang dp | theme=it->the washing | goal=out"
+    - "switching put s | theme=the dishwasher | state=on"
+- id: hi-0410
+  text: "If there's someone at the door, open it. In any event, turn the porch light on."
+  tasks:
+    - "check_state 's c | theme=someone | location=at the door"
+    - "opening open dp | theme=it"
+    - "switching turn s | theme=the porch light | state=on"
+- id: hi-0411
+  text: "is the tumble dryer finished? if it is take the towels out, if not leave them, and whatever happens switch the iron on"
+  tasks:
+    - "check_state is c | theme=the tumble dryer | state=finished"
+    - "check_state is c | theme=it->the tumble dryer"
+    - "taking take dp | theme=the towels"
+    - "switching switch s | theme=the iron | state=on"
+- id: hi-0412
+  text: "if grandad's asleep turn the telly down, anyhow bring the tea tray back to the kitchen"
+  tasks:
+    - "check_state 's c | theme=grandad | state=asleep"
+    - "switching turn dp | theme=the telly | state=down"
+    - "bringing bring s | theme=the tea tray | goal=to the kitchen"
+- id: hi-0413
+  text: "see if there's any bin bags under the sink. if there are some, put a new one in the kitchen bin. if there aren't, bring the roll from the garage."
+  tasks:
+    - "check_state see c | theme=any bin bags | location=under the sink"
+    - "check_state are c | theme=some->any bin bags"
+    - "placing put dp | theme=a new one | goal=in the kitchen bin"
+    - "check_state are c"
+    - "bringing bring dn | theme=the roll | source=from the garage"
+- id: hi-0414
+  text: "the side gate could be open. if it is, shut it. if it isn't, check the back gate"
+  tasks:
+    - "check_state be c | theme=the side gate | state=open"
+    - "check_state is c | theme=it->the side gate"
+    - "closing shut dp | theme=it->the side gate"
+    - "check_state is c | theme=it->the side gate"
+    - "check_state check dn | theme=the back gate"
+- id: hi-0415
+  text: "maybe the dogs lead is in the car. if it is bring it in, if its not look on the hooks in the hall"
+  tasks:
+    - "check_state is c | theme=the dogs lead | location=in the car"
+    - "check_state is c | theme=it->the dogs lead"
+    - "bringing bring dp | theme=it->the dogs lead | goal=in"
+    - "check_state its c"
+    - "searching look dn | location=on the hooks in the hall"
+- id: hi-0416
+  text: "search the toy box for the missing puzzle piece. if you find it put it in the puzzle box. if you can't find it look under the sofa"
+  tasks:
+    - "searching search c | location=the toy box | theme=the missing puzzle piece"
+    - "searching find c | theme=it->the missing puzzle piece"
+    - "placing put dp | theme=it->the missing puzzle piece | goal=in the puzzle box"
+    - "searching find c | theme=it->the missing puzzle piece"
+    - "searching look dn | location=under the sofa"
+- id: hi-0417
+  text: "Find out if the bathroom's free. If it is, run, no, just switch the shower on. If not, come back to me."
+  tasks:
+    - "check_state Find c | theme=the bathroom | state=free"
+    - "check_state is c | theme=it->the bathroom"
+    - "switching switch dp | theme=the shower | state=on"
+    - "motion come dn | goal=to me"
+- id: hi-0418
+  text: "I think we might have some ice in the freezer. If we do, bring a few cubes to the lounge. If we don't, put the drinks in the fridge."
+  tasks:
+    - "check_state have c | theme=some ice | location=in the freezer"
+    - "check_state do c"
+    - "bringing bring dp | theme=a few cubes | goal=to the lounge"
+    - "check_state do c"
+    - "placing put dn | theme=the drinks | goal=in the fridge"
+- id: hi-0419
+  text: "check whether the printer's got paper. if it hasn't, put some in from the cupboard"
+  tasks:
+    - "check_state check c | theme=the printer"
+    - "check_state has c | theme=it->the printer"
+    - "placing put dn | theme=some | goal=in | source=from the cupboard"
+- id: hi-0420
+  text: "Could you check if the baby's nappy bag is packed? If it isn't, put the wipes and a spare nappy in it."
+  tasks:
+    - "check_state check c | theme=the baby's nappy bag | state=packed"
+    - "check_state is@2 c | theme=it->the baby's nappy bag"
+    - "placing put dn | theme=the wipes and a spare nappy | goal=in it->the baby's nappy bag"
+- id: hi-0421
+  text: "someone's moved my laptop off the desk. find it and put it back"
+  tasks:
+    - "searching find s | theme=it"
+    - "placing put s | theme=it"
+  note: "narrative context: what someone did is no task"
+- id: hi-0422
+  text: "The fox knocked the bin over last night. Pick the rubbish up off the drive."
+  tasks:
+    - "taking Pick s | theme=the rubbish | source=off the drive"
+- id: hi-0423
+  text: "I've spilled coffee on the sofa. Bring me a damp cloth and the stain spray."
+  tasks:
+    - "bringing Bring s | beneficiary=me | theme=a damp cloth and the stain spray"
+- id: hi-0424
+  text: "grandma left the gas on under the soup, turn it off quick"
+  tasks:
+    - "switching turn s | theme=it | state=off"
+- id: hi-0425
+  text: "we took the garden chairs in for the winter but the table is still out there. bring it in too"
+  tasks:
+    - "bringing bring s | theme=it | goal=in"
+- id: hi-0426
+  text: "Luca has locked himself out of the bathroom. Unlock the door for him."
+  tasks:
+    - "opening Unlock s | theme=the door | beneficiary=for him"
+- id: hi-0427
+  text: "the delivery guy dropped the parcel over the fence, go and bring it in"
+  tasks:
+    - "motion go s"
+    - "bringing bring s | theme=it | goal=in"
+- id: hi-0428
+  text: "Priya put her wet swimming kit in her school bag. Take it out and hang it on the line."
+  tasks:
+    - "taking Take s | theme=it"
+    - "placing hang s | theme=it | goal=on the line"
+- id: hi-0429
+  text: "I just put the washing machine on but forgot the towels. Switch it off for a minute."
+  tasks:
+    - "switching Switch s | theme=it | state=off"
+- id: hi-0430
+  text: "lamp on in the study please robot"
+  tasks:
+    - "switching on s | theme=lamp | state=on | location=in the study"
+- id: hi-0431
+  text: "oven off when the timer goes"
+  tasks:
+    - "switching off s | theme=oven | state=off"
+  note: "'when the timer goes' is an event: it only says when"
+- id: hi-0432
+  text: "hall light off and porch light on"
+  tasks:
+    - "switching off s | theme=hall light | state=off"
+    - "switching on s | theme=porch light | state=on"
+- id: hi-0433
+  text: "heating down to eighteen"
+  tasks:
+    - "switching down s | theme=heating | state=down"
+- id: hi-0434
+  text: "dirty clothes in the basket kids"
+  tasks:
+    - "placing in s | theme=dirty clothes | goal=in the basket"
+- id: hi-0435
+  text: "umbrella to the front door for when we leave"
+  tasks:
+    - "bringing to s | theme=umbrella | goal=to the front door"
+- id: hi-0436
+  text: "the blue folder to Mr Patel in the study please"
+  tasks:
+    - "bringing to s | theme=the blue folder | beneficiary=to Mr Patel | location=in the study"
+- id: hi-0437
+  text: "where's the torch? the power's gone"
+  tasks:
+    - "searching where s | theme=the torch"
+- id: hi-0438
+  text: "where did the kids put the tv remote"
+  tasks:
+    - "searching where s | theme=the tv remote"
+- id: hi-0439
+  text: "have you seen the dog's lead"
+  tasks:
+    - "searching seen s | theme=the dog's lead"
+- id: hi-0440
+  text: "is the kettle boiled yet"
+  tasks:
+    - "check_state is s | theme=the kettle | state=boiled"
+- id: hi-0441
+  text: "are the twins still out in the garden"
+  tasks:
+    - "check_state are s | theme=the twins | location=in the garden"
+- id: hi-0442
+  text: "robot is the freezer door shut properly"
+  tasks:
+    - "check_state is s | theme=the freezer door | state=shut"
+- id: hi-0443
+  text: "make sure the tap in the garden is off"
+  tasks:
+    - "switching off s | theme=the tap | state=off | location=in the garden"
+- id: hi-0444
+  text: "make sure all the lights are off downstairs before bed"
+  tasks:
+    - "switching off s | theme=all the lights | state=off"
+- id: hi-0445
+  text: "make sure the back gate's shut would you"
+  tasks:
+    - "closing shut s | theme=the back gate"
+- id: hi-0446
+  text: "make sure the baby's asleep"
+  tasks:
+    - "check_state make s | theme=the baby | state=asleep"
+- id: hi-0447
+  text: "would you mind fetching my slippers from the bedroom"
+  tasks:
+    - "bringing fetching s | theme=my slippers | source=from the bedroom"
+- id: hi-0448
+  text: "could I have a glass of milk please"
+  tasks:
+    - "bringing have s | beneficiary=I | theme=a glass of milk"
+- id: hi-0449
+  text: "nip upstairs and fetch my cardigan"
+  tasks:
+    - "motion nip s"
+    - "bringing fetch s | theme=my cardigan"
+- id: hi-0450
+  text: "bring in the deckchairs off the lawn"
+  tasks:
+    - "bringing bring s | goal=in | theme=the deckchairs | source=off the lawn"
+- id: hi-0451
+  text: "chuck the cushions back on the sofa"
+  tasks:
+    - "placing chuck s | theme=the cushions | goal=on the sofa"
+- id: hi-0452
+  text: "slide the laptop into its case"
+  tasks:
+    - "placing slide s | theme=the laptop | goal=into its case"
+- id: hi-0453
+  text: "scrounge up a pen for me"
+  tasks:
+    - "searching scrounge s | theme=a pen | beneficiary=for me"
+- id: hi-0454
+  text: "nose around the study for my diary"
+  tasks:
+    - "searching nose s | location=around the study | theme=my diary"
+- id: hi-0455
+  text: "grab the washing in off the line before it rains"
+  tasks:
+    - "bringing grab s | theme=the washing | goal=in | source=off the line"
+- id: hi-0456
+  text: "make tracks to the garden gate"
+  tasks:
+    - "motion make s | goal=to the garden gate"
+- id: hi-0457
+  text: "pop next door to the dining room"
+  tasks:
+    - "motion pop s | goal=to the dining room"
+- id: hi-0458
+  text: "nip back to the office will you"
+  tasks:
+    - "motion nip s | goal=to the office"
+- id: hi-0459
+  text: "get over here robot"
+  tasks:
+    - "motion get s | goal=here"
+- id: hi-0460
+  text: "go round to the side of the house"
+  tasks:
+    - "motion go s | goal=to the side of the house"
+- id: hi-0461
+  text: "scuttle back to your dock"
+  tasks:
+    - "motion scuttle s | goal=to your dock"
+- id: hi-0462
+  text: "waddle over to me"
+  tasks:
+    - "motion waddle s | goal=to me"
+- id: hi-0463
+  text: "budge up a bit"
+  tasks:
+    - "motion budge s | distance=a bit"
+- id: hi-0464
+  text: "go backwards slowly"
+  tasks:
+    - "motion go s | direction=backwards | manner=slowly"
+- id: hi-0465
+  text: "turn to the left ninety degrees please"
+  tasks:
+    - "motion turn s | direction=to the left | angle=ninety degrees"
+- id: hi-0466
+  text: "inch forward 10 cm"
+  tasks:
+    - "motion inch s | direction=forward | distance=10 cm"
+- id: hi-0467
+  text: "reverse a couple of feet"
+  tasks:
+    - "motion reverse s | distance=a couple of feet"
+- id: hi-0468
+  text: "shimmy to your right a little"
+  tasks:
+    - "motion shimmy s | direction=to your right | distance=a little"
