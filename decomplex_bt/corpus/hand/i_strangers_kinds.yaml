@@ -236,9 +236,9 @@
   tasks:
     - "placing plonk s | theme=the shopping | goal=on the table"
 - id: hi-0052
-  text: "pop the milk back in the fridge"
+  text: "pop the yoghurts back in the fridge"
   tasks:
-    - "placing pop s | theme=the milk | goal=in the fridge"
+    - "placing pop s | theme=the yoghurts | goal=in the fridge"
 - id: hi-0053
   text: "stick these in the freezer for later"
   tasks:
@@ -648,9 +648,9 @@
   tasks:
     - "placing on s | theme=coat | goal=on the hook"
 - id: hi-0152
-  text: "a glass of water to grandma please"
+  text: "a cup of tea to grandma please"
   tasks:
-    - "bringing to s | theme=a glass of water | beneficiary=to grandma"
+    - "bringing to s | theme=a cup of tea | beneficiary=to grandma"
 - id: hi-0153
   text: "wet towels into the washer"
   tasks:
@@ -788,10 +788,10 @@
     - "searching look s | theme=it"
   note: "a where-question answered by the request after it is no task; 'it' names the question's object, which is no argument"
 - id: hi-0184
-  text: "where are the big scissors? find them and put them in the craft drawer"
+  text: "where's the sticky tape? find it and put it in the craft drawer"
   tasks:
-    - "searching find s | theme=them"
-    - "placing put s | theme=them | goal=in the craft drawer"
+    - "searching find s | theme=it"
+    - "placing put s | theme=it | goal=in the craft drawer"
 - id: hi-0185
   text: "can you pop the oven on for me"
   tasks:
@@ -989,12 +989,12 @@
   tasks:
     - "motion shift s | direction=right | distance=half a metre"
 - id: hi-0232
-  text: "if there's something in your way, back up a bit"
+  text: "if the hoover is in your path, back off a little"
   tasks:
-    - "check_state 's c | theme=something | location=in your way"
-    - "motion back dp | distance=a bit"
+    - "check_state is c | theme=the hoover | location=in your path"
+    - "motion back dp | distance=a little"
 - id: hi-0233
-  text: "spin around slowly"
+  text: "spin around nice and slowly"
   tasks:
     - "motion spin s | direction=around | manner=slowly"
 - id: hi-0234
@@ -1447,12 +1447,12 @@
     - "bringing bring dp | beneficiary=them->the kids | theme=their juice"
     - "closing shut s | theme=the side gate"
 - id: hi-0313
-  text: "Check if the freezer door is closed. If it isn't, close it. Afterwards, bring me the ice cream."
+  text: "Check if the chest freezer in the garage is closed. If it isn't, close it. Afterwards, bring me a tub of ice cream."
   tasks:
-    - "check_state Check c | theme=the freezer door | state=closed"
-    - "check_state is@2 c | theme=it->the freezer door"
-    - "closing close dn | theme=it->the freezer door"
-    - "bringing bring s | beneficiary=me | theme=the ice cream"
+    - "check_state Check c | theme=the chest freezer in the garage | state=closed"
+    - "check_state is@2 c | theme=it->the chest freezer in the garage"
+    - "closing close dn | theme=it->the chest freezer in the garage"
+    - "bringing bring s | beneficiary=me | theme=a tub of ice cream"
 - id: hi-0314
   text: "if grandma's awake give her the crossword otherwise let her sleep and in either case switch the landing light off"
   tasks:
@@ -1991,10 +1991,10 @@
     - "switching switch dn | theme=the dryer | state=on"
     - "check_state is c | theme=it->the dryer"
 - id: hi-0403
-  text: "if the dog's water bowl is empty bring it to the sink, and anyway afterwards shut the back door"
+  text: "if the cat's food bowl is empty bring it over to the counter, and anyway afterwards shut the back door"
   tasks:
-    - "check_state is c | theme=the dog's water bowl | state=empty"
-    - "bringing bring dp | theme=it->the dog's water bowl | goal=to the sink"
+    - "check_state is c | theme=the cat's food bowl | state=empty"
+    - "bringing bring dp | theme=it->the cat's food bowl | goal=to the counter"
     - "closing shut s | theme=the back door"
 - id: hi-0404
   text: "Look for the spare remote in the drawer under the telly; if you find it, give it to Luca. Whichever way, switch the telly on."
@@ -2225,9 +2225,9 @@
   tasks:
     - "check_state make s | theme=the baby | state=asleep"
 - id: hi-0447
-  text: "would you mind fetching my slippers from the bedroom"
+  text: "would you mind fetching my hot water bottle from the bedroom"
   tasks:
-    - "bringing fetching s | theme=my slippers | source=from the bedroom"
+    - "bringing fetching s | theme=my hot water bottle | source=from the bedroom"
 - id: hi-0448
   text: "could I have a glass of milk please"
   tasks:
@@ -2313,3 +2313,314 @@
   text: "shimmy to your right a little"
   tasks:
     - "motion shimmy s | direction=to your right | distance=a little"
+- id: hi-0469
+  text: "um hey robot so could you go to the utility room and see if the washing machine has finished and if it has take the clothes out and put them in the dryer and also switch the light off in there because nobody's using it"
+  tasks:
+    - "motion go s | goal=to the utility room"
+    - "check_state see c | theme=the washing machine | state=finished"
+    - "check_state has@2 c | theme=it->the washing machine"
+    - "taking take dp | theme=the clothes"
+    - "placing put dp | theme=them->the clothes | goal=in the dryer"
+    - "switching switch s | theme=the light | state=off | location=in there->to the utility room"
+  note: "'and also' ends the branch; the because-clause is a reason"
+- id: hi-0470
+  text: "right so first shut the chickens in and then bring the eggs in from the coop and after that if the hose is still on turn it off"
+  tasks:
+    - "closing shut s | theme=the chickens"
+    - "bringing bring s | theme=the eggs | goal=in | source=from the coop"
+    - "check_state is c | theme=the hose | state=on"
+    - "switching turn dp | theme=it->the hose | state=off"
+- id: hi-0471
+  text: "can you pop into the nursery and check the baby monitor is on and if it isn't switch it on and then come back and tell me because im in the bath"
+  tasks:
+    - "motion pop s | goal=into the nursery"
+    - "check_state check c | theme=the baby monitor | state=on"
+    - "check_state is@2 c | theme=it->the baby monitor"
+    - "switching switch dn | theme=it->the baby monitor | state=on@2"
+    - "motion come s"
+- id: hi-0472
+  text: "ok so the plumber is coming at ten so could you open the side gate for him and also move the bikes out of the way and after that put the kettle on"
+  tasks:
+    - "opening open s | theme=the side gate | beneficiary=for him"
+    - "bringing move s | theme=the bikes"
+    - "switching put s | theme=the kettle | state=on"
+  note: "the plumber's visit is context"
+- id: hi-0473
+  text: "so um i was thinking if its sunny could you take the cushions out to the garden and also bring the parasol up from the shed and after that open the patio doors"
+  tasks:
+    - "check_state its c | state=sunny"
+    - "bringing take dp | theme=the cushions | goal=to the garden"
+    - "bringing bring s | theme=the parasol | source=from the shed"
+    - "opening open s | theme=the patio doors"
+  note: "'and also' starts another request: only the take hangs on the sunny test"
+- id: hi-0474
+  text: "hey robot go upstairs and grab my charger off the bedside table and if my phone's there bring that too and then switch the bedroom lamp off"
+  tasks:
+    - "motion go s"
+    - "taking grab s | theme=my charger | source=off the bedside table"
+    - "check_state 's c | theme=my phone | location=there"
+    - "bringing bring dp | theme=that->my phone"
+    - "switching switch s | theme=the bedroom lamp | state=off"
+- id: hi-0475
+  text: "could you take the pizza out of the freezer because the kids are hungry and put it in the oven and also turn the oven on to two hundred"
+  tasks:
+    - "taking take s | theme=the pizza | source=out of the freezer"
+    - "placing put s | theme=it->the pizza | goal=in the oven"
+    - "switching turn s | theme=the oven | state=on"
+- id: hi-0476
+  text: "robot listen the dog's been out in the rain so get a towel from the utility room and bring it to the back door and after that close the back door"
+  tasks:
+    - "taking get s | theme=a towel | source=from the utility room"
+    - "bringing bring s | theme=it->a towel | goal=to the back door"
+    - "closing close s | theme=the back door"
+- id: hi-0477
+  text: "please go and find grandma's hearing aid its probably in the lounge and if you find it bring it to her in the kitchen and also turn the radio down in there"
+  tasks:
+    - "motion go s"
+    - "searching find c | theme=grandma's hearing aid"
+    - "check_state its c | location=in the lounge"
+    - "searching find c | theme=it->grandma's hearing aid"
+    - "bringing bring dp | theme=it->grandma's hearing aid | beneficiary=to her | location=in the kitchen"
+    - "switching turn s | theme=the radio | state=down | location=in there"
+  note: "'its probably in the lounge' is a hedge: a condition with nothing depending on it; the restated find merges into the first"
+- id: hi-0478
+  text: "ok after dinner can you clear the plates off the table and stack them by the sink and also wipe, no, just put the placemats in the drawer"
+  tasks:
+    - "taking clear s | theme=the plates | source=off the table"
+    - "placing stack s | theme=them->the plates | goal=by the sink"
+    - "placing put s | theme=the placemats | goal=in the drawer"
+- id: hi-0479
+  text: "The cat brought a mouse into the kitchen. Open the back door and shut the kitchen door behind you."
+  tasks:
+    - "opening Open s | theme=the back door"
+    - "closing shut s | theme=the kitchen door"
+  note: "narrative context: what the cat did is no task"
+- id: hi-0480
+  text: "the twins emptied the toy box all over the landing. put everything back in it"
+  tasks:
+    - "placing put s | theme=everything | goal=in it"
+- id: hi-0481
+  text: "Kofi switched the heating off when he left. Turn it back on please, it's cold."
+  tasks:
+    - "switching Turn s | theme=it | state=on"
+- id: hi-0482
+  text: "someone's taken the remote into the kitchen again. bring it back to the lounge"
+  tasks:
+    - "bringing bring s | theme=it | goal=to the lounge"
+- id: hi-0483
+  text: "My neighbour dropped off a casserole dish. Put it in the oven to keep warm."
+  tasks:
+    - "placing Put s | theme=it | goal=in the oven"
+- id: hi-0484
+  text: "i opened the garage earlier to get the mower out and forgot to shut it. shut it now will you"
+  tasks:
+    - "closing shut@2 s | theme=it"
+  note: "what the speaker forgot to do is context: the first 'shut' is no task"
+- id: hi-0485
+  text: "The kids have hidden my car keys for a joke. Find them, please."
+  tasks:
+    - "searching Find s | theme=them"
+- id: hi-0486
+  text: "I might have left the tap running in the bathroom. Check it and turn it off if it is."
+  tasks:
+    - "check_state left c | theme=the tap | state=running | location=in the bathroom"
+    - "check_state Check c | theme=it->the tap"
+    - "switching turn dp | theme=it->the tap | state=off"
+    - "check_state is c"
+  note: "a hedge about what the speaker did is a condition; 'check it' and 'if it is' restate it and merge"
+- id: hi-0487
+  text: "try to get the kite out of the apple tree with the broom otherwise just leave it and come in"
+  tasks:
+    - "taking get c | theme=the kite | source=out of the apple tree"
+    - "motion come dn | goal=in"
+  note: "'just leave it' is no task"
+- id: hi-0488
+  text: "Switch on the electric fire in the lounge. If it trips the fuse, bring me the torch from under the stairs."
+  tasks:
+    - "switching Switch c | state=on | theme=the electric fire | location=in the lounge"
+    - "bringing bring dn | beneficiary=me | theme=the torch | source=from under the stairs"
+  note: "'if it trips the fuse' is the switching's own failure"
+- id: hi-0489
+  text: "open the patio umbrella and if it wont go up put it back in the shed"
+  tasks:
+    - "opening open c | theme=the patio umbrella"
+    - "placing put dn | theme=it->the patio umbrella | goal=in the shed"
+- id: hi-0490
+  text: "Take the recycling crate to the kerb. Should you not manage it, just leave it by the gate."
+  tasks:
+    - "bringing Take c | theme=the recycling crate | goal=to the kerb"
+    - "placing leave dn | theme=it->the recycling crate | goal=by the gate"
+- id: hi-0491
+  text: "robot try and find the spare bulbs in the garage, failing that have a look in the kitchen cupboard, and either way switch the garage light off after"
+  tasks:
+    - "searching find c | theme=the spare bulbs | location=in the garage"
+    - "searching look dn | location=in the kitchen cupboard"
+    - "switching switch s | theme=the garage light | state=off"
+- id: hi-0492
+  text: "try to turn the shower on for Wren and if it doesnt heat up run her a bath instead"
+  tasks:
+    - "switching turn c | theme=the shower | state=on | beneficiary=for Wren"
+  note: "running a bath is no task type: the else-branch is empty"
+- id: hi-0493
+  text: "see if you can plug the fairy lights in by the window if not put them on the windowsill"
+  tasks:
+    - "switching plug c | theme=the fairy lights | location=by the window"
+    - "placing put dn | theme=them->the fairy lights | goal=on the windowsill"
+- id: hi-0494
+  text: "Bring me my green scarf from the hall. If it's wet, bring me the grey one instead."
+  tasks:
+    - "bringing Bring dn | beneficiary=me | theme=my green scarf | source=from the hall"
+    - "check_state 's c | theme=it->my green scarf | state=wet"
+    - "bringing bring dp | beneficiary=me | theme=the grey one"
+- id: hi-0495
+  text: "leave the mail on the hall table but if there's a parcel for me just bring it up to the office instead"
+  tasks:
+    - "placing leave dn | theme=the mail | goal=on the hall table"
+    - "check_state 's c | theme=a parcel | beneficiary=for me"
+    - "bringing bring dp | theme=it->a parcel | goal=to the office"
+- id: hi-0496
+  text: "put the kids' wellies on the rack, and if they're muddy, stand them on the doormat outside instead"
+  tasks:
+    - "placing put dn | theme=the kids' wellies | goal=on the rack"
+    - "check_state 're c | theme=they->the kids' wellies | state=muddy"
+    - "placing stand dp | theme=them->the kids' wellies | goal=on the doormat outside"
+- id: hi-0497
+  text: "Turn the big fan on in the bedroom. If Hana's asleep already, just open the window a crack instead."
+  tasks:
+    - "switching Turn dn | theme=the big fan | state=on | location=in the bedroom"
+    - "check_state 's c | theme=Hana | state=asleep"
+    - "opening open dp | theme=the window"
+- id: hi-0498
+  text: "take the bird seed out to the feeder, but if the squirrels are on it, just leave the bag on the patio"
+  tasks:
+    - "bringing take dn | theme=the bird seed | goal=to the feeder"
+    - "check_state are c | theme=the squirrels | location=on it"
+    - "placing leave dp | theme=the bag | goal=on the patio"
+- id: hi-0499
+  text: "get me the big torch from the car and if the batteries are flat just grab me a candle from the drawer"
+  tasks:
+    - "bringing get dn | beneficiary=me | theme=the big torch | source=from the car"
+    - "check_state are c | theme=the batteries | state=flat"
+    - "bringing grab dp | beneficiary=me | theme=a candle | source=from the drawer"
+- id: hi-0500
+  text: "switch the heated blanket on if grandma's in bed, or put a hot water bottle in her bed if she's not"
+  tasks:
+    - "switching switch dp | theme=the heated blanket | state=on"
+    - "check_state 's c | theme=grandma | location=in bed"
+    - "placing put dn | theme=a hot water bottle | goal=in her bed"
+    - "check_state 's c | theme=she->grandma"
+- id: hi-0501
+  text: "Leave the porch light on if Femi is still out, or switch it off if not."
+  tasks:
+    - "check_state is c | theme=Femi | state=out"
+    - "switching switch dn | theme=it | state=off"
+  note: "'leave the porch light on' asks for no change, so the positive branch is empty; 'it' names the light of that clause, which is no argument"
+- id: hi-0502
+  text: "give the plant on the windowsill some water, no, move the plant into the sun if it's in the shade or leave it if not"
+  tasks:
+    - "bringing move dp | theme=the plant | goal=into the sun"
+    - "check_state 's c | theme=it->the plant | location=in the shade"
+- id: hi-0503
+  text: "pop the towels in the airing cupboard if they're dry, or hang them on the rail if they aren't"
+  tasks:
+    - "placing pop dp | theme=the towels | goal=in the airing cupboard"
+    - "check_state 're c | theme=they->the towels | state=dry"
+    - "placing hang dn | theme=them->the towels | goal=on the rail"
+    - "check_state are c | theme=they->the towels"
+- id: hi-0504
+  text: "is the back bedroom radiator on? if so turn it down. either way shut the back bedroom door"
+  tasks:
+    - "check_state is c | theme=the back bedroom radiator | state=on"
+    - "switching turn dp | theme=it->the back bedroom radiator | state=down"
+    - "closing shut s | theme=the back bedroom door"
+- id: hi-0505
+  text: "if the dishwasher's finished open it to let the steam out, regardless put the kettle on afterwards"
+  tasks:
+    - "check_state finished c | theme=the dishwasher"
+    - "opening open dp | theme=it->the dishwasher"
+    - "switching put s | theme=the kettle | state=on"
+- id: hi-0506
+  text: "look under the sofa for the tv remote and if you find it bring it here, whatever happens switch the tv off at the wall"
+  tasks:
+    - "searching look c | location=under the sofa | theme=the tv remote"
+    - "searching find c | theme=it->the tv remote"
+    - "bringing bring dp | theme=it->the tv remote | goal=here"
+    - "switching switch s | theme=the tv | state=off"
+- id: hi-0507
+  text: "If the dog's in the garden, bring him in. If not, check the garage. In any case close the garden gate."
+  tasks:
+    - "check_state 's c | theme=the dog | location=in the garden"
+    - "bringing bring dp | theme=him->the dog | goal=in"
+    - "searching check dn | location=the garage"
+    - "closing close s | theme=the garden gate"
+- id: hi-0508
+  text: "i reckon the kids have left the playroom light on. if they have, turn it off. if they haven't, don't bother"
+  tasks:
+    - "check_state left c | theme=the playroom light | state=on"
+    - "check_state have c"
+    - "switching turn dp | theme=it->the playroom light | state=off"
+    - "check_state have c"
+- id: hi-0509
+  text: "the fruit bowl might be empty. if it is, bring the bananas up from the kitchen"
+  tasks:
+    - "check_state be c | theme=the fruit bowl | state=empty"
+    - "check_state is c | theme=it->the fruit bowl"
+    - "bringing bring dp | theme=the bananas | source=from the kitchen"
+- id: hi-0510
+  text: "Check if we've got any milk. If we have, put some in grandpa's tea. If we haven't, bring him some juice."
+  tasks:
+    - "check_state Check c | theme=any milk"
+    - "check_state have c"
+    - "placing put dp | theme=some->any milk | goal=in grandpa's tea"
+    - "check_state have c"
+    - "bringing bring dn | beneficiary=him | theme=some juice"
+- id: hi-0511
+  text: "back up a bit and then turn left and go into the kitchen"
+  tasks:
+    - "motion back s | distance=a bit"
+    - "motion turn s | direction=left"
+    - "motion go s | goal=into the kitchen"
+- id: hi-0512
+  text: "robot youre too close to the stairs, reverse a metre please"
+  tasks:
+    - "motion reverse s | distance=a metre"
+- id: hi-0513
+  text: "turn round and grab the tea towel off the oven door behind you"
+  tasks:
+    - "motion turn s | direction=round"
+    - "taking grab s | theme=the tea towel | source=off the oven door behind you"
+- id: hi-0514
+  text: "go forward about two metres and open the cupboard on your left"
+  tasks:
+    - "motion go s | direction=forward | distance=two metres"
+    - "opening open s | theme=the cupboard on your left"
+- id: hi-0515
+  text: "if the door is shut back up and wait, no, just back up a little"
+  tasks:
+    - "check_state is c | theme=the door | state=shut"
+    - "motion back@2 dp | distance=a little"
+  note: "the self-correction keeps only the second back"
+- id: hi-0516
+  text: "shuffle a bit to the right so the hoover can get past"
+  tasks:
+    - "motion shuffle s | distance=a bit | direction=to the right"
+- id: hi-0517
+  text: "rotate to face the window and turn the lamp next to it on"
+  tasks:
+    - "motion rotate s"
+    - "switching turn s | theme=the lamp next to it | state=on"
+  note: "facing a thing is no direction word: the rotate has no argument"
+- id: hi-0518
+  text: "drive forward half a metre then pick up the ball"
+  tasks:
+    - "motion drive s | direction=forward | distance=half a metre"
+    - "taking pick s | theme=the ball"
+- id: hi-0519
+  text: "um spin around and like come over to the sofa"
+  tasks:
+    - "motion spin s | direction=around"
+    - "motion come s | goal=to the sofa"
+- id: hi-0520
+  text: "step back two paces youre on the rug"
+  tasks:
+    - "motion step s | direction=back | distance=two paces"
