@@ -65,7 +65,7 @@
   text: "um run up to the loft and bring down the camping chairs"
   tasks:
     - "motion run s | goal=to the loft"
-    - "bringing bring s | theme=the camping chairs"
+    - "bringing bring s | goal=down | theme=the camping chairs"
 - id: hi-0011
   text: "hurry back to the kitchen the pasta's boiling over"
   tasks:
@@ -1107,7 +1107,7 @@
   text: "pop the heating on. if the boiler wont light, bring the fan heater up from the garage"
   tasks:
     - "switching pop c | theme=the heating | state=on"
-    - "bringing bring dn | theme=the fan heater | source=from the garage"
+    - "bringing bring dn | theme=the fan heater | goal=up | source=from the garage"
 - id: hi-0256
   text: "prise open the paint tin on the workbench, if you cant get it open hand it to Jonas"
   tasks:
@@ -1734,7 +1734,7 @@
   tasks:
     - "bringing bring s | beneficiary=me | theme=my gym bag | source=from the car"
     - "check_state is c | theme=my water bottle | location=in it->my gym bag"
-    - "bringing bring dp | theme=that->my water bottle"
+    - "bringing bring dp | theme=that->my water bottle | goal=up"
     - "closing lock s | theme=the car"
 - id: hi-0360
   text: "please switch the washer on because i need my uniform for tomorrow and after that hang the towels in the bathroom and also close the bathroom window"
