@@ -22,12 +22,16 @@ conditional is not split: "if the tv and the radio are on" is one test.
 from __future__ import annotations
 
 import re
+from bisect import bisect_left
 from collections.abc import Sequence
 from dataclasses import replace
 
+import numpy as np
+from spacy.attrs import HEAD, IDX, LENGTH
 from spacy.tokens import Doc, Token
 
 from decomplex_bt.contract.interpretation import Argument, Task
+from decomplex_bt.nlu.features import DocFeatures
 
 #: roles that name things and can be coordinated
 SPLIT_ROLES: tuple[str, ...] = ("theme", "goal", "source", "beneficiary", "location")
@@ -35,15 +39,17 @@ SPLIT_ROLES: tuple[str, ...] = ("theme", "goal", "source", "beneficiary", "locat
 _SEPARATOR = re.compile(r"\s*,\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", re.IGNORECASE)
 
 
-def split_coordination(tasks: Sequence[Task], doc: Doc | None = None) -> list[Task]:
+def split_coordination(tasks: Sequence[Task], doc: Doc | DocFeatures | None = None) -> list[Task]:
     """``tasks`` with every task of coordinated arguments copied once per conjunct, renumbered ``t0``, ``t1``...
 
-    ``doc`` (the instruction's parse) finds conjuncts the argument tagger
-    left untagged; without it only the tagged arguments are split.
+    ``doc`` (the instruction's parse, or its :class:`DocFeatures`) finds
+    conjuncts the argument tagger left untagged; without it only the tagged
+    arguments are split.
     """
     expanded: list[tuple[Task, int]] = []  # (task, index in expanded of the task it copies, or -1)
+    tokens = _Tokens.of(doc) if doc is not None else None
     for task in tasks:
-        found = _with_untagged_conjuncts(task, tasks, doc) if doc is not None else task
+        found = _with_untagged_conjuncts(task, tasks, tokens) if tokens is not None else task
         copies = _copies(found)
         first = len(expanded)
         expanded.append((copies[0], -1))
@@ -92,7 +98,7 @@ def _conjuncts(arg: Argument) -> list[Argument]:
     return pieces if len(pieces) > 1 else [arg]
 
 
-def _with_untagged_conjuncts(task: Task, tasks: Sequence[Task], doc: Doc) -> Task:
+def _with_untagged_conjuncts(task: Task, tasks: Sequence[Task], tokens: _Tokens) -> Task:
     """The task with the noun phrases the parse coordinates with its arguments but no one tagged."""
     if task.dependency == "conditional":
         return task
@@ -104,7 +110,7 @@ def _with_untagged_conjuncts(task: Task, tasks: Sequence[Task], doc: Doc) -> Tas
         if not args:
             continue
         last = args[-1]
-        head = _head(doc, last.start, last.end)
+        head = tokens.head(last.start, last.end)
         if head is None:
             continue
         for conj in head.conjuncts:
@@ -114,20 +120,48 @@ def _with_untagged_conjuncts(task: Task, tasks: Sequence[Task], doc: Doc) -> Tas
             start, end = span[0].idx, span[-1].idx + len(span[-1].text)
             if any(s < end and start < e for s, e in taken):
                 continue
-            added.append(Argument(role, doc.text[start:end], start, end))
+            added.append(Argument(role, tokens.doc.text[start:end], start, end))
             taken.append((start, end))
     if not added:
         return task
     return replace(task, arguments=sorted([*task.arguments, *added], key=lambda a: (a.start, a.end)))
 
 
-def _head(doc: Doc, start: int, end: int) -> Token | None:
-    """The token of a character span whose head lies outside it (the span's syntactic head)."""
-    inside = [t for t in doc if t.idx >= start and t.idx + len(t.text) <= end]
-    for token in inside:
-        if token.head not in inside or token.head is token:
-            return token
-    return None
+class _Tokens:
+    """Where the tokens of a parse start and end and where their heads are, as plain lists
+    (iterating a Doc makes a Token object per token)."""
+
+    def __init__(self, doc: Doc, starts: list[int], ends: list[int], heads: list[int]):
+        self.doc = doc
+        self.starts = starts
+        self.ends = ends
+        self.heads = heads
+
+    @classmethod
+    def of(cls, parsed: Doc | DocFeatures) -> _Tokens:
+        """The token columns of a parse (read off its :class:`DocFeatures` when given those)."""
+        if isinstance(parsed, DocFeatures):
+            heads = [a[0] if a else i for i, a in enumerate(parsed.ancestors)]
+            return cls(parsed.doc, parsed.token_starts, parsed.token_ends, heads)
+        if not len(parsed):
+            return cls(parsed, [], [], [])
+        starts, lengths, offsets = parsed.to_array([IDX, LENGTH, HEAD]).astype(np.int64).T.tolist()
+        return cls(parsed, starts, [a + n for a, n in zip(starts, lengths)], [i + o for i, o in enumerate(offsets)])
+
+    def head(self, start: int, end: int) -> Token | None:
+        """The token of a character span whose head lies outside it (the span's syntactic head).
+
+        The span's tokens are those wholly inside [start, end); the first of
+        them whose head is not one of them (a root inside is its own head, so never).
+        """
+        lo = bisect_left(self.starts, start)
+        hi = lo
+        while hi < len(self.ends) and self.ends[hi] <= end:
+            hi += 1
+        for i in range(lo, hi):
+            if not lo <= self.heads[i] < hi:
+                return self.doc[i]
+        return None
 
 
 def _own_phrase(token: Token) -> list[Token]:

@@ -8,6 +8,7 @@ The seed's Table II features and what this project adds to them
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 from decomplex_bt.nlu.features import DocFeatures, condition_cue
 from decomplex_bt.nlu.lexicon import (
@@ -111,9 +112,23 @@ def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]])
             items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
 
 
-def _has_phrase(words: Sequence[str], phrases: Sequence[tuple[str, ...]]) -> bool:
+@lru_cache(maxsize=16)
+def _phrases_by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """``phrases`` by their first word (in their order), so that a text is scanned once."""
+    out: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in phrases:
+        out.setdefault(phrase[0], []).append(phrase)
+    return {word: tuple(found) for word, found in out.items()}
+
+
+def _has_phrase(words: Sequence[str], phrases: tuple[tuple[str, ...], ...]) -> bool:
     """Whether one of ``phrases`` occurs in ``words`` as consecutive words."""
-    return any(tuple(words[i : i + len(p)]) == p for p in phrases for i in range(len(words) - len(p) + 1))
+    by_first = _phrases_by_first_word(phrases)
+    for i, word in enumerate(words):
+        for phrase in by_first.get(word, ()):
+            if tuple(words[i : i + len(phrase)]) == phrase:
+                return True
+    return False
 
 
 def _bare_condition(words: Sequence[str]) -> str | None:

@@ -136,7 +136,7 @@ class Interpreter:
         dependencies = self.dependency_tagger.label_batch(inputs)
         for k, given, args, labels in zip(tagged, inputs, arguments, dependencies):
             resolved = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
-            found[k] = split_coordination(resolved, given.features.doc)  # one task per coordinated argument
+            found[k] = split_coordination(resolved, given.features)  # one task per coordinated argument
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks, text)) if tasks
             else Interpretation(instruction=text)
