@@ -30,7 +30,7 @@ from spacy.tokens import Doc
 
 from decomplex_bt.contract.interpretation import Argument, Task
 from decomplex_bt.nlu.argument_features import association_features, base_items
-from decomplex_bt.nlu.crf import CRFModel, VariantTagger
+from decomplex_bt.nlu.crf import CRFModel, Edged, Prefixes, VariantTagger
 from decomplex_bt.nlu.features import DocFeatures, token_span
 from decomplex_bt.nlu.model_files import argument_model_file
 from decomplex_bt.nlu.tagging import TaggingInput
@@ -146,6 +146,24 @@ def _window_emissions(
     return out
 
 
+def _best_split(
+    scored: tuple[list[float], Prefixes, list[float]], lo: int, left: int, right: int, provisional: int, outside: int
+) -> tuple[int, list[int]]:
+    """The split of the gap between lexical units ``left`` and ``right`` and the left task's labels up to it.
+
+    ``scored``: :meth:`CRFModel.split_scores` of the gap, its left task starting at ``lo``.
+    """
+    free_left, prefixes, free_right = scored
+    # the candidate splits s = left + 1 .. right
+    joint = [a + b for a, b in zip(free_left[left - lo : right - lo], free_right[: right - left])]
+    # Splits that only move O-labelled tokens from one task to the other tie;
+    # of those, keep the (first) one nearest the parse-based split.
+    top = max(joint) - 1e-6
+    best = [s for s, score in enumerate(joint, left + 1) if score >= top]
+    split = min(best, key=lambda s: abs(s - provisional))
+    return split, prefixes.path(split - lo, outside)
+
+
 class ArgumentTagger(VariantTagger):
     """The trained argument CRF of one association variant (:attr:`variant`: none, naive or max_joint)."""
 
@@ -191,7 +209,7 @@ class ArgumentTagger(VariantTagger):
                     enter = outside if fixed_around and lo > 0 else None
                     leave = outside if fixed_around and hi < n else None
                     pending.append((e[k][lo - wlo : hi - wlo], enter, leave))
-        found = iter(model.viterbi_batch(pending))
+        found = iter(model.viterbi_batch(pending) if pending else [])
         labels = model.labels
         return [
             [
@@ -232,8 +250,11 @@ class ArgumentTagger(VariantTagger):
         lexical unit to just before the next one; the O labels beyond it add
         the same score to every hypothesis and are left out. Returns the
         splits and, for every task but the last, its best labels in its region
-        (read off the same forward pass).
+        (read off the same forward pass); on fewer than :attr:`ALL_STARTS_BELOW`
+        instructions the last task's too (:meth:`_max_joint_all_starts`).
         """
+        if len(lus) < self.ALL_STARTS_BELOW:
+            return self._max_joint_all_starts(emissions, lus, provisional, sizes)
         model = self.model
         outside = model.label_index[OUTSIDE]
         splits = [list(p) for p in provisional]
@@ -253,15 +274,63 @@ class ArgumentTagger(VariantTagger):
                     e[j][lo - left_window : right - left_window], outside if lo > 0 else None,
                     e[j + 1][: hi - left - 1], outside if hi < n else None, outside,
                 ))
-            for d, (free_left, prefixes, free_right) in zip(batch, model.split_scores_batch(inputs)):
-                lo, left, right = starts[d], lus[d][j], lus[d][j + 1]
-                # the candidate splits s = left + 1 .. right
-                joint = [a + b for a, b in zip(free_left[left - lo : right - lo], free_right[: right - left])]
-                # Splits that only move O-labelled tokens from one task to the other tie;
-                # of those, keep the (first) one nearest the parse-based split.
-                top = max(joint) - 1e-6
-                best = [s for s, score in enumerate(joint, left + 1) if score >= top]
-                split = min(best, key=lambda s: abs(s - provisional[d][j]))
-                paths[d][j] = prefixes.path(split - lo, outside)
+            for d, scored in zip(batch, model.split_scores_batch(inputs)):
+                split, paths[d][j] = _best_split(scored, starts[d], lus[d][j], lus[d][j + 1], provisional[d][j], outside)
                 splits[d][j] = starts[d] = split
+        return splits, paths
+
+    ALL_STARTS_BELOW = 8
+    """:meth:`max_joint_splits` on fewer instructions than this runs its passes in one batch (see :meth:`_max_joint_all_starts`)."""
+
+    def _max_joint_all_starts(
+        self,
+        emissions: Sequence[list[np.ndarray]],
+        lus: Sequence[Sequence[int]],
+        provisional: Sequence[list[int]],
+        sizes: Sequence[int],
+    ) -> tuple[list[list[int]], list[list[list[int] | None]]]:
+        """:meth:`max_joint_splits` with every pass it may need run in one batch, the last task's labels too.
+
+        Gap by gap, each gap's passes wait for the previous split (where its
+        left task starts); on a few instructions the passes are too small for
+        numpy to pay (its per-call overhead is most of the cost). Here the
+        left task's forward pass is run from *every* start the previous gap
+        may choose, and all gaps' backward passes (which do not depend on
+        the previous split), side by side in one batch; then the gaps are
+        decided left to right as there, from the same passes (a pass's sums
+        are its own, whatever runs beside it): the same splits and labels.
+        The last task's labels are read off its forward pass from its start.
+        """
+        model = self.model
+        outside = model.label_index[OUTSIDE]
+        forwards: list[Edged] = []
+        backwards: list[Edged] = []
+        forward_of: dict[tuple[int, int, int], int] = {}  # (instruction, task, first token) -> its forward pass
+        back_of: dict[tuple[int, int], int] = {}  # (instruction, gap) -> the backward pass of the gap's right task
+        for d, (task_lus, n, e) in enumerate(zip(lus, sizes, emissions)):
+            for k in range(len(task_lus)):
+                window = task_lus[k - 1] + 1 if k else 0
+                end = task_lus[k + 1] if k + 1 < len(task_lus) else n  # the next lexical unit, or the text's end
+                for lo in range(window, task_lus[k] + 1) if k else (0,):
+                    forward_of[d, k, lo] = len(forwards)
+                    forwards.append((e[k][lo - window : end - window], outside if lo > 0 else None))
+            for j in range(len(task_lus) - 1):
+                hi = provisional[d][j + 1] if j + 1 < len(provisional[d]) else n
+                back_of[d, j] = len(backwards)
+                backwards.append((e[j + 1][: hi - task_lus[j] - 1], outside if hi < n else None))
+        deltas, phis = model.passes(forwards, backwards)
+        splits = [list(p) for p in provisional]
+        paths: list[list[list[int] | None]] = [[None] * len(t) for t in lus]
+        for d, task_lus in enumerate(lus):
+            if not task_lus:
+                continue
+            lo = 0  # where the current left task starts
+            for j in range(len(task_lus) - 1):
+                f, b = forward_of[d, j, lo], back_of[d, j]
+                scored = model.split_scores_of(forwards[f][0], deltas[f], backwards[b][0], phis[b], outside)
+                split, paths[d][j] = _best_split(scored, lo, task_lus[j], task_lus[j + 1], provisional[d][j], outside)
+                splits[d][j] = lo = split
+            # the last task's region runs to the end of the text: nothing fixed after it
+            last = forward_of[d, len(task_lus) - 1, lo]
+            paths[d][-1] = Prefixes(deltas[last], model.transition).path(len(forwards[last][0]))
         return splits, paths

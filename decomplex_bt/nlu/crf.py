@@ -455,16 +455,34 @@ class CRFModel:
 
     def split_scores_batch(self, splits: Sequence[SplitInput]) -> list[tuple[list[float], Prefixes, list[float]]]:
         """:meth:`split_scores` of each (left, enter_from, right, exit_to, fixed), all passes run together."""
-        deltas, phis = self._sweeps([(s[0], s[1]) for s in splits], [(s[2], s[3]) for s in splits])
-        t = self.transition
+        deltas, phis = self.passes([(s[0], s[1]) for s in splits], [(s[2], s[3]) for s in splits])
         return [
-            (
-                _free_then_fixed_scores(left, d, t, fixed, True),
-                Prefixes(d, t),
-                _free_then_fixed_scores(right[::-1], phi[::-1], t.T, fixed, True)[::-1],
-            )
+            self.split_scores_of(left, d, right, phi, fixed)
             for (left, _, right, _, fixed), d, phi in zip(splits, deltas, phis)
         ]
+
+    def passes(self, forwards: Sequence[Edged], backwards: Sequence[Edged]) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Viterbi (max-product) passes, all run together: forward over ``forwards``, backward over ``backwards``.
+
+        ``forwards``: (emissions, the label entered from or None); returns each
+        one's ``deltas`` (row t: best score of items [0, t] ending in each
+        label). ``backwards``: (emissions, the label followed by or None);
+        returns each one's ``phis`` (row t: best score of items [t, n)
+        starting in each label). A pass comes out the same whatever else runs
+        beside it (each one's sums are its own).
+        """
+        return self._sweeps(forwards, backwards)
+
+    def split_scores_of(
+        self, left: np.ndarray, deltas: np.ndarray, right: np.ndarray, phis: np.ndarray, fixed: int
+    ) -> tuple[list[float], Prefixes, list[float]]:
+        """:meth:`split_scores` from the forward pass ``deltas`` over ``left`` and the backward pass ``phis`` over ``right``."""
+        t = self.transition
+        return (
+            _free_then_fixed_scores(left, deltas, t, fixed, True),
+            Prefixes(deltas, t),
+            _free_then_fixed_scores(right[::-1], phis[::-1], t.T, fixed, True)[::-1],
+        )
 
     def free_then_fixed(
         self, emissions: np.ndarray, fixed: int, enter_from: int | None = None, fixed_after: bool = False
