@@ -172,3 +172,27 @@ def test_random_task_positions_never_break_tagging(taggers, nlp) -> None:
             out = tagger.tag(df, lus, types)
             assert len(out) == len(lus)
             assert all(a.text == df.doc.text[a.start : a.end] for args in out for a in args)
+
+
+def test_all_starts_in_one_batch_equals_gap_by_gap(taggers, nlp) -> None:
+    """A few instructions (all passes in one batch) get exactly the splits and labels of gap-by-gap batches."""
+    from decomplex_bt.nlu.tagging import TaggingInput
+
+    tagger = taggers["max_joint"]
+    rng = random.Random(11)
+    texts = [
+        "Go to the kitchen, open the fridge, take the milk and bring it to me.",
+        "If the window in the study is open, close it; otherwise water the plants and turn on the radio.",
+        "Find my glasses and put them on the desk next to the lamp.",
+    ]
+    inputs = []
+    for text in texts:
+        df = doc_features(nlp(text))
+        for _ in range(4):
+            lus = sorted(rng.sample(range(len(df.doc)), rng.randint(0, 5)))
+            inputs.append(TaggingInput(df, lus, [rng.choice(["motion", "opening", "taking", "bringing"]) for _ in lus]))
+    assert len(inputs) >= ArgumentTagger.ALL_STARTS_BELOW  # the whole batch goes gap by gap
+    by_gaps = tagger.tag_batch(inputs)
+    # fewer than ALL_STARTS_BELOW at a time: all passes in one batch
+    one_batch = [tagger.tag_batch([one])[0] for one in inputs]
+    assert one_batch == by_gaps
