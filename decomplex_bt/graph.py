@@ -130,7 +130,7 @@ def has_condition_word(text: str) -> bool:
 _CLAUSE_JOINS = frozenset({"and", "then", "but", "so"})
 
 
-def _ends_branch(text: str) -> bool:
+def ends_branch(text: str) -> bool:
     """Whether ``text`` holds a branch-end cue (or "and also") with no condition word after it.
 
     A branch-end cue counts where it opens a clause (after a mark or "and",
@@ -151,7 +151,7 @@ _TRAILING_END = re.compile(
 )
 
 
-def _freed_by_trailing_end(text: str | None, task: Task, following: Task | None) -> bool:
+def freed_by_trailing_end(text: str | None, task: Task, following: Task | None) -> bool:
     """Whether ``task``'s clause closes with a branch-end word ("... and walk to the kitchen either way.").
 
     The word must close the clause (a mark or the end of the text after it):
@@ -335,7 +335,7 @@ def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict
         if not conditionals:
             hosts[i] = None  # rule 3
             continue
-        if _freed_by_trailing_end(text, task, tasks[i + 1] if i + 1 < len(tasks) else None):
+        if freed_by_trailing_end(text, task, tasks[i + 1] if i + 1 < len(tasks) else None):
             hosts[i] = None  # rule 3: "..., and walk to the kitchen either way"
             continue
         before = tasks[i - 1] if i else None
@@ -344,7 +344,7 @@ def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict
             and before.dependency == task.dependency
             and before.sentence == task.sentence
             and not has_condition_word(_between(text, before, task))
-            and not _ends_branch(_between(text, before, task))
+            and not ends_branch(_between(text, before, task))
             and not _trailing_condition(i + 1, tasks)
         ):
             hosts[i] = hosts[i - 1]  # coordinated with the dependent it follows, wherever that one went
@@ -355,7 +355,7 @@ def _hosts(tasks: list[Task], conditionals: list[int], text: str | None) -> dict
             continue
         if host == i - 1 and _opens_next_pair(i, tasks, hosts, text):
             host = i + 1  # "A if C, and B if D": B goes with D, as A went with C
-        if host < i and _ends_branch(_between(text, tasks[host], task)):
+        if host < i and ends_branch(_between(text, tasks[host], task)):
             hosts[i] = None  # a branch-end cue stands between: the branch was over
         else:
             hosts[i] = host

@@ -8,7 +8,11 @@ phone. The rules are deliberately small and deterministic:
   earlier theme argument of another task, preferring one whose number agrees
   (spaCy's morphology; "them" and "those" want a plural, "it" anything not
   plural); only plural pronouns may refer to people. Some themes come first:
-  the theme of the task the pronoun's clause modifies ("close the door if it
+  in an elliptical restated condition (a conditional whose arguments are all
+  pro-forms: "or put the parcel on the porch if it isn't", "if you can't find
+  one there") a theme of the earlier conditionals of its type, and its "there"
+  is their place (not with "either", "too": "if it's not there either" is the
+  place just named); then the theme of the task the pronoun's clause modifies ("close the door if it
   is open"), then, in a task that opens a branch ("otherwise", "if you do",
   "if not"), a theme of an earlier searching / check_state task, then, in a
   searching / check_state task (a restated condition: "if it is hot ... if it
@@ -34,7 +38,7 @@ phone. The rules are deliberately small and deterministic:
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, replace
 
 from spacy.tokens import Doc, Token
@@ -196,6 +200,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     type_of = {task.id: task.type for task in tasks}
     host_of = _condition_hosts(doc, tasks) if end else {}
     branches = _branch_tasks(text, tasks) if end else set()
+    restating = _restatements(tasks, {key for key, pronoun in zip(order, pronouns) if pronoun is not None}) if end else {}
 
     seen: list[_Mention] = []
     for key, span, pronoun, wanted in zip(order[:end], spans, pronouns, to_resolve):
@@ -203,8 +208,11 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
         task_id = key[0]
         if wanted and pronoun is not None:  # (wanted implies a pronoun)
             earlier = [m for m in seen if m.task_id != task_id]
-            value = _antecedent(pronoun, earlier, _preferences(type_of[task_id], host_of.get(task_id),
-                                                                     task_id in branches))
+            restated = restating.get(task_id, frozenset())
+            if _EITHER.match(text, arg.end):
+                restated = frozenset()  # "if it's not there either": the place just named, not the first one
+            preferences = _preferences(type_of[task_id], host_of.get(task_id), task_id in branches, restated)
+            value = _antecedent(pronoun, earlier, preferences, restated)
             if value is None and context:
                 value = _chunk_antecedent(doc, text, arg.start, pronoun)
             if value is not None:
@@ -239,6 +247,28 @@ def _condition_hosts(doc: Doc, tasks: list[Task]) -> dict[str, str]:
     return hosts
 
 
+def _restatements(tasks: list[Task], pronoun_args: set[tuple[str, int]]) -> dict[str, frozenset[str]]:
+    """Each elliptical restated condition's id -> the ids of the earlier conditionals of its type.
+
+    A conditional whose arguments are all pro-forms ("if it isn't", "if it's
+    not there", "if you can't find one there") says its condition again
+    without naming anything: its pronouns are about what the earlier
+    condition of its type was about, not about the task its clause modifies
+    ("open the garage if the car is outside, or put the parcel on the porch if
+    it isn't": "it" is the car).
+    """
+    out: dict[str, frozenset[str]] = {}
+    earlier: list[Task] = []
+    for task in sorted(tasks, key=lambda t: t.lexical_unit.start):
+        if task.dependency != "conditional" or task.type not in CONDITIONAL_TYPES:
+            continue
+        same = frozenset(t.id for t in earlier if t.type == task.type)
+        if same and task.arguments and all((task.id, i) in pronoun_args for i in range(len(task.arguments))):
+            out[task.id] = same
+        earlier.append(task)
+    return out
+
+
 def _branch_tasks(text: str, tasks: list[Task]) -> set[str]:
     """Ids of tasks that open a branch ("otherwise switch it off", "if you do, bring it")."""
     ordered = sorted(tasks, key=lambda t: t.lexical_unit.start)
@@ -252,17 +282,22 @@ def _branch_tasks(text: str, tasks: list[Task]) -> set[str]:
 
 Preference = Callable[[_Mention], bool]
 
+_EITHER = re.compile(r"\s+(?:either|too|as\s+well)\b", re.I)
 
-def _preferences(task_type: str, host: str | None, branch: bool) -> list[Preference]:
+
+def _preferences(task_type: str, host: str | None, branch: bool, restated: frozenset[str] = frozenset()) -> list[Preference]:
     """Which earlier themes a thing pronoun of this task should look at first, in order.
 
     A condition on an earlier task is about that task's theme ("close the door
     if it is open"); a branch is about what its condition was about ("if you
     find the tea, ...; otherwise bring it"); a restated condition ("if you
     can't find it", "if it is cold") about what the earlier condition of its
-    type was about.
+    type was about. An elliptical restatement (``restated``: the conditionals
+    it restates) looks at their themes before all else.
     """
     preferences: list[Preference] = []
+    if restated:
+        preferences.append(lambda m: m.task_id in restated)
     if host is not None:
         preferences.append(lambda m: m.task_id == host)
     if branch:
@@ -272,10 +307,18 @@ def _preferences(task_type: str, host: str | None, branch: bool) -> list[Prefere
     return preferences
 
 
-def _antecedent(word: str, earlier: list[_Mention], preferences: list[Preference]) -> str | None:
-    """The value of the earlier mention ``word`` refers to, or None."""
+def _antecedent(
+    word: str, earlier: list[_Mention], preferences: list[Preference], restated: Collection[str] = ()
+) -> str | None:
+    """The value of the earlier mention ``word`` refers to, or None.
+
+    ``restated``: the conditionals a restated condition restates; its "there"
+    is their place ("... if it is in the study ...; if it is not there, ...").
+    """
     if word in _PLACE:
-        found = _pick([m for m in earlier if m.role in _PLACE_ROLES], None)
+        places = [m for m in earlier if m.role in _PLACE_ROLES]
+        places = [m for m in places if m.task_id in restated] or places
+        found = _pick(places, None)
     elif word in _PERSON:
         found = _pick([m for m in earlier if m.person], None)
     else:

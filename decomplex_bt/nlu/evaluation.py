@@ -49,6 +49,7 @@ from decomplex_bt.nlu.annotation import AnnotatedInstruction
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.baseline import baseline_dependencies
 from decomplex_bt.nlu.coreference import resolve_references
+from decomplex_bt.nlu.dependency_rules import repair_dependencies
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features, token_span
 from decomplex_bt.nlu.keyword_baseline import keyword_arguments, keyword_tasks
@@ -135,12 +136,16 @@ def _arguments(tagger: ArgumentTagger, df: DocFeatures, tasks: Sequence[Task]) -
 
 
 def _dependencies(system: str, models: Models, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
-    """``tasks`` labelled by one dependency system (the rule baseline's labels count as certain)."""
+    """``tasks`` labelled by one dependency system (the rule baseline's labels count as certain).
+
+    The models' labels go through the dependency rules, as in the Interpreter.
+    """
     if not tasks:
         return []
     if system == "baseline":
         return with_tagged(tasks, dependencies=[(label, 1.0) for label in baseline_dependencies(df.doc, list(tasks))])
-    return with_tagged(tasks, dependencies=models.dependencies[system].label_batch([TaggingInput.of(df, tasks)])[0])
+    found = models.dependencies[system].label_batch([TaggingInput.of(df, tasks)])[0]
+    return repair_dependencies(with_tagged(tasks, dependencies=found), df.text)
 
 
 @dataclass
@@ -302,11 +307,14 @@ def evaluate(
             if system in PHENOMENON_SYSTEMS:
                 for counts in tagged:
                     _score_sets(counts.labels[system], gold_labels, found_labels)
-        # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
+        # 4. graphs end to end (max_joint arguments, each dependency system, then co-reference, which reads
+        # the labels, as in the Interpreter)
         if predicted:
-            predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
+            predicted = _arguments(models.arguments["max_joint"], df, predicted)
         for system in DEPENDENCY_SYSTEMS:
             labelled = _dependencies(system, models, df, predicted)
+            if labelled:
+                labelled = resolve_references(df, labelled)
             for merge in (True, False):
                 built = build_graph(labelled, merge=merge, text=ex.text)
                 exact = graph_exact_match(ex.graph, built, ex.tasks, labelled)

@@ -29,6 +29,7 @@ from decomplex_bt.graph import build_graph
 from decomplex_bt.nlu.argument_tagger import ArgumentTagger
 from decomplex_bt.nlu.coordination import split_coordination
 from decomplex_bt.nlu.coreference import resolve_references
+from decomplex_bt.nlu.dependency_rules import repair_dependencies
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
 from decomplex_bt.nlu.language import load_language, parsing_zone
@@ -106,8 +107,9 @@ class Interpreter:
         ]
 
     def label_dependencies(self, df: DocFeatures, tasks: Sequence[Task]) -> list[Task]:
-        """Stage 4: ``tasks`` with dependency labels and their confidences."""
-        return with_tagged(tasks, dependencies=self.dependency_tagger.label_batch([TaggingInput.of(df, tasks)])[0])
+        """Stage 4: ``tasks`` with dependency labels and their confidences (the dependency rules applied)."""
+        labelled = with_tagged(tasks, dependencies=self.dependency_tagger.label_batch([TaggingInput.of(df, tasks)])[0])
+        return repair_dependencies(labelled, df.text)
 
     def graph(self, tasks: Sequence[Task], text: str | None = None) -> ControlFlowGraph:
         """Stage 5: the control flow graph of ``tasks`` in the instruction ``text`` (merging as configured)."""
@@ -135,7 +137,8 @@ class Interpreter:
         arguments = self.argument_tagger.tag_batch(inputs)
         dependencies = self.dependency_tagger.label_batch(inputs)
         for k, given, args, labels in zip(tagged, inputs, arguments, dependencies):
-            resolved = resolve_references(given.features, with_tagged(found[k], arguments=args, dependencies=labels))
+            labelled = repair_dependencies(with_tagged(found[k], arguments=args, dependencies=labels), texts[k])
+            resolved = resolve_references(given.features, labelled)
             found[k] = split_coordination(resolved, given.features.doc)  # one task per coordinated argument
         return [
             Interpretation(instruction=text, tasks=tasks, graph=self.graph(tasks, text)) if tasks

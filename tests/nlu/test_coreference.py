@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from dataclasses import replace
 
 import pytest
 
@@ -228,3 +229,38 @@ def test_condition_host_branch_and_restated_condition_come_first(parse: Parse) -
              task(text, "t2", "check_state", "is", ("theme", "it"), ("state", "cold"), nth=2),
              task(text, "t3", "switching", "turn", ("state", "on"), ("theme", "the kettle"))]
     assert resolve_references(parse(text), tasks)[2].argument("theme").resolved == "the coffee"
+
+
+def restated_tasks(text: str) -> list[Task]:
+    """A dependent before its condition, then another dependent with an elliptical restatement."""
+    tasks = [task(text, "t0", "bringing", "Take", ("theme", "the deckchairs")),
+             task(text, "t1", "check_state", "is", ("theme", "the sun")),
+             task(text, "t2", "placing", "stack", ("theme", "the cushions")),
+             task(text, "t3", "check_state", "is", ("theme", "it"), nth=2)]
+    labels = ["dependent_positive", "conditional", "dependent_negative", "conditional"]
+    return [replace(t, dependency=label) for t, label in zip(tasks, labels)]
+
+
+def test_an_elliptical_restated_condition_is_about_the_condition_it_restates(parse: Parse) -> None:
+    # "if it isn't" says the sun condition again: "it" is the sun, not the cushions its clause follows
+    text = "Take the deckchairs out if the sun is out, or stack the cushions inside if it is not."
+    out = resolve_references(parse(text), restated_tasks(text))
+    assert out[3].argument("theme").resolved == "the sun"
+
+
+def test_a_restated_there_is_the_place_of_the_first_condition_unless_either_says_otherwise(parse: Parse) -> None:
+    text = "The torch may be in the shed, so bring it to the porch; if it is not there, look in the garage."
+    tasks = [task(text, "t0", "check_state", "be", ("theme", "The torch"), ("location", "in the shed")),
+             task(text, "t1", "bringing", "bring", ("theme", "it"), ("goal", "to the porch")),
+             task(text, "t2", "check_state", "is", ("theme", "it"), ("location", "there")),
+             task(text, "t3", "searching", "look", ("location", "in the garage"))]
+    labels = ["conditional", "dependent_positive", "conditional", "dependent_negative"]
+    tasks = [replace(t, dependency=label) for t, label in zip(tasks, labels)]
+    assert resolve_references(parse(text), tasks)[2].argument("location").resolved == "in the shed"
+    text = "The torch may be in the shed, so look on the porch; if it is not there either, look in the garage."
+    tasks = [task(text, "t0", "check_state", "be", ("theme", "The torch"), ("location", "in the shed")),
+             task(text, "t1", "searching", "look", ("location", "on the porch")),
+             task(text, "t2", "check_state", "is", ("theme", "it"), ("location", "there")),
+             task(text, "t3", "searching", "look", ("location", "in the garage"), nth=2)]
+    tasks = [replace(t, dependency=label) for t, label in zip(tasks, labels)]
+    assert resolve_references(parse(text), tasks)[2].argument("location").resolved == "on the porch"

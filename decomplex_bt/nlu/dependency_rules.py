@@ -1,0 +1,192 @@
+"""Dependency rules: deterministic repairs of the dependency tagger's labels where a word settles them.
+
+The CRF labels each task from features of its own neighbourhood; a few
+connectives decide a label whatever the rest of the sentence says, and the
+tagger still misses them now and then. :func:`repair_dependencies` runs after
+the dependency tagger (the Interpreter and the evaluation of the -TF and full
+models call it; the rule baseline does not) and applies, in this order:
+
+1. **The other branch** ("otherwise", "else", "or else", "alternatively",
+   "failing that" opening the task's clause) and **a bare failure clause**
+   ("if that fails", "if it won't start,", "if you can't,", "should that
+   fail", "if not", "if nothing happens", "no luck?") with no task of its own
+   before the task: after a plain command the command becomes the
+   ``conditional`` and the task ``dependent_negative`` ("Open the shed. If
+   that fails, ..."; "try to X, otherwise Y"); after a conditional the task is
+   ``dependent_negative``; after a dependent, "otherwise" / "else" / "if not"
+   give the task the other polarity ("if it's off, switch it on, otherwise
+   unplug it"), while "failing that" and the failure clauses (a failure of the
+   dependent itself) leave it as it is.
+2. **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
+   in B's clause, or "just" before B when the condition does not open with
+   "and") the request A said just before the condition, in its sentence or the
+   one before, is the other branch of C: A gets the polarity opposite to B's.
+   A plain command A before a condition that opens a new clause ("A. If C, B";
+   "A, and in case C, B") with no conditional before it and the same polarity
+   as B is no dependent of C: it becomes ``sequential``.
+3. **Coordinated dependents**: a task joined to the dependent before it by
+   "and" alone (no mark, no "then", "also", "or", "but", "so", no condition
+   word or branch end, not "oh and"), in a sentence with a condition, takes that
+   dependent's label: "if the cabinet isn't closed close it and bring the
+   medicine" runs both in the same branch.
+
+A label a rule changes keeps the confidence the tagger gave its own label.
+The rules are measured on the train, dev and test splits and the blind sets
+(the README's accuracy section): they change no gold label of the corpus.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import replace
+
+from decomplex_bt.contract.interpretation import Task
+from decomplex_bt.graph import ends_branch, freed_by_trailing_end, has_condition_word
+
+_C, _DP, _DN, _S = "conditional", "dependent_positive", "dependent_negative", "sequential"
+_DEPENDENT = (_DP, _DN)
+_OTHER = {_DP: _DN, _DN: _DP}
+
+_OPENS = r"(?:^|[,;:.!?]|\band\b|\bbut\b|\bor\b)\s*"
+_BRANCH = re.compile(_OPENS + r"(?:or\s+)?(?P<word>otherwise|else|alternatively|failing\s+that)\b(?P<rest>.*)$", re.S)
+"""A connective that opens the other branch, and what follows it up to the task."""
+
+_FAILURE = re.compile(
+    _OPENS
+    + r"(?P<phrase>if\s+(?:that|this|it|they|he|she)\s+(?:fails|failed|doesn't|does\s+not|didn't|did\s+not|won't|"
+    r"will\s+not|can't|cannot|isn't|is\s+not|'s\s+not|wasn't|aren't)\b|if\s+not\b|"
+    r"if\s+(?:you|u)\s+(?:can't|cannot|can\s+not|couldn't|could\s+not|are\s+unable|aren't\s+able|don't\s+manage|fail)\b|"
+    r"should\s+(?:that|it|this)\s+fail\b|if\s+nothing\s+happens\b|"
+    r"if\s+(?:that's|that\s+is|it's|it\s+is)\s+(?:not\s+possible|impossible)\b|no\s+luck\b|if\s+unable\b)"
+    r"(?P<clause>[^,;:.!?]*[,;:.!?]?)(?P<rest>.*)$",
+    re.S,
+)
+"""A bare failure clause ("if that fails", "if it won't start,"), the rest of its clause, and what follows."""
+
+_COMPLETE_FAILURE = re.compile(r"(?:\bif\s+not|\bfails?|\bfailed|\bhappens|\bluck|\bpossible|\bimpossible)$")
+"""Failure phrases that are whole without a mark after them ("should that fail go to the study")."""
+
+_INSTEAD = re.compile(r"\b(?:instead|rather|just)\b")
+_AND_CONDITION = re.compile(r"\band\s+(?:\w+\s+){0,3}?(?:if|when|in\s+case)\b")
+_CONDITION_OPENER = r"(?:if|when|whenever|in\s+case|provided|assuming|once|should|as\s+long\s+as)\b"
+_NEW_CLAUSE_CONDITION = re.compile(r"(?:[,;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\b)\s*(?:\w+\s+){0,3}?" + _CONDITION_OPENER)
+"""A condition that opens a clause of its own ("..., but if", "; in case", ". If")."""
+_NEW_SENTENCE_CONDITION = re.compile(r"(?:[;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\b)\s*(?:\w+\s+){0,3}?" + _CONDITION_OPENER)
+"""The same, not after a bare comma ("A, if C, ..." may be A's own trailing condition)."""
+
+_MARK = re.compile(r"[,;:.!?]")
+_JOINING_WORDS = re.compile(r"\b(?:then|also|or|but|so)\b|\boh\s+and\b")
+
+
+def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
+    """``tasks`` (in textual order, labelled by the tagger) with the labels the rules of the module settle."""
+    ordered = sorted(tasks, key=lambda t: (t.lexical_unit.start, t.lexical_unit.end))
+    labels = [t.dependency for t in ordered]
+    _other_branch(ordered, labels, text)
+    _retroactive(ordered, labels, text)
+    _coordinated(ordered, labels, text)
+    changed = {t.id: label for t, label in zip(ordered, labels) if label != t.dependency}
+    return [replace(t, dependency=changed[t.id]) if t.id in changed else t for t in tasks]
+
+
+def _between(text: str, first: Task, second: Task) -> str:
+    return text[first.lexical_unit.end : second.lexical_unit.start].lower().replace("\u2019", "'")
+
+
+def _bare(rest: str) -> bool:
+    """Whether only fill words stand between a connective's clause and the task (no mark after them)."""
+    return not _MARK.search(rest.strip(" ,"))
+
+
+def _connective(between: str) -> str | None:
+    """The kind of connective that opens the task's clause: "other", "failing", "failure" or None."""
+    if (m := _BRANCH.search(between)) and _bare(m["rest"]) and not has_condition_word(m["rest"]):
+        return "failing" if m["word"].startswith("failing") else "other"
+    m = _FAILURE.search(between)
+    if m is None or not _bare(m["rest"]) or has_condition_word(m["rest"]):
+        return None
+    closed = _MARK.search(m["clause"][-1:]) is not None
+    whole = not m["clause"].strip() and _COMPLETE_FAILURE.search(m["phrase"]) is not None
+    if not (closed or whole):
+        return None  # "if you can't find it": the task is the failure clause's own verb
+    return "other" if re.fullmatch(r"if\s+not", m["phrase"]) else "failure"
+
+
+def _other_branch(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 1: the task after "otherwise" / a bare failure clause."""
+    for i in range(1, len(tasks)):
+        if labels[i] == _C:
+            continue  # "otherwise they might be in the bathroom": a condition of its own
+        kind = _connective(_between(text, tasks[i - 1], tasks[i]))
+        if kind is None:
+            continue
+        before = labels[i - 1]
+        if before in _DEPENDENT:
+            if kind == "other":
+                labels[i] = _OTHER[before]
+        elif before == _C:
+            labels[i] = _DN
+        else:
+            labels[i - 1], labels[i] = _C, _DN
+
+
+def _retroactive(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 2: the request before a condition that opens a clause of its own."""
+    for i in range(1, len(tasks) - 1):
+        if labels[i] != _C:
+            continue
+        request, condition, branch = tasks[i - 1], tasks[i], tasks[i + 1]
+        if labels[i - 1] == _C or labels[i + 1] not in _DEPENDENT or branch.sentence != condition.sentence:
+            continue
+        lead = _between(text, request, condition)
+        if condition.sentence - request.sentence > 1 or not _NEW_CLAUSE_CONDITION.search(lead) or "unless" in lead:
+            continue
+        if any(labels[j] == _C and tasks[j].sentence == request.sentence for j in range(i - 1)):
+            continue  # the request is in the branch of a condition of its own sentence
+        if _instead(text, tasks, i) and not _coordinated_with_previous(tasks, labels, i - 1, text):
+            labels[i - 1] = _OTHER[labels[i + 1]]
+        elif labels[i - 1] == labels[i + 1] and _C not in labels[: i - 1] and _NEW_SENTENCE_CONDITION.search(lead):
+            labels[i - 1] = _S
+
+
+def _instead(text: str, tasks: list[Task], condition: int) -> bool:
+    """Whether the first task after the condition says "instead" / "rather" (or "just" before it)."""
+    branch = tasks[condition + 1]
+    end = tasks[condition + 2].lexical_unit.start if condition + 2 < len(tasks) else len(text)
+    after = re.split(r"[.;!?]", text[branch.lexical_unit.start : end].lower())[0]
+    before = _MARK.split(_between(text, tasks[condition], branch))[-1]
+    cue = _INSTEAD.search(before + " " + after)
+    if cue is None:
+        return False
+    # "take it to grandpa, and if he is asleep just lay it over his legs": "just" is "simply" there
+    return cue.group(0) != "just" or not _AND_CONDITION.search(_between(text, tasks[condition - 1], tasks[condition]))
+
+
+def _coordinated_with_previous(tasks: list[Task], labels: list[str], i: int, text: str) -> bool:
+    """Whether ``tasks[i]`` is the second of two requests joined without a mark ("get the milk and put it ...")."""
+    return (
+        i >= 1
+        and tasks[i - 1].sentence == tasks[i].sentence
+        and labels[i - 1] == labels[i]
+        and not _MARK.search(_between(text, tasks[i - 1], tasks[i]))
+    )
+
+
+def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 3: a task joined to the dependent before it by a bare "and"."""
+    for i in range(1, len(tasks)):
+        first, task = tasks[i - 1], tasks[i]
+        if labels[i - 1] not in _DEPENDENT or labels[i] in (labels[i - 1], _C) or first.sentence != task.sentence:
+            continue
+        between = _between(text, first, task)
+        if _MARK.search(between) or not re.search(r"\band\b", between) or _JOINING_WORDS.search(between):
+            continue
+        if has_condition_word(between) or ends_branch(between):
+            continue
+        if freed_by_trailing_end(text, task, tasks[i + 1] if i + 1 < len(tasks) else None):
+            continue
+        conditioned = any(labels[j] == _C and tasks[j].sentence == task.sentence for j in range(len(tasks)))
+        start = max(text.rfind(mark, 0, first.lexical_unit.start) for mark in ".!?") + 1
+        if conditioned or has_condition_word(text[start : first.lexical_unit.start]):
+            labels[i] = labels[i - 1]
