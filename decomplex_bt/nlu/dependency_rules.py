@@ -30,6 +30,20 @@ models call it; the rule baseline does not) and applies, in this order:
    dependent's label: "if the cabinet isn't closed close it and bring the
    medicine" runs both in the same branch.
 
+4. **Too early for the first condition**: a dependent said before any
+   conditional is sequential unless it stands in the first conditional's
+   sentence or, when that conditional opens its sentence, in the run of
+   same-label dependents closing the sentence before ("Feed the cat. Refill
+   the bowl. If the tray is full, empty it instead": the feeding is
+   sequential).
+5. **The polarity of a restated condition**: a conditional that restates an
+   earlier one (:func:`decomplex_bt.graph.same_condition`) without naming
+   anything of its own ("if it isn't", "if you can't find one there") gives
+   its dependent (the one whose clause it closes, "..., or put it on the rack
+   if it isn't", or the one after it) ``dependent_negative`` when exactly one
+   of the two sayings is negated ("not", "n't", "never", "no", "neither",
+   "cannot", "unless", ...), ``dependent_positive`` otherwise.
+
 A label a rule changes keeps the confidence the tagger gave its own label.
 The rules are measured on the train, dev and test splits and the blind sets
 (the README's accuracy section): they change no gold label of the corpus.
@@ -42,7 +56,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from decomplex_bt.contract.interpretation import Task
-from decomplex_bt.graph import ends_branch, freed_by_trailing_end, has_condition_word
+from decomplex_bt.graph import CONDITION_OPENERS, ends_branch, freed_by_trailing_end, has_condition_word, same_condition
 
 _C, _DP, _DN, _S = "conditional", "dependent_positive", "dependent_negative", "sequential"
 _DEPENDENT = (_DP, _DN)
@@ -76,6 +90,7 @@ _NEW_SENTENCE_CONDITION = re.compile(r"(?:[;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\
 """The same, not after a bare comma ("A, if C, ..." may be A's own trailing condition)."""
 
 _MARK = re.compile(r"[,;:.!?]")
+_JOINED = re.compile(r"\b(?:and|but|or|then|so)\b")
 _JOINING_WORDS = re.compile(r"\b(?:then|also|or|but|so)\b|\boh\s+and\b")
 
 
@@ -86,6 +101,8 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     _other_branch(ordered, labels, text)
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
+    _too_early(ordered, labels)
+    _restated_polarity(ordered, labels, text)
     changed = {t.id: label for t, label in zip(ordered, labels) if label != t.dependency}
     return [replace(t, dependency=changed[t.id]) if t.id in changed else t for t in tasks]
 
@@ -137,14 +154,15 @@ def _retroactive(tasks: list[Task], labels: list[str], text: str) -> None:
         if labels[i] != _C:
             continue
         request, condition, branch = tasks[i - 1], tasks[i], tasks[i + 1]
-        if labels[i - 1] == _C or labels[i + 1] not in _DEPENDENT or branch.sentence != condition.sentence:
+        if labels[i - 1] == _C or labels[i + 1] not in _DEPENDENT or branch.sentence - condition.sentence > 1:
             continue
         lead = _between(text, request, condition)
         if condition.sentence - request.sentence > 1 or not _NEW_CLAUSE_CONDITION.search(lead) or "unless" in lead:
             continue
         if any(labels[j] == _C and tasks[j].sentence == request.sentence for j in range(i - 1)):
             continue  # the request is in the branch of a condition of its own sentence
-        if _instead(text, tasks, i) and not _coordinated_with_previous(tasks, labels, i - 1, text):
+        if branch.sentence == condition.sentence and _instead(text, tasks, i) and not (
+                _coordinated_with_previous(tasks, labels, i - 1, text)):
             labels[i - 1] = _OTHER[labels[i + 1]]
         elif labels[i - 1] == labels[i + 1] and _C not in labels[: i - 1] and _NEW_SENTENCE_CONDITION.search(lead):
             labels[i - 1] = _S
@@ -190,3 +208,97 @@ def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
         start = max(text.rfind(mark, 0, first.lexical_unit.start) for mark in ".!?") + 1
         if conditioned or has_condition_word(text[start : first.lexical_unit.start]):
             labels[i] = labels[i - 1]
+
+
+def _too_early(tasks: list[Task], labels: list[str]) -> None:
+    """Rule 4: a dependent said before any condition, too far before the first one to be its branch.
+
+    The dependents the first condition may take from before it are those of
+    its own sentence, or, when it opens its sentence, the run of same-label
+    dependents that closes the sentence before ("Get my jumper and bring it
+    to me. If it is not in the wardrobe, ..."). Any earlier one is sequential.
+    """
+    first = next((j for j, label in enumerate(labels) if label == _C), None)
+    if first is None:
+        return
+    sentence = tasks[first].sentence
+    reach = first
+    while reach > 0 and labels[reach - 1] in _DEPENDENT and tasks[reach - 1].sentence == sentence:
+        reach -= 1
+    if reach == first:
+        while (
+            reach > 0
+            and labels[reach - 1] in _DEPENDENT
+            and tasks[reach - 1].sentence == sentence - 1
+            and (reach == first or labels[reach - 1] == labels[reach])
+        ):
+            reach -= 1
+    for i in range(reach):
+        if labels[i] in _DEPENDENT:
+            labels[i] = _S
+
+
+_NEGATION = re.compile(
+    r"\b(?:not|never|no|neither|nor|none|nothing|cannot|unable|unless|cant|dont|doesnt|didnt|isnt|arent|wasnt|wont|couldnt|havent|hasnt)\b|n't\b"
+)
+_CONDITION_WORD = re.compile(r"\b(?:" + "|".join(sorted(CONDITION_OPENERS)) + r"|should|case)\b")
+
+
+def _negated(text: str, tasks: list[Task], i: int) -> bool:
+    """Whether the condition of ``tasks[i]`` is said negated ("if it isn't", "if you can't find it")."""
+    start = tasks[i - 1].lexical_unit.end if i else 0
+    lead = text[start : tasks[i].lexical_unit.start].lower().replace("\u2019", "'")
+    openers = list(_CONDITION_WORD.finditer(lead))
+    head = lead[openers[-1].start() :] if openers else _MARK.split(lead)[-1]  # from the condition word on
+    end = tasks[i + 1].lexical_unit.start if i + 1 < len(tasks) else len(text)
+    tail = _MARK.split(text[tasks[i].lexical_unit.end : end].lower().replace("\u2019", "'"))[0]
+    cut = min((m.start() for m in (_CONDITION_WORD.search(tail), _JOINED.search(tail)) if m is not None), default=len(tail))
+    said = text[tasks[i].lexical_unit.start : tasks[i].lexical_unit.end].lower() + tail[:cut]  # "isnt": "is" + "nt"
+    return bool(_NEGATION.search(head + " " + said))
+
+
+def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 5: the dependents of a restated condition take their polarity from the two sayings.
+
+    "Carry the plants out if the sun is out, or leave them inside if it isn't":
+    the restatement is negated and the first saying is not, so its dependent
+    is ``dependent_negative``; with both or neither negated it is positive.
+    """
+    root: dict[int, int] = {}  # each restatement -> the first saying of its condition
+    for i, task in enumerate(tasks):
+        if labels[i] != _C:
+            continue
+        said = next((j for j in range(i - 1, -1, -1) if labels[j] == _C and same_condition(tasks[j], task)), None)
+        if said is None:
+            continue
+        first = root[i] = root.get(said, said)
+        if not _elliptical(text, task):
+            continue
+        polarity = _DN if _negated(text, tasks, i) != _negated(text, tasks, first) else _DP
+        if i and labels[i - 1] in _DEPENDENT and tasks[i - 1].sentence == task.sentence and (
+                i - 1 > first and _trails(text, tasks[i - 1], task) and _opens_clause(text, tasks, i - 1)):
+            labels[i - 1] = polarity  # "..., or leave them inside if it isn't"
+        elif i + 1 < len(tasks) and labels[i + 1] in _DEPENDENT and tasks[i + 1].sentence == task.sentence:
+            labels[i + 1] = polarity  # "...; if it isn't, leave them inside"
+
+
+def _trails(text: str, dependent: Task, condition: Task) -> bool:
+    """Whether ``condition`` is said right after ``dependent``'s clause, with no mark before its condition word."""
+    between = _between(text, dependent, condition)
+    opener = _CONDITION_WORD.search(between)
+    return opener is not None and not _MARK.search(between[: opener.start()]) and not _JOINED.search(
+        between[: opener.start()])
+
+
+def _opens_clause(text: str, tasks: list[Task], i: int) -> bool:
+    """Whether ``tasks[i]`` opens a clause of its own (a mark or "or" before it, after the task before)."""
+    between = _between(text, tasks[i - 1], tasks[i]) if i else ""
+    return bool(_MARK.search(between) or re.search(r"\bor\b", between))
+
+
+_PRO_FORMS = frozenset("it they them she he one ones some any there that this those".split())
+
+
+def _elliptical(text: str, task: Task) -> bool:
+    """Whether a condition names nothing of its own ("if it isn't", "if you can't find one there")."""
+    return all(re.sub(r"^(?:in|on|at|from)\s+", "", a.text.lower()) in _PRO_FORMS for a in task.arguments)

@@ -160,3 +160,57 @@ def test_and_without_a_condition_in_the_sentence_changes_nothing(nlp) -> None:
     text = "The soup might be cold. Heat it up. Serve it and wash the pot."
     assert repaired(nlp, text, "check_state be c | theme=The soup | state=cold", "switching Heat dp | theme=it->The soup",
                     "placing Serve dp | theme=it->The soup", "placing wash s | theme=the pot") == ["c", "dp", "dp", "s"]
+
+
+# -- rule 4: dependents said too early for the first condition ----------------------------------
+
+
+def test_a_dependent_two_sentences_before_the_condition_is_sequential(nlp) -> None:
+    text = "Feed the cat. Refill her water bowl. If the litter tray is full, empty it instead."
+    assert repaired(nlp, text, "bringing Feed dp | theme=the cat", "placing Refill dn | theme=her water bowl",
+                    "check_state is c | theme=the litter tray | state=full", "placing empty dp | theme=it->the litter tray"
+                    ) == ["s", "dn", "c", "dp"]
+
+
+def test_the_requests_closing_the_sentence_before_a_condition_stay_its_dependents(nlp) -> None:
+    text = "Fetch the atlas from the study and give it to Sam. If it is not on the shelf, look on the desk."
+    assert repaired(nlp, text, "bringing Fetch dp | theme=the atlas | source=from the study",
+                    "bringing give dp | theme=it->the atlas | beneficiary=to Sam",
+                    "check_state is c | theme=it->the atlas | location=on the shelf",
+                    "searching look dn | location=on the desk") == ["dp", "dp", "c", "dn"]
+
+
+def test_a_request_before_a_sentence_with_a_trailing_condition_is_sequential(nlp) -> None:
+    text = "Wipe the table. After that, set out the plates if the guests have arrived."
+    assert repaired(nlp, text, "placing Wipe dp | theme=the table", "placing set dp | theme=the plates",
+                    "check_state arrived c | theme=the guests") == ["s", "dp", "c"]
+
+
+# -- rule 5: the polarity of a restated condition ------------------------------------------------
+
+
+def test_or_if_it_isnt_makes_the_second_request_the_negative_branch(nlp) -> None:
+    text = "Hang the washing outside if the sky is clear, or put it on the rack if it isn't."
+    tasks = tagged(nlp, text, "placing Hang dp | theme=the washing | goal=outside",
+                   "check_state is c | theme=the sky | state=clear", "placing put dp | theme=it->the washing | goal=on the rack",
+                   "check_state is c | theme=it->the sky")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["dp", "c", "dn", "c"]
+    assert graph_words(text, fixed) == [{"is": (["Hang"], ["put"])}]
+
+
+def test_a_restatement_said_plainly_after_a_negated_one_is_the_positive_branch(nlp) -> None:
+    text = "Check whether the porch light is off. If it isn't, switch it off. If it is, lock the front door."
+    assert repaired(nlp, text, "check_state Check c | theme=the porch light | state=off",
+                    "check_state is@2 c | theme=it->the porch light", "switching switch dp | theme=it->the porch light | state=off",
+                    "check_state is c | theme=it->the porch light", "closing lock dn | theme=the front door"
+                    ) == ["c", "c", "dn", "c", "dp"]
+
+
+def test_a_restatement_that_names_a_new_state_keeps_the_taggers_polarity(nlp) -> None:
+    # "if she has left" is no negation word: the rule cannot tell, and leaves the label alone
+    text = "If Mia is still in her room, give her the parcel. If she has left, put it by the door."
+    assert repaired(nlp, text, "check_state is c | theme=Mia | location=in her room",
+                    "bringing give dp | beneficiary=her->Mia | theme=the parcel",
+                    "check_state left c | theme=she->Mia | state=left",
+                    "placing put dn | theme=it->the parcel | goal=by the door") == ["c", "dp", "c", "dn"]

@@ -63,10 +63,10 @@
 - id: ha-0089
   text: "please get me a glass of juice from the fridge, and if there is not any juice, bring me some water instead"
   tasks:
-    - "bringing get s | beneficiary=me | theme=a glass of juice | source=from the fridge"
+    - "bringing get dp | beneficiary=me | theme=a glass of juice | source=from the fridge"
     - "check_state is c | theme=any juice"
     - "bringing bring dn | beneficiary=me | theme=some water"
-  note: "the test comes after the first request"
+  note: "the test comes after the first request; 'instead' makes the get its other branch"
 - id: ha-0090
   text: "Check whether my laptop is plugged in. If it is not, take it from the desk and put it on the coffee table."
   tasks:

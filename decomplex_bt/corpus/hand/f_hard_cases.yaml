@@ -314,7 +314,7 @@
   text: "Verify that the fridge door is shut. If it isn't, shut it. If it is, just bring me the butter."
   tasks:
     - "check_state Verify c | theme=the fridge door | state=shut"
-    - "check_state is c | theme=it->the fridge door"
+    - "check_state is@2 c | theme=it->the fridge door"
     - "closing shut dn | theme=it->the fridge door"
     - "check_state is c | theme=it->the fridge door"
     - "bringing bring dp | beneficiary=me | theme=the butter"

@@ -387,7 +387,7 @@
   tasks:
     - "motion pop s | goal=into the garage"
     - "check_state see c | theme=the freezer door | state=shut"
-    - "check_state is c | theme=it->the freezer door"
+    - "check_state is@2 c | theme=it->the freezer door"
     - "closing shut dn | theme=it->the freezer door"
     - "bringing bring s | beneficiary=me | theme=a bag of peas | source=from the freezer"
   note: "'oh and' starts a new request outside the branch"
