@@ -90,6 +90,7 @@ _NEW_SENTENCE_CONDITION = re.compile(r"(?:[;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\
 """The same, not after a bare comma ("A, if C, ..." may be A's own trailing condition)."""
 
 _MARK = re.compile(r"[,;:.!?]")
+_THEN_AFTER_MARK = re.compile(r"[,;:]\s*(?:and\s+)?then\b")
 _JOINED = re.compile(r"\b(?:and|but|or|then|so)\b")
 _JOINING_WORDS = re.compile(r"\b(?:then|also|or|but|so)\b|\boh\s+and\b")
 
@@ -200,10 +201,13 @@ def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
         between = _between(text, first, task)
         if _MARK.search(between) or not re.search(r"\band\b", between) or _JOINING_WORDS.search(between):
             continue
-        if has_condition_word(between) or ends_branch(between):
-            continue
+        if has_condition_word(between) or ends_branch(between) or not between.replace("and", "").strip():
+            continue  # "come and find me" is one request
         if freed_by_trailing_end(text, task, tasks[i + 1] if i + 1 < len(tasks) else None):
             continue
+        lead = _between(text, tasks[i - 2], first) if i >= 2 else ""
+        if ends_branch(lead) or _THEN_AFTER_MARK.search(lead):
+            continue  # the first one's clause already ended the branch ("..., then get the mugs and put them ...")
         conditioned = any(labels[j] == _C and tasks[j].sentence == task.sentence for j in range(len(tasks)))
         start = max(text.rfind(mark, 0, first.lexical_unit.start) for mark in ".!?") + 1
         if conditioned or has_condition_word(text[start : first.lexical_unit.start]):

@@ -214,3 +214,19 @@ def test_a_restatement_that_names_a_new_state_keeps_the_taggers_polarity(nlp) ->
                     "bringing give dp | beneficiary=her->Mia | theme=the parcel",
                     "check_state left c | theme=she->Mia | state=left",
                     "placing put dn | theme=it->the parcel | goal=by the door") == ["c", "dp", "c", "dn"]
+
+
+def test_and_after_a_dependent_whose_clause_ended_the_branch_changes_nothing(nlp) -> None:
+    # ", then" ended the branch before "fetch": what is joined to it is no dependent either
+    text = "Unless the hall light is on, switch it on, then fetch the boots from the porch and put them by the stove."
+    assert repaired(nlp, text, "check_state is c | theme=the hall light | state=on",
+                    "switching switch dn | theme=it->the hall light | state=on",
+                    "bringing fetch dn | theme=the boots | source=from the porch",
+                    "placing put s | theme=them->the boots | goal=by the stove") == ["c", "dn", "dn", "s"]
+
+
+def test_come_and_find_is_one_request(nlp) -> None:
+    text = "If the soup is ready, switch off the hob, and come and find me in the garden."
+    assert repaired(nlp, text, "check_state is c | theme=the soup | state=ready",
+                    "switching switch dp | state=off | theme=the hob", "motion come dp",
+                    "searching find s | theme=me | location=in the garden") == ["c", "dp", "dp", "s"]
