@@ -200,7 +200,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     type_of = {task.id: task.type for task in tasks}
     host_of = _condition_hosts(doc, tasks) if end else {}
     branches = _branch_tasks(text, tasks) if end else set()
-    restating = _restatements(tasks, {key for key, pronoun in zip(order, pronouns) if pronoun is not None}) if end else {}
+    restating = _restatements(tasks, {key: pronoun for key, pronoun in zip(order, pronouns) if pronoun is not None}) if end else {}
 
     seen: list[_Mention] = []
     for key, span, pronoun, wanted in zip(order[:end], spans, pronouns, to_resolve):
@@ -209,7 +209,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
         if wanted and pronoun is not None:  # (wanted implies a pronoun)
             earlier = [m for m in seen if m.task_id != task_id]
             restated = restating.get(task_id, frozenset())
-            if _EITHER.match(text, arg.end):
+            if ADDITIVE.match(text, arg.end):
                 restated = frozenset()  # "if it's not there either": the place just named, not the first one
             preferences = _preferences(type_of[task_id], host_of.get(task_id), task_id in branches, restated)
             value = _antecedent(pronoun, earlier, preferences, restated)
@@ -247,7 +247,7 @@ def _condition_hosts(doc: Doc, tasks: list[Task]) -> dict[str, str]:
     return hosts
 
 
-def _restatements(tasks: list[Task], pronoun_args: set[tuple[str, int]]) -> dict[str, frozenset[str]]:
+def _restatements(tasks: list[Task], pronoun_args: dict[tuple[str, int], str]) -> dict[str, frozenset[str]]:
     """Each elliptical restated condition's id -> the ids of the earlier conditionals of its type.
 
     A conditional whose arguments are all pro-forms ("if it isn't", "if it's
@@ -255,7 +255,8 @@ def _restatements(tasks: list[Task], pronoun_args: set[tuple[str, int]]) -> dict
     without naming anything: its pronouns are about what the earlier
     condition of its type was about, not about the task its clause modifies
     ("open the garage if the car is outside, or put the parcel on the porch if
-    it isn't": "it" is the car).
+    it isn't": "it" is the car). A quantity ("if there are any left") is about
+    its own clause's thing, not a restatement.
     """
     out: dict[str, frozenset[str]] = {}
     earlier: list[Task] = []
@@ -263,7 +264,8 @@ def _restatements(tasks: list[Task], pronoun_args: set[tuple[str, int]]) -> dict
         if task.dependency != "conditional" or task.type not in CONDITIONAL_TYPES:
             continue
         same = frozenset(t.id for t in earlier if t.type == task.type)
-        if same and task.arguments and all((task.id, i) in pronoun_args for i in range(len(task.arguments))):
+        words = [pronoun_args.get((task.id, i)) for i in range(len(task.arguments))]
+        if same and words and all(w is not None and w not in _QUANTITIES for w in words):
             out[task.id] = same
         earlier.append(task)
     return out
@@ -282,7 +284,9 @@ def _branch_tasks(text: str, tasks: list[Task]) -> set[str]:
 
 Preference = Callable[[_Mention], bool]
 
-_EITHER = re.compile(r"\s+(?:either|too|as\s+well)\b", re.I)
+ADDITIVE = re.compile(r"\s+(?:either|too|as\s+well)\b", re.I)
+"""Words after a pro-form that make it about something new ("if it's not there **either**")."""
+_QUANTITIES = frozenset({"some", "any"})
 
 
 def _preferences(task_type: str, host: str | None, branch: bool, restated: frozenset[str] = frozenset()) -> list[Preference]:

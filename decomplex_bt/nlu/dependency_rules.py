@@ -57,6 +57,7 @@ from dataclasses import replace
 
 from decomplex_bt.contract.interpretation import Task
 from decomplex_bt.graph import CONDITION_OPENERS, ends_branch, freed_by_trailing_end, has_condition_word, same_condition
+from decomplex_bt.nlu.coreference import ADDITIVE
 
 _C, _DP, _DN, _S = "conditional", "dependent_positive", "dependent_negative", "sequential"
 _DEPENDENT = (_DP, _DN)
@@ -276,8 +277,8 @@ def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
         if said is None:
             continue
         first = root[i] = root.get(said, said)
-        if not _elliptical(text, task):
-            continue
+        if not _elliptical(text, task) or any(ADDITIVE.match(text, a.end) for a in task.arguments):
+            continue  # "if it's not there either" is a new condition, on the place just named
         polarity = _DN if _negated(text, tasks, i) != _negated(text, tasks, first) else _DP
         if i and labels[i - 1] in _DEPENDENT and tasks[i - 1].sentence == task.sentence and (
                 i - 1 > first and _trails(text, tasks[i - 1], task) and _opens_clause(text, tasks, i - 1)):

@@ -264,3 +264,15 @@ def test_a_restated_there_is_the_place_of_the_first_condition_unless_either_says
              task(text, "t3", "searching", "look", ("location", "in the garage"), nth=2)]
     tasks = [replace(t, dependency=label) for t, label in zip(tasks, labels)]
     assert resolve_references(parse(text), tasks)[2].argument("location").resolved == "on the porch"
+
+
+def test_a_quantity_in_a_trailing_condition_is_about_its_own_clause(parse: Parse) -> None:
+    # "if there are any left" is no restatement of the first check: "any" is the biscuits
+    text = "See if the oven is hot, switch it off if so, and then bring me a biscuit if there are any left."
+    tasks = [task(text, "t0", "check_state", "See", ("theme", "the oven")),
+             task(text, "t1", "switching", "switch", ("theme", "it")),
+             task(text, "t2", "bringing", "bring", ("theme", "a biscuit")),
+             task(text, "t3", "check_state", "are", ("theme", "any"))]
+    labels = ["conditional", "dependent_positive", "dependent_positive", "conditional"]
+    tasks = [replace(t, dependency=label) for t, label in zip(tasks, labels)]
+    assert resolve_references(parse(text), tasks)[3].argument("theme").resolved == "a biscuit"

@@ -230,3 +230,11 @@ def test_come_and_find_is_one_request(nlp) -> None:
     assert repaired(nlp, text, "check_state is c | theme=the soup | state=ready",
                     "switching switch dp | state=off | theme=the hob", "motion come dp",
                     "searching find s | theme=me | location=in the garden") == ["c", "dp", "dp", "s"]
+
+
+def test_not_there_either_is_a_new_condition_not_a_restatement(nlp) -> None:
+    # the second check is about the place just named: both branches run when the tea is missing twice
+    text = "If the tea isn't in the caddy look in the pantry and if it's not there either just bring me coffee"
+    assert repaired(nlp, text, "check_state is c | theme=the tea | location=in the caddy",
+                    "searching look dn | location=in the pantry", "check_state 's c | theme=it->the tea | location=there",
+                    "bringing bring dn | beneficiary=me | theme=coffee") == ["c", "dn", "c", "dn"]
