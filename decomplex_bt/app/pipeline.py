@@ -313,24 +313,34 @@ class Pipeline:
                                           "robot": self.config.robot}) as recorder:
             yield RunRecording(fan_out(recorder, *self.observers), file)
 
+    def scene_sink(self, sink: EventSink, world: WorldModel) -> EventSink:
+        """``sink`` with every world state recorded to it drawn as a 3D scene too (a NullSink stays one)."""
+        if isinstance(sink, NullSink):
+            return sink
+        from decomplex_bt.recording.scene3d import SceneChannels
+
+        return SceneChannels(sink, world, self.config.keys)
+
     def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Answerer | None = None,
             sink: EventSink | None = None, recording: str | None = None, on_status: StatusHook | None = None,
             cancel: threading.Event | None = None, instruction_id: str | None = None,
-            received: Status | None = None, on_tick: TickHook | None = None) -> RunReport:
+            received: Status | None = None, on_tick: TickHook | None = None, scene: bool = True,
+            world_state: WorldState | None = None) -> RunReport:
         """Carry out ``text`` in ``world`` through the robot reachable on ``session`` and report how it went.
 
         ``answerer`` answers grounding questions (None: questions reject);
         ``sink`` is where the run is recorded and ``recording`` the file's
         name for the report (see :meth:`recording`); ``received`` is the
         received status already sent for this instruction (the service's,
-        with its queue position), recorded instead of a new one.
+        with its queue position), recorded instead of a new one. ``scene=False``:
+        ``sink`` draws the 3D scene itself (the caller put :meth:`scene_sink` in it).
+        ``world_state``: the world's current state when the caller already has
+        it (the service follows the world's samples); None: the world is asked.
         """
         instruction_id = instruction_id or (received.id if received is not None else new_id())
         sink = sink or NullSink()
-        if not isinstance(sink, NullSink):  # every recorded world state is drawn as a 3D scene too
-            from decomplex_bt.recording.scene3d import SceneChannels
-
-            sink = SceneChannels(sink, world, self.config.keys)
+        if scene:
+            sink = self.scene_sink(sink, world)
         run = _Run(self, world, session, sink, on_status, cancel or threading.Event(),
                    RunReport(RECEIVED, text if isinstance(text, str) else repr(text), instruction_id,
                              recording=recording))
@@ -341,11 +351,12 @@ class Pipeline:
                 raise InputError("the instruction is empty: say what the robot should do")
 
             # the world's state is asked for now and read after interpreting: the question travels meanwhile
-            world_state = request_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s)
+            read_state = ((lambda: world_state) if world_state is not None else
+                          request_world_state(session, self.config.keys, timeout_s=self.config.state_timeout_s))
             interpretation = run.timed("interpret_ms", self.interpret, text, world)
             run.interpreted(interpretation)
 
-            state = world_state()
+            state = read_state()
             run.sink.record(self.config.keys.world_state, state.to_dict())
             plan = run.timed("plan_ms", self.plan, interpretation, world, answerer=answerer, state=state)
             run.planned(plan)

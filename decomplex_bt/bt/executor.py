@@ -2,7 +2,10 @@
 
 Ticking is cheap (py_trees visits each node in microseconds) and never
 blocks: the skill behaviours poll their replies, so the loop ticks every
-``period_s`` and reacts to a cancel within one period. A cancelled or
+``period_s`` (the first tick at once) and reacts to a cancel within one
+period. After the first tick it steps aside for a moment
+(:data:`FIRST_TICK_YIELD_S`) before the tick's bookkeeping, so a world in the
+same process takes the first request without waiting for it. A cancelled or
 overdue tree is stopped with INVALID, which makes the running skill put a
 cancel to the world.
 """
@@ -26,6 +29,11 @@ Status = py_trees.common.Status
 TickHook = Callable[[py_trees.trees.BehaviourTree, int], None]
 
 DEFAULT_PERIOD_S = 0.01
+
+#: after the first tick has sent the run's first request, the executor lets go of the interpreter this
+#: long before it snapshots and reports the tick: a world in the same process (``serve``'s and ``run``'s
+#: embedded one) needs the GIL to take the request, and would otherwise wait for that bookkeeping
+FIRST_TICK_YIELD_S = 0.001
 
 
 @dataclass
@@ -88,6 +96,8 @@ def execute(
         while True:
             tree.tick()
             ticks += 1
+            if ticks == 1 and tree.root.status == Status.RUNNING:
+                cancel.wait(FIRST_TICK_YIELD_S)
             _observe(tree, ticks, publisher, on_tick)
             if tree.root.status in (Status.SUCCESS, Status.FAILURE):
                 break

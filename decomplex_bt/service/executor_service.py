@@ -57,9 +57,10 @@ from decomplex_bt.contract.messages import (
 from decomplex_bt.contract.sink import EventSink, NullSink
 from decomplex_bt.contract.status import FAILURE, REJECTED, SUCCESS, Status, is_terminal
 from decomplex_bt.contract.world import WorldModel
+from decomplex_bt.contract.world_state import WorldState
 from decomplex_bt.service.answerer import DEFAULT_QUESTION_TIMEOUT_S, AnswerRouter, ZenohAnswerer
 from decomplex_bt.transport.session import put_reliably
-from decomplex_bt.transport.world_client import wait_for_world
+from decomplex_bt.transport.world_client import LatestWorldState, wait_for_world
 
 log = logging.getLogger(__name__)
 
@@ -77,6 +78,10 @@ MAX_QUEUED_INSTRUCTIONS = 2000
 #: interpret queries waiting at most; one more is answered at once with an error ("busy")
 MAX_PENDING_QUERIES = 64
 
+
+#: a state the world published at most this long ago is planned from without asking the world again
+#: (it publishes 5 times a second by default, and after each skill)
+FRESH_STATE_S = 1.0
 
 #: wall seconds one instruction may execute at the service before it fails (``serve --run-timeout``)
 DEFAULT_RUN_TIMEOUT_S = 600.0
@@ -123,9 +128,12 @@ class InstructionPipeline(Protocol):
 
     def recording(self, world: str, instruction_id: str) -> AbstractContextManager[_Recording]: ...
 
+    def scene_sink(self, sink: EventSink, world: WorldModel) -> EventSink: ...
+
     def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Any,
             sink: EventSink | None, recording: str | None, on_status: Callable[[Status], None] | None,
-            cancel: threading.Event | None, instruction_id: str | None, received: Status | None) -> Any: ...
+            cancel: threading.Event | None, instruction_id: str | None, received: Status | None,
+            scene: bool, world_state: WorldState | None) -> Any: ...
 
 
 @dataclass
@@ -168,6 +176,7 @@ class ExecutorService:
         self._latest_lock = threading.Lock()
         self._stop = threading.Event()
         self._world_alive = threading.Event()  # the world's liveliness token is there
+        self._world_state: LatestWorldState | None = None  # what the world last published
         self._router = AnswerRouter()
         self._declared: list[Any] = []
         self._threads: list[threading.Thread] = []
@@ -182,6 +191,8 @@ class ExecutorService:
     def __enter__(self) -> ExecutorService:
         _ = self.pipeline.interpreter  # loaded before the first instruction arrives, not while it waits
         s = self.session
+        # parsed on the dispatch thread as it comes while idle, so the next instruction finds it ready
+        self._world_state = LatestWorldState(s, self.keys, on_sample=lambda: self._inbox.put(("world_state", None)))
         self._declared = [
             s.declare_subscriber(self.keys.instruction, lambda smp: self._inbox.put(("instruction", smp.payload.to_bytes()))),
             s.declare_subscriber(self.keys.cancel, lambda smp: self._inbox.put(("cancel", smp.payload.to_bytes()))),
@@ -247,6 +258,8 @@ class ExecutorService:
             except Exception:  # already gone with the session
                 pass
         self._declared = []
+        if self._world_state is not None:
+            self._world_state.close()
 
     def wait_idle(self, timeout: float = 30.0) -> bool:
         """Block until nothing is queued or running (for tests and orderly shutdown)."""
@@ -314,6 +327,9 @@ class ExecutorService:
                         self._cancel(request.id)
                 elif kind == "status":
                     self._on_status_query(item)
+                elif kind == "world_state":
+                    if self._running is None:  # during a run, the next one parses what came last
+                        self._fresh_state()
                 elif kind == "service_state":
                     with item as query:  # finalizes the query once answered
                         query.reply(self.keys.service_state, json.dumps(self.state().to_dict()))
@@ -478,6 +494,7 @@ class ExecutorService:
             finally:
                 with self._jobs_ready:
                     self._running = None
+            self._fresh_state()  # the world's state after the run, parsed before the next instruction needs it
 
     def _on_world_liveliness(self, sample: zenoh.Sample) -> None:
         """The world's liveliness token came or went (on Zenoh's thread: only a flag is set)."""
@@ -485,6 +502,8 @@ class ExecutorService:
             self._world_alive.set()
         else:
             self._world_alive.clear()
+            if self._world_state is not None:
+                self._world_state.forget()  # a world that comes back is asked for its state
 
     def _world_present(self) -> bool:
         """True when a world serves this robot: its liveliness token is known, or it answers within the wait."""
@@ -522,7 +541,10 @@ class ExecutorService:
                 sink: EventSink = recording.sink
                 held: _HeldSink | None = None
                 if not isinstance(sink, NullSink):
-                    held = _HeldSink(sink, release_on=(self.keys.bt_snapshot, self.keys.question(rid)),
+                    # held in front of the 3D scene: the scene (and its floor plan) is drawn later too
+                    recorded = sink
+                    held = _HeldSink(lambda: self.pipeline.scene_sink(recorded, self.world),
+                                     release_on=(self.keys.bt_snapshot, self.keys.question(rid)),
                                      status_topic=self.keys.status(rid))
                     sink = _StoppingSink(held, self.keys.status(rid), self._if_stopped)
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
@@ -530,7 +552,8 @@ class ExecutorService:
                 try:
                     self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
                                       sink=sink, recording=recording.name, on_status=on_status,
-                                      cancel=job.cancel, instruction_id=rid, received=job.received)
+                                      cancel=job.cancel, instruction_id=rid, received=job.received,
+                                      scene=False, world_state=self._fresh_state())
                 finally:
                     if held is not None:
                         held.release()
@@ -544,6 +567,10 @@ class ExecutorService:
             self._router.close(rid)
         self._publish(ending[0], job=job)
 
+    def _fresh_state(self) -> WorldState | None:
+        """The state the world published last, if it is recent (None: the run asks the world)."""
+        return self._world_state.fresh(FRESH_STATE_S) if self._world_state is not None else None
+
     def _if_stopped(self, status: Status) -> Status:
         """A run's terminal status as it goes out: ``failure: service stopped`` when the service stopped it."""
         if not self._stop.is_set() or not status.terminal or status.state == SUCCESS:
@@ -555,8 +582,9 @@ class _HeldSink:
     """The run's recording, written from the tree's first tick on: what comes before waits in memory.
 
     What a run records before its first skill request (instruction, statuses,
-    interpretation, plan, tree) costs about a millisecond to write, which the
-    person would wait for; it is kept, with its own log times, until the first
+    interpretation, the world's state and its 3D scene, plan, tree) costs
+    milliseconds to write and draw, which the person would wait for; it is
+    kept, with its own log times, until the first
     behaviour-tree snapshot (recorded right after the first tick has sent the
     request), a question to the person (which may wait long), the run's end,
     or :meth:`release`, and written then in order.
@@ -564,8 +592,9 @@ class _HeldSink:
     a SIGKILL loses nothing already recorded).
     """
 
-    def __init__(self, sink: EventSink, *, release_on: tuple[str, ...], status_topic: str) -> None:
-        self.sink, self.release_on, self.status_topic = sink, release_on, status_topic
+    def __init__(self, make_sink: Callable[[], EventSink], *, release_on: tuple[str, ...], status_topic: str) -> None:
+        self.make_sink, self.release_on, self.status_topic = make_sink, release_on, status_topic
+        self.sink: EventSink = NullSink()  # made (``make_sink()``) when the held messages are written
         self._held: list[tuple[str, dict[str, Any], int]] | None = []
         self._lock = threading.Lock()
 
@@ -585,6 +614,9 @@ class _HeldSink:
             self._write_held()
 
     def _write_held(self) -> None:
+        if self._held is None:
+            return
+        self.sink = self.make_sink()
         held, self._held = self._held, None
         for topic, message, at in held or ():
             self.sink.record(topic, message, log_time_ns=at)

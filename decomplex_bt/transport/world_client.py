@@ -16,6 +16,7 @@ instead of hanging.
 from __future__ import annotations
 
 import json
+import threading
 import time
 import uuid
 from collections.abc import Callable
@@ -66,6 +67,64 @@ def request_world_state(session: zenoh.Session, keys: RobotKeys, *,
         raise TransportError(f"no world answered on {keys.world_state} within {timeout_s:.1f} s; "
                              "is `decomplex-bt world` running for this robot?")
     return answer
+
+
+class LatestWorldState:
+    """The world's state as it last published it on ``world/state``: planning can start without asking.
+
+    A world puts its state there at a steady rate and after each skill
+    (docs/zenoh.md), so while no skill runs the latest sample is the state a
+    ``get`` would return. :meth:`fresh` gives it only when it came within
+    ``max_age_s`` (a world that stopped publishing is asked again);
+    :meth:`forget` drops it (the world went away). The Zenoh callback only
+    keeps the bytes (and calls ``on_sample``, which must not block); they are
+    parsed once, by the first call that needs them.
+    Thread-safe; ``close()`` undeclares the subscription.
+    """
+
+    def __init__(self, session: zenoh.Session, keys: RobotKeys, *,
+                 on_sample: Callable[[], None] | None = None) -> None:
+        self._on_sample_hook = on_sample
+        self._lock = threading.Lock()
+        self._payload: bytes | None = None
+        self._received = 0.0
+        self._state: WorldState | None = None
+        self._subscriber = session.declare_subscriber(keys.world_state, self._on_sample)
+
+    def _on_sample(self, sample: zenoh.Sample) -> None:
+        payload = sample.payload.to_bytes()
+        with self._lock:
+            self._payload, self._received, self._state = payload, time.monotonic(), None
+        if self._on_sample_hook is not None:
+            self._on_sample_hook()
+
+    def fresh(self, max_age_s: float) -> WorldState | None:
+        """The latest published state if it came within ``max_age_s`` (None otherwise, or when it is no state)."""
+        with self._lock:
+            payload, received, state = self._payload, self._received, self._state
+        if payload is None or time.monotonic() - received > max_age_s:
+            return None
+        if state is None:
+            try:
+                state = WorldState.from_dict(json.loads(payload))
+            except ValueError:
+                return None
+            with self._lock:
+                if self._payload is payload:  # not replaced meanwhile: keep the parse
+                    self._state = state
+        return state
+
+    def forget(self) -> None:
+        """Drop the state kept (its world is gone: a new one must be asked)."""
+        with self._lock:
+            self._payload, self._state = None, None
+
+    def close(self) -> None:
+        """Stop following the world's samples."""
+        try:
+            self._subscriber.undeclare()
+        except Exception:  # already gone with the session
+            pass
 
 
 def fetch_world_state(session: zenoh.Session, keys: RobotKeys, *,
