@@ -133,7 +133,7 @@ class InstructionPipeline(Protocol):
     def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Any,
             sink: EventSink | None, recording: str | None, on_status: Callable[[Status], None] | None,
             cancel: threading.Event | None, instruction_id: str | None, received: Status | None,
-            scene: bool, world_state: WorldState | None) -> Any: ...
+            scene: bool, world_state: WorldState | None, on_tick: Callable[[Any, int], None] | None) -> Any: ...
 
 
 @dataclass
@@ -525,14 +525,27 @@ class ExecutorService:
                                        "`decomplex-bt world`"), job=job)
             return
         # The terminal status goes out only once the recording is closed, so a
-        # client told "done" can open a complete file.
+        # client told "done" can open a complete file. The statuses before the
+        # first skill request (planned, running) wait until the tree's first tick
+        # has sent it: putting them costs the sender and its listeners time that
+        # an in-process world would take from the request. They go out in order,
+        # before any later status and before a question to the person.
         ending: list[Status] = []
+        early: list[Status] | None = []
+
+        def send_early() -> None:
+            nonlocal early
+            waiting, early = early, None
+            for status in waiting or ():
+                self._publish(status, job=job)
 
         def on_status(status: Status) -> None:
             if status is job.received:
                 return  # published on arrival
             if status.terminal:
                 ending.append(self._if_stopped(status))
+            elif early is not None:
+                early.append(status)
             else:
                 self._publish(status, job=job)
 
@@ -545,7 +558,7 @@ class ExecutorService:
                     recorded = sink
                     held = _HeldSink(lambda: self.pipeline.scene_sink(recorded, self.world),
                                      release_on=(self.keys.bt_snapshot, self.keys.question(rid)),
-                                     status_topic=self.keys.status(rid))
+                                     status_topic=self.keys.status(rid), on_release=send_early)
                     sink = _StoppingSink(held, self.keys.status(rid), self._if_stopped)
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
                                          timeout_s=self.options.question_timeout_s, sink=sink, stop=job.cancel)
@@ -553,10 +566,12 @@ class ExecutorService:
                     self.pipeline.run(job.request.text, world=self.world, session=self.session, answerer=answerer,
                                       sink=sink, recording=recording.name, on_status=on_status,
                                       cancel=job.cancel, instruction_id=rid, received=job.received,
-                                      scene=False, world_state=self._fresh_state())
+                                      scene=False, world_state=self._fresh_state(),
+                                      on_tick=lambda tree, ticks: send_early())
                 finally:
                     if held is not None:
                         held.release()
+                    send_early()
         except RecordingError as exc:  # nothing runs unrecorded: the operator fixes the folder
             log.warning("%s", exc)
             ending.append(Status.ended(rid, FAILURE, error=str(exc)))
@@ -565,6 +580,7 @@ class ExecutorService:
             ending.append(Status.ended(rid, FAILURE, error=f"internal error: {exc}"))
         finally:
             self._router.close(rid)
+        send_early()
         self._publish(ending[0], job=job)
 
     def _fresh_state(self) -> WorldState | None:
@@ -592,8 +608,10 @@ class _HeldSink:
     a SIGKILL loses nothing already recorded).
     """
 
-    def __init__(self, make_sink: Callable[[], EventSink], *, release_on: tuple[str, ...], status_topic: str) -> None:
+    def __init__(self, make_sink: Callable[[], EventSink], *, release_on: tuple[str, ...], status_topic: str,
+                 on_release: Callable[[], None] | None = None) -> None:
         self.make_sink, self.release_on, self.status_topic = make_sink, release_on, status_topic
+        self.on_release = on_release  # called (after the held messages are written) when they are released
         self.sink: EventSink = NullSink()  # made (``make_sink()``) when the held messages are written
         self._held: list[tuple[str, dict[str, Any], int]] | None = []
         self._lock = threading.Lock()
@@ -620,6 +638,8 @@ class _HeldSink:
         held, self._held = self._held, None
         for topic, message, at in held or ():
             self.sink.record(topic, message, log_time_ns=at)
+        if self.on_release is not None:
+            self.on_release()
 
 
 class _StoppingSink:
