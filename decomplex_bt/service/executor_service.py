@@ -526,10 +526,11 @@ class ExecutorService:
             return
         # The terminal status goes out only once the recording is closed, so a
         # client told "done" can open a complete file. The statuses before the
-        # first skill request (planned, running) wait until the tree's first tick
-        # has sent it: putting them costs the sender and its listeners time that
-        # an in-process world would take from the request. They go out in order,
-        # before any later status and before a question to the person.
+        # first skill request (planned, running) wait, as the recording does
+        # (_HeldSink), until the tree's second tick: putting them costs the sender
+        # and its listeners time that a world in this process would take from
+        # the request. They go out in order, before any later status, a question
+        # to the person or the terminal status.
         ending: list[Status] = []
         early: list[Status] | None = []
 
@@ -557,9 +558,16 @@ class ExecutorService:
                     # held in front of the 3D scene: the scene (and its floor plan) is drawn later too
                     recorded = sink
                     held = _HeldSink(lambda: self.pipeline.scene_sink(recorded, self.world),
-                                     release_on=(self.keys.bt_snapshot, self.keys.question(rid)),
+                                     release_on=(self.keys.question(rid),),
                                      status_topic=self.keys.status(rid), on_release=send_early)
                     sink = _StoppingSink(held, self.keys.status(rid), self._if_stopped)
+
+                def on_tick(tree: Any, ticks: int) -> None:
+                    if ticks > 1:  # the first request has been with the world for a tick period
+                        if held is not None:
+                            held.release()
+                        send_early()
+
                 answerer = ZenohAnswerer(self.session, self.keys, rid, self._router,
                                          timeout_s=self.options.question_timeout_s, sink=sink, stop=job.cancel)
                 try:
@@ -567,7 +575,7 @@ class ExecutorService:
                                       sink=sink, recording=recording.name, on_status=on_status,
                                       cancel=job.cancel, instruction_id=rid, received=job.received,
                                       scene=False, world_state=self._fresh_state(),
-                                      on_tick=lambda tree, ticks: send_early())
+                                      on_tick=on_tick)
                 finally:
                     if held is not None:
                         held.release()
@@ -595,15 +603,17 @@ class ExecutorService:
 
 
 class _HeldSink:
-    """The run's recording, written from the tree's first tick on: what comes before waits in memory.
+    """The run's recording, written from the tree's second tick on: what comes before waits in memory.
 
     What a run records before its first skill request (instruction, statuses,
-    interpretation, the world's state and its 3D scene, plan, tree) costs
-    milliseconds to write and draw, which the person would wait for; it is
-    kept, with its own log times, until the first
-    behaviour-tree snapshot (recorded right after the first tick has sent the
-    request), a question to the person (which may wait long), the run's end,
-    or :meth:`release`, and written then in order.
+    interpretation, the world's state and its 3D scene, plan, tree, first
+    snapshot) costs milliseconds to write and draw, which the person would
+    wait for, and which a world in the same process would wait for too (the
+    GIL) before it takes the request; it is kept, with its own log times,
+    until a message on ``release_on`` (a question to the person, which may
+    wait long), the run's end, or :meth:`release` (the service calls it at
+    the tree's second tick, a tick period after the first request went out),
+    and written then in order.
     From there on every message is written as it comes (unchunked, flushed:
     a SIGKILL loses nothing already recorded).
     """
