@@ -2,9 +2,9 @@
 
 A call is a Zenoh ``get`` on ``world/skill/<skill>`` with the
 :class:`~decomplex_bt.contract.skills.SkillRequest` JSON as payload; the reply
-arrives on a Zenoh thread and only lands in a locked slot, which
-:meth:`ZenohSkillCall.poll` reads. A cancel is a ``put`` of the
-:class:`~decomplex_bt.contract.skills.SkillCancel` JSON on ``world/cancel``.
+waits in the query's Zenoh channel until :meth:`ZenohSkillCall.poll` reads
+it. A cancel is a ``put`` of the :class:`~decomplex_bt.contract.skills.SkillCancel`
+JSON on ``world/cancel``.
 The payloads are described in docs/skills.md.
 """
 
@@ -21,10 +21,16 @@ from decomplex_bt.contract.skills import SkillCancel, SkillProgress, SkillReply,
 
 
 class ZenohSkillCall:
-    """One request in flight: filled from Zenoh's threads, polled from the ticking thread."""
+    """One request in flight: its replies wait in Zenoh's own channel and :meth:`poll` reads them, never waiting.
 
-    def __init__(self, request_id: str) -> None:
+    No Python callback runs on Zenoh's side (a callback handler would start
+    a Python thread for every request, which the request itself waits for);
+    the ticking thread decodes the reply when it polls.
+    """
+
+    def __init__(self, request_id: str, replies: zenoh.handlers.Handler[zenoh.Reply]) -> None:
         self._request_id = request_id
+        self._replies = replies
         self._lock = threading.Lock()
         self._reply: SkillReply | None = None
         self._error: str | None = None
@@ -35,37 +41,36 @@ class ZenohSkillCall:
         """The id the request was sent with."""
         return self._request_id
 
-    def on_reply(self, reply: zenoh.Reply) -> None:
-        """Zenoh's reply callback: decode and store, nothing else (it runs on a Zenoh thread)."""
+    def _take(self, reply: zenoh.Reply) -> None:
+        """Decode one reply; keep it (or its error) unless it answers someone else's request."""
         if reply.ok is not None:
             try:
                 data = json.loads(reply.ok.payload.to_bytes())
             except ValueError as exc:
-                self._store(error=f"the world sent a reply that is not JSON ({exc})")
+                self._error = f"the world sent a reply that is not JSON ({exc})"
                 return
             if not isinstance(data, dict):
-                self._store(error="the world sent a reply that is not a JSON object")
+                self._error = "the world sent a reply that is not a JSON object"
             elif data.get("request_id") not in (None, self._request_id):
                 return  # an answer to someone else's request
             else:
-                self._store(reply=SkillReply.from_dict(data))
+                self._reply = SkillReply.from_dict(data)
         else:
             err = reply.err
-            self._store(error=f"the world answered with an error: {err.payload.to_string() if err else 'none given'}")
-
-    def on_close(self) -> None:
-        """Zenoh's end-of-query callback (after the last reply, or on timeout)."""
-        with self._lock:
-            self._ended = True
-
-    def _store(self, *, reply: SkillReply | None = None, error: str | None = None) -> None:
-        with self._lock:  # keep the first reply or error; later ones are ignored
-            if self._reply is None and self._error is None:
-                self._reply, self._error = reply, error
+            self._error = f"the world answered with an error: {err.payload.to_string() if err else 'none given'}"
 
     def poll(self) -> SkillProgress:
-        """The reply, the error or the end of the query, as far as they came."""
+        """The reply, the error or the end of the query, as far as they came (the first reply or error is kept)."""
         with self._lock:
+            while self._reply is None and self._error is None and not self._ended:
+                try:
+                    reply = self._replies.try_recv()
+                except zenoh.ZError:  # the channel is empty and closed: the query ended (answered or timed out)
+                    self._ended = True
+                    break
+                if reply is None:
+                    break
+                self._take(reply)
             return SkillProgress(self._reply, self._error, self._ended)
 
 
@@ -83,13 +88,12 @@ class ZenohSkillClient:
 
     def call(self, skill: str, request: SkillRequest) -> ZenohSkillCall:
         """Send the request; Zenoh's query times out with the request's own ``timeout_s`` (if any)."""
-        call = ZenohSkillCall(request.request_id)
         try:
-            self.session.get(self._keys.skill(skill), zenoh.handlers.Callback(call.on_reply, call.on_close),
-                             payload=json.dumps(request.to_dict()), timeout=request.timeout_s)
+            replies = self.session.get(self._keys.skill(skill), payload=json.dumps(request.to_dict()),
+                                       timeout=request.timeout_s)
         except Exception as exc:  # zenoh raises ZError when the session is closed
             raise TransportError(str(exc)) from exc
-        return call
+        return ZenohSkillCall(request.request_id, replies)
 
     def cancel(self, cancel: SkillCancel) -> None:
         """Put the cancel on ``world/cancel`` (a closed session is ignored: the world is gone)."""
