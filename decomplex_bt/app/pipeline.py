@@ -174,6 +174,7 @@ class Pipeline:
         self._lock = threading.Lock()
         #: live viewers (a terminal view, a Foxglove server): every run's :meth:`recording` sink feeds them too
         self.observers: list[EventSink] = list(observers)
+        self._world_names: tuple[WorldModel, tuple[str, ...]] | None = None  # see _names
 
     @property
     def keys(self) -> RobotKeys:
@@ -217,7 +218,7 @@ class Pipeline:
         With a ``world``, its names are words the spelling repair knows: never
         "corrected", and offered as corrections ("the kitchn table" -> "kitchen").
         """
-        interpretation: Interpretation = self.interpreter.interpret(check_instruction_text(text), _names(world))
+        interpretation: Interpretation = self.interpreter.interpret(check_instruction_text(text), self._names(world))
         return interpretation
 
     def interpret_batch(self, texts: Sequence[str], world: WorldModel | None = None) -> list[Interpretation]:
@@ -230,7 +231,16 @@ class Pipeline:
                 check_instruction_text(text)
             except InputError as exc:
                 raise InputError(f"instruction {place}: {exc}") from None
-        return list(self.interpreter.interpret_batch(texts, _names(world)))
+        return list(self.interpreter.interpret_batch(texts, self._names(world)))
+
+    def _names(self, world: WorldModel | None) -> tuple[str, ...]:
+        """:func:`_names` of ``world``, worked out once for the last world asked about (a quarter millisecond)."""
+        if world is None:
+            return ()
+        known = self._world_names
+        if known is None or known[0] is not world:
+            known = self._world_names = (world, tuple(_names(world)))
+        return known[1]
 
     def plan(self, interpretation: Interpretation, world: WorldModel, *, answerer: Answerer | None = None,
              state: WorldState | None = None) -> ExecutionPlan:

@@ -267,6 +267,12 @@ def english_words() -> frozenset[str]:
     return frozenset(line.split(" ", 1)[0].lower() for line in text.splitlines() if line)
 
 
+@lru_cache(maxsize=8)
+def _name_words(names: tuple[str, ...]) -> frozenset[str]:
+    """The lower-case words of ``names`` (worked out once for each of the last few worlds' names)."""
+    return frozenset(w for name in names for w in _words(name.replace("_", " ")))
+
+
 def world_words(world: WorldModel) -> list[str]:
     """The words of a world's names, types and synonyms ("coffee_table" gives "coffee" and "table")."""
     names: list[str] = []
@@ -362,7 +368,7 @@ class SpellingRepair:
 
     def repair(self, text: str, names: Iterable[str] = ()) -> RepairedText:
         """``text`` with its unknown words corrected (case and everything else kept); see the module doc."""
-        known_names = frozenset(w for name in names for w in _words(name.replace("_", " ")))
+        known_names = _name_words(tuple(names))
         counts, index = self._lists(known_names)
         matches = list(_WORD.finditer(text))
         lowered = [m[0].lower() for m in matches]
