@@ -494,7 +494,10 @@ class ExecutorService:
             finally:
                 with self._jobs_ready:
                     self._running = None
-            self._fresh_state()  # the world's state after the run, parsed before the next instruction needs it
+            try:
+                self._fresh_state()  # the world's state after the run, parsed before the next instruction needs it
+            except Exception:  # a bug must not stop the service
+                log.exception("the world's state could not be read")
 
     def _on_world_liveliness(self, sample: zenoh.Sample) -> None:
         """The world's liveliness token came or went (on Zenoh's thread: only a flag is set)."""

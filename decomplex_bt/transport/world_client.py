@@ -24,8 +24,9 @@ from typing import Any
 
 import zenoh
 
-from decomplex_bt.contract.errors import TransportError
+from decomplex_bt.contract.errors import InputError, TransportError
 from decomplex_bt.contract.keys import RobotKeys
+from decomplex_bt.contract.limits import load_json
 from decomplex_bt.contract.skills import SkillCancel, SkillRequest
 from decomplex_bt.contract.world_state import WorldState
 
@@ -106,8 +107,8 @@ class LatestWorldState:
             return None
         if state is None:
             try:
-                state = WorldState.from_dict(json.loads(payload))
-            except ValueError:
+                state = WorldState.from_dict(load_json(payload, what="the world's state"))
+            except (InputError, ValueError, TypeError):  # not a state message: the world is asked instead
                 return None
             with self._lock:
                 if self._payload is payload:  # not replaced meanwhile: keep the parse

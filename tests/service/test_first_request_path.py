@@ -99,11 +99,18 @@ def test_the_latest_published_state_follows_the_world_and_is_forgotten_with_it(a
 
             latest.forget()
             assert latest.fresh(60.0) is None
-            session.put(KEYS.world_state, b"not a state")
-            wait_until(lambda: latest._payload == b"not a state", what="the odd sample")
-            assert latest.fresh(60.0) is None  # a sample that is no state is not planned from
         finally:
             latest.close()
+        # a sample that is no state is not planned from (a robot no world serves: nothing overwrites them)
+        odd_keys = RobotKeys("odd")
+        odd_state = LatestWorldState(session, odd_keys)
+        try:
+            for odd in (b"not a state", b"[" * 10000 + b"]" * 10000, b'{"robot": 3}'):
+                session.put(odd_keys.world_state, odd)
+                wait_until(lambda odd=odd: odd_state._payload == odd, what="the odd sample")
+                assert odd_state.fresh(60.0) is None
+        finally:
+            odd_state.close()
 
 
 def test_the_service_forgets_the_state_of_a_world_that_went_away(make_stack, apartment, wait_until,
