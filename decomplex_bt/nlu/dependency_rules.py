@@ -56,7 +56,14 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from decomplex_bt.contract.interpretation import Task
-from decomplex_bt.graph import CONDITION_OPENERS, ends_branch, freed_by_trailing_end, has_condition_word, same_condition
+from decomplex_bt.graph import (
+    BRANCH_WORDS,
+    CONDITION_OPENERS,
+    ends_branch,
+    freed_by_trailing_end,
+    has_condition_word,
+    same_condition,
+)
 from decomplex_bt.nlu.coreference import ADDITIVE
 
 _C, _DP, _DN, _S = "conditional", "dependent_positive", "dependent_negative", "sequential"
@@ -64,7 +71,9 @@ _DEPENDENT = (_DP, _DN)
 _OTHER = {_DP: _DN, _DN: _DP}
 
 _OPENS = r"(?:^|[,;:.!?]|\band\b|\bbut\b|\bor\b)\s*"
-_BRANCH = re.compile(_OPENS + r"(?:or\s+)?(?P<word>otherwise|else|alternatively|failing\s+that)\b(?P<rest>.*)$", re.S)
+_BRANCH = re.compile(
+    _OPENS + r"(?:or\s+)?(?P<word>" + "|".join(sorted(BRANCH_WORDS)) + r"|failing\s+that)\b(?P<rest>.*)$", re.S
+)
 """A connective that opens the other branch, and what follows it up to the task."""
 
 _FAILURE = re.compile(
@@ -84,7 +93,10 @@ _COMPLETE_FAILURE = re.compile(r"(?:\bif\s+not|\bfails?|\bfailed|\bhappens|\bluc
 
 _INSTEAD = re.compile(r"\b(?:instead|rather|just)\b")
 _AND_CONDITION = re.compile(r"\band\s+(?:\w+\s+){0,3}?(?:if|when|in\s+case)\b")
-_CONDITION_OPENER = r"(?:if|when|whenever|in\s+case|provided|assuming|once|should|as\s+long\s+as)\b"
+_CONDITION_OPENER = (
+    r"(?:" + "|".join(sorted(CONDITION_OPENERS - {"unless", "whether"})) + r"|in\s+case|should|as\s+long\s+as)\b"
+)
+"""Words that open a condition clause of its own ("unless" keeps its task; "whether" follows a check verb)."""
 _NEW_CLAUSE_CONDITION = re.compile(r"(?:[,;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\b)\s*(?:\w+\s+){0,3}?" + _CONDITION_OPENER)
 """A condition that opens a clause of its own ("..., but if", "; in case", ". If")."""
 _NEW_SENTENCE_CONDITION = re.compile(r"(?:[;:.!?]|\band\b|\bthen\b|\bbut\b|\bso\b)\s*(?:\w+\s+){0,3}?" + _CONDITION_OPENER)
