@@ -309,8 +309,9 @@ class Pipeline:
         root = Path(self.config.recordings_dir)
         file = (safe_recording_path(path, root=root) if path is not None
                 else default_recording_path(f"{world}_{instruction_id}", directory=root))
-        with McapRecorder(file, metadata={"instruction_id": instruction_id, "world": world,
-                                          "robot": self.config.robot}) as recorder:
+        # a question may wait long for its answer: everything up to it is on disk before it goes out
+        with McapRecorder(file, metadata={"instruction_id": instruction_id, "world": world, "robot": self.config.robot},
+                          wait_on=(self.config.keys.question(instruction_id),)) as recorder:
             yield RunRecording(fan_out(recorder, *self.observers), file)
 
     def run(self, text: object, *, world: WorldModel, session: zenoh.Session, answerer: Answerer | None = None,

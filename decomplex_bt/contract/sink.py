@@ -6,6 +6,10 @@ message belongs to (``decomplex/robot/bt/snapshot``, ...) and a JSON-able
 dict. The MCAP recorder is one sink; :class:`MemorySink` keeps messages for
 tests, :class:`NullSink` drops them, and :class:`FanoutSink` hands every
 message to several (a recording and the live viewers of a run).
+
+A message is never changed once recorded: sinks may keep it and encode it
+later, on a thread of their own. One whose JSON was made with it (a 3D scene
+assembled from pieces encoded once) is an :class:`EncodedMessage`.
 """
 
 from __future__ import annotations
@@ -21,6 +25,19 @@ class EventSink(Protocol):
 
     def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
         """Store ``message`` (JSON-able) on ``topic``; ``log_time_ns`` defaults to now."""
+
+
+class EncodedMessage(dict[str, Any]):
+    """A message that comes with its compact JSON (``encoded``), made with it: sinks that write JSON use it as is."""
+
+    __slots__ = ("encoded",)
+
+    def __init__(self, message: dict[str, Any], encoded: bytes) -> None:
+        super().__init__(message)
+        self.encoded = encoded
+
+    def __reduce__(self) -> Any:  # copied or pickled with its JSON
+        return (EncodedMessage, (dict(self), self.encoded))
 
 
 class NullSink:

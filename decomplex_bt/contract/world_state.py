@@ -10,7 +10,7 @@ are kept, so a newer world's additions pass through unchanged.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -116,13 +116,16 @@ class WorldState:
     @classmethod
     def from_dict(cls, d: object) -> WorldState:
         """A WorldState from a state message (or a ``final_state``); ValueError when it is not one."""
+        return cls._parse(d, _object_state, _place_state)
+
+    @classmethod
+    def _parse(cls, d: object, read_object: Callable[[str, object], ObjectState],
+               read_place: Callable[[str, object], PlaceState]) -> WorldState:
         if d is None:
             raise ValueError("a world state must be a JSON object, not null")
         state = _mapping(d, "message")
-        objects = {str(name): ObjectState.from_dict(_mapping(entry, f"object {name!r}"))
-                   for name, entry in _mapping(state.get("objects"), "objects").items()}
-        places = {str(name): PlaceState.from_dict(_mapping(entry, f"place {name!r}"))
-                  for name, entry in _mapping(state.get("places"), "places").items()}
+        objects = {str(name): read_object(name, entry) for name, entry in _mapping(state.get("objects"), "objects").items()}
+        places = {str(name): read_place(name, entry) for name, entry in _mapping(state.get("places"), "places").items()}
         known = ("robot", "objects", "places", "sim_time", "real_time_factor")
         return cls(
             robot=RobotState.from_dict(_mapping(state.get("robot"), "robot")),
@@ -155,6 +158,44 @@ class WorldState:
             "objects": {name: o.to_dict(with_pose=False) for name, o in self.objects.items()},
             "places": {name: p.to_dict() for name, p in self.places.items()},
         }
+
+
+def _object_state(name: str, entry: object) -> ObjectState:
+    return ObjectState.from_dict(_mapping(entry, f"object {name!r}"))
+
+
+def _place_state(name: str, entry: object) -> PlaceState:
+    return PlaceState.from_dict(_mapping(entry, f"place {name!r}"))
+
+
+class StateReader:
+    """:meth:`WorldState.from_dict` for a stream of state messages, such as the world's samples during a run.
+
+    An object's or place's entry equal to its entry in the message read
+    before is not parsed again: its state is the one read then (a sample
+    differs from the one before in a few poses). Messages must not be changed
+    once read. Not thread-safe.
+    """
+
+    def __init__(self) -> None:
+        self._objects: dict[str, tuple[object, ObjectState]] = {}
+        self._places: dict[str, tuple[object, PlaceState]] = {}
+
+    def read(self, d: object) -> WorldState:
+        """The WorldState of one state message; ValueError when it is not one."""
+        return WorldState._parse(d, self._object, self._place)
+
+    def _object(self, name: str, entry: object) -> ObjectState:
+        last = self._objects.get(name)
+        if last is None or last[0] != entry:
+            last = self._objects[name] = (entry, _object_state(name, entry))
+        return last[1]
+
+    def _place(self, name: str, entry: object) -> PlaceState:
+        last = self._places.get(name)
+        if last is None or last[0] != entry:
+            last = self._places[name] = (entry, _place_state(name, entry))
+        return last[1]
 
 
 def _number(value: object) -> float | None:

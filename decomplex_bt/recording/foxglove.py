@@ -17,7 +17,6 @@ docs/foxglove.md.
 from __future__ import annotations
 
 import collections
-import json
 import threading
 import time
 from typing import Any
@@ -29,6 +28,7 @@ from decomplex_bt.contract.errors import TransportError
 from decomplex_bt.contract.keys import RobotKeys
 from decomplex_bt.contract.status import FAILURE, REJECTED, Status
 from decomplex_bt.recording.progress import status_line
+from decomplex_bt.recording.recorder import encode_message
 from decomplex_bt.recording.schemas import schema_for
 
 DEFAULT_PORT = 8765
@@ -141,8 +141,7 @@ class FoxgloveServer:
                 return
             channel = self._channel(topic)
             keep = topic.endswith(_LATEST)
-            data = json.dumps(message, default=str, separators=(",", ":")).encode() \
-                if keep or channel.has_sinks() else b""
+            data = encode_message(message) if keep or channel.has_sinks() else b""  # the recording's JSON
             if keep:
                 self._latest[topic] = (data, now)
             if data and channel.has_sinks():

@@ -1,13 +1,20 @@
-"""McapRecorder: an EventSink that writes one MCAP file per run.
+"""McapRecorder: an EventSink that writes one MCAP file per run, on a writer thread of its own.
 
 Messages are JSON with a JSON Schema per channel (:mod:`.schemas`), one
-channel per topic, created on first use. The file is written without chunks
-and flushed after every message: a killed Python writer loses its whole
-open chunk, so an unchunked file keeps every
-message written before a SIGKILL (readable with the streaming reader, see
-:mod:`.reader`), at the price of no compression. ``close()`` (or leaving the
-``with`` block, also through SIGINT/SIGTERM turned into exceptions) writes the
-summary so seeking readers and Foxglove open the file directly.
+channel per topic, created on first use. ``record()`` only queues a message
+(the run's thread does not wait for JSON encoding or the disk); the
+recorder's writer thread encodes and writes the queue in order, one
+sequence for every thread that records, and flushes after each batch.
+The file is written without chunks: a killed Python writer loses its whole
+open chunk, so an unchunked file keeps every message written before a
+SIGKILL (readable with the streaming reader, see :mod:`.reader`), at the
+price of no compression. What a SIGKILL can lose is the short queue: at most
+:data:`PENDING_MAX` messages, usually none (the writer is a batch behind).
+``flush()``, a message on one of the ``wait_on`` topics (a question the run
+may wait on for long) and ``close()`` return only once everything recorded
+before is on disk. ``close()`` (or leaving the ``with`` block, also through
+SIGINT/SIGTERM turned into exceptions) writes the summary so seeking
+readers and Foxglove open the file directly.
 """
 
 from __future__ import annotations
@@ -20,6 +27,8 @@ import os
 import re
 import threading
 import time
+from collections import deque
+from collections.abc import Collection
 from pathlib import Path
 from typing import Any, BinaryIO
 
@@ -27,12 +36,19 @@ import orjson
 from mcap.writer import Writer
 
 from decomplex_bt.contract.errors import RecordingError
+from decomplex_bt.contract.sink import EncodedMessage
 from decomplex_bt.recording.schemas import schema_for
 
 DEFAULT_DIRECTORY = Path("recordings")
 """The recordings folder's name in the current directory (a checkout of decomplex_bt has one)."""
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]+")
+
+PENDING_MAX = 64
+"""Messages queued for the writer thread at most: ``record()`` waits beyond this, so a SIGKILL loses at most these."""
+
+BATCH_S = 0.01
+"""How long the writer thread lets messages gather before it writes them (one wake-up per batch, not per message)."""
 
 
 #: orjson with json.dumps(default=str)'s results: datetimes and dataclasses still go through ``str``
@@ -42,8 +58,11 @@ _ORJSON_OPTIONS = orjson.OPT_NON_STR_KEYS | orjson.OPT_PASSTHROUGH_DATETIME | or
 def encode_message(message: dict[str, Any]) -> bytes:
     """A message's compact JSON as recorded: orjson (a behaviour-tree snapshot in 11 µs instead of 72 µs).
 
-    What orjson cannot encode (an integer beyond 64 bits) is encoded by the standard library instead.
+    What orjson cannot encode (an integer beyond 64 bits) is encoded by the standard library instead;
+    an :class:`~decomplex_bt.contract.sink.EncodedMessage` is its own JSON.
     """
+    if isinstance(message, EncodedMessage):
+        return message.encoded
     try:
         return orjson.dumps(message, default=str, option=_ORJSON_OPTIONS)
     except TypeError:  # orjson.JSONEncodeError is a TypeError
@@ -122,16 +141,28 @@ class McapRecorder:
 
     ``metadata`` (instruction, world, robot, ...) is written as an MCAP
     metadata record named ``decomplex_bt`` when the file is closed.
+    ``wait_on`` names topics after which the recording thread may wait long
+    (a question to the person): recording one returns only once it, and
+    everything before it, is on disk. A message must not be changed once
+    recorded (it is encoded later, on the writer thread).
     """
 
-    def __init__(self, path: str | Path, *, metadata: dict[str, str] | None = None) -> None:
+    def __init__(self, path: str | Path, *, metadata: dict[str, str] | None = None,
+                 wait_on: Collection[str] = ()) -> None:
         self.path = Path(path)
         self.metadata: dict[str, str] = dict(metadata or {})
-        self._lock = threading.Lock()
+        self.wait_on = frozenset(wait_on)
         self._channels: dict[str, int] = {}
         self._schemas: dict[str, int] = {}
         self._sequence = 0
-        self._closed = False
+        # the queue, and what the writer thread has done with it (guarded by _changed)
+        self._changed = threading.Condition()
+        self._pending: deque[tuple[str, dict[str, Any], int]] = deque()
+        self._recorded = 0  # messages accepted by record()
+        self._written = 0  # of those, how many the writer has written and flushed
+        self._closing = False
+        self._hurry = False  # someone waits for what is queued to be on disk
+        self._failure: RecordingError | None = None
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -144,12 +175,107 @@ class McapRecorder:
         self._writer = Writer(self._file, use_chunking=False)
         self._writer.start(profile="", library=f"decomplex_bt/{_package_version()}")
         self._file.flush()
+        self._thread = threading.Thread(target=self._write_queued, name="decomplex-recorder", daemon=True)
+        self._thread.start()
 
     def __enter__(self) -> McapRecorder:
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
+        """Queue ``message`` on ``topic`` for the writer; silently ignored once the recorder is closed.
+
+        RecordingError once the writer has failed (a full disk): nothing runs unrecorded.
+        """
+        now = log_time_ns or time.time_ns()
+        with self._changed:
+            if self._failure is not None:
+                raise self._failure
+            if self._closing:
+                return
+            self._pending.append((topic, message, now))
+            self._recorded += 1
+            if topic in self.wait_on:
+                self._wait_written(self._recorded)
+            elif len(self._pending) > PENDING_MAX:
+                self._wait_written(self._recorded - PENDING_MAX)
+
+    def flush(self) -> None:
+        """Return once every message recorded so far is on disk (readable even after a SIGKILL)."""
+        with self._changed:
+            self._wait_written(self._recorded)
+
+    def close(self) -> None:
+        """Write what is queued, then the summary, and close the file (idempotent).
+
+        RecordingError when the writer failed on the way (the file holds what came before).
+        """
+        with self._changed:
+            if self._closing:
+                return
+            self._closing = True
+            self._changed.notify_all()
+        self._thread.join()
+        try:
+            if self._failure is None:  # a file the writer could not finish gets no summary: it reads as cut short
+                if self.metadata:
+                    self._writer.add_metadata("decomplex_bt", {k: str(v) for k, v in self.metadata.items()})
+                self._writer.finish()
+        except OSError as exc:
+            self._failure = self._failed(exc)
+        finally:
+            try:
+                self._file.close()
+            except OSError as exc:  # what was still buffered could not be written
+                self._failure = self._failure or self._failed(exc)
+        if self._failure is not None:
+            raise self._failure
+
+    def _failed(self, exc: Exception) -> RecordingError:
+        return RecordingError(f"cannot write recording {self.path}: {exc}")
+
+    # -- the writer thread ---------------------------------------------------------------
+
+    def _wait_written(self, count: int) -> None:
+        """Wait (holding ``_changed``) until ``count`` messages are on disk or the writer has stopped."""
+        while self._written < count and self._failure is None and self._thread.is_alive():
+            self._hurry = True  # the writer writes now, without waiting for more
+            self._changed.notify_all()
+            self._changed.wait(1.0)  # woken by the writer; the timeout only guards against a writer gone
+
+    def _write_queued(self) -> None:
+        """The writer thread: every BATCH_S (at once when hurried), write what is queued, in order, and flush."""
+        while True:
+            with self._changed:
+                if not (self._hurry or self._closing):
+                    self._changed.wait(BATCH_S)
+                self._hurry = False
+                batch = list(self._pending)
+                self._pending.clear()
+                if not batch and self._closing:  # closed, and everything is written
+                    return
+            if not batch:
+                continue
+            try:
+                for topic, message, at in batch:
+                    self._write(topic, message, at)
+                self._file.flush()
+            except Exception as exc:  # a full disk, a file gone: the run is told at its next record()
+                with self._changed:
+                    self._failure = self._failure or self._failed(exc)
+                    self._changed.notify_all()
+                return
+            with self._changed:
+                self._written += len(batch)
+                self._changed.notify_all()
+
+    def _write(self, topic: str, message: dict[str, Any], at: int) -> None:
+        channel = self._channel(topic)
+        self._sequence += 1
+        self._writer.add_message(channel, log_time=at, data=encode_message(message), publish_time=at,
+                                 sequence=self._sequence)
 
     def _channel(self, topic: str) -> int:
         channel = self._channels.get(topic)
@@ -158,33 +284,19 @@ class McapRecorder:
             name = schema["title"]
             schema_id = self._schemas.get(name)
             if schema_id is None:
-                schema_id = self._writer.register_schema(name, "jsonschema", json.dumps(schema).encode())
+                schema_id = self._writer.register_schema(name, "jsonschema", _schema_json(name, schema))
                 self._schemas[name] = schema_id
             channel = self._writer.register_channel(topic, "json", schema_id)
             self._channels[topic] = channel
         return channel
 
-    def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
-        """Append ``message`` on ``topic``; silently ignored once the recorder is closed."""
-        data = encode_message(message)
-        now = log_time_ns or time.time_ns()
-        with self._lock:
-            if self._closed:
-                return
-            channel = self._channel(topic)
-            self._sequence += 1
-            self._writer.add_message(channel, log_time=now, data=data, publish_time=now, sequence=self._sequence)
-            self._file.flush()
 
-    def close(self) -> None:
-        """Write the summary and close the file (idempotent)."""
-        with self._lock:
-            if self._closed:
-                return
-            self._closed = True
-            try:
-                if self.metadata:
-                    self._writer.add_metadata("decomplex_bt", {k: str(v) for k, v in self.metadata.items()})
-                self._writer.finish()
-            finally:
-                self._file.close()
+_SCHEMA_JSON: dict[str, bytes] = {}
+
+
+def _schema_json(name: str, schema: dict[str, Any]) -> bytes:
+    """A channel schema's JSON as written into a recording (made once per schema)."""
+    data = _SCHEMA_JSON.get(name)
+    if data is None:
+        data = _SCHEMA_JSON[name] = json.dumps(schema).encode()
+    return data

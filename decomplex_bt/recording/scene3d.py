@@ -31,12 +31,14 @@ from __future__ import annotations
 import math
 import threading
 import time
+from dataclasses import dataclass
 from typing import Any
 
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.sink import EventSink
+from decomplex_bt.contract.sink import EncodedMessage, EventSink
 from decomplex_bt.contract.world import WorldModel
-from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.contract.world_state import ObjectState, StateReader, WorldState
+from decomplex_bt.recording.recorder import encode_message
 from decomplex_bt.recording.schemas import timestamp
 from decomplex_bt.world.layout import (
     OBJECT_HALF,
@@ -99,80 +101,157 @@ def _label(text: str, x: float, y: float, z: float) -> dict[str, Any]:
             "color": _colour(COLOURS["label"]), "text": text}
 
 
-def _entity(entity_id: str, stamp: dict[str, int], *, frame: str = WORLD_FRAME, frame_locked: bool = False,
-            **primitives: list[dict[str, Any]]) -> dict[str, Any]:
-    """A ``foxglove.SceneEntity`` with every primitive list present (empty unless given)."""
-    entity: dict[str, Any] = {"timestamp": stamp, "frame_id": frame, "id": entity_id,
-                              "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": frame_locked, "metadata": []}
-    for kind in ("arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"):
-        entity[kind] = primitives.get(kind, [])
-    return entity
+_PRIMITIVES = ("arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models")
+_FOREVER = {"sec": 0, "nsec": 0}
+
+@dataclass(frozen=True)
+class Body:
+    """A ``foxglove.SceneEntity`` without its timestamp, and its JSON: what stays the same from one message to the next."""
+
+    fields: dict[str, Any]
+    json: bytes  # the fields' compact JSON, without its opening brace (the timestamp goes first)
 
 
-class SceneBuilder:
-    """Foxglove messages of one world: the floor plan once, then each state's changes (not thread-safe)."""
+def _body(entity_id: str, *, frame: str = WORLD_FRAME, frame_locked: bool = False,
+          metadata: list[dict[str, str]] | None = None, **primitives: list[dict[str, Any]]) -> Body:
+    """A scene entity's :class:`Body`, with every primitive list present (empty unless given)."""
+    fields: dict[str, Any] = {"frame_id": frame, "id": entity_id, "lifetime": _FOREVER, "frame_locked": frame_locked,
+                              "metadata": metadata or []}
+    for kind in _PRIMITIVES:
+        fields[kind] = primitives.get(kind, [])
+    return Body(fields, encode_message(fields)[1:])
+
+
+def _stamped(bodies: list[Body], stamp: dict[str, int]) -> EncodedMessage:
+    """A whole ``foxglove.SceneUpdate`` of ``bodies``, each entity stamped with ``stamp``, with its JSON.
+
+    The bodies are shared between messages and their JSON is made once:
+    a message costs its stamp, not its encoding.
+    """
+    head = b'{"timestamp":' + encode_message(stamp) + b","
+    return EncodedMessage({"deletions": [], "entities": [{"timestamp": stamp, **body.fields} for body in bodies]},
+                          b'{"deletions":[],"entities":[' + b",".join(head + body.json for body in bodies) + b"]}")
+
+
+class SceneTemplate:
+    """What one world's scene is made of that no state changes: built once per world, shared by its runs.
+
+    Rooms, walls and people never change; each piece of furniture and each
+    fixture has one body per look (open or closed, on or off), made the
+    first time it is needed. Thread-safe (a body made twice is the same body).
+    """
 
     def __init__(self, world: WorldModel, plan: FloorPlan | None = None) -> None:
         self.world = world
         self.plan = plan or plan_floor(world)
-        self._world_key: tuple[Any, ...] | None = None
-        self._objects_key: tuple[Any, ...] | None = None
+        self.rooms = [self._room(i, room) for i, room in enumerate(self.plan.rooms.values())]
+        self.walls = self._walls()
+        self.people = [self._person(name, px, py) for name, (px, py) in self.plan.people.items()]
+        self._looks: dict[tuple[str, bool], Body] = {}
 
-    # -- the three messages ------------------------------------------------------------
+    def footprint(self, name: str, on_or_open: bool) -> Body:
+        """The body of furniture or a fixture, drawn open/on (True) or closed/off (False)."""
+        body = self._looks.get((name, on_or_open))
+        if body is None:
+            body = self._looks.setdefault((name, on_or_open), self._footprint(name, on_or_open))
+        return body
 
-    def world_scene(self, state: WorldState, time_ns: int) -> dict[str, Any]:
-        """``scene/world``: rooms, walls, furniture (open or closed), fixtures (on or off), people."""
-        stamp = timestamp(time_ns)
-        entities = []
-        for i, room in enumerate(self.plan.rooms.values()):
-            cx, cy = room.centre
-            floor = _box(_pose(cx, cy, -0.01), (room.size, room.size, 0.02), _FLOORS[i % len(_FLOORS)])
-            entities.append(_entity(f"room/{room.name}", stamp, cubes=[floor],
-                                    texts=[_label(room.name.replace("_", " "), cx, cy, 0.05)]))
+    def _room(self, i: int, room: Any) -> Body:
+        cx, cy = room.centre
+        floor = _box(_pose(cx, cy, -0.01), (room.size, room.size, 0.02), _FLOORS[i % len(_FLOORS)])
+        return _body(f"room/{room.name}", cubes=[floor], texts=[_label(room.name.replace("_", " "), cx, cy, 0.05)])
+
+    def _walls(self) -> Body:
         walls = []
         for wall in self.plan.walls:
             (x0, y0), (x1, y1) = wall.start, wall.end
             length = math.dist(wall.start, wall.end)
             size = (length, WALL_THICKNESS, WALL_HEIGHT) if y0 == y1 else (WALL_THICKNESS, length, WALL_HEIGHT)
             walls.append(_box(_pose((x0 + x1) / 2, (y0 + y1) / 2, WALL_HEIGHT / 2), size, COLOURS["wall"]))
-        entities.append(_entity("walls", stamp, cubes=walls))
-        for name, fp in self.plan.footprints.items():
-            entities.append(self._footprint(name, fp, state, stamp))
-        for name, (px, py) in self.plan.people.items():
-            body = {"pose": _pose(px, py, PERSON_HEIGHT / 2), "size": _vector(0.4, 0.4, PERSON_HEIGHT),
-                    "bottom_scale": 1.0, "top_scale": 1.0, "color": _colour(COLOURS["person"])}
-            entities.append(_entity(f"person/{name}", stamp, cylinders=[body],
-                                    texts=[_label(name, px, py, PERSON_HEIGHT + 0.2)]))
-        return {"deletions": [], "entities": entities}
+        return _body("walls", cubes=walls)
+
+    def _person(self, name: str, px: float, py: float) -> Body:
+        body = {"pose": _pose(px, py, PERSON_HEIGHT / 2), "size": _vector(0.4, 0.4, PERSON_HEIGHT),
+                "bottom_scale": 1.0, "top_scale": 1.0, "color": _colour(COLOURS["person"])}
+        return _body(f"person/{name}", cylinders=[body], texts=[_label(name, px, py, PERSON_HEIGHT + 0.2)])
+
+    def _footprint(self, name: str, on_or_open: bool) -> Body:
+        fp: Footprint = self.plan.footprints[name]
+        place = self.world.places.get(name)
+        caption = name.replace("_", " ")
+        if place is None:  # a fixture: an appliance standing in a room
+            colour = COLOURS["on" if on_or_open else "off"]
+            caption += " (on)" if on_or_open else " (off)"
+        elif place.openable:
+            colour = COLOURS["open"] if on_or_open else COLOURS["container"]
+            caption += " (open)" if on_or_open else " (closed)"
+        else:
+            colour = COLOURS["furniture"]
+        box = _box(_pose(*fp.centre, fp.height / 2, fp.yaw), (fp.width, fp.depth, fp.height), colour)
+        return _body(f"place/{name}", cubes=[box], texts=[_label(caption, *fp.centre, fp.height + 0.15)])
+
+
+#: the last few worlds' templates, by identity (a service runs every instruction in one world)
+_TEMPLATES: list[SceneTemplate] = []
+_TEMPLATES_KEPT = 4
+_templates_lock = threading.Lock()
+
+
+def scene_template(world: WorldModel) -> SceneTemplate:
+    """The :class:`SceneTemplate` of ``world`` (this very object), made on first use."""
+    with _templates_lock:
+        for template in _TEMPLATES:
+            if template.world is world:
+                return template
+        template = SceneTemplate(world)
+        _TEMPLATES.insert(0, template)
+        del _TEMPLATES[_TEMPLATES_KEPT:]
+        return template
+
+
+class SceneBuilder:
+    """Foxglove messages of one world: the floor plan once, then each state's changes (not thread-safe).
+
+    Every entity is made from its world's :class:`SceneTemplate` or, for
+    things and the robot, from the last body made for it while the thing
+    stayed put: a state costs its comparison, not a new scene.
+    """
+
+    def __init__(self, world: WorldModel, plan: FloorPlan | None = None) -> None:
+        self.world = world
+        self.template = scene_template(world) if plan is None else SceneTemplate(world, plan)
+        self.plan = self.template.plan
+        self._world_key: tuple[Any, ...] | None = None
+        self._objects_key: tuple[Any, ...] | None = None
+        self._things: dict[str, tuple[tuple[Any, ...], Body]] = {}  # name: (what it was made from, body)
+        self._robot: tuple[tuple[Any, ...], Body] | None = None
+        self._cells: dict[str, tuple[ObjectState, tuple[Any, ...]]] = {}  # name: (state, where to the centimetre)
+
+    # -- the three messages ------------------------------------------------------------
+
+    def world_scene(self, state: WorldState, time_ns: int) -> dict[str, Any]:
+        """``scene/world``: rooms, walls, furniture (open or closed), fixtures (on or off), people."""
+        t = self.template
+        looks = [t.footprint(name, look) for name, look in self._world_signature(state)]
+        return _stamped([*t.rooms, t.walls, *looks, *t.people], timestamp(time_ns))
 
     def objects_scene(self, state: WorldState, time_ns: int) -> dict[str, Any]:
         """``scene/objects``: every thing at its reported position, and the robot in its own frame."""
-        stamp = timestamp(time_ns)
-        size = tuple(2 * h for h in OBJECT_HALF)
-        entities = []
+        bodies = []
+        holding = state.robot.holding
         for name, obj in state.objects.items():
             if obj.pose is None or len(obj.pose) < 3 or name in self.plan.footprints:
                 continue  # fixtures are drawn with the furniture
-            x, y, z = obj.pose[:3]
-            held = state.robot.holding == name
-            colour = COLOURS["held"] if held else (COLOURS["on"] if obj.powered else COLOURS["thing"])
-            where = ("held by the robot" if held else f"held by {obj.place}" if obj.relation == "holder"
-                     else f"{obj.relation} {obj.place}" if obj.relation else "")
-            entity = _entity(f"object/{name}", stamp, cubes=[_box(_pose(x, y, z), size, colour)],  # type: ignore[arg-type]
-                             texts=[_label(name.replace("_", " "), x, y, z + 0.15)])
-            entity["metadata"] = [{"key": "where", "value": where}]
-            entities.append(entity)
-        body = {"pose": _pose(0.0, 0.0, ROBOT_HEIGHT / 2), "size": _vector(2 * ROBOT_RADIUS, 2 * ROBOT_RADIUS, ROBOT_HEIGHT),
-                "bottom_scale": 1.0, "top_scale": 1.0, "color": _colour(COLOURS["robot"])}
-        heading = {"pose": _pose(0.0, 0.0, ROBOT_HEIGHT + 0.02), "shaft_length": ROBOT_RADIUS, "shaft_diameter": 0.05,
-                   "head_length": 0.12, "head_diameter": 0.12, "color": _colour(COLOURS["heading"])}
-        holding = state.robot.holding
-        caption = f"robot ({'holding ' + holding if holding else 'empty-handed'})"
-        robot = _entity("robot", stamp, frame=ROBOT_FRAME, frame_locked=True, cylinders=[body], arrows=[heading],
-                        texts=[_label(caption, 0.0, 0.0, ROBOT_HEIGHT + 0.35)])
-        robot["metadata"] = [{"key": "at", "value": str(state.robot.at)}, {"key": "holding", "value": str(holding)}]
-        entities.append(robot)
-        return {"deletions": [], "entities": entities}
+            made_from = (obj.pose[:3], holding == name, obj.powered, obj.relation, obj.place)
+            known = self._things.get(name)
+            if known is None or known[0] != made_from:
+                known = self._things[name] = (made_from, self._thing(name, obj, holding == name))
+            bodies.append(known[1])
+        robot_from = (state.robot.at, holding)
+        if self._robot is None or self._robot[0] != robot_from:
+            self._robot = (robot_from, self._robot_body(state.robot.at, holding))
+        bodies.append(self._robot[1])
+        return _stamped(bodies, timestamp(time_ns))
 
     def transform(self, state: WorldState, time_ns: int) -> dict[str, Any] | None:
         """``tf``: the robot's frame in the world (None when the state has no robot pose)."""
@@ -201,21 +280,27 @@ class SceneBuilder:
 
     # -- pieces ------------------------------------------------------------------------
 
-    def _footprint(self, name: str, fp: Footprint, state: WorldState, stamp: dict[str, int]) -> dict[str, Any]:
-        place = self.world.places.get(name)
-        caption = name.replace("_", " ")
-        if place is None:  # a fixture: an appliance standing in a room
-            powered = self._powered(name, state)
-            colour = COLOURS["on" if powered else "off"]
-            caption += " (on)" if powered else " (off)"
-        elif place.openable:
-            opened = self._opened(name, state)
-            colour = COLOURS["open"] if opened else COLOURS["container"]
-            caption += " (open)" if opened else " (closed)"
-        else:
-            colour = COLOURS["furniture"]
-        box = _box(_pose(*fp.centre, fp.height / 2, fp.yaw), (fp.width, fp.depth, fp.height), colour)
-        return _entity(f"place/{name}", stamp, cubes=[box], texts=[_label(caption, *fp.centre, fp.height + 0.15)])
+    @staticmethod
+    def _thing(name: str, obj: ObjectState, held: bool) -> Body:
+        x, y, z = obj.pose[:3]  # type: ignore[index]
+        colour = COLOURS["held"] if held else (COLOURS["on"] if obj.powered else COLOURS["thing"])
+        where = ("held by the robot" if held else f"held by {obj.place}" if obj.relation == "holder"
+                 else f"{obj.relation} {obj.place}" if obj.relation else "")
+        size = (2 * OBJECT_HALF[0], 2 * OBJECT_HALF[1], 2 * OBJECT_HALF[2])
+        return _body(f"object/{name}", cubes=[_box(_pose(x, y, z), size, colour)],
+                     texts=[_label(name.replace("_", " "), x, y, z + 0.15)],
+                     metadata=[{"key": "where", "value": where}])
+
+    @staticmethod
+    def _robot_body(at: str | None, holding: str | None) -> Body:
+        body = {"pose": _pose(0.0, 0.0, ROBOT_HEIGHT / 2), "size": _vector(2 * ROBOT_RADIUS, 2 * ROBOT_RADIUS, ROBOT_HEIGHT),
+                "bottom_scale": 1.0, "top_scale": 1.0, "color": _colour(COLOURS["robot"])}
+        heading = {"pose": _pose(0.0, 0.0, ROBOT_HEIGHT + 0.02), "shaft_length": ROBOT_RADIUS, "shaft_diameter": 0.05,
+                   "head_length": 0.12, "head_diameter": 0.12, "color": _colour(COLOURS["heading"])}
+        caption = f"robot ({'holding ' + holding if holding else 'empty-handed'})"
+        return _body("robot", frame=ROBOT_FRAME, frame_locked=True, cylinders=[body], arrows=[heading],
+                     texts=[_label(caption, 0.0, 0.0, ROBOT_HEIGHT + 0.35)],
+                     metadata=[{"key": "at", "value": str(at)}, {"key": "holding", "value": str(holding)}])
 
     def _powered(self, name: str, state: WorldState) -> bool:
         obj = state.objects.get(name)
@@ -229,17 +314,23 @@ class SceneBuilder:
             return place.open
         return bool(self.world.places[name].open)
 
-    def _world_signature(self, state: WorldState) -> tuple[Any, ...]:
+    def _world_signature(self, state: WorldState) -> tuple[tuple[str, bool], ...]:
+        """Each footprint's look: open (a place) or on (a fixture)."""
         return tuple((name, self._opened(name, state) if name in self.world.places else self._powered(name, state))
                      for name in self.plan.footprints)
 
     def _objects_signature(self, state: WorldState) -> tuple[Any, ...]:
-        def cell(v: float) -> int:
-            return round(v / _MOVED)
-
-        return (state.robot.holding, state.robot.at, *(
-            (name, obj.powered, tuple(cell(v) for v in obj.pose[:3]) if obj.pose else None)
-            for name, obj in state.objects.items() if name not in self.plan.footprints))  # fixtures: world scene
+        """What the objects scene shows, to the centimetre (fixtures are in the world scene)."""
+        cells = []
+        for name, obj in state.objects.items():
+            if name in self.plan.footprints:
+                continue
+            known = self._cells.get(name)
+            if known is None or known[0] is not obj:  # a state read again (StateReader) is the same object
+                pose = None if not obj.pose else tuple(round(v / _MOVED) for v in obj.pose[:3])
+                known = self._cells[name] = (obj, (name, obj.powered, pose))
+            cells.append(known[1])
+        return (state.robot.holding, state.robot.at, *cells)
 
 
 class SceneChannels:
@@ -254,6 +345,7 @@ class SceneChannels:
     def __init__(self, sink: EventSink, world: WorldModel, keys: RobotKeys) -> None:
         self.sink, self.keys = sink, keys
         self.builder = SceneBuilder(world)
+        self._reader = StateReader()
         self._lock = threading.Lock()
 
     def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:
@@ -261,12 +353,12 @@ class SceneChannels:
         self.sink.record(topic, message, log_time_ns=log_time_ns)
         if topic != self.keys.world_state:
             return
-        try:
-            state = WorldState.from_dict(message)
-        except ValueError:
-            return  # not a state the scene can draw; it is recorded as it came
         now = log_time_ns or time.time_ns()
         with self._lock:
+            try:
+                state = self._reader.read(message)
+            except ValueError:
+                return  # not a state the scene can draw; it is recorded as it came
             scene = self.builder.messages(state, now, self.keys)
         for scene_topic, scene_message in scene:
             self.sink.record(scene_topic, scene_message, log_time_ns=now)
