@@ -577,15 +577,22 @@ class _StateSamples:
         """
         import json
 
+        import orjson
+
         if self.subscriber is None and not isinstance(self.sink, NullSink):
             self.subscriber = self.session.declare_subscriber(
                 self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
 
         while self.queue:
+            payload = self.queue.popleft()
             try:
-                self.sink.record(self.keys.world_state, json.loads(self.queue.popleft()))
+                try:
+                    state = orjson.loads(payload)
+                except orjson.JSONDecodeError:  # NaN or Infinity, which only the standard library reads
+                    state = json.loads(payload)
             except ValueError:
                 continue
+            self.sink.record(self.keys.world_state, state)
 
     def __exit__(self, *exc: object) -> None:
         if self.subscriber is not None:

@@ -2,13 +2,14 @@
 
 * a whole 5-task run through the service (publish → terminal status) with
   the McapRecorder on, against the same run with recording off, turn about,
-  each in a fresh world (aim: under 5 % more), with the world unpaced (the
+  each in a fresh world (aim: at most 3 % more), with the world unpaced (the
   run takes ~0.2 s, so every message counts) and paced at 20x real time;
 * bytes of a recording per simulated minute, against the bytes of the JSON
   messages alone (what the MCAP framing, schemas and summary add);
-* one ``record()`` call of a typical world-state message, against
-  ``json.dumps`` of it (the recorder writes unchunked and flushes each
-  message so that a killed service keeps everything it wrote).
+* one ``record()`` call of a typical world-state message (what the run's
+  thread pays: the message is queued), against ``json.dumps`` of it; the
+  note gives what the recorder's writer thread spends on it, and a
+  message's way to disk (``record()`` then ``flush()``).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import json
 import statistics
 import tempfile
+import time
 from pathlib import Path
 
 from decomplex_bt.app.pipeline import Pipeline
@@ -57,7 +59,7 @@ def _cost_row(walls: dict[bool, list[float]], world_speed: str) -> BenchRow:
     on, off = statistics.median(walls[True]), statistics.median(walls[False])
     return BenchRow("recording", f"whole 5-task run through the service, recorded ({world_speed})", on, "s",
                     "same run, recording off", off,
-                    f"{len(walls[True])} runs each, turn about; {(on / off - 1) * 100:+.1f} %; aim < 5 %")
+                    f"{len(walls[True])} runs each, turn about; {(on / off - 1) * 100:+.1f} %; aim ≤ 3 %")
 
 
 def _run_rows(quick: bool) -> list[BenchRow]:
@@ -86,11 +88,23 @@ def _record_call_row(quick: bool) -> BenchRow:
     repeats = 2000 if quick else 20000
     with tempfile.TemporaryDirectory(prefix="decomplex-bench-rec-") as tmp, \
             McapRecorder(Path(tmp) / "calls.mcap") as recorder:
+        recorder.record("decomplex/robot/world/state", message)
+        recorder.flush()  # the channel exists: what follows is the steady state
+        t0 = time.process_time()
+        for _ in range(repeats):
+            recorder.record("decomplex/robot/world/state", message)
+        recorder.flush()
+        per_message = (time.process_time() - t0) / repeats  # both threads: queueing, encoding, writing, flushing
         median = median_time(lambda: recorder.record("decomplex/robot/world/state", message), repeats, warmup=50)
+        to_disk = median_time(lambda: (recorder.record("decomplex/robot/world/state", message), recorder.flush()),
+                              repeats // 10, warmup=20)
         floor = median_time(lambda: json.dumps(message, separators=(",", ":")).encode(), repeats, warmup=50)
     size = len(json.dumps(message))
     return BenchRow("recording", "record() one world-state message", median * 1e6, "µs",
-                    "json.dumps of it", floor * 1e6, f"{size} bytes of JSON; flushed per message")
+                    "json.dumps of it", floor * 1e6,
+                    f"{size} bytes of JSON; queued: the writer thread encodes and writes it, "
+                    f"{per_message * 1e6:.0f} µs CPU a message in all; record() + flush() to disk "
+                    f"{to_disk * 1e6:.0f} µs")
 
 
 def measure(quick: bool = False) -> list[BenchRow]:

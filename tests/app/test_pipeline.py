@@ -198,6 +198,32 @@ def test_a_recorded_run_holds_its_statuses_and_names_its_file(interpreter, tmp_p
         "time": statuses[-1]["time"]}
 
 
+def test_a_closed_recording_holds_every_message_the_run_recorded_in_order(interpreter, tmp_path):
+    """The recorder writes on its own thread: once the recording is closed (before the terminal status goes
+    out), the file holds what a live viewer was handed, message for message, in the same order, 3D scene too."""
+    import orjson
+
+    from decomplex_bt.recording.reader import read_recording
+
+    model = world("apartment")
+    viewer = MemorySink()
+    pipeline = Pipeline(PipelineConfig(recordings_dir=tmp_path / "recordings"), interpreter=interpreter,
+                        observers=[viewer])
+    with EmbeddedRobot(model, server_options={"pace": 40.0}) as robot:
+        with pipeline.recording(model.name, "in-order") as recording:
+            report = pipeline.run("Bring me the glasses and switch off the lamp", world=model, session=robot.session,
+                                  sink=recording.sink, recording=recording.name, instruction_id="in-order")
+    assert report.status == "success", report.error
+    saved = read_recording(recording.path)
+    assert saved.complete
+    assert [m.topic for m in saved.messages] == [topic for _, topic, _ in viewer.events]
+    assert [m.log_time_ns for m in saved.messages] == [at for at, _, _ in viewer.events]
+    assert [m.data for m in saved.messages] == [orjson.loads(orjson.dumps(m)) for _, _, m in viewer.events]
+    topics, keys = {m.topic for m in saved.messages}, RobotKeys()
+    assert {keys.scene_world, keys.scene_objects, keys.tf, keys.world_state, keys.bt_snapshot} <= topics
+    assert saved.on("status/in-order")[-1].data["state"] == "success"
+
+
 def test_a_recording_path_outside_the_folder_is_refused_before_anything_runs(tmp_path):
     from decomplex_bt.contract.errors import RecordingError
 
