@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from decomplex_bt.contract.world_state import ObjectState, WorldState
+from decomplex_bt.contract.world_state import ObjectState, StateReader, WorldState
 
 MESSAGE = {
     "sim_time": 12.5,
@@ -48,3 +48,20 @@ def test_keys_it_does_not_know_pass_through() -> None:
 def test_something_else_is_a_value_error(bad) -> None:
     with pytest.raises(ValueError):
         WorldState.from_dict(bad)
+
+
+def test_a_state_reader_reads_a_stream_as_from_dict_does_and_reuses_what_did_not_change() -> None:
+    first = {"sim_time": 1.0, "robot": {"at": "kitchen", "holding": None, "pose": [0.0, 1.0, 0.5]},
+             "objects": {"cup": {"on": "table", "pose": [1.0, 2.0, 0.8]}, "lamp": {"in": "bedroom", "powered": True}},
+             "places": {"fridge": {"open": False}}}
+    second = {**first, "sim_time": 2.0,
+              "objects": {"cup": {"holder": "robot", "pose": [1.1, 2.0, 0.9]}, "lamp": {"in": "bedroom", "powered": True}},
+              "places": {"fridge": {"open": False}}}
+    reader = StateReader()
+    a, b = reader.read(first), reader.read(second)
+    assert (a, b) == (WorldState.from_dict(first), WorldState.from_dict(second))
+    assert b.objects["lamp"] is a.objects["lamp"] and b.places["fridge"] is a.places["fridge"]  # not read again
+    assert b.objects["cup"] is not a.objects["cup"] and b.objects["cup"].relation == "holder"
+    with pytest.raises(ValueError, match="object 'cup' must be a JSON object"):
+        reader.read({**second, "objects": {"cup": [1, 2]}})
+    assert reader.read(first) == a  # a bad message in between changes nothing

@@ -25,7 +25,7 @@ from mcap.reader import make_reader
 from decomplex_bt.app.pipeline import Pipeline, PipelineConfig
 from decomplex_bt.app.robot import EmbeddedRobot
 from decomplex_bt.contract.keys import RobotKeys
-from decomplex_bt.contract.world_state import WorldState
+from decomplex_bt.contract.world_state import StateReader, WorldState
 from decomplex_bt.recording.reader import read_recording
 from decomplex_bt.recording.scene3d import COLOURS, SceneBuilder
 from decomplex_bt.recording.schemas import schema_for
@@ -197,3 +197,30 @@ def test_inspect_draws_the_recorded_scene_headless(headline, tmp_path: Path, cap
     older = Path(__file__).resolve().parents[2] / "recordings" / "examples" / "rejected.mcap"  # made before the scene
     assert main(["inspect", str(older), "--scene", str(tmp_path / "none.png")]) == 2
     assert "has no 3D scene" in capsys.readouterr().err
+
+
+def test_every_scene_message_carries_the_json_of_what_it_holds_and_a_world_s_runs_share_its_template(
+        headline, apartment) -> None:
+    import orjson
+
+    from decomplex_bt.contract.sink import EncodedMessage
+    from decomplex_bt.recording.recorder import encode_message
+
+    builder = SceneBuilder(apartment)
+    assert SceneBuilder(apartment).template is builder.template  # the floor plan and fixed entities, made once
+    reader = StateReader()
+    scenes = 0
+    for i, message in enumerate(read_recording(headline).on("world/state")):
+        for topic, scene in builder.messages(reader.read(message.data), 1_000_000_000 + i, KEYS):
+            if topic in (KEYS.scene_world, KEYS.scene_objects):
+                assert isinstance(scene, EncodedMessage)
+                assert encode_message(scene) == orjson.dumps(dict(scene))  # its JSON is the JSON of its content
+                scenes += 1
+    assert scenes >= 3
+    # what the builder kept from state to state draws the same scene as a builder that starts afresh
+    plan = plan_floor(apartment)
+    for i, message in enumerate(read_recording(headline).on("world/state")):
+        state = WorldState.from_dict(message.data)
+        fresh = SceneBuilder(apartment, plan)  # a template of its own: nothing cached
+        assert orjson.dumps(builder.world_scene(state, i)) == orjson.dumps(fresh.world_scene(state, i))
+        assert orjson.dumps(builder.objects_scene(state, i)) == orjson.dumps(fresh.objects_scene(state, i))
