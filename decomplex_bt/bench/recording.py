@@ -96,8 +96,11 @@ def _record_call_row(quick: bool) -> BenchRow:
         recorder.flush()
         per_message = (time.process_time() - t0) / repeats  # both threads: queueing, encoding, writing, flushing
         median = median_time(lambda: recorder.record("decomplex/robot/world/state", message), repeats, warmup=50)
-        to_disk = median_time(lambda: (recorder.record("decomplex/robot/world/state", message), recorder.flush()),
-                              repeats // 10, warmup=20)
+        def to_disk_once() -> None:
+            recorder.record("decomplex/robot/world/state", message)
+            recorder.flush()
+
+        to_disk = median_time(to_disk_once, repeats // 10, warmup=20)
         floor = median_time(lambda: json.dumps(message, separators=(",", ":")).encode(), repeats, warmup=50)
     size = len(json.dumps(message))
     return BenchRow("recording", "record() one world-state message", median * 1e6, "µs",
