@@ -4,12 +4,13 @@ Messages are JSON with a JSON Schema per channel (:mod:`.schemas`), one
 channel per topic, created on first use. ``record()`` only queues a message
 (the run's thread does not wait for JSON encoding or the disk); the
 recorder's writer thread encodes and writes the queue in order, one
-sequence for every thread that records, and flushes after each batch.
+sequence for every thread that records, a batch every :data:`BATCH_S`,
+flushed.
 The file is written without chunks: a killed Python writer loses its whole
 open chunk, so an unchunked file keeps every message written before a
 SIGKILL (readable with the streaming reader, see :mod:`.reader`), at the
-price of no compression. What a SIGKILL can lose is the short queue: at most
-:data:`PENDING_MAX` messages, usually none (the writer is a batch behind).
+price of no compression. What a SIGKILL can lose is the short queue: the
+last ``BATCH_S`` (10 ms) of messages, never more than :data:`PENDING_MAX`.
 ``flush()``, a message on one of the ``wait_on`` topics (a question the run
 may wait on for long) and ``close()`` return only once everything recorded
 before is on disk. ``close()`` (or leaving the ``with`` block, also through

@@ -20,6 +20,11 @@ topic               what                                                   sent
 
 Every SceneUpdate holds its whole topic (no entity depends on an older
 message), so Foxglove draws the right scene at any point of a recording.
+What a state does not change is not made again: rooms, walls, people and
+each look of the furniture come from the world's :class:`SceneTemplate`
+(made once per world), a thing's entity is kept while it stays put, and
+each entity's JSON is made with it, so a SceneUpdate is an
+:class:`~decomplex_bt.contract.sink.EncodedMessage` assembled from pieces.
 :class:`SceneChannels` is the event sink that adds these messages after each
 recorded world state: the pipeline puts it in front of the run's recording
 and live viewers, so the MCAP file and the Foxglove WebSocket stream carry
@@ -48,6 +53,7 @@ from decomplex_bt.world.layout import (
     WALL_THICKNESS,
     FloorPlan,
     Footprint,
+    Room,
     plan_floor,
 )
 
@@ -156,7 +162,7 @@ class SceneTemplate:
             body = self._looks.setdefault((name, on_or_open), self._footprint(name, on_or_open))
         return body
 
-    def _room(self, i: int, room: Any) -> Body:
+    def _room(self, i: int, room: Room) -> Body:
         cx, cy = room.centre
         floor = _box(_pose(cx, cy, -0.01), (room.size, room.size, 0.02), _FLOORS[i % len(_FLOORS)])
         return _body(f"room/{room.name}", cubes=[floor], texts=[_label(room.name.replace("_", " "), cx, cy, 0.05)])
