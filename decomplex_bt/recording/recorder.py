@@ -10,7 +10,7 @@ The file is written without chunks: a killed Python writer loses its whole
 open chunk, so an unchunked file keeps every message written before a
 SIGKILL (readable with the streaming reader, see :mod:`.reader`), at the
 price of no compression. What a SIGKILL can lose is the short queue: the
-last ``BATCH_S`` (10 ms) of messages, never more than :data:`PENDING_MAX`.
+last ``BATCH_S`` (25 ms) of messages, never more than :data:`PENDING_MAX`.
 ``flush()``, a message on one of the ``wait_on`` topics (a question the run
 may wait on for long) and ``close()`` return only once everything recorded
 before is on disk. ``close()`` (or leaving the ``with`` block, also through
@@ -48,7 +48,7 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]+")
 PENDING_MAX = 64
 """Messages queued for the writer thread at most: ``record()`` waits beyond this, so a SIGKILL loses at most these."""
 
-BATCH_S = 0.01
+BATCH_S = 0.025
 """How long the writer thread lets messages gather before it writes them (one wake-up per batch, not per message)."""
 
 
