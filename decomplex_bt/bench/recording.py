@@ -8,7 +8,7 @@
   messages alone (what the MCAP framing, schemas and summary add);
 * one ``record()`` call of a typical world-state message (what the run's
   thread pays: the message is queued), against ``json.dumps`` of it; the
-  note gives what the recorder's writer thread spends on it, and a
+  note gives what the recorder's background writer spends on it, and a
   message's way to disk (``record()`` then ``flush()``).
 """
 
@@ -105,7 +105,7 @@ def _record_call_row(quick: bool) -> BenchRow:
     size = len(json.dumps(message))
     return BenchRow("recording", "record() one world-state message", median * 1e6, "µs",
                     "json.dumps of it", floor * 1e6,
-                    f"{size} bytes of JSON; queued: the writer thread encodes and writes it, "
+                    f"{size} bytes of JSON; queued: the background writer encodes and writes it, "
                     f"{per_message * 1e6:.0f} µs CPU a message in all; record() + flush() to disk "
                     f"{to_disk * 1e6:.0f} µs")
 

@@ -1,11 +1,11 @@
-"""McapRecorder: an EventSink that writes one MCAP file per run, on a writer thread of its own.
+"""McapRecorder: an EventSink that writes one MCAP file per run, off the run's thread.
 
 Messages are JSON with a JSON Schema per channel (:mod:`.schemas`), one
 channel per topic, created on first use. ``record()`` only queues a message
-(the run's thread does not wait for JSON encoding or the disk); the
-recorder's writer thread encodes and writes the queue in order, one
-sequence for every thread that records, a batch every :data:`BATCH_S`,
-flushed.
+(the run's thread does not wait for JSON encoding or the disk); a background
+writer thread, one per process, encodes and writes each recorder's queue in
+order, one sequence for every thread that records, a batch every
+:data:`BATCH_S`, flushed.
 The file is written without chunks: a killed Python writer loses its whole
 open chunk, so an unchunked file keeps every message written before a
 SIGKILL (readable with the streaming reader, see :mod:`.reader`), at the
@@ -145,7 +145,13 @@ class McapRecorder:
     ``wait_on`` names topics after which the recording thread may wait long
     (a question to the person): recording one returns only once it, and
     everything before it, is on disk. A message must not be changed once
-    recorded (it is encoded later, on the writer thread).
+    recorded (it is encoded later, by the writer).
+
+    The queue is written by the process's one background writer
+    (:class:`_BackgroundWriter`) every :data:`BATCH_S`, or by the recording
+    thread itself when it must not go on before it is on disk (``flush()``,
+    a ``wait_on`` topic, a queue of :data:`PENDING_MAX`, ``close()``): one
+    writer at a time, each taking the queue in order.
     """
 
     def __init__(self, path: str | Path, *, metadata: dict[str, str] | None = None,
@@ -156,13 +162,11 @@ class McapRecorder:
         self._channels: dict[str, int] = {}
         self._schemas: dict[str, int] = {}
         self._sequence = 0
-        # the queue, and what the writer thread has done with it (guarded by _changed)
-        self._changed = threading.Condition()
+        self._queued = threading.Lock()  # guards the queue and _closed
         self._pending: deque[tuple[str, dict[str, Any], int]] = deque()
-        self._recorded = 0  # messages accepted by record()
-        self._written = 0  # of those, how many the writer has written and flushed
-        self._closing = False
-        self._hurry = False  # someone waits for what is queued to be on disk
+        self._closed = False
+        self._writing = threading.Lock()  # one writer at a time; guards the file and _finished
+        self._finished = False
         self._failure: RecordingError | None = None
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -176,8 +180,7 @@ class McapRecorder:
         self._writer = Writer(self._file, use_chunking=False)
         self._writer.start(profile="", library=f"decomplex_bt/{_package_version()}")
         self._file.flush()
-        self._thread = threading.Thread(target=self._write_queued, name="decomplex-recorder", daemon=True)
-        self._thread.start()
+        _BACKGROUND.add(self)
 
     def __enter__(self) -> McapRecorder:
         return self
@@ -191,86 +194,70 @@ class McapRecorder:
         RecordingError once the writer has failed (a full disk): nothing runs unrecorded.
         """
         now = log_time_ns or time.time_ns()
-        with self._changed:
+        with self._queued:
             if self._failure is not None:
                 raise self._failure
-            if self._closing:
+            if self._closed:
                 return
             self._pending.append((topic, message, now))
-            self._recorded += 1
-            if topic in self.wait_on:
-                self._wait_written(self._recorded)
-            elif len(self._pending) > PENDING_MAX:
-                self._wait_written(self._recorded - PENDING_MAX)
+            waiting = len(self._pending)
+        if topic in self.wait_on or waiting > PENDING_MAX:
+            self.flush()
 
     def flush(self) -> None:
-        """Return once every message recorded so far is on disk (readable even after a SIGKILL)."""
-        with self._changed:
-            self._wait_written(self._recorded)
+        """Write everything recorded so far, on this thread, and return once it is on disk (readable after a SIGKILL).
+
+        RecordingError when it cannot be written.
+        """
+        self.write_queued()
+        if self._failure is not None:
+            raise self._failure
 
     def close(self) -> None:
         """Write what is queued, then the summary, and close the file (idempotent).
 
         RecordingError when the writer failed on the way (the file holds what came before).
         """
-        with self._changed:
-            if self._closing:
+        with self._queued:
+            if self._closed:
                 return
-            self._closing = True
-            self._changed.notify_all()
-        self._thread.join()
-        try:
-            if self._failure is None:  # a file the writer could not finish gets no summary: it reads as cut short
-                if self.metadata:
-                    self._writer.add_metadata("decomplex_bt", {k: str(v) for k, v in self.metadata.items()})
-                self._writer.finish()
-        except OSError as exc:
-            self._failure = self._failed(exc)
-        finally:
+            self._closed = True
+        _BACKGROUND.discard(self)
+        self.write_queued()
+        with self._writing:
+            self._finished = True
             try:
-                self._file.close()
-            except OSError as exc:  # what was still buffered could not be written
-                self._failure = self._failure or self._failed(exc)
+                if self._failure is None:  # a file the writer could not finish gets no summary: it reads as cut short
+                    if self.metadata:
+                        self._writer.add_metadata("decomplex_bt", {k: str(v) for k, v in self.metadata.items()})
+                    self._writer.finish()
+            except OSError as exc:
+                self._failure = self._failed(exc)
+            finally:
+                try:
+                    self._file.close()
+                except OSError as exc:  # what was still buffered could not be written
+                    self._failure = self._failure or self._failed(exc)
         if self._failure is not None:
             raise self._failure
 
-    def _failed(self, exc: Exception) -> RecordingError:
-        return RecordingError(f"cannot write recording {self.path}: {exc}")
-
-    # -- the writer thread ---------------------------------------------------------------
-
-    def _wait_written(self, count: int) -> None:
-        """Wait (holding ``_changed``) until ``count`` messages are on disk or the writer has stopped."""
-        while self._written < count and self._failure is None and self._thread.is_alive():
-            self._hurry = True  # the writer writes now, without waiting for more
-            self._changed.notify_all()
-            self._changed.wait(1.0)  # woken by the writer; the timeout only guards against a writer gone
-
-    def _write_queued(self) -> None:
-        """The writer thread: every BATCH_S (at once when hurried), write what is queued, in order, and flush."""
-        while True:
-            with self._changed:
-                if not (self._hurry or self._closing):
-                    self._changed.wait(BATCH_S)
-                self._hurry = False
+    def write_queued(self) -> None:
+        """Write the queue, in order, and flush (whoever calls: the background writer or a recording thread)."""
+        with self._writing:
+            with self._queued:
                 batch = list(self._pending)
                 self._pending.clear()
-                if not batch and self._closing:  # closed, and everything is written
-                    return
-            if not batch:
-                continue
+            if not batch or self._finished or self._failure is not None:
+                return
             try:
                 for topic, message, at in batch:
                     self._write(topic, message, at)
                 self._file.flush()
             except Exception as exc:  # a full disk, a file gone: the run is told at its next record()
-                with self._changed:
-                    self._failure = self._failure or self._failed(exc)
-                    self._changed.notify_all()
-                return
-            with self._changed:
-                self._written += len(batch)
-                self._changed.notify_all()
+                self._failure = self._failed(exc)
+
+    def _failed(self, exc: Exception) -> RecordingError:
+        return RecordingError(f"cannot write recording {self.path}: {exc}")
 
     def _write(self, topic: str, message: dict[str, Any], at: int) -> None:
         channel = self._channel(topic)
@@ -301,3 +288,48 @@ def _schema_json(name: str, schema: dict[str, Any]) -> bytes:
     if data is None:
         data = _SCHEMA_JSON[name] = json.dumps(schema).encode()
     return data
+
+
+class _BackgroundWriter:
+    """The process's one thread that writes every open recorder's queue, a batch every :data:`BATCH_S`.
+
+    Started with the first recorder and kept while recorders come and go (a
+    service opens one per instruction: starting a thread each time costs the
+    run milliseconds on a busy machine); it ends after :data:`IDLE_S` without any.
+    """
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._recorders: set[McapRecorder] = set()
+        self._thread: threading.Thread | None = None
+
+    def add(self, recorder: McapRecorder) -> None:
+        with self._lock:
+            self._recorders.add(recorder)
+            if self._thread is None or not self._thread.is_alive():
+                self._thread = threading.Thread(target=self._run, name="decomplex-recorder", daemon=True)
+                self._thread.start()
+
+    def discard(self, recorder: McapRecorder) -> None:
+        with self._lock:
+            self._recorders.discard(recorder)
+
+    def _run(self) -> None:
+        idle_since = time.monotonic()
+        while True:
+            time.sleep(BATCH_S)
+            with self._lock:
+                recorders = list(self._recorders)
+                if not recorders and time.monotonic() - idle_since > IDLE_S:
+                    self._thread = None
+                    return
+            if recorders:
+                idle_since = time.monotonic()
+            for recorder in recorders:
+                recorder.write_queued()
+
+
+IDLE_S = 5.0
+"""How long the background writer waits for a next recorder before its thread ends."""
+
+_BACKGROUND = _BackgroundWriter()
