@@ -319,8 +319,9 @@ class Pipeline:
         root = Path(self.config.recordings_dir)
         file = (safe_recording_path(path, root=root) if path is not None
                 else default_recording_path(f"{world}_{instruction_id}", directory=root))
-        with McapRecorder(file, metadata={"instruction_id": instruction_id, "world": world,
-                                          "robot": self.config.robot}) as recorder:
+        # a question may wait long for its answer: everything up to it is on disk before it goes out
+        with McapRecorder(file, metadata={"instruction_id": instruction_id, "world": world, "robot": self.config.robot},
+                          wait_on=(self.config.keys.question(instruction_id),)) as recorder:
             yield RunRecording(fan_out(recorder, *self.observers), file)
 
     def scene_sink(self, sink: EventSink, world: WorldModel) -> EventSink:
@@ -597,15 +598,22 @@ class _StateSamples:
         """
         import json
 
+        import orjson
+
         if self.subscriber is None and not isinstance(self.sink, NullSink):
             self.subscriber = self.session.declare_subscriber(
                 self.keys.world_state, lambda sample: self.queue.append(sample.payload.to_bytes()))
 
         while self.queue:
+            payload = self.queue.popleft()
             try:
-                self.sink.record(self.keys.world_state, json.loads(self.queue.popleft()))
+                try:
+                    state = orjson.loads(payload)
+                except orjson.JSONDecodeError:  # NaN or Infinity, which only the standard library reads
+                    state = json.loads(payload)
             except ValueError:
                 continue
+            self.sink.record(self.keys.world_state, state)
 
     def __exit__(self, *exc: object) -> None:
         if self.subscriber is not None:
