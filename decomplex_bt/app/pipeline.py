@@ -45,7 +45,7 @@ from decomplex_bt.contract.errors import DecomplexError, GroundingError, InputEr
 from decomplex_bt.contract.extensions import TASK_TYPE_SPECS
 from decomplex_bt.contract.goals import TaskOutcome
 from decomplex_bt.contract.keys import DEFAULT_ROBOT, RobotKeys
-from decomplex_bt.contract.limits import check_instruction_text
+from decomplex_bt.contract.limits import check_instruction_text, load_json
 from decomplex_bt.contract.messages import new_id
 from decomplex_bt.contract.plan import Action
 from decomplex_bt.contract.sink import EventSink, NullSink, fan_out
@@ -596,8 +596,6 @@ class _StateSamples:
         tick has sent its first skill request (declaring costs ~0.3 ms that the
         person would wait for); the state before is recorded by the run itself.
         """
-        import json
-
         import orjson
 
         if self.subscriber is None and not isinstance(self.sink, NullSink):
@@ -607,12 +605,12 @@ class _StateSamples:
         while self.queue:
             payload = self.queue.popleft()
             try:
+                state = orjson.loads(payload)
+            except orjson.JSONDecodeError:  # NaN or Infinity, or nesting too deep for orjson
                 try:
-                    state = orjson.loads(payload)
-                except orjson.JSONDecodeError:  # NaN or Infinity, which only the standard library reads
-                    state = json.loads(payload)
-            except ValueError:
-                continue
+                    state = load_json(payload, what="world state sample", max_bytes=None)
+                except InputError:  # not a state: nothing to record
+                    continue
             self.sink.record(self.keys.world_state, state)
 
     def __exit__(self, *exc: object) -> None:

@@ -617,8 +617,9 @@ class _HeldSink:
     wait long), the run's end, or :meth:`release` (the service calls it at
     the tree's second tick, a tick period after the first request went out),
     and written then in order.
-    From there on every message is written as it comes (unchunked, flushed:
-    a SIGKILL loses nothing already recorded).
+    From there on every message goes to the recorder as it comes (unchunked;
+    the recorder's writer flushes a batch every few milliseconds, so a SIGKILL
+    loses at most the last batch, and nothing recorded before a question).
     """
 
     def __init__(self, make_sink: Callable[[], EventSink], *, release_on: tuple[str, ...], status_topic: str,
