@@ -31,9 +31,9 @@ from decomplex_bt.nlu.coordination import split_coordination
 from decomplex_bt.nlu.coreference import resolve_references
 from decomplex_bt.nlu.dependency_tagger import DependencyTagger
 from decomplex_bt.nlu.features import DocFeatures, doc_features
-from decomplex_bt.nlu.language import load_language, parsing_zone
+from decomplex_bt.nlu.language import load_language, parsing_zone, warm_tokenizer
 from decomplex_bt.nlu.model_files import DEFAULT_MODELS_DIR
-from decomplex_bt.nlu.spelling import RepairedText, SpellingRepair
+from decomplex_bt.nlu.spelling import RepairedText, SpellingRepair, read_word_list
 from decomplex_bt.nlu.tagging import TaggingInput, with_tagged
 from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.variants import check_association, check_variant
@@ -72,13 +72,17 @@ class Interpreter:
         check_association(association)
         check_variant(dependency_model)
         root = Path(models_dir) if models_dir is not None else DEFAULT_MODELS_DIR
+        nlp = load_language(spacy_model)
+        spelling = SpellingRepair.load() if repair_spelling else None
+        # every parse is in a memory zone, where the tokenizer caches nothing: the robot's words are cached here
+        warm_tokenizer(nlp, spelling.words if spelling is not None else read_word_list()[0])
         return cls(
-            nlp=load_language(spacy_model),
+            nlp=nlp,
             tasks=TaskTagger.load(root),
             arguments=ArgumentTagger.load(root, association),
             dependencies=DependencyTagger.load(root, dependency_model),
             merge=merge,
-            spelling=SpellingRepair.load() if repair_spelling else None,
+            spelling=spelling,
         )
 
     # -- the stages ---------------------------------------------------------

@@ -17,7 +17,7 @@ the parse produced must be plain data by then (the Interpretation is).
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from functools import lru_cache
 from typing import TYPE_CHECKING
@@ -80,3 +80,19 @@ def parsing_zone(nlp: Language) -> Iterator[None]:
                 yield
         finally:
             _IN_ZONE.active = False
+
+
+def warm_tokenizer(nlp: Language, words: Iterable[str]) -> None:
+    """Tokenize each of ``words`` (lower case, and capitalised as at a sentence start) once, outside any memory zone.
+
+    Their lexemes and the tokenizer's cache entries are kept for good, so
+    parses inside :func:`parsing_zone` find them as a parse outside one finds
+    the words it has seen; the tokens are the same either way (the cache only
+    remembers how a word was split). Does nothing while a zone is open.
+    """
+    with _ZONE_LOCK:
+        if getattr(_IN_ZONE, "active", False) or nlp.vocab.in_memory_zone:
+            return
+        for word in words:
+            nlp.tokenizer(word)
+            nlp.tokenizer(word[:1].upper() + word[1:])
