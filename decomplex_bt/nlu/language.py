@@ -91,7 +91,7 @@ def warm_tokenizer(nlp: Language, words: Iterable[str]) -> None:
     remembers how a word was split). Does nothing while a zone is open.
     """
     with _ZONE_LOCK:
-        if getattr(_IN_ZONE, "active", False) or nlp.vocab.in_memory_zone:
+        if getattr(_IN_ZONE, "active", False) or getattr(nlp.vocab, "in_memory_zone", False):
             return
         for word in words:
             nlp.tokenizer(word)
