@@ -46,3 +46,21 @@ def test_a_zone_entered_again_on_the_same_thread_is_the_one_already_open(interpr
     with parsing_zone(interpreter.nlp):
         inner = interpreter.interpret("turn on the tv")  # interpret opens its own zone: nested, not a second one
     assert [t.type for t in inner.tasks]
+
+
+def test_warmed_words_stay_cached_and_parse_as_before(interpreter: Interpreter) -> None:
+    """A word tokenized by warm_tokenizer outlives a zone; one first seen inside a zone does not; tokens are the same."""
+    from decomplex_bt.nlu.language import warm_tokenizer
+
+    nlp = interpreter.nlp
+    text = "Put the qwzvase and the xkrjug on the shelf."
+    with parsing_zone(nlp):
+        before = [(t.text, t.idx) for t in nlp.make_doc(text)]
+    assert "qwzvase" not in nlp.vocab.strings
+    warm_tokenizer(nlp, ["qwzvase"])
+    with parsing_zone(nlp):
+        warm_tokenizer(nlp, ["xkrjug"])  # inside a zone: nothing is kept
+        after = [(t.text, t.idx) for t in nlp.make_doc(text)]
+    assert after == before
+    assert "qwzvase" in nlp.vocab.strings and "Qwzvase" in nlp.vocab.strings
+    assert "xkrjug" not in nlp.vocab.strings
