@@ -46,8 +46,10 @@ def test_a_recorded_run_holds_every_stage_in_order_with_the_scene_of_the_state_i
     state_time = recording.messages[first_state].log_time_ns
     assert all(m.log_time_ns == state_time for m in recording.messages[first_state + 1:first_state + 4])
     order = ["instruction", status, "interpretation", "graph", "world/state", "plan", "bt/tree",
-             "world/skill/switch_on/request", "bt/snapshot", "world/skill/switch_on/reply"]
+             "world/skill/switch_on/request", "world/skill/switch_on/reply"]
     assert [topics.index(t) for t in order] == sorted(topics.index(t) for t in order), topics
+    # the first tick's snapshot follows its request (the reply of an instant skill may come before it)
+    assert topics.index("bt/snapshot") > topics.index("world/skill/switch_on/request"), topics
     log_times = [m.log_time_ns for m in recording.messages]
     assert log_times == sorted(log_times)
     # every status the client heard is recorded, in the order it was heard
