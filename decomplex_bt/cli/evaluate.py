@@ -1,4 +1,4 @@
-"""``decomplex-bt eval [--split test|dev|train|all] [--blind NAME] [--hrc DIR] [--json]``: the evaluation tables."""
+"""``decomplex-bt eval [--split test|dev|train|heldout|all] [--blind NAME] [--hrc DIR] [--json]``: the evaluation tables."""
 
 from __future__ import annotations
 
@@ -15,10 +15,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         "baseline, -TF and full models, control flow graph exact match and ordering error rate, and the graph "
         "figures and dependency F1 per phenomenon (negative branches, implicit and out-of-order dependents, "
         "merges, ...) beside the rule baseline.")
-    p.add_argument("--split", choices=("train", "dev", "test", "all"), default="test",
-                   help="corpus split (default: test; 'all' for every example of --corpus)")
+    p.add_argument("--split", choices=("train", "dev", "test", "heldout", "all"), default=None,
+                   help="corpus split (default: test; 'all' for every example of --corpus); with --blind, the "
+                        "part of the blind set in that split (default: all of it; 'heldout': its dev and test "
+                        "parts, never trained on)")
     p.add_argument("--blind", metavar="NAME", default=None,
-                   help="evaluate on a blind set shipped with the corpus (e.g. 'stranger'), all of it")
+                   help="evaluate on a blind set shipped with the corpus (e.g. 'stranger')")
     p.add_argument("--hrc", metavar="DIR", default=None, help="evaluate on the HuRIC files in DIR instead")
     p.add_argument("--corpus", metavar="FILE", default=None, help="JSONL corpus file (default: the compiled corpus)")
     p.add_argument("--models", metavar="DIR", default=None, help="directory of trained models (default: shipped)")
@@ -28,7 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from decomplex_bt.corpus import load_blind_set, load_examples
+    from decomplex_bt.contract.errors import InputError
+    from decomplex_bt.corpus import load_blind_part, load_examples
     from decomplex_bt.nlu.evaluation import evaluate, render
 
     if args.hrc:
@@ -36,10 +39,15 @@ def run(args: argparse.Namespace) -> int:
 
         examples, where = read_hrc_dir(args.hrc), f"HuRIC {args.hrc}"
     elif args.blind:
-        examples, where = load_blind_set(args.blind), f"blind set {args.blind}"
+        part = None if args.split in (None, "all") else args.split
+        examples = load_blind_part(args.blind, part)
+        where = f"blind set {args.blind}" + (f", {part} part" if part else "")
     else:
-        split = None if args.split == "all" else args.split
-        examples, where = load_examples(split, path=args.corpus), f"{args.split} split"
+        if args.split == "heldout":
+            raise InputError("--split heldout is for a blind set (--blind NAME); the corpus has dev and test")
+        split_name = args.split or "test"
+        split = None if split_name == "all" else split_name
+        examples, where = load_examples(split, path=args.corpus), f"{split_name} split"
     results = evaluate(examples, models_dir=args.models, spacy_model=args.spacy_model)
     results["data"] = where
     if args.json:

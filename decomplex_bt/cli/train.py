@@ -12,14 +12,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "train", help="train the task, argument and dependency CRFs",
         description="Train all six CRFs (task; arguments none/naive/max_joint; dependency full/-TF) on the "
-        "corpus' train split (and HuRIC data with --hrc) and write them with a manifest.json.")
+        "corpus' train split and the blind sets' train-split parts (and HuRIC data with --hrc) and write them "
+        "with a manifest.json.")
     p.add_argument("--output", metavar="DIR", default=None,
                    help="where to write the models (default: the package's decomplex_bt/models)")
     p.add_argument("--hrc", metavar="DIR", default=None, help="also train on the HuRIC files in DIR")
     p.add_argument("--hrc-only", action="store_true", help="train on the --hrc data alone, not the corpus")
     p.add_argument("--corpus", metavar="FILE", default=None, help="JSONL corpus file (default: the compiled corpus)")
     p.add_argument("--split", choices=("train", "dev", "test", "all"), default="train",
-                   help="corpus split to train on (default: train)")
+                   help="corpus split to train on (default: train; of the shipped corpus, with the blind sets' "
+                        "train-split parts)")
     p.add_argument("--spacy-model", default=None, help=f"spaCy pipeline name (default: {SPACY_MODEL})")
     p.add_argument("--extra", metavar="DIR", action="append", default=[],
                    help="also train on the examples of the extension pack in DIR (repeatable; needs --output): "
@@ -33,13 +35,16 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from decomplex_bt.app.extensions import load_pack, train_with_packs
-    from decomplex_bt.corpus import load_examples
+    from decomplex_bt.corpus import load_examples, load_training_examples
 
     if args.hrc_only and not args.hrc:
         raise InputError("--hrc-only needs --hrc DIR")
     examples = []
     if not args.hrc_only:
-        examples = load_examples(None if args.split == "all" else args.split, path=args.corpus)
+        if args.split == "train" and args.corpus is None:
+            examples = load_training_examples()
+        else:
+            examples = load_examples(None if args.split == "all" else args.split, path=args.corpus)
     if args.hrc:
         from decomplex_bt.corpus.huric import read_hrc_dir
 

@@ -103,3 +103,31 @@ def load_blind_set(name: str) -> list[Example]:
     if name not in blind_sets():
         raise CorpusError(f"no blind set named {name!r}; the blind sets are: {', '.join(blind_sets()) or 'none'}")
     return load_examples(path=BLIND_DIR / f"{name}.jsonl")
+
+
+def load_blind_part(name: str, split: str | None) -> list[Example]:
+    """The examples of one blind set in ``split`` (by the id, as :func:`split_of`; None: all of it).
+
+    A blind set is measured whole before any training on it; afterwards only
+    its train-split part is trained on and its dev and test parts stay never
+    trained on (``"heldout"``: both of them).
+    """
+    examples = load_blind_set(name)
+    if split is None:
+        return examples
+    if split not in (*SPLITS, "heldout"):
+        raise CorpusError(f"unknown split {split!r}; choose one of {', '.join(SPLITS)} or heldout")
+    wanted = ("dev", "test") if split == "heldout" else (split,)
+    return [e for e in examples if e.split in wanted]
+
+
+def load_training_examples() -> list[Example]:
+    """What the shipped models train on: the corpus' train split and every blind set's train-split part.
+
+    An example of a blind set that the corpus already holds (same id) is taken once.
+    """
+    examples = load_examples("train")
+    seen = {e.id for e in examples}
+    for name in blind_sets():
+        examples += [e for e in load_blind_part(name, "train") if e.id not in seen]
+    return examples

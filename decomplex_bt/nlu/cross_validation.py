@@ -1,11 +1,12 @@
 """Choosing a training configuration by k-fold cross-validation on the training data alone.
 
 ``python -m decomplex_bt.nlu.cross_validation`` splits the corpus' train split
+(with the blind sets' train-split parts, as the shipped models are trained)
 into folds fixed by each example's id (sha1(id) mod k, so a rebuild that keeps
 an example keeps its fold), trains every configuration on k-1 folds, scores it
 on the held-out one with :func:`decomplex_bt.nlu.evaluation.evaluate` and
 prints the mean of each figure per configuration. The dev and test splits and
-the blind sets are never read: they stay honest for the final check.
+the blind sets' dev and test parts are never read: they stay honest for the final check.
 
 The choice is the configuration with the best mean :data:`CRITERION` (the mean
 of task F1, argument span F1, dependency F1 and graph exact match: a training
@@ -107,7 +108,7 @@ def best(means: dict[str, dict[str, float]]) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Cross-validate the configurations on the corpus' train split and print the choice."""
     from decomplex_bt.contract.errors import DecomplexError
-    from decomplex_bt.corpus import load_examples
+    from decomplex_bt.corpus import load_training_examples
 
     parser = argparse.ArgumentParser(prog="python -m decomplex_bt.nlu.cross_validation", description=__doc__.splitlines()[0])
     parser.add_argument("--folds", type=int, default=3, help="number of folds (default: %(default)s)")
@@ -120,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.share:
         configs = tuple(Configuration("off" if s == 0 else f"copies {s:g}", s) for s in args.share)
     try:
-        means = cross_validate(load_examples("train"), configs, args.folds, progress=lambda line: print(line, flush=True))
+        means = cross_validate(load_training_examples(), configs, args.folds, progress=lambda line: print(line, flush=True))
     except DecomplexError as exc:
         print(f"cross-validation failed: {exc}", file=sys.stderr)
         return 1
