@@ -124,6 +124,8 @@ def _bare_condition(words: Sequence[str]) -> str | None:
     condition word stands there.
     """
     marks = [i for i, w in enumerate(words) if w in CONDITION_MARKS or w in ("otherwise", "else", "failing")]
+    if not marks and "should" in words and set(words) & FAILURE_WORDS:
+        marks = [words.index("should")]  # "should that fail", "should it not work"
     if not marks:
         return None
     rest = set(words[marks[-1] :])
@@ -169,6 +171,9 @@ def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) 
         for j in range(k + 1, min(k + 3, len(lus))):
             if replaces[j] and any(w in CONDITION_MARKS for w in words[lu + 1 : lus[j]]):
                 item.append("replaced_later" + ("|new" if sent[lus[j]] != sent[lu] else "|same"))
+                # the replacement's condition is negated: this task is the positive branch, and the other way round
+                negated = ("neg" in items[j] or "gap_neg" in items[j]) != ("cue=unless" in items[j])
+                item.append("replaced_later=" + ("neg" if negated else "pos"))
                 break
         if _has_phrase(gaps[k], BRANCH_END_PHRASES):
             item.append("ends_branch")

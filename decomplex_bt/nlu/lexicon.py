@@ -22,19 +22,21 @@ TASK_VERBS: dict[str, frozenset[str]] = {
         "go move come head walk drive navigate proceed return run step travel enter approach "
         "follow turn back wander roll rush hurry advance reach visit exit leave drive steer "
         "continue stroll pop nip dash race cross climb descend ascend meet join "
-        "spin rotate pivot swivel twirl scoot shift sidestep slide budge inch reverse retreat face".split()
+        "spin rotate pivot swivel twirl scoot shift sidestep slide budge inch reverse retreat face "
+        "swing stride march jog amble mosey trundle scurry zip whizz zoom wheel nip venture stop".split()
     ),
     "bringing": frozenset(
         "bring fetch get give hand deliver carry pass transport take serve return retrieve "
-        "supply send ferry lug haul offer provide convey".split()
+        "supply send ferry lug haul offer provide convey drag tow wheel shuttle bear lend".split()
     ),
     "taking": frozenset(
         "take pick grab collect lift grasp seize remove get retrieve snatch hold gather "
-        "obtain pull fish scoop clear empty withdraw extract".split()
+        "obtain pull fish scoop clear empty withdraw extract nab pluck yank tug drag wheel unhook unpack".split()
     ),
     "placing": frozenset(
         "put place leave drop set release lay store stack deposit position rest hang stow "
-        "keep throw toss insert dump return park pour load unload move arrange tuck".split()
+        "keep throw toss insert dump return park pour load unload move arrange tuck "
+        "chuck plonk plop shove stick pop prop lean perch slot slip hang stash file shelve".split()
     ),
     "searching": frozenset(
         "find search look locate seek check spot hunt explore scan discover track "
@@ -46,7 +48,7 @@ TASK_VERBS: dict[str, frozenset[str]] = {
     ),
     "switching": frozenset(
         "turn switch power start stop activate deactivate shut kill boot enable disable run "
-        "dim plug unplug mute light extinguish flip toggle cut crank".split()
+        "dim plug unplug mute light extinguish flip toggle cut crank reboot restart fire click pop".split()
     ),
     "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew".split()),
     "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten".split()),
@@ -156,10 +158,17 @@ REQUEST_WORDS: frozenset[str] = frozenset(
 
 
 @lru_cache(maxsize=8192)
+def verb_classes(lemma: str) -> tuple[str, ...]:
+    """The task types ``lemma`` can evoke by :data:`TASK_VERBS` (cached: lemmas repeat)."""
+    w = lemma.lower()
+    return tuple(t for t, verbs in TASK_VERBS.items() if w in verbs)
+
+
+@lru_cache(maxsize=8192)
 def lexicon_features(lemma: str) -> tuple[str, ...]:
     """The lexicon classes of ``lemma`` as CRF attribute names (cached: lemmas repeat)."""
     w = lemma.lower()
-    out = [f"lex:verb={t}" for t, verbs in TASK_VERBS.items() if w in verbs]
+    out = [f"lex:verb={t}" for t in verb_classes(w)]
     for name, words in (
         ("object", OBJECT_NOUNS),
         ("place", PLACE_NOUNS),

@@ -10,7 +10,7 @@ verb governs.
 from __future__ import annotations
 
 from decomplex_bt.nlu.features import NEIGHBOUR_OFFSETS, DocFeatures, condition_cue
-from decomplex_bt.nlu.lexicon import CONDITION_MARKS, HEDGES
+from decomplex_bt.nlu.lexicon import CONDITION_MARKS, HEDGES, verb_classes
 
 _PAD_VIEW: dict[int, tuple[str, ...]] = {off: (f"{off}:pad",) for off in NEIGHBOUR_OFFSETS}
 """What the task CRF sees of a neighbour beyond the edge of the text."""
@@ -51,21 +51,59 @@ def _verb_view(df: DocFeatures, i: int) -> list[str]:
     return view
 
 
+_PRONOUN_OBJECTS = frozenset({"it", "them", "one", "that", "this", "these", "those"})
+
+
+def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
+    """A verb's lexicon classes with its particle, and the classes of the verbs around it in its sentence.
+
+    Back-off past word identity: "power down" and "shut off" show
+    ``vprt=switching|down`` whatever the verb; "grab the cup and bring it"
+    shows ``nv=bringing`` and ``nv_pron`` on "grab" (taking, the bring carries
+    it on), where a "grab the cup" alone is bringing.
+    """
+    view = []
+    own = verb_classes(df.lemmas[i])
+    for child in df.children[i]:
+        if df.deps[child] == "prt":
+            view.extend(f"vprt={c}|{df.words[child]}" for c in own or ("none",))
+    k = verbs.index(i) if df.pos[i] == "VERB" else -1
+    if k >= 0 and k + 1 < len(verbs):
+        j = verbs[k + 1]
+        view.extend("nv=" + c for c in verb_classes(df.lemmas[j]) or ("none",))
+        if any(df.deps[c] == "dobj" and df.words[c] in _PRONOUN_OBJECTS for c in df.children[j]):
+            view.append("nv_pron")
+    elif k >= 0:
+        view.append("nv=last")
+    if k > 0:
+        view.extend("pv=" + c for c in verb_classes(df.lemmas[verbs[k - 1]]) or ("none",))
+    return view
+
+
 def task_items(df: DocFeatures) -> list[list[str]]:
-    """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset)."""
+    """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset).
+
+    A verbless sentence ("lamp off", "remote to the sofa") marks each of its
+    tokens ``noverb``: its task word is a particle or a preposition.
+    """
     n = len(df.words)
     views = df.views
     sentence_words = [set(df.words[lo:hi]) for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
+    sentence_verbs = [[i for i in range(lo, hi) if df.pos[i] == "VERB"] for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
+    verbless = [not any(verb_classes(df.lemmas[i]) for i in verbs) for verbs in sentence_verbs]
     items = []
     for i in range(n):
         item = df.own[i].copy()
         for off in NEIGHBOUR_OFFSETS:
             j = i + off
             item += views[j][off] if 0 <= j < n else _PAD_VIEW[off]
+        sentence = df.sentence_of[i]
         if df.pos[i] in ("AUX", "VERB"):
-            sentence = df.sentence_of[i]
             item.extend(_clause_view(df.words, i, df.sentence_starts[sentence], sentence_words[sentence]))
             item.extend(_verb_view(df, i))
+            item.extend(_class_view(df, i, sentence_verbs[sentence]))
+        if verbless[sentence]:
+            item.append("noverb")
         items.append(item)
     return items
 

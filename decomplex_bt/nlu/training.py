@@ -226,6 +226,57 @@ def _reword(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstructio
     return AugmentedInstruction(ex.id + "~aug", out, tasks, ex.graph)
 
 
+VERBLESS_SHARE = 0.5
+"""The share of one-task switching examples that also train as a verbless command ("lamp off")."""
+_VERBLESS_ROLES = ("theme", "state", "location")
+_TRAILERS: tuple[str, ...] = ("", "", "please", "pls", "now")
+
+
+def _verbless(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstruction | None:
+    """"switch the lamp off in the hall" as a verbless command: "lamp off in the hall".
+
+    Only for one switching task with a theme and an on/off state: the state
+    word becomes the lexical unit and stays the state argument (docs/annotation.md).
+    """
+    if len(ex.tasks) != 1 or ex.tasks[0].type != "switching":
+        return None
+    task = ex.tasks[0]
+    by_role = {a.role: a for a in task.arguments}
+    state = by_role.get("state")
+    if "theme" not in by_role or state is None or state.text.lower() not in ("on", "off") or set(by_role) - set(_VERBLESS_ROLES):
+        return None
+    theme_words = by_role["theme"].text.split()
+    if theme_words[0].lower() in _DETERMINERS and len(theme_words) > 1 and rng.random() < 0.8:
+        theme_words = theme_words[1:]
+    if theme_words[0].lower() in ("it", "them", "that", "this"):
+        return None
+    parts: list[tuple[str, str | None]] = [(" ".join(theme_words), "theme"), (state.text.lower(), "state")]
+    if "location" in by_role:
+        parts.append((by_role["location"].text, "location"))
+    trailer = rng.choice(_TRAILERS)
+    if trailer:
+        parts.append((trailer, None))
+    lower = rng.random() < 0.5
+    out = ""
+    arguments = []
+    lexical_unit = Span("", 0, 0)
+    for words, role in parts:
+        if lower:
+            words = words.lower()
+        start = len(out) + (1 if out else 0)
+        out += (" " if out else "") + words
+        if role == "state":
+            lexical_unit = Span(words, start, len(out))
+        if role is not None:
+            arguments.append(replace(by_role[role], text=words, start=start, end=len(out), resolved=None))
+    if not lower:
+        out = out[:1].upper() + out[1:]
+        arguments = [replace(a, text=out[a.start : a.end]) for a in arguments]
+        lexical_unit = Span(out[lexical_unit.start : lexical_unit.end], lexical_unit.start, lexical_unit.end)
+    moved = replace(task, lexical_unit=lexical_unit, arguments=arguments, sentence=0)
+    return AugmentedInstruction(ex.id + "~verbless", out, [moved], ex.graph)
+
+
 def augment(
     examples: Sequence[AnnotatedInstruction], seed: int = AUGMENT_SEED, share: float = 0.5
 ) -> list[AugmentedInstruction]:
@@ -235,16 +286,20 @@ def augment(
     phrasal verbs in place of the task verbs, without determiners and
     punctuation, in lower case, with vocatives, fillers and repeated words and
     with commands run together teach every stage the verb classes and sloppy
-    speech. Deterministic: each example's copy depends on the seed and its id only.
+    speech. A :data:`VERBLESS_SHARE` of the one-task switching examples also
+    train as a verbless command (:func:`_verbless`). Deterministic: each
+    example's copies depend on the seed and its id only.
     """
     out = []
     for ex in examples:
         rng = random.Random(f"{seed}:{ex.id}")
-        if rng.random() >= share or not ex.tasks:
-            continue
-        copy = _reword(ex, rng)
-        if copy is not None:
-            out.append(copy)
+        if rng.random() < share and ex.tasks:
+            copy = _reword(ex, rng)
+            if copy is not None:
+                out.append(copy)
+        rng = random.Random(f"{seed}:{ex.id}:verbless")
+        if share > 0 and rng.random() < VERBLESS_SHARE and (terse := _verbless(ex, rng)) is not None:
+            out.append(terse)
     return out
 
 

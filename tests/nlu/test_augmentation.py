@@ -15,7 +15,7 @@ def test_copies_keep_every_span_exact_and_the_labels():
     copies = augment(list(examples.values()))
     assert len(copies) > 60
     for copy in copies:
-        original = examples[copy.id.removesuffix("~aug")]
+        original = examples[copy.id.split("~")[0]]
         assert copy.text != original.text
         assert [(t.type, t.dependency) for t in copy.tasks] == [(t.type, t.dependency) for t in original.tasks]
         assert copy.graph == original.graph
@@ -35,3 +35,14 @@ def test_copies_are_deterministic_and_vary_the_wording():
         assert word in texts.split()
     verbs = {t.lexical_unit.text.lower() for c in first for t in c.tasks}
     assert verbs & {"haul", "lug", "snatch", "stow", "spot", "flip", "hurry", "step", "lay", "grasp"}
+
+
+def test_one_switching_task_also_trains_as_a_verbless_command():
+    terse = [c for c in augment(load_examples("train")) if c.id.endswith("~verbless")]
+    assert len(terse) > 20
+    for copy in terse:
+        (task,) = copy.tasks
+        assert task.type == "switching" and task.lexical_unit.text.lower() in ("on", "off")
+        state = task.argument("state")
+        assert state is not None and (state.start, state.end) == (task.lexical_unit.start, task.lexical_unit.end)
+        assert not {"turn", "switch"} & set(copy.text.lower().split())
