@@ -60,7 +60,9 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
     Back-off past word identity: "power down" and "shut off" show
     ``vprt=switching|down`` whatever the verb; "grab the cup and bring it"
     shows ``nv=bringing`` and ``nv_pron`` on "grab" (taking, the bring carries
-    it on), where a "grab the cup" alone is bringing.
+    it on), where a "grab the cup" alone is bringing. An infinitive shows the
+    subject of the verb it complements (``hsubj=noun``: "the dog needs to go out"
+    is no command).
     """
     view = []
     own = verb_classes(df.lemmas[i])
@@ -77,6 +79,10 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
         view.append("nv=last")
     if k > 0:
         view.extend("pv=" + c for c in verb_classes(df.lemmas[verbs[k - 1]]) or ("none",))
+    if df.deps[i] == "xcomp" and df.ancestors[i]:
+        # "the dog needs to go out", "Anna wants to borrow it": whose wish the verb is
+        head = df.ancestors[i][0]
+        view.extend("h" + a for a in df.own[head] if a.startswith("subj="))
     return view
 
 
