@@ -13,6 +13,11 @@ of task F1, argument span F1, dependency F1 and graph exact match: a training
 choice should not buy one stage at another's cost). Training is deterministic,
 so the same corpus gives the same figures. One process, one configuration and
 fold at a time, progress printed as it goes (the machine may be shared).
+
+``--stages tasks,dependencies`` is the quick comparison for a feature change
+of those two stages: only the task CRF and the full dependency CRF are
+trained, and scored on task F1 (end to end) and dependency F1 (gold tasks);
+run it once on each version of the code.
 """
 
 from __future__ import annotations
@@ -24,10 +29,18 @@ import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+from decomplex_bt.contract.interpretation import DEPENDENCY_LABELS
 from decomplex_bt.nlu.annotation import AnnotatedInstruction
-from decomplex_bt.nlu.evaluation import evaluate
+from decomplex_bt.nlu.dependency_tagger import DependencyTagger
+from decomplex_bt.nlu.evaluation import PRF, evaluate, micro, score_sets, weighted_f1
+from decomplex_bt.nlu.features import doc_features
+from decomplex_bt.nlu.language import load_language
+from decomplex_bt.nlu.model_files import TASK_MODEL_FILE, dependency_model_file
+from decomplex_bt.nlu.tagging import TaggingInput, tasks_on_tokens
+from decomplex_bt.nlu.task_tagger import TaskTagger, mention_tasks
 from decomplex_bt.nlu.training import train_models
 
 
@@ -65,6 +78,33 @@ def fold_of(example_id: str, folds: int) -> int:
     return int(hashlib.sha1(f"fold:{example_id}".encode()).hexdigest(), 16) % folds
 
 
+QUICK_CRITERION = ("task_f1", "dependency_f1")
+"""The figures of the quick comparison (``--stages tasks,dependencies``)."""
+
+
+def stage_figures(held_out: Sequence[AnnotatedInstruction], models_dir: str) -> dict[str, float]:
+    """Task F1 (end to end) and dependency F1 (gold tasks) of the task and full dependency CRFs in ``models_dir``."""
+    root = Path(models_dir)
+    tasks, dependencies = TaskTagger.load(root), DependencyTagger.load(root, "full")
+    task_counts: dict[str, PRF] = {}
+    dependency_counts: dict[str, PRF] = {}
+    nlp = load_language(None)
+    for ex, doc in zip(held_out, nlp.pipe(ex.text for ex in held_out)):
+        if not len(doc):
+            continue
+        df = doc_features(doc)
+        gold = tasks_on_tokens(df, ex.tasks)
+        found = mention_tasks(df, tasks.tag(df))
+        score_sets(task_counts, {(t.lexical_unit.start, t.type) for t in gold}, {(t.lexical_unit.start, t.type) for t in found})
+        if gold:
+            labels = [label for label, _ in dependencies.label_batch([TaggingInput.of(df, gold)])[0]]
+            score_sets(dependency_counts, set(enumerate(t.dependency for t in gold)), set(enumerate(labels)))
+    table = {label: dependency_counts.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
+    out = {"task_f1": micro(task_counts)["f1"], "dependency_f1": weighted_f1(table)}
+    out["score"] = sum(out[name] for name in QUICK_CRITERION) / len(QUICK_CRITERION)
+    return out
+
+
 def figures(results: dict[str, Any]) -> dict[str, float]:
     """The :data:`FIGURES` of one evaluation, and the :data:`CRITERION` mean as ``score``."""
     out = {name: float(read(results)) for name, read in FIGURES}
@@ -77,8 +117,12 @@ def cross_validate(
     configurations: Sequence[Configuration] = CONFIGURATIONS,
     folds: int = 3,
     progress: Callable[[str], None] = print,
+    quick: bool = False,
 ) -> dict[str, dict[str, float]]:
-    """Each configuration's mean figures over ``folds`` folds of ``examples`` (only ever training data)."""
+    """Each configuration's mean figures over ``folds`` folds of ``examples`` (only ever training data).
+
+    ``quick``: the task and full dependency CRFs alone (:func:`stage_figures`).
+    """
     parts = [[e for e in examples if fold_of(e.id, folds) == k] for k in range(folds)]
     means: dict[str, dict[str, float]] = {}
     for config in configurations:
@@ -87,8 +131,13 @@ def cross_validate(
             trained_on = [e for j, part in enumerate(parts) if j != k for e in part]
             t0 = time.perf_counter()
             with tempfile.TemporaryDirectory(prefix="decomplex-cv-") as models_dir:
-                manifest = train_models(trained_on, output_dir=models_dir, augment_share=config.augment_share)
-                scores.append(figures(evaluate(held_out, models_dir=models_dir)))
+                if quick:
+                    manifest = train_models(trained_on, output_dir=models_dir, augment_share=config.augment_share,
+                                            only=(TASK_MODEL_FILE, dependency_model_file("full")))
+                    scores.append(stage_figures(held_out, models_dir))
+                else:
+                    manifest = train_models(trained_on, output_dir=models_dir, augment_share=config.augment_share)
+                    scores.append(figures(evaluate(held_out, models_dir=models_dir)))
             shown = ", ".join(f"{name} {value:.4f}" for name, value in scores[-1].items())
             progress(
                 f"{config.name}: fold {k + 1}/{folds} ({len(trained_on)} examples + "
@@ -114,6 +163,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--folds", type=int, default=3, help="number of folds (default: %(default)s)")
     parser.add_argument("--share", type=float, action="append", default=None, metavar="SHARE",
                         help="a training-copy share to compare (repeatable; default: 0, 0.25, 0.5, 1.0)")
+    parser.add_argument("--stages", choices=("all", "tasks,dependencies"), default="all",
+                        help="train and score every stage (default), or only the task and full dependency CRFs")
     args = parser.parse_args(argv)
     if args.folds < 2:
         parser.error("--folds must be at least 2")
@@ -121,7 +172,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.share:
         configs = tuple(Configuration("off" if s == 0 else f"copies {s:g}", s) for s in args.share)
     try:
-        means = cross_validate(load_training_examples(), configs, args.folds, progress=lambda line: print(line, flush=True))
+        means = cross_validate(load_training_examples(), configs, args.folds, progress=lambda line: print(line, flush=True),
+                               quick=args.stages != "all")
     except DecomplexError as exc:
         print(f"cross-validation failed: {exc}", file=sys.stderr)
         return 1

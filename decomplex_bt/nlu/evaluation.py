@@ -85,7 +85,7 @@ class PRF:
         return {"precision": round(p, 4), "recall": round(r, 4), "f1": round(f, 4), "support": self.gold}
 
 
-def _score_sets(per_class: dict[str, PRF], gold: set[tuple[Any, str]], pred: set[tuple[Any, str]]) -> None:
+def score_sets(per_class: dict[str, PRF], gold: set[tuple[Any, str]], pred: set[tuple[Any, str]]) -> None:
     """Count (key, class) items of one example into ``per_class``."""
     for _, cls in gold:
         per_class.setdefault(cls, PRF()).gold += 1
@@ -95,7 +95,8 @@ def _score_sets(per_class: dict[str, PRF], gold: set[tuple[Any, str]], pred: set
         per_class[cls].tp += 1
 
 
-def _micro(per_class: dict[str, PRF]) -> dict[str, float]:
+def micro(per_class: dict[str, PRF]) -> dict[str, float]:
+    """Micro-averaged P/R/F1 over every class of ``per_class``."""
     total = PRF()
     for c in per_class.values():
         total.tp += c.tp
@@ -104,7 +105,8 @@ def _micro(per_class: dict[str, PRF]) -> dict[str, float]:
     return total.to_dict()
 
 
-def _weighted_f1(table: dict[str, dict[str, float]]) -> float:
+def weighted_f1(table: dict[str, dict[str, float]]) -> float:
+    """F1 averaged over the classes of ``table`` (as :meth:`PRF.to_dict` gives them), weighted by support."""
     support = sum(v["support"] for v in table.values())
     if not support:
         return 0.0
@@ -159,16 +161,16 @@ class _ArgumentCounts:
         gold_spans = {((a.start, a.end), a.role) for a in gold.arguments}
         pred_spans = {((a.start, a.end), a.role) for a in found}
         self.exact += gold_spans == pred_spans
-        _score_sets(self.span, gold_spans, pred_spans)
-        _score_sets(self.token, _token_roles(df, gold.arguments), _token_roles(df, found))
-        _score_sets(self.head, _head_roles(df, gold.arguments), _head_roles(df, found))
+        score_sets(self.span, gold_spans, pred_spans)
+        score_sets(self.token, _token_roles(df, gold.arguments), _token_roles(df, found))
+        score_sets(self.head, _head_roles(df, gold.arguments), _head_roles(df, found))
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "exact_match": round(self.exact / self.tasks, 4) if self.tasks else 0.0,
-            "token": _micro(self.token),
-            "span": _micro(self.span),
-            "head": _micro(self.head),
+            "token": micro(self.token),
+            "span": micro(self.span),
+            "head": micro(self.head),
             "tasks": self.tasks,
         }
 
@@ -198,7 +200,7 @@ class _PhenomenonCounts:
         out: dict[str, Any] = {"examples": self.examples}
         for system in PHENOMENON_SYSTEMS:
             table = {label: self.labels[system].get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
-            out[system] = {**self.graphs[system].to_dict(), "dependency_f1": _weighted_f1(table)}
+            out[system] = {**self.graphs[system].to_dict(), "dependency_f1": weighted_f1(table)}
         return out
 
 
@@ -278,12 +280,12 @@ def evaluate(
             counts.examples += 1
         # 1. tasks, end to end
         predicted = mention_tasks(df, models.tasks.tag(df))
-        _score_sets(
+        score_sets(
             task_counts,
             {(t.lexical_unit.start, t.type) for t in gold},
             {(t.lexical_unit.start, t.type) for t in predicted},
         )
-        _score_sets(
+        score_sets(
             keyword_task_counts,
             {(t.lexical_unit.start, t.type) for t in gold},
             {(df.token_starts[m.token], m.type) for m in keyword_tasks(df.doc)},
@@ -298,10 +300,10 @@ def evaluate(
         gold_labels = {(i, t.dependency) for i, t in enumerate(gold)}
         for system in DEPENDENCY_SYSTEMS:
             found_labels = {(i, t.dependency) for i, t in enumerate(_dependencies(system, models, df, gold))}
-            _score_sets(dep_counts[system], gold_labels, found_labels)
+            score_sets(dep_counts[system], gold_labels, found_labels)
             if system in PHENOMENON_SYSTEMS:
                 for counts in tagged:
-                    _score_sets(counts.labels[system], gold_labels, found_labels)
+                    score_sets(counts.labels[system], gold_labels, found_labels)
         # 4. graphs end to end (max_joint arguments, co-reference, each dependency system)
         if predicted:
             predicted = resolve_references(df, _arguments(models.arguments["max_joint"], df, predicted))
@@ -324,7 +326,7 @@ def evaluate(
     dependencies = {}
     for system, per_label in dep_counts.items():
         table = {label: per_label.get(label, PRF()).to_dict() for label in DEPENDENCY_LABELS}
-        dependencies[system] = {"per_label": table, "weighted_f1": _weighted_f1(table)}
+        dependencies[system] = {"per_label": table, "weighted_f1": weighted_f1(table)}
     graph = {
         system: {("merge" if merge else "no_merge"): graph_counts[(system, merge)].to_dict() for merge in (True, False)}
         for system in DEPENDENCY_SYSTEMS
@@ -333,10 +335,10 @@ def evaluate(
     return {
         "examples": len(usable),
         **spelled,
-        "tasks": {"per_type": per_type, "micro": _micro(task_counts)},
+        "tasks": {"per_type": per_type, "micro": micro(task_counts)},
         "arguments": arguments,
         "dependencies": dependencies,
-        KEYWORD_BASELINE: {"tasks": _micro(keyword_task_counts), "arguments": keyword_arg_counts.to_dict()},
+        KEYWORD_BASELINE: {"tasks": micro(keyword_task_counts), "arguments": keyword_arg_counts.to_dict()},
         "graph": graph,
         "phenomena": {tag: counts.to_dict() for tag, counts in tag_counts.items() if counts.examples},
     }

@@ -64,7 +64,7 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
     subject of the verb it complements (``hsubj=noun``: "the dog needs to go out"
     is no command).
     """
-    view = []
+    view: list[str] = []
     own = verb_classes(df.lemmas[i])
     for child in df.children[i]:
         if df.deps[child] == "prt":

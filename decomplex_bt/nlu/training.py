@@ -368,11 +368,13 @@ def train_models(
     spacy_model: str | None = None,
     params: dict[str, Any] | None = None,
     augment_share: float = AUGMENT_SHARE,
+    only: Sequence[str] | None = None,
 ) -> dict[str, Any]:
     """Train all models on ``examples`` into ``output_dir``; returns the manifest it wrote.
 
     ``augment_share`` of the examples also train in one reworded copy each
-    (:func:`augment`; 0 trains on the examples alone).
+    (:func:`augment`; 0 trains on the examples alone). ``only``: train just
+    these model files (cross-validation of the stages a feature touches).
     """
     if not examples:
         raise CorpusError("no training examples; build the corpus first (python -m decomplex_bt.corpus.build)")
@@ -387,6 +389,8 @@ def train_models(
     data = training_data([*examples, *copies], spacy_model)
     models: dict[str, Any] = {}
     for name in model_files():
+        if only is not None and name not in only:
+            continue
         xs, ys = data.sequences.get(name, ([], []))
         t = time.perf_counter()
         train_crf(xs, ys, out / name, params)

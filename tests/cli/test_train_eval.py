@@ -7,7 +7,7 @@ import json
 import pytest
 
 from decomplex_bt.cli import main
-from decomplex_bt.corpus import blind_sets, load_blind_set, load_examples
+from decomplex_bt.corpus import blind_sets, load_blind_part, load_blind_set, load_examples, load_training_examples
 from decomplex_bt.corpus.huric import write_hrc_file
 from decomplex_bt.nlu.model_files import MANIFEST_FILE, model_files
 
@@ -68,6 +68,22 @@ def test_the_shipped_blind_sets_are_listed() -> None:
     assert len(load_blind_set("stranger")) == 330
 
 
+def test_only_the_train_part_of_a_blind_set_is_trained_on() -> None:
+    train, heldout = load_blind_part("stranger", "train"), load_blind_part("stranger", "heldout")
+    assert len(train) + len(heldout) == 330 and {e.split for e in heldout} == {"dev", "test"}
+    pool = {e.id for e in load_training_examples()}
+    assert {e.id for e in train} <= pool and not {e.id for e in heldout} & pool
+    assert not {e.id for e in load_examples("dev") + load_examples("test")} & pool
+
+
+def test_eval_scores_the_never_trained_part_of_a_blind_set(models, capsys) -> None:
+    capsys.readouterr()
+    assert main(["eval", "--blind", "stranger", "--split", "heldout", "--models", str(models), "--json"]) == 0
+    results = json.loads(capsys.readouterr().out)
+    assert results["examples"] == len(load_blind_part("stranger", "heldout"))
+    assert results["data"] == "blind set stranger, heldout part"
+
+
 def test_eval_tables_are_printed(models, small_corpus, capsys) -> None:
     path, _ = small_corpus
     capsys.readouterr()
@@ -98,6 +114,7 @@ def test_train_and_eval_on_huric_files(small_corpus, tmp_path, capsys) -> None:
         ["eval", "--corpus", "/nonexistent/corpus.jsonl"],
         ["eval", "--models", "/nonexistent/models", "--split", "dev"],
         ["eval", "--blind", "nobody_wrote_this"],
+        ["eval", "--split", "heldout"],
     ],
 )
 def test_errors_are_one_line(argv, capsys) -> None:

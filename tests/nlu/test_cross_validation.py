@@ -5,7 +5,14 @@ from __future__ import annotations
 from collections import Counter
 
 from decomplex_bt.corpus import load_examples
-from decomplex_bt.nlu.cross_validation import CRITERION, Configuration, best, cross_validate, fold_of
+from decomplex_bt.nlu.cross_validation import (
+    CRITERION,
+    QUICK_CRITERION,
+    Configuration,
+    best,
+    cross_validate,
+    fold_of,
+)
 
 
 def test_folds_follow_the_id_alone_and_are_about_even():
@@ -26,3 +33,14 @@ def test_cross_validation_trains_on_the_other_folds_and_scores_the_held_out_one(
     assert sum("fold" in line for line in lines) == 4 and any("copies" in line and "+ 0 copies" not in line for line in lines)
     assert best(means) in means
     assert best({"a": {"score": 0.5}, "b": {"score": 0.7}}) == "b"
+
+
+def test_the_quick_comparison_trains_and_scores_the_task_and_dependency_stages_alone():
+    examples = load_examples("train")[:36]
+    lines: list[str] = []
+    means = cross_validate(examples, [Configuration("copies 0.5", 0.5)], folds=2, progress=lines.append, quick=True)
+    figures = means["copies 0.5"]
+    assert set(figures) == {*QUICK_CRITERION, "score"}
+    assert all(0.0 < figures[name] <= 1.0 for name in QUICK_CRITERION)
+    assert abs(figures["score"] - sum(figures[n] for n in QUICK_CRITERION) / 2) < 1e-3
+    assert sum("fold" in line for line in lines) == 2
