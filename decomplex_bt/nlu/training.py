@@ -53,7 +53,19 @@ CRF_PARAMS: dict[str, Any] = {
     "feature.minfreq": 2,
     "feature.possible_transitions": True,
 }
-"""CRFsuite L-BFGS parameters used for every model (c1/c2 chosen on the dev split)."""
+"""CRFsuite L-BFGS parameters used for every model (c1/c2 chosen on the dev split), but for :data:`MODEL_PARAMS`."""
+
+DEPENDENCY_PARAMS: dict[str, Any] = {"c1": 0.3, "c2": 0.01, "max_iterations": 300}
+"""What the dependency CRFs (full and -TF) train with instead: sparser weights (more L1, less L2), to convergence.
+
+Chosen by 3-fold cross-validation on the training data (the full dependency
+CRF alone on gold tasks, mean dependency F1 of the folds): c1/c2 0.05/0.05
+(:data:`CRF_PARAMS`) 0.9540, 0.2/0.01 0.9560, 0.3/0.01 0.9566, 0.5/0.01
+0.9568, 0.3/0.001 0.9571; 0.3/0.01 with 300 iterations 0.9584.
+"""
+
+MODEL_PARAMS: dict[str, dict[str, Any]] = {dependency_model_file(v): DEPENDENCY_PARAMS for v in DEPENDENCY_MODELS}
+"""Per model file, what it trains with instead of :data:`CRF_PARAMS`."""
 
 
 AUGMENT_SEED = 20261222
@@ -393,8 +405,10 @@ def train_models(
             continue
         xs, ys = data.sequences.get(name, ([], []))
         t = time.perf_counter()
-        train_crf(xs, ys, out / name, params)
+        own = {**params, **MODEL_PARAMS.get(name, {})}
+        train_crf(xs, ys, out / name, own)
         models[name] = {
+            **({"params": own} if own != params else {}),
             "sequences": len(xs),
             "bytes": (out / name).stat().st_size,
             "seconds": round(time.perf_counter() - t, 2),
