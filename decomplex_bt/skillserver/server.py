@@ -336,8 +336,10 @@ class SkillServer:
         elif kind == "done":
             _, pending, reply = payload
             self._running = None
-            self._send(pending, reply)
+            # the state after the skill goes out before its reply: whoever hears the reply
+            # has been sent the new state (a planner reading published states sees it)
             self._publish()
+            self._send(pending, reply)
         elif kind == "cancel":
             body = _json(payload.payload)
             current = self._running
