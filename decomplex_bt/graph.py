@@ -7,8 +7,10 @@ the nodes the robot executes in order:
 1. ``sequential`` and ``conditional`` tasks become top-level nodes in textual
    order, except a conditional that restates an earlier conditional (same task
    type, no argument value that differs after co-reference, from it or from
-   any conditional already merged into it): it is *merged* into the earlier
-   node (its id goes in ``merged``) and appears nowhere else.
+   any conditional already merged into it), or that tests the opposite state
+   of a conditional no dependent hangs under ("check whether the shed is
+   locked. If it's unlocked, ..."): it is *merged* into the earlier node (its
+   id goes in ``merged``) and appears nowhere else.
 2. Each dependent task goes, in textual order, to ``then`` (positive) or
    ``else`` (negative) of one conditional: the conditional of the dependent it
    directly follows in its sentence, when that one has the same label, no
@@ -91,6 +93,17 @@ TRAILING_BRANCH_ENDS: tuple[str, ...] = ("either way", "in any case", "anyway", 
 NEW_REQUEST_CUES: tuple[tuple[str, ...], ...] = (("and", "also"),)
 """Words that start another request after a branch ("if there is, bring it to me and also turn on the kettle"):
 what follows them is not in the branch before them."""
+
+STATE_ANTONYMS: tuple[tuple[frozenset[str], frozenset[str]], ...] = tuple(
+    (frozenset(a.split("/")), frozenset(b.split("/")))
+    for a, b in (
+        ("on", "off"), ("open", "closed/shut"), ("locked", "unlocked"), ("full", "empty"), ("hot/warm", "cold/cool"),
+        ("clean", "dirty"), ("wet", "dry"), ("asleep", "awake"), ("plugged in/plugged", "unplugged"),
+        ("lit", "unlit/out"), ("there/here/present/in", "missing/gone/out/away"), ("busy/occupied", "free"),
+    )
+)
+"""States that are each other's opposite: "if it's unlocked" after "check whether the door is locked"
+restates the check with the other outcome (one place; read by the merge rule and the dependency rules)."""
 
 _SENTENCE_MARKS = frozenset(",;:.!?")
 _INVERSION_SUBJECTS = frozenset({"you", "it", "i", "we", "they", "he", "she", "there", "that", "this", "the"})
@@ -194,7 +207,7 @@ _DETERMINERS = frozenset(
 )
 # Pronoun-like argument texts that co-reference could not resolve: they name
 # *something* earlier, so they are no evidence that two conditionals differ.
-_PRONOUNS = frozenset("it them one that this those there here him her they ones".split())
+_PRONOUNS = frozenset("it them one that this those there here him her he she they ones".split())
 
 _POSITIVE = "dependent_positive"
 _NEGATIVE = "dependent_negative"
@@ -225,6 +238,11 @@ def _is_unresolved_pronoun(arg: Argument) -> bool:
     return arg.resolved is None and arg.text.strip().lower() in _PRONOUNS
 
 
+def opposite_states(first: str, second: str) -> bool:
+    """Whether two (normalised) state values are each other's opposite (:data:`STATE_ANTONYMS`)."""
+    return any((first in a and second in b) or (first in b and second in a) for a, b in STATE_ANTONYMS)
+
+
 def same_condition(first: Task, second: Task) -> bool:
     """Whether ``second`` restates ``first``: same type and no role with differing values.
 
@@ -234,6 +252,21 @@ def same_condition(first: Task, second: Task) -> bool:
     if first.type != second.type:
         return False
     a, b = _role_values(first), _role_values(second)
+    return all(a[role] == b[role] for role in a.keys() & b.keys())
+
+
+def opposite_condition(first: Task, second: Task) -> bool:
+    """Whether ``second`` tests what ``first`` tests with the opposite state ("is locked" ... "is unlocked").
+
+    Same type, one state each and the two opposite (:data:`STATE_ANTONYMS`),
+    and no other role with differing values.
+    """
+    if first.type != second.type:
+        return False
+    a, b = _role_values(first), _role_values(second)
+    states = a.pop("state", set()), b.pop("state", set())
+    if not (len(states[0]) == len(states[1]) == 1 and opposite_states(*(next(iter(s)) for s in states))):
+        return False
     return all(a[role] == b[role] for role in a.keys() & b.keys())
 
 
@@ -378,7 +411,7 @@ def build_graph(tasks: list[Task], merge: bool = True, text: str | None = None) 
     top: list[GraphNode] = []
     for i, task in enumerate(ordered):
         if task.dependency == "conditional":
-            target = _merge_target(i, ordered, conditionals, node_of) if merge else None
+            target = _merge_target(i, ordered, conditionals, node_of, hosts) if merge else None
             if target is not None:
                 target.merged.append(task.id)
                 node_of[i] = target
@@ -407,22 +440,33 @@ def build_graph(tasks: list[Task], merge: bool = True, text: str | None = None) 
 
 
 def _merge_target(
-    position: int, tasks: list[Task], conditionals: list[int], node_of: dict[int, GraphNode]
+    position: int,
+    tasks: list[Task],
+    conditionals: list[int],
+    node_of: dict[int, GraphNode],
+    hosts: dict[int, int | None],
 ) -> GraphNode | None:
     """The node of the nearest earlier conditional that ``tasks[position]`` restates, if any.
 
     It must restate every conditional already merged there, not only the
     first: "check if there's milk ... and switch off the radio if it's on"
     does not merge the radio's check into a milk check whose first word
-    carried no argument.
+    carried no argument. A restatement with the opposite state
+    (:func:`opposite_condition`: "see if the bin is full. If it's empty, ...")
+    merges only into a node that no dependent hangs under: "if the fridge is
+    open close it, if it's closed open it" are two conditions, each with its
+    own branch.
     """
     earlier = [c for c in conditionals if c < position]
     for c in reversed(earlier):
         node = node_of[c]
         if node.task != tasks[c].id:
             continue
-        members = [tasks[j] for j in earlier if node_of.get(j) is node]
-        if all(same_condition(m, tasks[position]) for m in members):
+        at = [j for j in earlier if node_of.get(j) is node]
+        members = [tasks[j] for j in at]
+        branchless = not any(host in at for host in hosts.values())
+        if all(same_condition(m, tasks[position]) or (branchless and opposite_condition(m, tasks[position]))
+               for m in members):
             return node
     return None
 

@@ -14,6 +14,7 @@ from decomplex_bt.graph import (
     graph_exact_match,
     has_condition_word,
     normalise_value,
+    opposite_condition,
     ordering,
     ordering_error_rate,
     same_condition,
@@ -440,6 +441,44 @@ def test_a_restatement_must_match_every_condition_merged_before_it() -> None:
     assert graph.nodes[0].merged == ["t1", "t2"]
 
 
+def state(value: str) -> Argument:
+    return Argument("state", value, 0, len(value))
+
+
+def test_a_restatement_with_the_opposite_state_merges_into_a_check_without_a_branch() -> None:
+    text = "Check whether the shed is locked. If it is unlocked, lock it."
+    tasks = labelled(text, "Check check_state c", "is check_state c", "lock closing dn")
+    tasks[0] = Task("t0", "check_state", tasks[0].lexical_unit, [theme("the shed"), state("locked")], "conditional", 0)
+    tasks[1] = Task("t1", "check_state", tasks[1].lexical_unit, [theme("it", "the shed"), state("unlocked")],
+                    "conditional", 1)
+    graph = build_graph(tasks, text=text)
+    assert words_of(graph, tasks) == [{"Check": ([], ["lock"])}]
+    assert graph.nodes[0].merged == ["t1"]
+
+
+def test_opposite_states_on_conditions_with_branches_of_their_own_stay_two_conditions() -> None:
+    text = "If the tap is on, turn it off; if it is off, bring me a towel."
+    tasks = labelled(text, "is check_state c", "turn switching dp", "is@2 check_state c", "bring bringing dp")
+    tasks[0] = Task("t0", "check_state", tasks[0].lexical_unit, [theme("the tap"), state("on")], "conditional", 0)
+    tasks[2] = Task("t2", "check_state", tasks[2].lexical_unit, [theme("it", "the tap"), state("off")], "conditional", 0)
+    assert words_of(build_graph(tasks, text=text), tasks) == [{"is": (["turn"], [])}, {"is": (["bring"], [])}]
+
+
+def test_opposite_condition_needs_opposite_states_and_no_other_difference() -> None:
+    first = tk(0, "conditional", "check_state", args=[theme("the bin"), state("full")])
+    assert opposite_condition(first, tk(1, "conditional", "check_state", args=[theme("it"), state("empty")]))
+    assert not opposite_condition(first, tk(1, "conditional", "check_state", args=[theme("the bin"), state("full")]))
+    assert not opposite_condition(first, tk(1, "conditional", "check_state", args=[theme("the sink"), state("empty")]))
+    assert not opposite_condition(first, tk(1, "conditional", "check_state", args=[theme("it"), state("broken")]))
+    assert not opposite_condition(first, tk(1, "conditional", "searching", args=[theme("it"), state("empty")]))
+
+
+def test_an_unresolved_he_or_she_is_no_difference_between_two_conditions() -> None:
+    first = tk(0, "conditional", "check_state", args=[theme("Grandpa")])
+    assert same_condition(first, tk(1, "conditional", "check_state", args=[theme("he")]))
+    assert same_condition(first, tk(1, "conditional", "check_state", args=[theme("she")]))
+
+
 RUN_ON = (
     "Hey robot, so I was thinking, could you go to the kitchen and check if there's milk in the fridge and if "
     "there is bring it to me and also turn on the kettle because I want to make tea and after that switch off "
@@ -488,6 +527,11 @@ HARD_SAMPLES = [
     ("Look for the scissors in the drawer. If you find them, bring them to me. If you don't find any, search the desk.",
      [{"searching Look": (["bringing bring"], ["searching search"])}]),
     ("Someone left the window open. Close it, please.", ["closing Close"]),
+    # restatements with the opposite state merge into the check, as its other outcome
+    ("Check whether the pantry door is locked. If it's unlocked, lock it.",
+     [{"check_state Check": ([], ["closing lock"])}]),
+    ("See if the laundry basket is full. If it's empty, bring it back to the bedroom.",
+     [{"check_state See": ([], ["bringing bring"])}]),
     ("If the door is open close it, in any case switch off the light.",
      [{"check_state is": (["closing close"], [])}, "switching switch"]),
     ("Close the window if it is open, otherwise turn on the heater. Either way, bring me my book.",

@@ -16,7 +16,8 @@ models call it; the rule baseline does not) and applies, in this order:
    ``dependent_negative``; after a dependent, "otherwise" / "else" / "if not"
    give the task the other polarity ("if it's off, switch it on, otherwise
    unplug it"), while "failing that" and the failure clauses (a failure of the
-   dependent itself) leave it as it is.
+   dependent itself) leave it as it is. Not across a branch-end cue ("if not,
+   never mind, and after that ...").
 2. **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
    in B's clause, or "just" before B when the condition does not open with
    "and") the request A said just before the condition, in its sentence or the
@@ -42,7 +43,11 @@ models call it; the rule baseline does not) and applies, in this order:
    its dependent (the one whose clause it closes, "..., or put it on the rack
    if it isn't", or the one after it) ``dependent_negative`` when exactly one
    of the two sayings is negated ("not", "n't", "never", "no", "neither",
-   "cannot", "unless", ...), ``dependent_positive`` otherwise.
+   "cannot", "unless", ...), ``dependent_positive`` otherwise. A conditional
+   saying the opposite state of the conditional before it, when that one has
+   no dependent yet ("check whether the shed is locked. If it's unlocked,
+   ..."), restates it too, the opposite state counting as one more negation;
+   the dependents coordinated after the first one take the same label.
 
 A label a rule changes keeps the confidence the tagger gave its own label.
 The rules are measured on the train, dev and test splits and the blind sets
@@ -62,6 +67,7 @@ from decomplex_bt.graph import (
     ends_branch,
     freed_by_trailing_end,
     has_condition_word,
+    opposite_condition,
     same_condition,
 )
 from decomplex_bt.nlu.coreference import ADDITIVE
@@ -149,9 +155,10 @@ def _other_branch(tasks: list[Task], labels: list[str], text: str) -> None:
     for i in range(1, len(tasks)):
         if labels[i] == _C:
             continue  # "otherwise they might be in the bathroom": a condition of its own
-        kind = _connective(_between(text, tasks[i - 1], tasks[i]))
-        if kind is None:
-            continue
+        between = _between(text, tasks[i - 1], tasks[i])
+        kind = _connective(between)
+        if kind is None or ends_branch(between):
+            continue  # "if not, never mind, and after that lock the door": the branch is over
         before = labels[i - 1]
         if before in _DEPENDENT:
             if kind == "other":
@@ -286,17 +293,48 @@ def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
         if labels[i] != _C:
             continue
         said = next((j for j in range(i - 1, -1, -1) if labels[j] == _C and same_condition(tasks[j], task)), None)
+        opposite = said is None and (said := _opposed(tasks, labels, i)) is not None
         if said is None:
             continue
         first = root[i] = root.get(said, said)
-        if not _elliptical(text, task) or any(ADDITIVE.match(text, a.end) for a in task.arguments):
+        if not _elliptical(text, task, opposite) or any(ADDITIVE.match(text, a.end) for a in task.arguments):
             continue  # "if it's not there either" is a new condition, on the place just named
-        polarity = _DN if _negated(text, tasks, i) != _negated(text, tasks, first) else _DP
+        polarity = _DN if (_negated(text, tasks, i) != _negated(text, tasks, first)) != opposite else _DP
         if i and labels[i - 1] in _DEPENDENT and tasks[i - 1].sentence == task.sentence and (
                 i - 1 > first and _trails(text, tasks[i - 1], task) and _opens_clause(text, tasks, i - 1)):
             labels[i - 1] = polarity  # "..., or leave them inside if it isn't"
         elif i + 1 < len(tasks) and labels[i + 1] in _DEPENDENT and tasks[i + 1].sentence == task.sentence:
-            labels[i + 1] = polarity  # "...; if it isn't, leave them inside"
+            _relabel_run(tasks, labels, i + 1, polarity, text)  # "...; if it isn't, leave them inside"
+
+
+def _relabel_run(tasks: list[Task], labels: list[str], i: int, label: str, text: str) -> None:
+    """Give ``tasks[i]`` and the dependents coordinated after it (same label, same sentence) ``label``.
+
+    The run is what the graph would hang with ``tasks[i]``: no condition word
+    or branch-end cue between two of them ("take the sheets out and fold them").
+    """
+    was, k = labels[i], i
+    labels[i] = label
+    while k + 1 < len(tasks) and labels[k + 1] == was and tasks[k + 1].sentence == tasks[k].sentence:
+        between = _between(text, tasks[k], tasks[k + 1])
+        if has_condition_word(between) or ends_branch(between):
+            break
+        k += 1
+        labels[k] = label
+
+
+def _opposed(tasks: list[Task], labels: list[str], i: int) -> int | None:
+    """The earlier conditional that ``tasks[i]`` restates with the opposite state, when it has no branch yet.
+
+    "Check whether the hatch is locked. If it's unlocked, ...": the check has
+    no dependent of its own (none in its sentence, none between the two), so
+    the graph merges the restatement into it (:func:`decomplex_bt.graph.opposite_condition`).
+    """
+    j = next((j for j in range(i - 1, -1, -1) if labels[j] == _C), None)
+    if j is None or not opposite_condition(tasks[j], tasks[i]):
+        return None
+    own = [k for k in range(i) if labels[k] in _DEPENDENT and (k > j or tasks[k].sentence == tasks[j].sentence)]
+    return None if own else j
 
 
 def _trails(text: str, dependent: Task, condition: Task) -> bool:
@@ -313,9 +351,14 @@ def _opens_clause(text: str, tasks: list[Task], i: int) -> bool:
     return bool(_MARK.search(between) or re.search(r"\bor\b", between))
 
 
-_PRO_FORMS = frozenset("it they them she he one ones some any there that this those".split())
+_PRO_FORMS = frozenset("it they them she he her him one ones some any there that this those".split())
 
 
-def _elliptical(text: str, task: Task) -> bool:
-    """Whether a condition names nothing of its own ("if it isn't", "if you can't find one there")."""
-    return all(re.sub(r"^(?:in|on|at|from)\s+", "", a.text.lower()) in _PRO_FORMS for a in task.arguments)
+def _elliptical(text: str, task: Task, opposite: bool = False) -> bool:
+    """Whether a condition names nothing of its own ("if it isn't", "if you can't find one there").
+
+    With ``opposite`` its state (the opposite of the first saying's: "if it's
+    unlocked") is no word of its own either.
+    """
+    return all(re.sub(r"^(?:in|on|at|from)\s+", "", a.text.lower()) in _PRO_FORMS or (opposite and a.role == "state")
+               for a in task.arguments)

@@ -238,3 +238,43 @@ def test_not_there_either_is_a_new_condition_not_a_restatement(nlp) -> None:
     assert repaired(nlp, text, "check_state is c | theme=the tea | location=in the caddy",
                     "searching look dn | location=in the pantry", "check_state 's c | theme=it->the tea | location=there",
                     "bringing bring dn | beneficiary=me | theme=coffee") == ["c", "dn", "c", "dn"]
+
+
+# -- rule 5 with the opposite state, and bare failure clauses before a branch end --------------
+
+
+def test_a_restatement_with_the_opposite_state_is_the_other_branch_of_the_check(nlp) -> None:
+    # the rules run before co-reference: "it" is still unresolved
+    text = "See whether the washing line is empty. If it is full, take the sheets in and fold them."
+    tasks = tagged(nlp, text, "check_state See c | theme=the washing line | state=empty",
+                   "check_state is@2 c | theme=it | state=full", "taking take dp | theme=the sheets",
+                   "placing fold dp | theme=them")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["c", "c", "dn", "dn"]
+    assert graph_words(text, fixed) == [{"See": ([], ["take", "fold"])}]
+
+
+def test_an_opposite_state_said_negated_is_the_same_outcome_again(nlp) -> None:
+    text = "Check if the cellar light is off. If it's not on, lock the cellar door."
+    assert repaired(nlp, text, "check_state Check c | theme=the cellar light | state=off",
+                    "check_state 's c | theme=it | state=on", "closing lock dn | theme=the cellar door") == ["c", "c", "dp"]
+
+
+def test_a_hedge_about_a_person_restated_with_the_opposite_state(nlp) -> None:
+    text = "Uncle Tom could be awake. If he is asleep, switch off the hall radio."
+    assert repaired(nlp, text, "check_state be c | theme=Uncle Tom | state=awake",
+                    "check_state is c | theme=he | state=asleep",
+                    "switching switch dp | state=off | theme=the hall radio") == ["c", "c", "dn"]
+
+
+def test_opposite_states_of_conditions_with_their_own_branches_keep_the_taggers_labels(nlp) -> None:
+    text = "If the heater is on, open the window; if it's off, close the curtains."
+    assert repaired(nlp, text, "check_state is c | theme=the heater | state=on", "opening open dp | theme=the window",
+                    "check_state 's c | theme=it | state=off", "closing close dp | theme=the curtains") == [
+        "c", "dp", "c", "dp"]
+
+
+def test_if_not_with_nothing_to_do_before_a_branch_end_leaves_the_next_task_alone(nlp) -> None:
+    text = "If there's a parcel on the step bring it in, if not no problem, and after that feed the fish."
+    assert repaired(nlp, text, "check_state 's c | theme=a parcel | location=on the step",
+                    "bringing bring dp | theme=it", "placing feed s | theme=the fish") == ["c", "dp", "s"]
