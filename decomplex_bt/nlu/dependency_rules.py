@@ -48,6 +48,9 @@ models call it; the rule baseline does not) and applies, in this order:
    no dependent yet ("check whether the shed is locked. If it's unlocked,
    ..."), restates it too, the opposite state counting as one more negation;
    the dependents coordinated after the first one take the same label.
+6. **"and then" after a branch**: a dependent after ", and then", "; then",
+   ". Then" following a dependent is ``sequential`` (with the dependents
+   joined after it), unless a condition closes its own sentence.
 
 A label a rule changes keeps the confidence the tagger gave its own label.
 The rules are measured on the train, dev and test splits and the blind sets
@@ -122,6 +125,7 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
     _too_early(ordered, labels)
+    _then_after_branch(ordered, labels, text)
     _restated_polarity(ordered, labels, text)
     changed = {t.id: label for t, label in zip(ordered, labels) if label != t.dependency}
     return [replace(t, dependency=changed[t.id]) if t.id in changed else t for t in tasks]
@@ -260,6 +264,34 @@ def _too_early(tasks: list[Task], labels: list[str]) -> None:
     for i in range(reach):
         if labels[i] in _DEPENDENT:
             labels[i] = _S
+
+
+_MARKED_THEN = re.compile(r"(?:,\s*and|[;:.!?]\s*(?:and\s+)?)\s*then\b(?P<rest>.*)$", re.S)
+"""", and then", "; then", ". Then", ". And then" opening a task's clause (a bare ", then" may go on with the branch)."""
+_SENTENCE_END = re.compile(r"[.!?]")
+
+
+def _then_after_branch(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 6: ", and then" / "; then" / ". Then" after a dependent ends its branch.
+
+    "If the bin is full, take it out; then put a new bag in": the new bag is
+    the next step of the request whatever the bin was. Not when a condition
+    closes the task's own sentence ("..., and then fetch the pen if it is on
+    the desk"). The dependents joined to it after it ("then get the mugs and
+    put them out") go with it.
+    """
+    for i in range(1, len(tasks)):
+        if labels[i] not in _DEPENDENT or labels[i - 1] not in _DEPENDENT:
+            continue
+        between = _between(text, tasks[i - 1], tasks[i])
+        m = _MARKED_THEN.search(between)
+        if m is None or not _bare(m["rest"]) or has_condition_word(between):
+            continue
+        rest = text[tasks[i].lexical_unit.end :].lower()
+        end = _SENTENCE_END.search(rest)
+        if has_condition_word(rest[: end.start() if end else len(rest)]):
+            continue
+        _relabel_run(tasks, labels, i, _S, text)
 
 
 _NEGATION = re.compile(

@@ -278,3 +278,39 @@ def test_if_not_with_nothing_to_do_before_a_branch_end_leaves_the_next_task_alon
     text = "If there's a parcel on the step bring it in, if not no problem, and after that feed the fish."
     assert repaired(nlp, text, "check_state 's c | theme=a parcel | location=on the step",
                     "bringing bring dp | theme=it", "placing feed s | theme=the fish") == ["c", "dp", "s"]
+
+
+# -- rule 6: ", and then" / "; then" / ". Then" after a branch ---------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "lines", "meant"),
+    [
+        ("If the towels are dry, fold them; then bring me my slippers.",
+         ["check_state are c | theme=the towels | state=dry", "placing fold dp | theme=them",
+          "bringing bring dp | beneficiary=me | theme=my slippers"], ["c", "dp", "s"]),
+        ("If the heater is on, switch it off. Then open the porch door.",
+         ["check_state is c | theme=the heater | state=on", "switching switch dp | theme=it | state=off",
+          "opening open dp | theme=the porch door"], ["c", "dp", "s"]),
+        ("Water the ferns if the soil is dry, otherwise mist them, and then fetch the watering can and put it away.",
+         ["placing Water dp | theme=the ferns", "check_state is c | theme=the soil | state=dry",
+          "placing mist dn | theme=them", "bringing fetch dn | theme=the watering can",
+          "placing put dn | theme=it | goal=away"], ["dp", "c", "dn", "s", "s"]),
+    ],
+)
+def test_a_marked_then_after_a_branch_ends_it(nlp, text: str, lines: list[str], meant: list[str]) -> None:
+    assert repaired(nlp, text, *lines) == meant
+
+
+def test_a_marked_then_before_a_condition_of_its_own_sentence_keeps_the_label(nlp) -> None:
+    # the condition closing the sentence governs the task after "then"
+    text = "If the hall light is on, turn it off, and then shut the back door if it is open."
+    assert repaired(nlp, text, "check_state is c | theme=the hall light | state=on",
+                    "switching turn dp | theme=it | state=off", "closing shut dp | theme=the back door",
+                    "check_state is c | theme=it | state=open") == ["c", "dp", "dp", "c"]
+
+
+def test_a_bare_then_or_and_then_goes_on_with_the_branch(nlp) -> None:
+    text = "If the post has come, bring it in and then sort it on the hall table."
+    assert repaired(nlp, text, "check_state come c | theme=the post", "bringing bring dp | theme=it",
+                    "placing sort dp | theme=it | goal=on the hall table") == ["c", "dp", "dp"]
