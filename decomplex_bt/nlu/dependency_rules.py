@@ -37,7 +37,11 @@ models call it; the rule baseline does not) and applies, in this order:
    same-label dependents closing the sentence before ("Feed the cat. Refill
    the bowl. If the tray is full, empty it instead": the feeding is
    sequential).
-5. **The polarity of a restated condition**: a conditional that restates an
+5. **A negated condition**: the dependent right after a condition that
+   opens its clause ("if", "when", "in case", "as long as", ..., not
+   "unless") and is said negated ("If the gate isn't shut, shut it and lock
+   it") is ``dependent_negative``, with the dependents coordinated after it.
+6. **The polarity of a restated condition**: a conditional that restates an
    earlier one (:func:`decomplex_bt.graph.same_condition`) without naming
    anything of its own ("if it isn't", "if you can't find one there") gives
    its dependent (the one whose clause it closes, "..., or put it on the rack
@@ -48,7 +52,7 @@ models call it; the rule baseline does not) and applies, in this order:
    no dependent yet ("check whether the shed is locked. If it's unlocked,
    ..."), restates it too, the opposite state counting as one more negation;
    the dependents coordinated after the first one take the same label.
-6. **"and then" after a branch**: a dependent after ", and then", "; then",
+7. **"and then" after a branch**: a dependent after ", and then", "; then",
    ". Then" following a dependent is ``sequential`` (with the dependents
    joined after it), unless a condition closes its own sentence.
 
@@ -125,8 +129,9 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
     _too_early(ordered, labels)
-    _then_after_branch(ordered, labels, text)
+    _negated_condition(ordered, labels, text)
     _restated_polarity(ordered, labels, text)
+    _then_after_branch(ordered, labels, text)
     changed = {t.id: label for t, label in zip(ordered, labels) if label != t.dependency}
     return [replace(t, dependency=changed[t.id]) if t.id in changed else t for t in tasks]
 
@@ -272,7 +277,7 @@ _SENTENCE_END = re.compile(r"[.!?]")
 
 
 def _then_after_branch(tasks: list[Task], labels: list[str], text: str) -> None:
-    """Rule 6: ", and then" / "; then" / ". Then" after a dependent ends its branch.
+    """Rule 7: ", and then" / "; then" / ". Then" after a dependent ends its branch.
 
     "If the bin is full, take it out; then put a new bag in": the new bag is
     the next step of the request whatever the bin was. Not when a condition
@@ -313,8 +318,35 @@ def _negated(text: str, tasks: list[Task], i: int) -> bool:
     return bool(_NEGATION.search(head + " " + said))
 
 
+_FRONTED_CONDITION = re.compile(
+    r"(?:^|[,;:.!?]|\band\b|\bbut\b|\bso\b|\bthen\b)\s*(?:\w+\s+){0,2}?"
+    r"(?:if|when|whenever|in\s+case|as\s+long\s+as|provided|assuming)\b[^,;:.!?]*$"
+)
+"""A condition word opening the clause a conditional stands in ("If the fridge isn't ..."), not "unless"."""
+
+
+def _negated_condition(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 5: the dependent right after a negated condition is its negative branch.
+
+    "If the gate isn't shut, shut it and lock it": the check tests that the
+    gate is shut, and what follows runs when it is not (the dependent after
+    the condition in its sentence, with no condition word between, and those
+    coordinated after it). Restatements are rule 6's.
+    """
+    for i in range(len(tasks) - 1):
+        follower = tasks[i + 1]
+        if labels[i] != _C or labels[i + 1] != _DP or follower.sentence != tasks[i].sentence:
+            continue
+        lead = text[tasks[i - 1].lexical_unit.end if i else 0 : tasks[i].lexical_unit.start].lower()
+        if not _FRONTED_CONDITION.search(lead.replace("\u2019", "'")) or not _negated(text, tasks, i):
+            continue
+        if has_condition_word(_between(text, tasks[i], follower)):
+            continue
+        _relabel_run(tasks, labels, i + 1, _DN, text)
+
+
 def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
-    """Rule 5: the dependents of a restated condition take their polarity from the two sayings.
+    """Rule 6: the dependents of a restated condition take their polarity from the two sayings.
 
     "Carry the plants out if the sun is out, or leave them inside if it isn't":
     the restatement is negated and the first saying is not, so its dependent

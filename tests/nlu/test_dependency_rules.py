@@ -186,7 +186,7 @@ def test_a_request_before_a_sentence_with_a_trailing_condition_is_sequential(nlp
                     "check_state arrived c | theme=the guests") == ["s", "dp", "c"]
 
 
-# -- rule 5: the polarity of a restated condition ------------------------------------------------
+# -- rule 6: the polarity of a restated condition ------------------------------------------------
 
 
 def test_or_if_it_isnt_makes_the_second_request_the_negative_branch(nlp) -> None:
@@ -240,7 +240,7 @@ def test_not_there_either_is_a_new_condition_not_a_restatement(nlp) -> None:
                     "bringing bring dn | beneficiary=me | theme=coffee") == ["c", "dn", "c", "dn"]
 
 
-# -- rule 5 with the opposite state, and bare failure clauses before a branch end --------------
+# -- rule 6 with the opposite state, and bare failure clauses before a branch end --------------
 
 
 def test_a_restatement_with_the_opposite_state_is_the_other_branch_of_the_check(nlp) -> None:
@@ -280,7 +280,7 @@ def test_if_not_with_nothing_to_do_before_a_branch_end_leaves_the_next_task_alon
                     "bringing bring dp | theme=it", "placing feed s | theme=the fish") == ["c", "dp", "s"]
 
 
-# -- rule 6: ", and then" / "; then" / ". Then" after a branch ---------------------------------
+# -- rule 7: ", and then" / "; then" / ". Then" after a branch ---------------------------------
 
 
 @pytest.mark.parametrize(
@@ -314,3 +314,33 @@ def test_a_bare_then_or_and_then_goes_on_with_the_branch(nlp) -> None:
     text = "If the post has come, bring it in and then sort it on the hall table."
     assert repaired(nlp, text, "check_state come c | theme=the post", "bringing bring dp | theme=it",
                     "placing sort dp | theme=it | goal=on the hall table") == ["c", "dp", "dp"]
+
+
+# -- rule 5: a negated condition ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "lines"),
+    [
+        ("If the garden gate isn't shut, shut it and lock it.",
+         ["check_state is c | theme=the garden gate | state=shut", "closing shut dp | theme=it",
+          "closing lock dp | theme=it"]),
+        ("When there's no bread left in the bin, fetch a loaf from the freezer and thaw it.",
+         ["check_state 's c | theme=bread | location=in the bin", "bringing fetch dp | theme=a loaf | source=from the freezer",
+          "placing thaw dp | theme=it"]),
+        ("Go to the study, and if you can't see the charger there, look in the car and bring it in.",
+         ["motion Go s | goal=to the study", "searching see c | theme=the charger | location=there",
+          "searching look dp | location=in the car", "bringing bring dp | theme=it"]),
+    ],
+)
+def test_the_requests_after_a_negated_condition_are_its_negative_branch(nlp, text: str, lines: list[str]) -> None:
+    assert repaired(nlp, text, *lines)[-2:] == ["dn", "dn"]
+
+
+def test_unless_in_which_case_and_plain_conditions_keep_the_taggers_labels(nlp) -> None:
+    text = "Hang the coats up, unless they're wet, in which case put them by the radiator."
+    assert repaired(nlp, text, "placing Hang dn | theme=the coats", "check_state 're c | theme=they | state=wet",
+                    "placing put dp | theme=them | goal=by the radiator") == ["dn", "c", "dp"]
+    text = "If the post is on the mat, pick it up and put it on the desk."
+    assert repaired(nlp, text, "check_state is c | theme=the post | location=on the mat", "taking pick dp | theme=it",
+                    "placing put dp | theme=it | goal=on the desk") == ["c", "dp", "dp"]
