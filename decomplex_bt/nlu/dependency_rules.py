@@ -17,7 +17,9 @@ models call it; the rule baseline does not) and applies, in this order:
    give the task the other polarity ("if it's off, switch it on, otherwise
    unplug it"), while "failing that" and the failure clauses (a failure of the
    dependent itself) leave it as it is. Not across a branch-end cue ("if not,
-   never mind, and after that ...").
+   never mind, and after that ..."). After dependents with no conditional
+   before them, the search or check before them (else the request before the
+   connective) becomes the ``conditional``.
 2. **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
    in B's clause, or "just" before B when the condition does not open with
    "and") the request A said just before the condition, in its sentence or the
@@ -67,7 +69,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import replace
 
-from decomplex_bt.contract.interpretation import Task
+from decomplex_bt.contract.interpretation import CONDITIONAL_TYPES, Task
 from decomplex_bt.graph import (
     BRANCH_WORDS,
     CONDITION_OPENERS,
@@ -169,13 +171,34 @@ def _other_branch(tasks: list[Task], labels: list[str], text: str) -> None:
         if kind is None or ends_branch(between):
             continue  # "if not, never mind, and after that lock the door": the branch is over
         before = labels[i - 1]
-        if before in _DEPENDENT:
+        if before in _DEPENDENT and _C not in labels[:i]:
+            _condition_for_orphans(tasks, labels, i)
+        elif before in _DEPENDENT:
             if kind == "other":
                 labels[i] = _OTHER[before]
         elif before == _C:
             labels[i] = _DN
         else:
             labels[i - 1], labels[i] = _C, _DN
+
+
+def _condition_for_orphans(tasks: list[Task], labels: list[str], i: int) -> None:
+    """The other branch after dependents that have no condition at all (the tagger missed it).
+
+    "Look for a torch and then take it. Otherwise, ...": the nearest earlier
+    search or check before the run of dependents is the condition; with none,
+    the request just before the connective is ("Then grab the laptop; if
+    not, ...") and the dependents before it are plain steps.
+    """
+    start = i - 1
+    while start > 0 and labels[start - 1] in _DEPENDENT:
+        start -= 1
+    if start > 0 and tasks[start - 1].type in CONDITIONAL_TYPES:
+        labels[start - 1], labels[i] = _C, _DN
+        return
+    for k in range(start, i - 1):
+        labels[k] = _S
+    labels[i - 1], labels[i] = _C, _DN
 
 
 def _retroactive(tasks: list[Task], labels: list[str], text: str) -> None:

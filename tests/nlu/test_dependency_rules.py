@@ -344,3 +344,18 @@ def test_unless_in_which_case_and_plain_conditions_keep_the_taggers_labels(nlp) 
     text = "If the post is on the mat, pick it up and put it on the desk."
     assert repaired(nlp, text, "check_state is c | theme=the post | location=on the mat", "taking pick dp | theme=it",
                     "placing put dp | theme=it | goal=on the desk") == ["c", "dp", "dp"]
+
+
+def test_otherwise_after_dependents_without_a_condition_finds_the_search_before_them(nlp) -> None:
+    text = "Look for the torch in the shed and then take it. Otherwise, look for it in the garage."
+    tasks = tagged(nlp, text, "searching Look s | theme=the torch | location=in the shed", "taking take dp | theme=it",
+                   "searching look dn | theme=it | location=in the garage")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["c", "dp", "dn"]
+    assert graph_words(text, fixed) == [{"Look": (["take"], ["look"])}]
+
+
+def test_if_not_after_dependents_without_a_condition_makes_the_request_before_it_the_condition(nlp) -> None:
+    text = "Empty the dishwasher. Then fetch me the blue jug; if not, bring the glass one instead."
+    assert repaired(nlp, text, "taking Empty dp | theme=the dishwasher", "bringing fetch dp | beneficiary=me | theme=the blue jug",
+                    "bringing bring dn | theme=the glass one") == ["s", "c", "dn"]
