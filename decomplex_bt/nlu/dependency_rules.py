@@ -53,7 +53,10 @@ models call it; the rule baseline does not) and applies, in this order:
    saying the opposite state of the conditional before it, when that one has
    no dependent yet ("check whether the shed is locked. If it's unlocked,
    ..."), restates it too, the opposite state counting as one more negation;
-   the dependents coordinated after the first one take the same label.
+   the dependents coordinated after the first one take the same label. A
+   plain (sequential) search or check that a fronted elliptical condition
+   restates ("See if there are pears. If there are, ...") becomes the
+   ``conditional``.
 7. **"and then" after a branch**: a dependent after ", and then", "; then",
    ". Then" following a dependent is ``sequential`` (with the dependents
    joined after it), unless a condition closes its own sentence.
@@ -380,6 +383,8 @@ def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
         if labels[i] != _C:
             continue
         said = next((j for j in range(i - 1, -1, -1) if labels[j] == _C and same_condition(tasks[j], task)), None)
+        if said is None and _elliptical(text, task) and (said := _unmarked_check(tasks, labels, i)) is not None:
+            labels[said] = _C  # "See if there are pears in the bowl. If there are, ...": the check is the condition
         opposite = said is None and (said := _opposed(tasks, labels, i)) is not None
         if said is None:
             continue
@@ -408,6 +413,23 @@ def _relabel_run(tasks: list[Task], labels: list[str], i: int, label: str, text:
             break
         k += 1
         labels[k] = label
+
+
+def _unmarked_check(tasks: list[Task], labels: list[str], i: int) -> int | None:
+    """The sequential search or check that the elliptical condition ``tasks[i]`` restates, with no condition between.
+
+    Only a condition that opens its clause ahead of its own dependents ("If
+    there are, ..."): one said after a request ("get the notebook if you
+    find it") may be about that request's thing.
+    """
+    if i and labels[i - 1] in _DEPENDENT and tasks[i - 1].sentence == tasks[i].sentence:
+        return None
+    for j in range(i - 1, -1, -1):
+        if labels[j] == _C:
+            return None
+        if labels[j] == _S and tasks[j].type in CONDITIONAL_TYPES and same_condition(tasks[j], tasks[i]):
+            return j
+    return None
 
 
 def _opposed(tasks: list[Task], labels: list[str], i: int) -> int | None:

@@ -359,3 +359,18 @@ def test_if_not_after_dependents_without_a_condition_makes_the_request_before_it
     text = "Empty the dishwasher. Then fetch me the blue jug; if not, bring the glass one instead."
     assert repaired(nlp, text, "taking Empty dp | theme=the dishwasher", "bringing fetch dp | beneficiary=me | theme=the blue jug",
                     "bringing bring dn | theme=the glass one") == ["s", "c", "dn"]
+
+
+def test_a_plain_check_restated_by_a_bare_condition_becomes_the_condition(nlp) -> None:
+    text = "Walk to the pantry. See if there are pears in the bowl. If there are, bring two to Omar."
+    tasks = tagged(nlp, text, "motion Walk s | goal=to the pantry", "check_state See s | theme=pears | location=in the bowl",
+                   "check_state are c", "bringing bring dp | theme=two | beneficiary=to Omar")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["s", "c", "c", "dp"]
+    assert graph_words(text, fixed) == ["Walk", {"See": (["bring"], [])}]
+
+
+def test_a_condition_after_its_own_request_does_not_restate_an_earlier_plain_search(nlp) -> None:
+    text = "Search for the red scarf; then take the gloves off the rack if you can find them."
+    assert repaired(nlp, text, "searching Search s | theme=the red scarf", "taking take dp | theme=the gloves | source=off the rack",
+                    "searching find c | theme=them") == ["s", "dp", "c"]
