@@ -20,7 +20,13 @@ models call it; the rule baseline does not) and applies, in this order:
    never mind, and after that ..."). After dependents with no conditional
    before them, the search or check before them (else the request before the
    connective) becomes the ``conditional``.
-2. **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
+2. **A conditional with nothing to govern** (2a): a conditional right
+   before another one that opens a clause of its own, which neither it nor a
+   later one restates, with no dependent before it in its sentence, is
+   ``sequential`` unless it is a search or check (a search without a place
+   before a check that names one is sequential too: "Find the tape. If it is
+   not in the toolbox, ...").
+   **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
    in B's clause, or "just" before B when the condition does not open with
    "and") the request A said just before the condition, in its sentence or the
    one before, is the other branch of C: A gets the polarity opposite to B's.
@@ -131,6 +137,7 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     ordered = sorted(tasks, key=lambda t: (t.lexical_unit.start, t.lexical_unit.end))
     labels = [t.dependency for t in ordered]
     _other_branch(ordered, labels, text)
+    _branchless(ordered, labels, text)
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
     _too_early(ordered, labels)
@@ -202,6 +209,39 @@ def _condition_for_orphans(tasks: list[Task], labels: list[str], i: int) -> None
     for k in range(start, i - 1):
         labels[k] = _S
     labels[i - 1], labels[i] = _C, _DN
+
+
+def _branchless(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 2a: a conditional right before a condition of its own, with nothing to govern, is a plain request.
+
+    "Find the remote. If it is not on the sofa, look in the car": the search
+    is no condition (the check after it is, and tests something else); its
+    sentence holds no dependent before it, and the next task is a conditional
+    it does not restate.
+    """
+    for i in range(len(tasks) - 1):
+        if labels[i] != _C or labels[i + 1] != _C:
+            continue
+        task, later = tasks[i], tasks[i + 1]
+        if any(labels[j] == _C and same_condition(task, tasks[j]) for j in range(i + 2, len(tasks))):
+            continue  # "look for the charger, it could be under the bed. If you find it, ...": restated later
+        if same_condition(task, later) or opposite_condition(task, later):
+            continue
+        if any(labels[k] in _DEPENDENT and tasks[k].sentence == task.sentence for k in range(i)):
+            continue  # "bring it if you find it": the condition of the request before it
+        between = _between(text, task, later)
+        if not (_NEW_SENTENCE_CONDITION.search(between) or _MARK.search(between)):
+            continue  # "check if the lamp is on", a check said before its own test
+        if task.type in CONDITIONAL_TYPES and not _names_a_place_of_its_own(task, later):
+            continue  # "Look for it on the sofa, and if it isn't there, ...": an empty search node, as the corpus has it
+        labels[i] = _S
+
+
+def _names_a_place_of_its_own(search: Task, check: Task) -> bool:
+    """Whether a search said without a place is followed by a check that names one ("if it is not in the hall")."""
+    if search.type != "searching" or check.type != "check_state" or any(a.role in _PLACES for a in search.arguments):
+        return False
+    return any(a.role in _PLACES and not _elliptical_text(a.text) for a in check.arguments)
 
 
 def _retroactive(tasks: list[Task], labels: list[str], text: str) -> None:
@@ -463,11 +503,18 @@ def _opens_clause(text: str, tasks: list[Task], i: int) -> bool:
 _PRO_FORMS = frozenset("it they them she he her him one ones some any there that this those".split())
 
 
+_PLACES = ("location", "goal", "source")
+
+
+def _elliptical_text(words: str) -> bool:
+    """Whether an argument's words are a pro-form ("it", "in there", "one")."""
+    return re.sub(r"^(?:in|on|at|from)\s+", "", words.lower()) in _PRO_FORMS
+
+
 def _elliptical(text: str, task: Task, opposite: bool = False) -> bool:
     """Whether a condition names nothing of its own ("if it isn't", "if you can't find one there").
 
     With ``opposite`` its state (the opposite of the first saying's: "if it's
     unlocked") is no word of its own either.
     """
-    return all(re.sub(r"^(?:in|on|at|from)\s+", "", a.text.lower()) in _PRO_FORMS or (opposite and a.role == "state")
-               for a in task.arguments)
+    return all(_elliptical_text(a.text) or (opposite and a.role == "state") for a in task.arguments)

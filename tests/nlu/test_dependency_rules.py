@@ -374,3 +374,37 @@ def test_a_condition_after_its_own_request_does_not_restate_an_earlier_plain_sea
     text = "Search for the red scarf; then take the gloves off the rack if you can find them."
     assert repaired(nlp, text, "searching Search s | theme=the red scarf", "taking take dp | theme=the gloves | source=off the rack",
                     "searching find c | theme=them") == ["s", "dp", "c"]
+
+
+# -- rule 2a: a conditional with nothing to govern ------------------------------------------------
+
+
+def test_a_search_before_a_check_that_names_a_place_of_its_own_is_a_plain_request(nlp) -> None:
+    text = "Find the tape measure. If it is not in the toolbox, check the van."
+    tasks = tagged(nlp, text, "searching Find c | theme=the tape measure",
+                   "check_state is c | theme=it | location=in the toolbox", "searching check dn | location=the van")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["s", "c", "dn"]
+    assert graph_words(text, fixed) == ["Find", {"is": ([], ["check"])}]
+
+
+def test_a_request_labelled_a_condition_before_a_condition_with_instead_is_its_other_branch(nlp) -> None:
+    text = "Hand me the big torch. If you can't spot it anywhere, just hand me the candle instead."
+    assert repaired(nlp, text, "bringing Hand c | beneficiary=me | theme=the big torch",
+                    "searching spot c | theme=it | location=anywhere",
+                    "bringing hand dn | beneficiary=me | theme=the candle") == ["dp", "c", "dn"]
+
+
+def test_a_search_before_a_hedge_on_another_thing_is_a_plain_request(nlp) -> None:
+    text = "Please find my purse, I think it's on the hall table. If it's not there look in my coat."
+    assert repaired(nlp, text, "searching find c | theme=my purse", "check_state 's c | theme=it | location=on the hall table",
+                    "check_state 's c | theme=it | location=there", "searching look dn | location=in my coat"
+                    ) == ["s", "c", "c", "dn"]
+
+
+def test_a_search_whose_place_a_later_check_points_back_to_keeps_its_label(nlp) -> None:
+    # the corpus writes the search as a condition of its own here (its node stays empty)
+    text = "Look for the dog lead on the hook, and if it isn't there, check the car boot."
+    assert repaired(nlp, text, "searching Look c | theme=the dog lead | location=on the hook",
+                    "check_state is c | theme=it | location=there", "searching check dn | location=the car boot"
+                    ) == ["c", "c", "dn"]
