@@ -53,9 +53,9 @@ models call it; the rule baseline does not) and applies, in this order:
    earlier one (:func:`decomplex_bt.graph.same_condition`) without naming
    anything of its own ("if it isn't", "if you can't find one there") gives
    its dependent (the one whose clause it closes, "..., or put it on the rack
-   if it isn't", or the one after it) ``dependent_negative`` when exactly one
-   of the two sayings is negated ("not", "n't", "never", "no", "neither",
-   "cannot", "unless", ...), ``dependent_positive`` otherwise. A conditional
+   if it isn't", or the one after it) ``dependent_negative`` when it is said
+   negated ("not", "n't", "never", "no", "neither", "cannot", "unless", ...),
+   ``dependent_positive`` otherwise (the merged node tests the positive fact). A conditional
    saying the opposite state of the conditional before it, when that one has
    no dependent yet ("check whether the shed is locked. If it's unlocked,
    ..."), restates it too, the opposite state counting as one more negation;
@@ -412,11 +412,13 @@ def _negated_condition(tasks: list[Task], labels: list[str], text: str) -> None:
 
 
 def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
-    """Rule 6: the dependents of a restated condition take their polarity from the two sayings.
+    """Rule 6: the dependents of a restated condition take their polarity from the restatement.
 
     "Carry the plants out if the sun is out, or leave them inside if it isn't":
-    the restatement is negated and the first saying is not, so its dependent
-    is ``dependent_negative``; with both or neither negated it is positive.
+    the restatement is negated, so its dependent is ``dependent_negative``;
+    said plainly ("if it is") it is positive, whatever the first saying said
+    (the node tests the positive fact). A restatement with the opposite state
+    counts as one more negation.
     """
     root: dict[int, int] = {}  # each restatement -> the first saying of its condition
     for i, task in enumerate(tasks):
@@ -431,7 +433,7 @@ def _restated_polarity(tasks: list[Task], labels: list[str], text: str) -> None:
         first = root[i] = root.get(said, said)
         if not _elliptical(text, task, opposite) or any(ADDITIVE.match(text, a.end) for a in task.arguments):
             continue  # "if it's not there either" is a new condition, on the place just named
-        polarity = _DN if (_negated(text, tasks, i) != _negated(text, tasks, first)) != opposite else _DP
+        polarity = _DN if _negated(text, tasks, i) != opposite else _DP
         if i and labels[i - 1] in _DEPENDENT and tasks[i - 1].sentence == task.sentence and (
                 i - 1 > first and _trails(text, tasks[i - 1], task) and _opens_clause(text, tasks, i - 1)):
             labels[i - 1] = polarity  # "..., or leave them inside if it isn't"

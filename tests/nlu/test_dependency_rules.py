@@ -408,3 +408,10 @@ def test_a_search_whose_place_a_later_check_points_back_to_keeps_its_label(nlp) 
     assert repaired(nlp, text, "searching Look c | theme=the dog lead | location=on the hook",
                     "check_state is c | theme=it | location=there", "searching check dn | location=the car boot"
                     ) == ["c", "c", "dn"]
+
+
+def test_a_plain_restatement_after_a_negated_first_saying_is_the_positive_branch(nlp) -> None:
+    text = "If the loft hatch isn't shut, shut it; if it is, bring me the step ladder."
+    assert repaired(nlp, text, "check_state is c | theme=the loft hatch | state=shut", "closing shut dn | theme=it",
+                    "check_state is c | theme=it", "bringing bring dn | beneficiary=me | theme=the step ladder"
+                    ) == ["c", "dn", "c", "dp"]
