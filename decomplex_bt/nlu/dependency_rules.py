@@ -262,6 +262,16 @@ def _retroactive(tasks: list[Task], labels: list[str], text: str) -> None:
             labels[i - 1] = _OTHER[labels[i + 1]]
         elif labels[i - 1] == labels[i + 1] and _C not in labels[: i - 1] and _NEW_SENTENCE_CONDITION.search(lead):
             labels[i - 1] = _S
+        elif (labels[i - 1], labels[i + 1]) == (_DP, _DN) and _C not in labels[: i - 1] and _negated(text, tasks, i) and (
+                request.sentence == branch.sentence == condition.sentence
+                and not _INSTEAD.search(_clause_of(text, tasks, i))):
+            labels[i - 1] = _S  # "fetch my scarf from the hook, and if it's not there, try the car": the fetch is asked anyway
+
+
+def _clause_of(text: str, tasks: list[Task], condition: int) -> str:
+    """The words from the condition to the end of its branch's first clause (where "instead" / "just" would stand)."""
+    end = tasks[condition + 2].lexical_unit.start if condition + 2 < len(tasks) else len(text)
+    return text[tasks[condition].lexical_unit.end : end].lower()
 
 
 def _instead(text: str, tasks: list[Task], condition: int) -> bool:

@@ -415,3 +415,16 @@ def test_a_plain_restatement_after_a_negated_first_saying_is_the_positive_branch
     assert repaired(nlp, text, "check_state is c | theme=the loft hatch | state=shut", "closing shut dn | theme=it",
                     "check_state is c | theme=it", "bringing bring dn | beneficiary=me | theme=the step ladder"
                     ) == ["c", "dn", "c", "dp"]
+
+
+def test_a_request_before_a_negated_condition_of_its_sentence_is_asked_anyway(nlp) -> None:
+    text = "Could you fetch my wool scarf from the hook, and if it's not there look in the car"
+    assert repaired(nlp, text, "bringing fetch dp | theme=my wool scarf | source=from the hook",
+                    "check_state 's c | theme=it | location=there", "searching look dn | location=in the car"
+                    ) == ["s", "c", "dn"]
+
+
+def test_a_request_before_a_negated_condition_with_just_keeps_its_label(nlp) -> None:
+    text = "Stack the logs by the fire, and if there's no room just pile them in the porch."
+    assert repaired(nlp, text, "placing Stack dp | theme=the logs | goal=by the fire",
+                    "check_state 's c | theme=room", "placing pile dn | theme=them | goal=in the porch") == ["dp", "c", "dn"]
