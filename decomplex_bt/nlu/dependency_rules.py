@@ -37,7 +37,10 @@ models call it; the rule baseline does not) and applies, in this order:
    "and" alone (no mark, no "then", "also", "or", "but", "so", no condition
    word or branch end, not "oh and"), in a sentence with a condition, takes that
    dependent's label: "if the cabinet isn't closed close it and bring the
-   medicine" runs both in the same branch.
+   medicine" runs both in the same branch. A task so joined that was labelled
+   ``conditional``, no search or check, followed only by "otherwise" after a
+   condition said before, joins the branch too (its "otherwise" task takes
+   the other polarity).
 
 4. **Too early for the first condition**: a dependent said before any
    conditional is sequential unless it stands in the first conditional's
@@ -301,7 +304,9 @@ def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
     """Rule 3: a task joined to the dependent before it by a bare "and"."""
     for i in range(1, len(tasks)):
         first, task = tasks[i - 1], tasks[i]
-        if labels[i - 1] not in _DEPENDENT or labels[i] in (labels[i - 1], _C) or first.sentence != task.sentence:
+        if labels[i - 1] not in _DEPENDENT or labels[i] == labels[i - 1] or first.sentence != task.sentence:
+            continue
+        if labels[i] == _C and not _no_condition(tasks, labels, i, text):
             continue
         between = _between(text, first, task)
         if _MARK.search(between) or not re.search(r"\band\b", between) or _JOINING_WORDS.search(between):
@@ -316,7 +321,25 @@ def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
         conditioned = any(labels[j] == _C and tasks[j].sentence == task.sentence for j in range(len(tasks)))
         start = max(text.rfind(mark, 0, first.lexical_unit.start) for mark in ".!?") + 1
         if conditioned or has_condition_word(text[start : first.lexical_unit.start]):
+            if labels[i] == _C:  # its "otherwise" is now the other branch of the dependents' condition
+                labels[i + 1] = _OTHER[labels[i - 1]]
             labels[i] = labels[i - 1]
+
+
+def _no_condition(tasks: list[Task], labels: list[str], i: int, text: str) -> bool:
+    """Whether a conditional that is no search or check has nothing a condition needs after it.
+
+    "hand it to Anna and shut the cabinet, otherwise ...": the "otherwise"
+    is the other branch of the condition before, not a failure of the
+    closing; a failure clause after it ("and start the car; if that fails")
+    keeps it a condition.
+    """
+    if tasks[i].type in CONDITIONAL_TYPES:
+        return False
+    if i + 1 == len(tasks):
+        return True
+    kind = _connective(_between(text, tasks[i], tasks[i + 1]))
+    return kind == "other" and labels[i + 1] != _C and _C in labels[:i]
 
 
 def _too_early(tasks: list[Task], labels: list[str]) -> None:

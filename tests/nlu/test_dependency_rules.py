@@ -428,3 +428,20 @@ def test_a_request_before_a_negated_condition_with_just_keeps_its_label(nlp) -> 
     text = "Stack the logs by the fire, and if there's no room just pile them in the porch."
     assert repaired(nlp, text, "placing Stack dp | theme=the logs | goal=by the fire",
                     "check_state 's c | theme=room", "placing pile dn | theme=them | goal=in the porch") == ["dp", "c", "dn"]
+
+
+def test_a_request_joined_to_a_branch_and_followed_by_otherwise_is_no_condition(nlp) -> None:
+    text = "If the parcel is in the porch, carry it to the study and shut the porch door, otherwise ring the courier."
+    assert repaired(nlp, text, "check_state is c | theme=the parcel | location=in the porch",
+                    "bringing carry dp | theme=it | goal=to the study", "closing shut c | theme=the porch door",
+                    "motion ring dn | theme=the courier") == ["c", "dp", "dp", "dn"]
+    text = "If the parcel isn't in the porch, walk to the gate and open it, otherwise bring it in."
+    assert repaired(nlp, text, "check_state is c | theme=the parcel | location=in the porch",
+                    "motion walk dn | goal=to the gate", "opening open c | theme=it",
+                    "bringing bring dn | theme=it") == ["c", "dn", "dn", "dp"]
+
+
+def test_a_request_joined_to_a_branch_and_followed_by_a_failure_clause_stays_a_condition(nlp) -> None:
+    text = "If it's cold outside, fetch my coat and start the car; if that fails, call a taxi."
+    assert repaired(nlp, text, "check_state 's c | theme=it | state=cold", "bringing fetch dp | theme=my coat",
+                    "switching start c | theme=the car", "motion call dn | theme=a taxi") == ["c", "dp", "c", "dn"]
