@@ -180,7 +180,7 @@ def freed_by_trailing_end(text: str | None, task: Task, following: Task | None) 
 # clause ends that text: only fill words may stand between the cue and the task's word.
 _FILL = r"(?:\s*,?\s*(?:please|could|can|would|will|you|just|also|go|uh|um|then|quickly)\b)*"
 _SUBJECT = r"(?:(?:you|i|we)(?:'ve|'re|'ll|\s+have|\s+are|\s+will)?\s+)?(?:(?:already|just|finished|done|through)\s+)*"
-_AFTER = re.compile(
+AFTER_CLAUSE = re.compile(
     rf"\b(?:after|once|as\s+soon\s+as|when)\s+(?:having\s+)?{_SUBJECT}(?:with\s+)?$"
 )
 """'A after you B', 'A once you have B', 'A when you are done with B': B runs first (no comma before B)."""
@@ -515,7 +515,7 @@ def _order_cues(tasks: list[Task], text: str) -> list[tuple[str, int]]:
         after = text[task.lexical_unit.end : tasks[i + 1].lexical_unit.start if i + 1 < len(tasks) else len(text)]
         previous = tasks[i - 1] if i else None
         same_sentence = previous is not None and previous.sentence == task.sentence
-        if (m := _AFTER.search(before)) and same_sentence and not _JOINED.search(before[: m.start()]):
+        if (m := AFTER_CLAUSE.search(before)) and same_sentence and not _JOINED.search(before[: m.start()]):
             cues.append(("after", i))  # "A after you B": B's clause hangs on A's
         elif (m := _BEFORE.search(before)) and (not same_sentence or _JOINED.search(before[: m.start()])):
             cues.append(("before", i))  # "Before you B, A": the clause opens B's sentence or a new clause

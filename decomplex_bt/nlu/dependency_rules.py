@@ -26,6 +26,9 @@ models call it; the rule baseline does not) and applies, in this order:
    ``sequential`` unless it is a search or check (a search without a place
    before a check that names one is sequential too: "Find the tape. If it is
    not in the toolbox, ...").
+   **Order clauses** (2b): a non-check conditional right after "once you've",
+   "after you", "when you have" is ``sequential``, with the dependents after
+   it in its sentence.
    **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
    in B's clause, or "just" before B when the condition does not open with
    "and") the request A said just before the condition, in its sentence or the
@@ -83,6 +86,7 @@ from dataclasses import replace
 
 from decomplex_bt.contract.interpretation import CONDITIONAL_TYPES, Task
 from decomplex_bt.graph import (
+    AFTER_CLAUSE,
     BRANCH_WORDS,
     CONDITION_OPENERS,
     ends_branch,
@@ -141,6 +145,7 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     labels = [t.dependency for t in ordered]
     _other_branch(ordered, labels, text)
     _branchless(ordered, labels, text)
+    _order_clause(ordered, labels, text)
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
     _too_early(ordered, labels)
@@ -238,6 +243,30 @@ def _branchless(tasks: list[Task], labels: list[str], text: str) -> None:
         if task.type in CONDITIONAL_TYPES and not _names_a_place_of_its_own(task, later):
             continue  # "Look for it on the sofa, and if it isn't there, ...": an empty search node, as the corpus has it
         labels[i] = _S
+
+
+def _order_clause(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 2b: a request in an order clause ("once you've closed the windows, ...") is no condition.
+
+    Order words only say in which order tasks run (the graph's rule 4): a
+    task that is no search or check, said right after "once you've",
+    "after you", "when you have", is ``sequential``, and so are the
+    dependents the tagger hung under it in its sentence, up to the next
+    conditional. "Once you find it, ..." stays a condition.
+    """
+    for i, task in enumerate(tasks):
+        if labels[i] != _C or task.type in CONDITIONAL_TYPES:
+            continue
+        lead = text[tasks[i - 1].lexical_unit.end if i else 0 : task.lexical_unit.start].lower().replace("\u2019", "'")
+        if not AFTER_CLAUSE.search(lead):
+            continue
+        if i + 1 < len(tasks) and _connective(_between(text, task, tasks[i + 1])) is not None:
+            continue  # "once you've tried the key, if that fails ...": a condition after all
+        labels[i] = _S
+        for k in range(i + 1, len(tasks)):
+            if labels[k] not in _DEPENDENT or tasks[k].sentence != task.sentence:
+                break
+            labels[k] = _S
 
 
 def _names_a_place_of_its_own(search: Task, check: Task) -> bool:

@@ -445,3 +445,20 @@ def test_a_request_joined_to_a_branch_and_followed_by_a_failure_clause_stays_a_c
     text = "If it's cold outside, fetch my coat and start the car; if that fails, call a taxi."
     assert repaired(nlp, text, "check_state 's c | theme=it | state=cold", "bringing fetch dp | theme=my coat",
                     "switching start c | theme=the car", "motion call dn | theme=a taxi") == ["c", "dp", "c", "dn"]
+
+
+# -- rule 2b: order clauses -----------------------------------------------------------------------
+
+
+def test_a_request_in_an_order_clause_is_no_condition(nlp) -> None:
+    text = "Once you've fed the cat, fill its water bowl and then come and sit with me."
+    tasks = tagged(nlp, text, "placing fed c | theme=the cat", "placing fill dp | theme=its water bowl", "motion come dp",
+                   "motion sit dp | beneficiary=with me")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["s", "s", "s", "s"]
+
+
+def test_a_search_in_an_order_clause_stays_a_condition(nlp) -> None:
+    text = "Look for the spare key, and once you find it, open the shed."
+    assert repaired(nlp, text, "searching Look s | theme=the spare key", "searching find c | theme=it",
+                    "opening open dp | theme=the shed") == ["s", "c", "dp"]
