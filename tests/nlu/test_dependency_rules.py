@@ -459,6 +459,7 @@ def test_a_request_in_an_order_clause_is_no_condition(nlp) -> None:
 
 
 def test_a_search_in_an_order_clause_stays_a_condition(nlp) -> None:
+    # (and restates the plain search before it, which becomes the condition: rule 6)
     text = "Look for the spare key, and once you find it, open the shed."
     assert repaired(nlp, text, "searching Look s | theme=the spare key", "searching find c | theme=it",
-                    "opening open dp | theme=the shed") == ["s", "c", "dp"]
+                    "opening open dp | theme=the shed") == ["c", "c", "dp"]
