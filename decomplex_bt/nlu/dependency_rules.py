@@ -44,6 +44,8 @@ models call it; the rule baseline does not) and applies, in this order:
    ``conditional``, no search or check, followed only by "otherwise" after a
    condition said before, joins the branch too (its "otherwise" task takes
    the other polarity).
+   **"A and B, if C"** (3b): a plain request joined by "and" to a dependent
+   whose clause a comma and a condition close takes the dependent's label.
 
 4. **Too early for the first condition**: a dependent said before any
    conditional is sequential unless it stands in the first conditional's
@@ -148,6 +150,7 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     _order_clause(ordered, labels, text)
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
+    _covered_pair(ordered, labels, text)
     _too_early(ordered, labels)
     _negated_condition(ordered, labels, text)
     _restated_polarity(ordered, labels, text)
@@ -353,6 +356,39 @@ def _coordinated(tasks: list[Task], labels: list[str], text: str) -> None:
             if labels[i] == _C:  # its "otherwise" is now the other branch of the dependents' condition
                 labels[i + 1] = _OTHER[labels[i - 1]]
             labels[i] = labels[i - 1]
+
+
+_COMMA_CONDITION = re.compile(
+    r"^[^,;:.!?]*,\s*(?:\w+\s+){0,2}?(?:if|when|provided|providing|assuming|in\s+case|as\s+long\s+as)\b[^,;:.!?]*$"
+)
+"""A condition set off by a comma after a clause ("..., if you find the pillow")."""
+
+
+def _covered_pair(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 3b: "A and B, if C": a condition set off by a comma covers both requests.
+
+    A plain request A joined to the dependent B by a bare "and", B's clause
+    closed by a comma and the condition C, no other condition in the
+    sentence before: A takes B's label ("hang up the coats and put the boots
+    by the door, if they're wet"). Without the comma the corpus lets C cover
+    only B as often as both, and the tagger's label stands.
+    """
+    for i in range(1, len(tasks) - 1):
+        first, task, condition = tasks[i - 1], tasks[i], tasks[i + 1]
+        if labels[i - 1] != _S or labels[i] not in _DEPENDENT or labels[i + 1] != _C:
+            continue
+        if not first.sentence == task.sentence == condition.sentence:
+            continue
+        between = _between(text, first, task)
+        if _MARK.search(between) or not re.search(r"\band\b", between) or _JOINING_WORDS.search(between):
+            continue
+        if has_condition_word(between) or not _COMMA_CONDITION.search(_between(text, task, condition)):
+            continue
+        if any(labels[j] == _C and tasks[j].sentence == task.sentence for j in range(i - 1)):
+            continue
+        if i + 2 < len(tasks) and tasks[i + 2].sentence == task.sentence and labels[i + 2] in _DEPENDENT:
+            continue  # "A and B, if C, D": C opens D's clause
+        labels[i - 1] = labels[i]
 
 
 def _no_condition(tasks: list[Task], labels: list[str], i: int, text: str) -> bool:

@@ -463,3 +463,21 @@ def test_a_search_in_an_order_clause_stays_a_condition(nlp) -> None:
     text = "Look for the spare key, and once you find it, open the shed."
     assert repaired(nlp, text, "searching Look s | theme=the spare key", "searching find c | theme=it",
                     "opening open dp | theme=the shed") == ["c", "c", "dp"]
+
+
+# -- rule 3b: "A and B, if C" -------------------------------------------------------------------------
+
+
+def test_a_condition_set_off_by_a_comma_covers_both_requests_before_it(nlp) -> None:
+    text = "Hang up the coats and put the boots by the radiator, if they're wet."
+    tasks = tagged(nlp, text, "placing Hang s | theme=the coats", "placing put dp | theme=the boots | goal=by the radiator",
+                   "check_state 're c | theme=they | state=wet")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["dp", "dp", "c"]
+    assert graph_words(text, fixed) == [{"'re": (["Hang", "put"], [])}]
+
+
+def test_a_condition_right_after_the_second_request_keeps_the_taggers_label(nlp) -> None:
+    text = "Feed the goldfish and water the basil if the soil is dry."
+    assert repaired(nlp, text, "placing Feed s | theme=the goldfish", "placing water dp | theme=the basil",
+                    "check_state is c | theme=the soil | state=dry") == ["s", "dp", "c"]
