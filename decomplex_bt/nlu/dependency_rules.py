@@ -73,7 +73,8 @@ models call it; the rule baseline does not) and applies, in this order:
    ``conditional``.
 7. **"and then" after a branch**: a dependent after ", and then", "; then",
    ". Then" following a dependent is ``sequential`` (with the dependents
-   joined after it), unless a condition closes its own sentence.
+   joined after it), unless a condition closes its own sentence; so is one
+   after a branch-end cue or "and also".
 
 A label a rule changes keeps the confidence the tagger gave its own label.
 The rules are measured on the train, dev and test splits and the blind sets
@@ -454,7 +455,8 @@ def _then_after_branch(tasks: list[Task], labels: list[str], text: str) -> None:
             continue
         between = _between(text, tasks[i - 1], tasks[i])
         m = _MARKED_THEN.search(between)
-        if m is None or not _bare(m["rest"]) or has_condition_word(between):
+        ended = ends_branch(between)  # "and also", "after that", "either way", ...
+        if not ended and (m is None or not _bare(m["rest"]) or has_condition_word(between)):
             continue
         rest = text[tasks[i].lexical_unit.end :].lower()
         end = _SENTENCE_END.search(rest)

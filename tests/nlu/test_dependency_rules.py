@@ -481,3 +481,10 @@ def test_a_condition_right_after_the_second_request_keeps_the_taggers_label(nlp)
     text = "Feed the goldfish and water the basil if the soil is dry."
     assert repaired(nlp, text, "placing Feed s | theme=the goldfish", "placing water dp | theme=the basil",
                     "check_state is c | theme=the soil | state=dry") == ["s", "dp", "c"]
+
+
+@pytest.mark.parametrize("joint", ["and also", ". After that,", "; either way,", ", and whatever happens,"])
+def test_a_branch_end_or_and_also_after_a_branch_makes_the_next_task_sequential(nlp, joint: str) -> None:
+    text = f"If the gutter is blocked, clear it {joint} sweep the front path."
+    assert repaired(nlp, text, "check_state is c | theme=the gutter | state=blocked", "taking clear dp | theme=it",
+                    "placing sweep dp | theme=the front path") == ["c", "dp", "s"]
