@@ -539,6 +539,29 @@ HARD_SAMPLES = [
 ]
 
 
+REACH_SAMPLES = [
+    # how far an "if" reaches: "and" keeps the next request in the branch; "and also", "after that",
+    # ", and then" and a new sentence go back to the top level
+    ("If the iron is hot, unplug it and open the window.",
+     [{"check_state is": (["switching unplug", "opening open"], [])}]),
+    ("If the iron is hot, unplug it and also open the window.",
+     [{"check_state is": (["switching unplug"], [])}, "opening open"]),
+    ("If the iron is hot, unplug it. After that, open the window.",
+     [{"check_state is": (["switching unplug"], [])}, "opening open"]),
+    ("If the iron is hot, unplug it, and then bring me my book.",
+     [{"check_state is": (["switching unplug"], [])}, "bringing bring"]),
+    ("If the iron is hot, unplug it. Open the window.",
+     [{"check_state is": (["switching unplug"], [])}, "opening Open"]),
+    ("Check whether the shed door is locked. If it's unlocked, lock it and bring me the key.",
+     [{"check_state Check": ([], ["closing lock", "bringing bring"])}]),
+]
+
+
+@pytest.mark.parametrize(("text", "meant"), REACH_SAMPLES, ids=[s[0][:40] for s in REACH_SAMPLES])
+def test_how_far_a_condition_reaches(interpreter, text: str, meant: list) -> None:
+    assert said(interpreter.interpret(text)) == meant
+
+
 @pytest.mark.parametrize(("text", "meant"), HARD_SAMPLES, ids=[s[0][:40] for s in HARD_SAMPLES])
 def test_the_hard_samples_parse_to_what_a_person_means(interpreter, text: str, meant: list) -> None:
     assert said(interpreter.interpret(text)) == meant
