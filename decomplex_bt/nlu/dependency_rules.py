@@ -29,6 +29,9 @@ models call it; the rule baseline does not) and applies, in this order:
    **Order clauses** (2b): a non-check conditional right after "once you've",
    "after you", "when you have" is ``sequential``, with the dependents after
    it in its sentence.
+   **"X if you can find Y"** (2c): a search right after "if you (can)"
+   closing a plain request's clause is its condition, the request
+   ``dependent_positive``.
    **Retroactive "instead"**: in "A; if C, B instead" ("instead" or "rather"
    in B's clause, or "just" before B when the condition does not open with
    "and") the request A said just before the condition, in its sentence or the
@@ -149,6 +152,7 @@ def repair_dependencies(tasks: Sequence[Task], text: str) -> list[Task]:
     _other_branch(ordered, labels, text)
     _branchless(ordered, labels, text)
     _order_clause(ordered, labels, text)
+    _opened_search(ordered, labels, text)
     _retroactive(ordered, labels, text)
     _coordinated(ordered, labels, text)
     _covered_pair(ordered, labels, text)
@@ -271,6 +275,31 @@ def _order_clause(tasks: list[Task], labels: list[str], text: str) -> None:
             if labels[k] not in _DEPENDENT or tasks[k].sentence != task.sentence:
                 break
             labels[k] = _S
+
+
+_OPENED_SEARCH = re.compile(
+    r"\b(?:if|when|whenever|in\s+case|provided|assuming|as\s+long\s+as)\s+(?:you|u|we)\s+"
+    r"(?:(?:can|could|manage\s+to|happen\s+to|do|are\s+able\s+to)\s+)?$"
+)
+"""A condition word and its subject right before a search ("if you can find", "in case you see")."""
+
+
+def _opened_search(tasks: list[Task], labels: list[str], text: str) -> None:
+    """Rule 2c: a search said right after "if you (can)" closing a request's clause is that request's condition.
+
+    "Bring me a spoon if you can find the tray": the tagger may leave both
+    plain. When the request right before the search, in its sentence with no
+    mark before the condition word, is plain, it becomes
+    ``dependent_positive`` and the search ``conditional``.
+    """
+    for i, task in enumerate(tasks):
+        if labels[i] != _S or task.type != "searching":
+            continue
+        lead = text[tasks[i - 1].lexical_unit.end if i else 0 : task.lexical_unit.start].lower().replace("\u2019", "'")
+        if not (m := _OPENED_SEARCH.search(lead)) or not i or re.search(r"\b(?:see|try)\s*$", lead[: m.start()]):
+            continue  # "see if you can find the tape" is an attempt, no condition
+        if labels[i - 1] == _S and tasks[i - 1].sentence == task.sentence and not _MARK.search(lead[: m.start()]):
+            labels[i - 1], labels[i] = _DP, _C
 
 
 def _names_a_place_of_its_own(search: Task, check: Task) -> bool:

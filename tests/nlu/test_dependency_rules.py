@@ -488,3 +488,20 @@ def test_a_branch_end_or_and_also_after_a_branch_makes_the_next_task_sequential(
     text = f"If the gutter is blocked, clear it {joint} sweep the front path."
     assert repaired(nlp, text, "check_state is c | theme=the gutter | state=blocked", "taking clear dp | theme=it",
                     "placing sweep dp | theme=the front path") == ["c", "dp", "s"]
+
+
+# -- rule 2c: "X if you can find Y" ------------------------------------------------------------------
+
+
+def test_a_search_after_if_you_can_closing_a_request_is_its_condition(nlp) -> None:
+    text = "Pour me a glass of juice if you can find a clean glass in the cupboard."
+    tasks = tagged(nlp, text, "placing Pour s | beneficiary=me | theme=a glass of juice",
+                   "searching find s | theme=a clean glass | location=in the cupboard")
+    fixed = repair_dependencies(tasks, text)
+    assert [SHORT[t.dependency] for t in fixed] == ["dp", "c"]
+    assert graph_words(text, fixed) == [{"find": (["Pour"], [])}]
+
+
+def test_see_if_you_can_find_is_an_attempt_not_a_condition(nlp) -> None:
+    text = "Tidy the desk, then see if you can find the glue stick."
+    assert repaired(nlp, text, "placing Tidy s | theme=the desk", "searching find s | theme=the glue stick") == ["s", "s"]
