@@ -17,10 +17,13 @@ running, how many queued: docs/fleet.md). The messages are described in docs/zen
 
 Zenoh callbacks only put what they receive on a Python queue (a callback
 that blocks holds up Zenoh's own threads); everything else happens on the
-service's own threads: one takes instructions and cancels, one runs
-instructions, one answers interpret queries (so a long one holds up nothing
-else), and one puts the statuses, in order (so no put holds up an instruction
-on its way to the robot). Messages go out with blocking
+service's own threads. Two take instructions, cancels and status queries off
+that queue, one at a time and in arrival order; the one that accepts an
+instruction while nothing runs carries it out itself, at once (no hand-over
+to another thread on its way to the first skill request), while the other
+takes the queue meanwhile and queues what comes. One answers interpret
+queries (so a long one holds up nothing else), and one puts the statuses, in
+order (so no put holds up an instruction on its way to the robot). Messages go out with blocking
 congestion control, so a burst is never thinned out by dropped samples.
 The world's presence is followed through its liveliness token, not asked for
 before each instruction.
@@ -142,6 +145,7 @@ class _Job:
     received: Status | None = None  # the status it was received with (queue position and all)
     cancel: threading.Event = field(default_factory=threading.Event)
     finished: bool = False  # its terminal status has been published
+    held: tuple[str, str, Status] | None = None  # its received status, not yet put (see _publish's ``hold``)
 
 
 class ExecutorService:
@@ -166,7 +170,8 @@ class ExecutorService:
         # Interpret queries wait apart: a long one must not hold up instructions and cancels.
         self._queries: queue.Queue[zenoh.Query] = queue.Queue(maxsize=MAX_PENDING_QUERIES)
         self._jobs: collections.deque[_Job] = collections.deque()
-        self._jobs_ready = threading.Condition()
+        self._jobs_ready = threading.Condition()  # guards _jobs, _active and _running
+        self._dispatching = threading.Lock()  # held by the one thread that takes the inbox now (see _serve_loop)
         self._active: dict[str, _Job] = {}  # queued or running, by id
         self._early_cancels: collections.OrderedDict[str, float] = collections.OrderedDict()  # dispatch thread only
         self._running: _Job | None = None
@@ -206,7 +211,7 @@ class ExecutorService:
         ]
         self._sender = threading.Thread(target=self._send_loop, name="decomplex-service-send", daemon=True)
         self._sender.start()
-        for name, target in (("dispatch", self._dispatch_loop), ("worker", self._worker_loop),
+        for name, target in (("serve-1", self._serve_loop), ("serve-2", self._serve_loop),
                              ("interpret", self._interpret_loop)):
             thread = threading.Thread(target=target, name=f"decomplex-service-{name}", daemon=True)
             thread.start()
@@ -228,7 +233,6 @@ class ExecutorService:
         with self._jobs_ready:
             if self._running is not None:
                 self._running.cancel.set()
-            self._jobs_ready.notify_all()
         for thread in self._threads:
             thread.join(timeout=30)
         while not self._queries.empty():  # unanswered interpret queries end now, not at garbage collection
@@ -279,15 +283,22 @@ class ExecutorService:
 
     # -- status ----------------------------------------------------------------------
 
-    def _publish(self, status: Status, *, job: _Job | None = None) -> None:
-        """Publish one status on ``status/<id>`` (and remember it for ``get``); one terminal status per job."""
+    def _publish(self, status: Status, *, job: _Job | None = None, hold: bool = False) -> None:
+        """Publish one status on ``status/<id>`` (and remember it for ``get``); one terminal status per job.
+
+        ``hold``: remember it now (``get status/<id>`` answers it), put it on
+        Zenoh only with the job's next status or :meth:`_send_held`, whichever
+        comes first: the received status of an instruction that starts at once
+        goes out with its planned and running ones, after its first skill request.
+        """
         instruction_id = status.id
         if job is not None:
             if job.finished:
                 return  # exactly one terminal status per instruction
+            self._send_held(job)
             if status.terminal:
                 job.finished = True
-                with self._jobs_ready:  # statuses are published from the dispatch and worker threads
+                with self._jobs_ready:  # statuses are published from both serving threads
                     self._active.pop(instruction_id, None)
                     self.completed += 1
         topic = self.keys.status(instruction_id)
@@ -297,6 +308,18 @@ class ExecutorService:
             self._latest.move_to_end(instruction_id)
             while len(self._latest) > LATEST_STATUSES_KEPT:
                 self._latest.popitem(last=False)
+        if hold and job is not None:
+            job.held = (topic, payload, status)
+            return
+        self._send(topic, payload, status)
+
+    def _send_held(self, job: _Job) -> None:
+        """Put the job's held status (its received one) on Zenoh now, if it still waits."""
+        if job.held is not None:
+            held, job.held = job.held, None
+            self._send(*held)
+
+    def _send(self, topic: str, payload: str, status: Status) -> None:
         self._outbox.put((topic, payload))
         if self.on_status is not None:
             self.on_status(status)
@@ -312,31 +335,51 @@ class ExecutorService:
 
     # -- threads ---------------------------------------------------------------------
 
-    def _dispatch_loop(self) -> None:
+    def _serve_loop(self) -> None:
+        """Take the inbox in turn with the other serving thread; carry out an instruction this thread accepted.
+
+        One thread at a time takes messages (``_dispatching``), so they are
+        handled in arrival order. An instruction accepted while nothing runs is
+        carried out by the thread that accepted it, right away, once it has let
+        go of the inbox: the other thread takes cancels, queries and the next
+        instructions (queued) meanwhile, so a run never holds them up.
+        """
         while not self._stop.is_set():
-            try:
-                kind, item = self._inbox.get(timeout=0.1)
-            except queue.Empty:
+            if not self._dispatching.acquire(timeout=0.1):
                 continue
             try:
-                if kind == "instruction":
-                    self._on_instruction(parse_instruction_payload(item))
-                elif kind == "cancel":
-                    request = parse_cancel_payload(item)
-                    if request is not None:
-                        self._cancel(request.id)
-                elif kind == "status":
-                    self._on_status_query(item)
-                elif kind == "world_state":
-                    if self._running is None:  # during a run, the next one parses what came last
-                        self._fresh_state()
-                elif kind == "service_state":
-                    with item as query:  # finalizes the query once answered
-                        query.reply(self.keys.service_state, json.dumps(self.state().to_dict()))
-                elif kind == "busy":
-                    self._answer_busy(item)
-            except Exception:  # a bug must not stop the service
-                log.exception("error while handling a %s message", kind)
+                try:
+                    kind, item = self._inbox.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                job = self._handle(kind, item)
+            finally:
+                self._dispatching.release()
+            if job is not None:
+                self._run_jobs(job)
+
+    def _handle(self, kind: str, item: Any) -> _Job | None:
+        """Handle one message of the inbox; the job this thread is to carry out now, if it accepted one."""
+        try:
+            if kind == "instruction":
+                return self._on_instruction(parse_instruction_payload(item))
+            if kind == "cancel":
+                request = parse_cancel_payload(item)
+                if request is not None:
+                    self._cancel(request.id)
+            elif kind == "status":
+                self._on_status_query(item)
+            elif kind == "world_state":
+                if self._running is None:  # during a run, the next one parses what came last
+                    self._fresh_state()
+            elif kind == "service_state":
+                with item as query:  # finalizes the query once answered
+                    query.reply(self.keys.service_state, json.dumps(self.state().to_dict()))
+            elif kind == "busy":
+                self._answer_busy(item)
+        except Exception:  # a bug must not stop the service
+            log.exception("error while handling a %s message", kind)
+        return None
 
     def _on_interpret_query(self, query: zenoh.Query) -> None:
         """The Zenoh callback of ``interpret``: queue the query, or have the dispatcher say "busy" when too many wait."""
@@ -369,41 +412,52 @@ class ExecutorService:
         with self._latest_lock:
             return instruction_id in self._latest
 
-    def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> None:
+    def _on_instruction(self, request: InstructionRequest | CancelRequest | BadRequest) -> _Job | None:
+        """Accept, queue or reject one instruction payload; the job to carry out now when nothing runs."""
         if isinstance(request, CancelRequest):
             self._cancel(request.id)
-            return
+            return None
         if isinstance(request, BadRequest):
             self._reject(request)
-            return
+            return None
         if self._taken(request.id):
             # Not a new instruction: the one with this id keeps its own status stream; the
             # sender hears of it under a fresh id (status/<id>.rejected-*).
             self._reject(BadRequest(request.id, f"instruction id {request.id!r} is taken by another instruction "
                                     "(queued, running or finished); send it again with a new id", request.id))
-            return
+            return None
         job = _Job(request)
         if self._stop.is_set():  # arrived as the service stopped
             self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
             self._publish(_stopped(request.id), job=job)
-            return
+            return None
         if self._early_cancels.pop(request.id, None) is not None:
             self._publish(Status.received(request.id, request.text, queue_position=0), job=job)
             self._publish(_cancelled_before_start(request.id), job=job)
-            return
+            return None
         if len(self._jobs) >= MAX_QUEUED_INSTRUCTIONS:
             self._publish(Status.received(request.id, request.text, queue_position=len(self._jobs) + 1), job=job)
             self._publish(Status.ended(request.id, REJECTED, error=f"the robot's queue is full ({len(self._jobs)} "
                                        "instructions are waiting); send it again later"), job=job)
-            return
+            return None
         with self._jobs_ready:
-            # The received status is made before the worker can see the job: the run records this one.
+            # The received status is made before a runner can see the job: the run records this one.
             position = len(self._jobs) + 1 + (1 if self._running else 0)
             job.received = Status.received(request.id, request.text, queue_position=position)
-            self._publish(job.received, job=job)  # before the worker can publish the job's next status
             self._active[request.id] = job
             self._jobs.append(job)
-            self._jobs_ready.notify()
+            now = self._next_job()
+            # published (under the lock) before a runner can publish the job's next status; one that
+            # starts now on this thread is put with its next statuses, after its first skill request
+            self._publish(job.received, job=job, hold=now is not None)
+            return now
+
+    def _next_job(self) -> _Job | None:
+        """The first queued job, now running, when nothing runs (None otherwise); call with ``_jobs_ready`` held."""
+        if self._running is not None or not self._jobs or self._stop.is_set():
+            return None  # a stopping service leaves the queue to close(), which ends each job
+        self._running = self._jobs.popleft()
+        return self._running
 
     def _reject(self, request: BadRequest) -> None:
         """One ``rejected`` status for a payload that is not run, owned by a job of its own.
@@ -477,27 +531,21 @@ class ExecutorService:
             reply = {"error": f"internal error: {exc}"}
         query.reply(self.keys.interpret, json.dumps(reply))
 
-    def _worker_loop(self) -> None:
-        while True:
-            with self._jobs_ready:
-                while not self._jobs and not self._stop.is_set():
-                    self._jobs_ready.wait(timeout=0.2)
-                if self._stop.is_set():
-                    return
-                job = self._jobs.popleft()
-                self._running = job
+    def _run_jobs(self, job: _Job | None) -> None:
+        """Carry out ``job``, then every job queued meanwhile, in order, until none is left (or the service stops)."""
+        while job is not None:
             try:
                 self._execute(job)
             except Exception as exc:  # the pipeline broke: still one terminal status
                 log.exception("instruction %s failed inside the service", job.request.id)
                 self._publish(Status.ended(job.request.id, FAILURE, error=f"internal error: {exc}"), job=job)
-            finally:
-                with self._jobs_ready:
-                    self._running = None
-            try:
-                self._fresh_state()  # the world's state after the run, parsed before the next instruction needs it
-            except Exception:  # a bug must not stop the service
-                log.exception("the world's state could not be read")
+            with self._jobs_ready:
+                self._running = None
+                job = self._next_job()
+        try:
+            self._fresh_state()  # the world's state after the run, parsed before the next instruction needs it
+        except Exception:  # a bug must not stop the service
+            log.exception("the world's state could not be read")
 
     def _on_world_liveliness(self, sample: zenoh.Sample) -> None:
         """The world's liveliness token came or went (on Zenoh's thread: only a flag is set)."""
@@ -529,7 +577,7 @@ class ExecutorService:
             return
         # The terminal status goes out only once the recording is closed, so a
         # client told "done" can open a complete file. The statuses before the
-        # first skill request (planned, running) wait, as the recording does
+        # first skill request (received, planned, running) wait, as the recording does
         # (_HeldSink), until the tree's second tick: putting them costs the sender
         # and its listeners time that a world in this process would take from
         # the request. They go out in order, before any later status, a question
@@ -539,6 +587,7 @@ class ExecutorService:
 
         def send_early() -> None:
             nonlocal early
+            self._send_held(job)
             waiting, early = early, None
             for status in waiting or ():
                 self._publish(status, job=job)
