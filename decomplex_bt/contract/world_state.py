@@ -174,7 +174,8 @@ class StateReader:
     An object's or place's entry equal to its entry in the message read
     before is not parsed again: its state is the one read then (a sample
     differs from the one before in a few poses). Messages must not be changed
-    once read. Not thread-safe.
+    once read. Threads may share one (the 3D scene of a world's runs does):
+    each entry is looked up and replaced whole.
     """
 
     def __init__(self) -> None:

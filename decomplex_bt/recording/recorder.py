@@ -26,6 +26,7 @@ import importlib.metadata
 import json
 import os
 import re
+import struct
 import threading
 import time
 from collections import deque
@@ -34,6 +35,7 @@ from pathlib import Path
 from typing import Any, BinaryIO
 
 import orjson
+from mcap.opcode import Opcode
 from mcap.writer import Writer
 
 from decomplex_bt.contract.errors import RecordingError
@@ -50,6 +52,11 @@ PENDING_MAX = 64
 
 BATCH_S = 0.025
 """How long the writer thread lets messages gather before it writes them (one wake-up per batch, not per message)."""
+
+
+#: a Message record's opcode, record length, channel id, sequence, log time and publish time (MCAP spec)
+_MESSAGE_RECORD = struct.Struct("<BQHIQQ")
+_MESSAGE_FIELDS = 2 + 4 + 8 + 8  # the record's bytes before its data
 
 
 #: orjson with json.dumps(default=str)'s results: datetimes and dataclasses still go through ``str``
@@ -179,6 +186,8 @@ class McapRecorder:
             raise RecordingError(f"cannot write recording {self.path}: {exc.strerror}") from exc
         self._writer = Writer(self._file, use_chunking=False)
         self._writer.start(profile="", library=f"decomplex_bt/{_package_version()}")
+        # The summary's statistics, which _write keeps itself (mcap is pinned: see _write).
+        self._statistics = self._writer._Writer__statistics  # type: ignore[attr-defined]
         self._file.flush()
         _BACKGROUND.add(self)
 
@@ -260,10 +269,29 @@ class McapRecorder:
         return RecordingError(f"cannot write recording {self.path}: {exc}")
 
     def _write(self, topic: str, message: dict[str, Any], at: int) -> None:
+        """One Message record, packed here and counted in the summary's statistics as ``Writer.add_message`` does.
+
+        ``Writer.add_message`` costs 18 µs a message in Python (a record object
+        and a builder per message); an unchunked file without data CRCs needs
+        only the record's bytes, written in order after the schema and channel
+        records the Writer wrote (:meth:`_channel` has it write them out at
+        once), and the same statistics (message count, per channel, first and
+        last log time) for the summary it writes at ``finish()``. Both private
+        parts of the Writer are those of the pinned mcap version (1.6.0);
+        tests/recording/test_recorder.py reads the files back with mcap's own
+        readers, streaming (as after a SIGKILL) and through the summary.
+        """
         channel = self._channel(topic)
         self._sequence += 1
-        self._writer.add_message(channel, log_time=at, data=encode_message(message), publish_time=at,
-                                 sequence=self._sequence)
+        data = encode_message(message)
+        self._file.write(_MESSAGE_RECORD.pack(Opcode.MESSAGE, _MESSAGE_FIELDS + len(data), channel,
+                                              self._sequence & 0xFFFFFFFF, at, at))
+        self._file.write(data)
+        stats = self._statistics
+        stats.message_start_time = at if stats.message_count == 0 else min(at, stats.message_start_time)
+        stats.message_end_time = max(at, stats.message_end_time)
+        stats.channel_message_counts[channel] += 1
+        stats.message_count += 1
 
     def _channel(self, topic: str) -> int:
         channel = self._channels.get(topic)
@@ -275,6 +303,7 @@ class McapRecorder:
                 schema_id = self._writer.register_schema(name, "jsonschema", _schema_json(name, schema))
                 self._schemas[name] = schema_id
             channel = self._writer.register_channel(topic, "json", schema_id)
+            self._writer._Writer__flush()  # type: ignore[attr-defined]  # the records go out before the messages
             self._channels[topic] = channel
         return channel
 

@@ -154,6 +154,13 @@ class SceneTemplate:
         self.walls = self._walls()
         self.people = [self._person(name, px, py) for name, (px, py) in self.plan.people.items()]
         self._looks: dict[tuple[str, bool], Body] = {}
+        # What the world's runs share, so a run's first state costs no more than the others: each
+        # thing's last body (name: what it was made from, body), its last cell (name: state, where to
+        # the centimetre) and the states read (an object entry that did not change is not parsed again).
+        # Runs that overlap only make a body or cell again (every entry is checked before it is used).
+        self.things: dict[str, tuple[tuple[Any, ...], Body]] = {}
+        self.cells: dict[str, tuple[ObjectState, tuple[Any, ...]]] = {}
+        self.reader = StateReader()
 
     def footprint(self, name: str, on_or_open: bool) -> Body:
         """The body of furniture or a fixture, drawn open/on (True) or closed/off (False)."""
@@ -229,9 +236,9 @@ class SceneBuilder:
         self.plan = self.template.plan
         self._world_key: tuple[Any, ...] | None = None
         self._objects_key: tuple[Any, ...] | None = None
-        self._things: dict[str, tuple[tuple[Any, ...], Body]] = {}  # name: (what it was made from, body)
+        self._things = self.template.things  # name: (what it was made from, body), shared by the world's runs
         self._robot: tuple[tuple[Any, ...], Body] | None = None
-        self._cells: dict[str, tuple[ObjectState, tuple[Any, ...]]] = {}  # name: (state, where to the centimetre)
+        self._cells = self.template.cells  # name: (state, where to the centimetre), shared by the world's runs
 
     # -- the three messages ------------------------------------------------------------
 
@@ -351,7 +358,7 @@ class SceneChannels:
     def __init__(self, sink: EventSink, world: WorldModel, keys: RobotKeys) -> None:
         self.sink, self.keys = sink, keys
         self.builder = SceneBuilder(world)
-        self._reader = StateReader()
+        self._reader = self.builder.template.reader  # shared by the world's runs (see SceneTemplate)
         self._lock = threading.Lock()
 
     def record(self, topic: str, message: dict[str, Any], *, log_time_ns: int | None = None) -> None:

@@ -53,6 +53,27 @@ def test_every_topic_gets_a_json_channel_with_a_schema(tmp_path: Path) -> None:
     assert recording.on("instruction")[0].data == {"id": "a", "text": "open the fridge"}
 
 
+def test_the_summary_counts_every_message_by_channel_with_its_first_and_last_log_time(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    with McapRecorder(path) as rec:
+        for i in range(30):
+            topic = "decomplex/robot/world/state" if i % 3 else "decomplex/robot/log"
+            rec.record(topic, {"i": i}, log_time_ns=5_000 + i)
+        rec.flush()  # a first batch on disk, then more channels' messages after it
+        rec.record("decomplex/robot/instruction", {"id": "a", "text": "go"}, log_time_ns=4_000)
+    with path.open("rb") as fh:
+        summary = make_reader(fh).get_summary()
+    assert summary is not None and summary.statistics is not None
+    stats = summary.statistics
+    by_topic = {summary.channels[c].topic: n for c, n in stats.channel_message_counts.items()}
+    assert stats.message_count == 31 and stats.channel_count == 3
+    assert by_topic == {"decomplex/robot/world/state": 20, "decomplex/robot/log": 10, "decomplex/robot/instruction": 1}
+    assert (stats.message_start_time, stats.message_end_time) == (4_000, 5_029)
+    with path.open("rb") as fh:  # the streaming reader (a file without its summary is read so) finds each channel first
+        topics = [channel.topic for _, channel, _ in make_reader(fh).iter_messages(log_time_order=False)]
+    assert len(topics) == 31 and topics[-1] == "decomplex/robot/instruction"
+
+
 def _killed_writer(path: Path, then: str) -> None:
     """Record sim_time 0..1999 in a child process, run ``then``, and SIGKILL it."""
     script = textwrap.dedent(
