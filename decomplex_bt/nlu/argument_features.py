@@ -36,14 +36,6 @@ _DISTANCE_ATTRIBUTES: dict[str, tuple[str, ...]] = {
 """``dist=`` attribute by relation and distance (distances from 7 on share one bucket)."""
 
 
-def _nearest_task_word(ancestors: tuple[int, ...], task_lus: set[int]) -> int | None:
-    """The first task word above a token in the parse, or None."""
-    for a in ancestors:
-        if a in task_lus:
-            return a
-    return None
-
-
 def association_features(
     df: DocFeatures, lu: int, task_type: str, task_lus: Sequence[int], lo: int = 0, hi: int | None = None
 ) -> list[list[str]]:
@@ -63,37 +55,45 @@ def association_features(
     before = max((x for x in lu_set if x < lu), default=-1)
     after = min((x for x in lu_set if x > lu), default=len(df.lemmas))
     tt = "tt=" + task_type
+    tt_lemma = tt + "|l="
+    tt_child = tt + "|lu_child="
     # the attributes that depend on the relation only (rel=, tt|rel=, lul=|rel=)
     by_relation = {rel: ("rel=" + rel, f"{tt}|rel={rel}", f"lul={lu_lemma}|rel={rel}") for rel in ("LU", "B", "A")}
     with_pos: dict[tuple[str, str], str] = {}  # tt|rel=|p= by relation and POS
+    lemmas, pos_of, deps, ancestors = df.lemmas, df.pos, df.deps, df.ancestors
     out = []
-    for i in range(lo, len(df.lemmas) if hi is None else hi):
+    for i in range(lo, len(lemmas) if hi is None else hi):
         rel = "LU" if i == lu else ("B" if i < lu else "A")
         rel_attr, tt_rel, lu_rel = by_relation[rel]
-        pos = df.pos[i]
+        pos = pos_of[i]
         tt_rel_pos = with_pos.get((rel, pos))
         if tt_rel_pos is None:
             tt_rel_pos = with_pos[rel, pos] = f"{tt_rel}|p={pos}"
-        anc = df.ancestors[i]
+        distance = i - lu if i >= lu else lu - i
         g = [
             rel_attr,
-            _DISTANCE_ATTRIBUTES[rel][min(abs(i - lu), 7)],
+            _DISTANCE_ATTRIBUTES[rel][distance if distance < 7 else 7],
             tt,
             tt_rel,
             tt_rel_pos,
-            f"{tt}|l={df.lemmas[i]}",
+            tt_lemma + lemmas[i],
             lu_rel,
         ]
         if i < before or i > after:
             g.append("other_task_between")
-        if anc and anc[0] == lu:
-            g.append("lu_child=" + df.deps[i])
-            g.append(f"{tt}|lu_child={df.deps[i]}")
-        if lu in anc:
-            g.append("under_lu")
-        nearest = _nearest_task_word(anc, lu_set)
-        if nearest is not None and i != lu:
-            g.append("own_clause" if nearest == lu else "other_clause")
+        anc = ancestors[i]
+        if anc:
+            if anc[0] == lu:
+                g.append("lu_child=" + deps[i])
+                g.append(tt_child + deps[i])
+            if lu in anc:
+                g.append("under_lu")
+            if i != lu:
+                # the first task word above the token in the parse
+                for a in anc:
+                    if a in lu_set:
+                        g.append("own_clause" if a == lu else "other_clause")
+                        break
         out.append(g)
     return out
 

@@ -100,7 +100,7 @@ def _conjuncts(arg: Argument) -> list[Argument]:
 
 def _with_untagged_conjuncts(task: Task, tasks: Sequence[Task], tokens: _Tokens) -> Task:
     """The task with the noun phrases the parse coordinates with its arguments but no one tagged."""
-    if task.dependency == "conditional":
+    if task.dependency == "conditional" or not tokens.coordinated:
         return task
     taken = [(a.start, a.end) for t in tasks for a in t.arguments]
     taken += [(t.lexical_unit.start, t.lexical_unit.end) for t in tasks]
@@ -131,18 +131,21 @@ class _Tokens:
     """Where the tokens of a parse start and end and where their heads are, as plain lists
     (iterating a Doc makes a Token object per token)."""
 
-    def __init__(self, doc: Doc, starts: list[int], ends: list[int], heads: list[int]):
+    def __init__(self, doc: Doc, starts: list[int], ends: list[int], heads: list[int], coordinated: bool = True):
+        """``coordinated``: whether the parse may coordinate anything (False: it has no ``conj`` at all)."""
         self.doc = doc
         self.starts = starts
         self.ends = ends
         self.heads = heads
+        self.coordinated = coordinated
 
     @classmethod
     def of(cls, parsed: Doc | DocFeatures) -> _Tokens:
         """The token columns of a parse (read off its :class:`DocFeatures` when given those)."""
         if isinstance(parsed, DocFeatures):
             heads = [a[0] if a else i for i, a in enumerate(parsed.ancestors)]
-            return cls(parsed.doc, parsed.token_starts, parsed.token_ends, heads)
+            # without a conj relation no token has a conjunct (Token.conjuncts follows conj only)
+            return cls(parsed.doc, parsed.token_starts, parsed.token_ends, heads, "conj" in parsed.deps)
         if not len(parsed):
             return cls(parsed, [], [], [])
         starts, lengths, offsets = parsed.to_array([IDX, LENGTH, HEAD]).astype(np.int64).T.tolist()

@@ -352,8 +352,7 @@ class CRFModel:
         times = np.multiply if total else np.add
         weights = self._both_ways_exp if total else self._both_ways
         sequences = [e for e, _ in forwards] + [e[::-1] for e, _ in backwards]
-        edges = [None if y is None else weights[0, y] for _, y in forwards]
-        edges += [None if y is None else weights[1, y] for _, y in backwards]
+        entered = [y for _, y in forwards] + [y for _, y in backwards]  # the label fixed at the start of each pass
         k = len(self.labels)
         sizes = [len(seq) for seq in sequences]
         order = sorted(range(len(sequences)), key=sizes.__getitem__, reverse=True)
@@ -369,17 +368,18 @@ class CRFModel:
         # pass q runs over sequences[order[q]] with the transitions of directions[q]
         directions = [0 if p < len(forwards) else 1 for p in order]
         rows = np.zeros((steps, len(order), k))  # the emissions of each step, zeros past a sequence's end
-        for q, p in enumerate(order):
-            rows[: lengths[q], q] = sequences[p]
-        if total:
-            np.exp(rows, out=rows)
         scores = np.empty((steps, len(order), k))
         if steps:
-            scores[0] = rows[0]
             for q, p in enumerate(order):
-                edge = edges[p]
-                if edge is not None:
-                    times(scores[0, q], edge, out=scores[0, q])
+                rows[: lengths[q], q] = sequences[p]
+            if total:
+                np.exp(rows, out=rows)
+            scores[0] = rows[0]
+            fixed = [q for q, p in enumerate(order) if entered[p] is not None]
+            if fixed:
+                # the first item of a pass entered from a fixed label: that label's transitions, all passes at once
+                edges = weights[[directions[q] for q in fixed], [entered[order[q]] for q in fixed]]
+                scores[0, fixed] = times(scores[0, fixed], edges)
             if total:
                 scores[0] /= scores[0].sum(axis=1, keepdims=True)
         if total:
