@@ -99,8 +99,8 @@ def _tokens(doc: Doc, start: int, end: int) -> DocSpan | None:
     return doc.char_span(start, end, alignment_mode="expand")
 
 
-def _pronoun(df: DocFeatures, span: DocSpan | None) -> str | None:
-    """The pronoun that makes an argument (its tokens ``span``) pronoun-like, lower-cased, or None.
+def _pronoun(df: DocFeatures, span: tuple[int, int] | None) -> str | None:
+    """The pronoun that makes an argument (its tokens ``span``, first and one past the last) pronoun-like, lower-cased, or None.
 
     A span with a noun is not pronoun-like. Read off the columns of ``df``
     (no spaCy Token objects).
@@ -108,7 +108,7 @@ def _pronoun(df: DocFeatures, span: DocSpan | None) -> str | None:
     if span is None:
         return None
     words, pos = df.words, df.pos
-    tokens = range(span.start, span.end)
+    tokens = range(*span)
     if any(pos[i] in _CONTENT and words[i] not in PRONOUNS for i in tokens):
         return None  # "the red one", "that cup": a description of its own
     return next((words[i] for i in tokens if words[i] in PRONOUNS), None)
@@ -124,9 +124,10 @@ def _head(span: DocSpan) -> Token:
     return root
 
 
-def _number(span: DocSpan, head: Token) -> str | None:
-    """Grammatical number of ``span`` (its :func:`_head` ``head``), None if unknown."""
-    if any(t.dep_ == "conj" and t.head == head for t in span):
+def _number(df: DocFeatures, span: DocSpan, head: Token) -> str | None:
+    """Grammatical number of ``span`` (its :func:`_head` ``head``), None if unknown (read off ``df``'s columns)."""
+    deps, ancestors, h = df.deps, df.ancestors, head.i
+    if any(deps[i] == "conj" and ancestors[i][:1] == (h,) for i in range(span.start, span.end)):
         return "Plur"  # "the cup and the plate" is plural whatever its root says
     found = head.morph.get("Number", [])
     return found[0] if found else None
@@ -153,9 +154,9 @@ def _pick(candidates: list[_Mention], number: str | None) -> _Mention | None:
     return pool[-1] if pool else None
 
 
-def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None:
+def _chunk_antecedent(df: DocFeatures, text: str, before: int, word: str) -> str | None:
     """An earlier noun chunk of the doc as the antecedent of ``word`` (the context fallback)."""
-    chunks = [c for c in doc.noun_chunks if c.end_char <= before and c.root.pos_ != "PRON"]
+    chunks = [c for c in df.doc.noun_chunks if c.end_char <= before and c.root.pos_ != "PRON"]
     if word in _PLACE:
         places = [c for c in chunks
                   if c.root.dep_ == "pobj" and c.root.head.dep_ == "prep" and c.root.head.lower_ in _LOCATIVE]
@@ -170,7 +171,7 @@ def _chunk_antecedent(doc: Doc, text: str, before: int, word: str) -> str | None
     else:
         things = [c for c in things if not _is_person(_head(c))]
         wanted = _THING[word]
-        things = [c for c in things if wanted is None or _number(c, _head(c)) in (None, wanted)] or things
+        things = [c for c in things if wanted is None or _number(df, c, _head(c)) in (None, wanted)] or things
     return things[-1].text if things else None
 
 
@@ -187,8 +188,9 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     impersonal = {task.id for task in tasks if any(a.role == "state" and a.text.lower() in IMPERSONAL_STATES
                                                    for a in task.arguments)}
     order = sorted(owner, key=lambda k: (owner[k].start, owner[k].end))
-    spans = [_tokens(doc, owner[key].start, owner[key].end) for key in order]
-    pronouns = [_pronoun(df, span) for span in spans]
+    # token ranges off the columns; a spaCy Span is made only for an argument a pronoun may refer to
+    ranges = [df.tokens_of(owner[key].start, owner[key].end) for key in order]
+    pronouns = [_pronoun(df, r) for r in ranges]
     to_resolve = [
         pronoun is not None and owner[key].resolved is None and pronoun not in _SPEAKER_PLACE
         and not (pronoun == "it" and key[0] in impersonal)
@@ -203,7 +205,8 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
     restating = _restatements(tasks, {key: pronoun for key, pronoun in zip(order, pronouns) if pronoun is not None}) if end else {}
 
     seen: list[_Mention] = []
-    for key, span, pronoun, wanted in zip(order[:end], spans, pronouns, to_resolve):
+    for key, tokens, pronoun, wanted in zip(order[:end], ranges, pronouns, to_resolve):
+        span = doc[tokens[0] : tokens[1]] if tokens is not None else None
         arg = owner[key]
         task_id = key[0]
         if wanted and pronoun is not None:  # (wanted implies a pronoun)
@@ -214,7 +217,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
             preferences = _preferences(type_of[task_id], host_of.get(task_id), task_id in branches, restated)
             value = _antecedent(pronoun, earlier, preferences, restated)
             if value is None and context:
-                value = _chunk_antecedent(doc, text, arg.start, pronoun)
+                value = _chunk_antecedent(df, text, arg.start, pronoun)
             if value is not None:
                 arg = replace(arg, resolved=value)
         resolved[key] = arg
@@ -224,7 +227,7 @@ def resolve_references(df: DocFeatures, tasks: list[Task], context: bool = True)
             value = arg.value
             if person and arg.resolved is None:
                 value = text[head.left_edge.idx:arg.end]  # "to Anna" refers to "Anna"
-            seen.append(_Mention(task_id, type_of[task_id], arg.role, value, _number(span, head), person))
+            seen.append(_Mention(task_id, type_of[task_id], arg.role, value, _number(df, span, head), person))
 
     return [
         replace(task, arguments=[resolved[(task.id, i)] for i in range(len(task.arguments))])

@@ -226,6 +226,11 @@ def dependency_items(
     opens_cond = [bool(set(words[lo : min(lo + 3, hi)]) & CONDITION_MARKS) for lo, hi in sentences]
     hedged = [bool(set(words[lo:hi]) & HEDGES) for lo, hi in sentences]
     items = []
+    # per task, what the passes after this loop read back of its item: its condition marks, whether
+    # an alternative stands in its gap, and its mark=, neg and gap= attributes in their order
+    cue_marks: list[set[str]] = []
+    alternative_gap: list[bool] = []
+    marks_of: list[list[str]] = []
     for k, lu in enumerate(lus):
         children = df.children[lu]
         head = heads[lu]
@@ -238,12 +243,18 @@ def dependency_items(
             marks = [words[c] for c in df.children[head] if deps[c] == "mark"]
             if marks:
                 item.append("conj_mark")
-        item += ["mark=" + m for m in marks] or ["mark=none"]
+        mark_attrs = ["mark=" + m for m in marks] or ["mark=none"]
+        item += mark_attrs
         # "if you are able to find it": the mark sits on a verb above the lexical unit
+        above = set(marks)
         for a in df.ancestors[lu][:3]:
             if a in lu_set:
                 break
-            item.extend("anc_mark=" + words[c] for c in df.children[a] if deps[c] == "mark")
+            for c in df.children[a]:
+                if deps[c] == "mark":
+                    item.append("anc_mark=" + words[c])
+                    above.add(words[c])
+        cue_marks.append(above & CONDITION_MARKS)
         sent_start, sent_end = sentences[sent[lu]]
         if any(lu < i < sent_end for i in cond_words):
             item.append("cond_after")
@@ -259,10 +270,14 @@ def dependency_items(
         clause_words = {words[i] for i in clause} | {lemmas[i] for i in clause}
         if clause_words & ALTERNATIVES:
             item.append("alt_in_clause")
-        if clause_words & NEGATIONS or any(deps[c] == "neg" for i in clause for c in df.children[i]):
+        negated = bool(clause_words & NEGATIONS) or any(deps[c] == "neg" for i in clause for c in df.children[i])
+        if negated:
             item.append("neg")
         gap = set(words[prev_lu + 1 : lu])
-        item.extend("gap=" + w for w in sorted(gap & _GAP_WORDS))
+        gap_attrs = ["gap=" + w for w in sorted(gap & _GAP_WORDS)]
+        item += gap_attrs
+        alternative_gap.append(bool(gap & ALTERNATIVES))
+        marks_of.append([*mark_attrs, *(["neg"] if negated else []), *gap_attrs])
         if gap & NEGATIONS:
             item.append("gap_neg")
         if (clause_words | set(words[sent_start:lu])) & HEDGES:
@@ -299,18 +314,16 @@ def dependency_items(
     # ("otherwise" flips the polarity of the condition, "unless" is "if not").
     condition_negated: bool | None = None
     flipped = False
-    for item in items:
+    for item, cues, alternative, own_marks in zip(items, cue_marks, alternative_gap, marks_of):
         if condition_negated is not None:
-            flipped = flipped or any(a.startswith("gap=") and a[4:] in ALTERNATIVES for a in item)
+            flipped = flipped or alternative
             polarity = "neg" if condition_negated else "pos"
             item.append("last_cond=" + polarity)
             item.append("branch=" + ("neg" if condition_negated != flipped else "pos"))
-        cues = {a.split("=", 1)[1] for a in item if a.startswith(("mark=", "anc_mark="))} & CONDITION_MARKS
         if cues:
-            condition_negated = ("neg" in item) != ("unless" in cues)
+            condition_negated = ("neg" in own_marks) != ("unless" in cues)
             flipped = False
     # neighbours' marks: whether a condition is next to this task
-    marks_of = [[a for a in it if a.startswith(("mark=", "gap=", "neg"))] for it in items]
     for k, item in enumerate(items):
         if k > 0:
             item.extend("-1:" + a for a in marks_of[k - 1])

@@ -14,6 +14,7 @@ and :mod:`~decomplex_bt.nlu.dependency_features`.
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -143,6 +144,12 @@ def _governing_preposition(c: _Columns, i: int) -> str | None:
     return None
 
 
+_CHILD_ATTRIBUTES: dict[str, str] = {
+    "neg": "neg", **{dep: "has_" + dep for dep in ("dobj", "dative", "acomp", "attr", "prep", "advmod")}
+}
+"""The attribute a child of each of these relations gives its head, whatever the child."""
+
+
 def token_attributes(c: _Columns, i: int) -> list[str]:
     """Token ``i``'s own attributes (the seed's word-level features plus lexicon classes)."""
     word, lemma, dep, head = c.words[i], c.lemmas[i], c.deps[i], c.heads[i]
@@ -162,20 +169,19 @@ def token_attributes(c: _Columns, i: int) -> list[str]:
         attrs.append("sent_start")
     if c.titles[i]:
         attrs.append("title")
+    deps = c.deps
     for child in c.children[i]:
-        dep = c.deps[child]
-        if dep in ("aux", "auxpass"):
+        dep = deps[child]
+        if dep in _CHILD_ATTRIBUTES:
+            attrs.append(_CHILD_ATTRIBUTES[dep])
+        elif dep in ("aux", "auxpass"):
             attrs.append("aux=" + c.lemmas[child])
         elif dep == "prt":
             attrs.append("prt=" + c.words[child])
-        elif dep == "neg":
-            attrs.append("neg")
         elif dep == "mark":
             attrs.append("mark=" + c.words[child])
         elif dep in _SUBJECT_DEPS:
             attrs.append("subj=" + _subject_class(c.words[child], c.pos[child]))
-        elif dep in ("dobj", "dative", "acomp", "attr", "prep", "advmod"):
-            attrs.append("has_" + dep)
     prep = _governing_preposition(c, i)
     if prep:
         attrs.append("pp=" + prep)
@@ -234,6 +240,15 @@ class DocFeatures:
     def span_text(self, start: int, end: int) -> str:
         """The text of tokens [start, end), as ``doc[start:end].text``."""
         return self.text[self.token_starts[start] : self.token_ends[end - 1]]
+
+    def tokens_of(self, start: int, end: int) -> tuple[int, int] | None:
+        """:func:`token_span` of characters [start, end), read off the columns when they are token bounds."""
+        first = self.char_to_token.get(start)
+        if first is not None:
+            last = bisect_left(self.token_ends, end, first)
+            if last < len(self.token_ends) and self.token_ends[last] == end:
+                return first, last + 1
+        return token_span(self.doc, start, end)
 
 
 def _ancestors(heads: list[int], i: int) -> tuple[int, ...]:
