@@ -275,7 +275,8 @@ class CRFModel:
         # both passes count the item's own emission
         joint = np.concatenate(forward) * np.concatenate(backward) * np.exp(-emissions)
         marginals = (joint[np.arange(len(emissions)), best] / joint.sum(axis=1)).tolist()
-        labels = [self.labels[y] for y in best.tolist()]
+        names = self.labels
+        labels = [names[y] for y in best.tolist()]
         return [(labels[lo:hi], marginals[lo:hi]) for lo, hi in zip(bounds, bounds[1:])]
 
     @cached_property
