@@ -376,11 +376,12 @@ class CRFModel:
             if total:
                 np.exp(rows, out=rows)
             scores[0] = rows[0]
-            fixed = [q for q, p in enumerate(order) if entered[p] is not None]
+            fixed = [(q, y) for q, p in enumerate(order) if (y := entered[p]) is not None]
             if fixed:
                 # the first item of a pass entered from a fixed label: that label's transitions, all passes at once
-                edges = weights[[directions[q] for q in fixed], [entered[order[q]] for q in fixed]]
-                scores[0, fixed] = times(scores[0, fixed], edges)
+                passes = [q for q, _ in fixed]
+                edges = weights[[directions[q] for q in passes], [y for _, y in fixed]]
+                scores[0, passes] = times(scores[0, passes], edges)
             if total:
                 scores[0] /= scores[0].sum(axis=1, keepdims=True)
         if total:

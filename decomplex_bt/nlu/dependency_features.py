@@ -89,15 +89,17 @@ def _add_word_window(df: DocFeatures, lus: Sequence[int], items: list[list[str]]
             items[k].append("lu=" + df.lemmas[lu])
 
 
-def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
+def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> list[list[str]]:
     """The connective right before each task (its last one to three words, in order) and its coordination.
 
     The word window is a bag; here order counts: ", and then" ends a branch
     where "and then" continues it. Request words ("could you please") between
     the connective and the verb are skipped. ``conj_prev``: spaCy coordinates
     the task's verb with the previous task's ("close it and switch ...").
+    Returns each task's ``lead1=`` attribute (none when nothing stands before it).
     """
     words, deps = df.words, df.deps
+    lead1: list[list[str]] = []
     for k, lu in enumerate(lus):
         lo = lus[k - 1] + 1 if k else 0
         if k and deps[lu] == "conj" and df.ancestors[lu][:1] == (lus[k - 1],):
@@ -110,6 +112,8 @@ def _add_connective(df: DocFeatures, lus: Sequence[int], items: list[list[str]])
             items[k].append("lead=" + ("none" if k else "start"))
         for n in range(1, len(lead) + 1):
             items[k].append(f"lead{n}=" + " ".join(lead[-n:]))
+        lead1.append(["lead1=" + lead[-1]] if lead else [])
+    return lead1
 
 
 @lru_cache(maxsize=16)
@@ -149,7 +153,7 @@ def _bare_condition(words: Sequence[str]) -> str | None:
     return "pos"
 
 
-def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) -> None:
+def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]], lead1: list[list[str]]) -> None:
     """What the neighbouring clauses and sentences say about a task's role in a branch.
 
     - ``bare_next`` / ``bare_prev``: a bare condition ("if that fails", "if you
@@ -163,7 +167,8 @@ def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) 
     - ``ends_branch`` / ``ends_branch_after``: "either way", "in any case",
       "whatever happens", "regardless" before the task (back to the previous
       task) or after it (up to the next one);
-    - the previous task's connective and whether the task opens its sentence.
+    - the previous task's connective (``lead1``: each task's, from :func:`_add_connective`)
+      and whether the task opens its sentence.
     """
     words, n, sent = df.words, len(df.words), df.sentence_of
     bounds = [lus[k - 1] + 1 if k else 0 for k in range(len(lus))]
@@ -196,8 +201,7 @@ def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) 
             item.append("ends_branch_after")
         item.append("opens_sentence=" + ("yes" if new_sent or k == 0 else "no"))
         if k > 0:
-            lead = [a for a in items[k - 1] if a.startswith("lead1=")]
-            item.extend("-1:" + a for a in lead)
+            item.extend("-1:" + a for a in lead1[k - 1])
 
 
 _GAP_WORDS = ALTERNATIVES | CONDITION_MARKS
@@ -331,6 +335,5 @@ def dependency_items(
             item.extend("1:" + a for a in marks_of[k + 1])
     _add_condition_cues(df, lus, items)
     _add_word_window(df, lus, items, with_lemma=with_type)
-    _add_connective(df, lus, items)
-    _add_discourse(df, lus, items)
+    _add_discourse(df, lus, items, _add_connective(df, lus, items))
     return items
