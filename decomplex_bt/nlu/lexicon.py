@@ -23,24 +23,30 @@ TASK_VERBS: dict[str, frozenset[str]] = {
         "follow turn back wander roll rush hurry advance reach visit exit leave drive steer "
         "continue stroll pop nip dash race cross climb descend ascend meet join "
         "spin rotate pivot swivel twirl scoot shift sidestep slide budge inch reverse retreat face "
-        "swing stride march jog amble mosey trundle scurry zip whizz zoom wheel nip venture stop".split()
+        "swing stride march jog amble mosey trundle scurry zip whizz zoom wheel nip venture stop "
+        "hop shuffle toddle edge nudge creep scuttle scooch scootch saunter traipse sneak tiptoe shimmy "
+        "potter pootle mooch hobble waddle scamper dart".split()
     ),
     "bringing": frozenset(
         "bring fetch get give hand deliver carry pass transport take serve return retrieve "
-        "supply send ferry lug haul offer provide convey drag tow wheel shuttle bear lend".split()
+        "supply send ferry lug haul offer provide convey drag tow wheel shuttle bear lend "
+        "cart chuck toss shift schlep".split()
     ),
     "taking": frozenset(
         "take pick grab collect lift grasp seize remove get retrieve snatch hold gather "
-        "obtain pull fish scoop clear empty withdraw extract nab pluck yank tug drag wheel unhook unpack".split()
+        "obtain pull fish scoop clear empty withdraw extract nab pluck yank tug drag wheel unhook unpack "
+        "snag swipe nick pinch unclip".split()
     ),
     "placing": frozenset(
         "put place leave drop set release lay store stack deposit position rest hang stow "
         "keep throw toss insert dump return park pour load unload move arrange tuck "
-        "chuck plonk plop shove stick pop prop lean perch slot slip hang stash file shelve".split()
+        "chuck plonk plop shove stick pop prop lean perch slot slip hang stash file shelve "
+        "stand lie pile heap bung drape hide hook sling dangle bin nestle wedge".split()
     ),
     "searching": frozenset(
         "find search look locate seek check spot hunt explore scan discover track "
-        "scout rummage browse detect identify trace".split()
+        "scout rummage browse detect identify trace "
+        "dig poke comb root scrounge ferret forage sniff scour".split()
     ),
     "check_state": frozenset(
         "be check see verify confirm ensure examine inspect test determine know seem "
@@ -48,10 +54,11 @@ TASK_VERBS: dict[str, frozenset[str]] = {
     ),
     "switching": frozenset(
         "turn switch power start stop activate deactivate shut kill boot enable disable run "
-        "dim plug unplug mute light extinguish flip toggle cut crank reboot restart fire click pop".split()
+        "dim plug unplug mute light extinguish flip toggle cut crank reboot restart fire click pop "
+        "whack flick knock hit bang stick throw slap".split()
     ),
-    "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew".split()),
-    "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten".split()),
+    "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew crack raise prop throw fling pull roll pop".split()),
+    "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten push snap draw pull slide lower".split()),
 }
 """Lemmas that can evoke each task type (docs/interpretation.md)."""
 

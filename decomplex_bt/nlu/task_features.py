@@ -90,13 +90,19 @@ def task_items(df: DocFeatures) -> list[list[str]]:
     """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset).
 
     A verbless sentence ("lamp off", "remote to the sofa") marks each of its
-    tokens ``noverb``: its task word is a particle or a preposition.
+    tokens ``noverb``: its task word is a particle or a preposition. A verb or
+    an auxiliary of a task class makes a sentence not verbless: in "is the
+    porch light on" the copula is the (check_state) task, and "on" no switching;
+    a modal alone ("could you lamp off") does not.
     """
     n = len(df.words)
     views = df.views
-    sentence_words = [set(df.words[lo:hi]) for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
-    sentence_verbs = [[i for i in range(lo, hi) if df.pos[i] == "VERB"] for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
-    verbless = [not any(verb_classes(df.lemmas[i]) for i in verbs) for verbs in sentence_verbs]
+    bounds = list(zip(df.sentence_starts, df.sentence_ends))
+    sentence_words = [set(df.words[lo:hi]) for lo, hi in bounds]
+    sentence_verbs = [[i for i in range(lo, hi) if df.pos[i] == "VERB"] for lo, hi in bounds]
+    verbless = [
+        not any(verb_classes(df.lemmas[i]) for i in range(lo, hi) if df.pos[i] in ("VERB", "AUX")) for lo, hi in bounds
+    ]
     items = []
     for i in range(n):
         item = df.own[i].copy()

@@ -31,3 +31,10 @@ def test_task_items_of_a_verb_see_its_clause_cue_sentence_and_prepositions(nlp) 
     assert not any(a.startswith(("clause_cue=", "cprep=")) for a in task_items(df)[basket])
     hedged = doc_features(nlp("The keys might be in the hall."))
     assert "sent_hedge" in task_items(hedged)[hedged.words.index("be")]
+
+
+def test_a_sentence_with_a_copula_or_a_task_verb_is_not_verbless(nlp) -> None:
+    for text in ("is the porch light on", "Is the porch light on?", "switch the porch light on"):
+        assert not any("noverb" in item for item in task_items(doc_features(nlp(text)))), text
+    for text in ("porch light on", "remote to the sofa please"):
+        assert all("noverb" in item for item in task_items(doc_features(nlp(text)))), text
