@@ -13,6 +13,7 @@ from functools import lru_cache
 from decomplex_bt.nlu.features import DocFeatures, condition_cue
 from decomplex_bt.nlu.lexicon import (
     ALTERNATIVES,
+    ATTEMPT_PHRASES,
     ATTEMPT_WORDS,
     BRANCH_END_PHRASES,
     CONDITION_MARKS,
@@ -121,12 +122,13 @@ def _phrases_by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tu
     return {word: tuple(found) for word, found in out.items()}
 
 
-def _has_phrase(words: Sequence[str], phrases: tuple[tuple[str, ...], ...]) -> bool:
-    """Whether one of ``phrases`` occurs in ``words`` as consecutive words."""
+def _has_phrase(words: Sequence[str], phrases: tuple[tuple[str, ...], ...], tail: int | None = None) -> bool:
+    """Whether one of ``phrases`` occurs in ``words`` as consecutive words (ending in the last ``tail`` words, if given)."""
     by_first = _phrases_by_first_word(phrases)
+    last = 0 if tail is None else len(words) - tail
     for i, word in enumerate(words):
         for phrase in by_first.get(word, ()):
-            if tuple(words[i : i + len(phrase)]) == phrase:
+            if i + len(phrase) > last and tuple(words[i : i + len(phrase)]) == phrase:
                 return True
     return False
 
@@ -156,7 +158,7 @@ def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) 
       can't", "if so") stands between this task and the next / the previous one,
       with its polarity and whether it opens a new sentence: a plain command before
       a failure clause is a conditional whose outcome decides;
-    - ``attempt``: "try to" / "attempt to" governs the task;
+    - ``attempt``: "try to", "attempt to", "have a go at" (:data:`ATTEMPT_PHRASES`) governs the task;
     - ``replaces``: "instead" / "just" in the task's own words; ``replaced_later``:
       a later task, after a condition word, carries them (the earlier task is
       then the other branch of that condition);
@@ -179,7 +181,8 @@ def _add_discourse(df: DocFeatures, lus: Sequence[int], items: list[list[str]]) 
                 item.append("bare_next=failure")
         if (before := bare[k]) is not None:
             item.append("bare_prev=" + before + ("|new" if new_sent else "|same"))
-        if set(words[max(bounds[k], lu - 3) : lu]) & ATTEMPT_WORDS or df.lemmas[df.ancestors[lu][0] if df.ancestors[lu] else lu] in ATTEMPT_WORDS:
+        head = df.ancestors[lu][0] if df.ancestors[lu] else lu
+        if _has_phrase(words[max(bounds[k], lu - 6) : lu], ATTEMPT_PHRASES, tail=3) or df.lemmas[head] in ATTEMPT_WORDS:
             item.append("attempt")
         if replaces[k]:
             item.append("replaces")

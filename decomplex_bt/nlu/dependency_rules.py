@@ -9,7 +9,8 @@ models call it; the rule baseline does not) and applies, in this order:
 1. **The other branch** ("otherwise", "else", "or else", "alternatively",
    "failing that" opening the task's clause) and **a bare failure clause**
    ("if that fails", "if it won't start,", "if you can't,", "should that
-   fail", "if not", "if nothing happens", "no luck?") with no task of its own
+   fail", "if not", "if nothing happens", "no luck?", "no joy?", "if that's no
+   good") with no task of its own
    before the task: after a plain command the command becomes the
    ``conditional`` and the task ``dependent_negative`` ("Open the shed. If
    that fails, ..."; "try to X, otherwise Y"); after a conditional the task is
@@ -82,13 +83,16 @@ _FAILURE = re.compile(
     r"will\s+not|can't|cannot|isn't|is\s+not|'s\s+not|wasn't|aren't)\b|if\s+not\b|"
     r"if\s+(?:you|u)\s+(?:can't|cannot|can\s+not|couldn't|could\s+not|are\s+unable|aren't\s+able|don't\s+manage|fail)\b|"
     r"should\s+(?:that|it|this)\s+fail\b|if\s+nothing\s+happens\b|"
-    r"if\s+(?:that's|that\s+is|it's|it\s+is)\s+(?:not\s+possible|impossible)\b|no\s+luck\b|if\s+unable\b)"
+    r"if\s+(?:that's|that\s+is|it's|it\s+is)\s+(?:not\s+possible|impossible|no\s+good|no\s+use)\b|"
+    r"no\s+(?:luck|joy|dice)\b|if\s+unable\b)"
     r"(?P<clause>[^,;:.!?]*[,;:.!?]?)(?P<rest>.*)$",
     re.S,
 )
 """A bare failure clause ("if that fails", "if it won't start,"), the rest of its clause, and what follows."""
 
-_COMPLETE_FAILURE = re.compile(r"(?:\bif\s+not|\bfails?|\bfailed|\bhappens|\bluck|\bpossible|\bimpossible)$")
+_COMPLETE_FAILURE = re.compile(
+    r"(?:\bif\s+not|\bfails?|\bfailed|\bhappens|\bluck|\bjoy|\bdice|\bgood|\buse|\bpossible|\bimpossible)$"
+)
 """Failure phrases that are whole without a mark after them ("should that fail go to the study")."""
 
 _INSTEAD = re.compile(r"\b(?:instead|rather|just)\b")

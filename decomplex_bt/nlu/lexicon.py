@@ -152,8 +152,15 @@ BRANCH_END_PHRASES: tuple[tuple[str, ...], ...] = (
 FAILURE_WORDS: frozenset[str] = frozenset("fail fails failed work works working possible manage budge".split())
 """Words of a bare failure clause after a command ("if that fails", "if it doesn't work", "if that's not possible")."""
 
-ATTEMPT_WORDS: frozenset[str] = frozenset("try attempt".split())
-"""Words that make a command's outcome uncertain ("try to open the window"): it may be a condition."""
+ATTEMPT_PHRASES: tuple[tuple[str, ...], ...] = (
+    ("try",), ("attempt",), ("have", "a", "go", "at"), ("have", "a", "crack", "at"), ("have", "a", "shot", "at"),
+    ("have", "a", "bash", "at"), ("have", "a", "stab", "at"), ("take", "a", "stab", "at"), ("take", "a", "shot", "at"),
+    ("make", "an", "attempt"), ("do", "your", "best"), ("see", "if", "you", "can"),
+)
+"""Phrases that make a command's outcome uncertain ("try to open the window", "have a go at opening it"): it may be a condition."""
+
+ATTEMPT_WORDS: frozenset[str] = frozenset(p[0] for p in ATTEMPT_PHRASES if len(p) == 1)
+"""The one-word attempt phrases: a verb whose head is one of them is attempted ("try and open it")."""
 
 REPLACEMENT_WORDS: frozenset[str] = frozenset("instead just rather".split())
 """Words that mark a task as the replacement of an earlier one ("... just bring me the socks", "... instead")."""

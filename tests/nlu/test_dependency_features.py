@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from decomplex_bt.nlu.dependency_features import dependency_items
 from decomplex_bt.nlu.features import doc_features
 
@@ -52,6 +54,15 @@ def test_dependency_items_see_a_bare_failure_clause_after_a_plain_command(nlp) -
     open_, bring = dependency_items(df, lus, ["opening", "bringing"])
     assert "attempt" in open_ and "bare_next=neg|new" in open_ and "bare_next=failure" in open_
     assert "bare_prev=neg|new" in bring and "opens_sentence=yes" in bring
+
+
+@pytest.mark.parametrize("text", ["Have a go at unlocking the shed, otherwise fetch the spare key.",
+                                  "see if you can unlock the shed or else fetch the spare key"])
+def test_an_attempt_phrase_governs_the_task_after_it_and_not_the_next_one(nlp, text: str) -> None:
+    df = doc_features(nlp(text))
+    lus = [next(i for i, w in enumerate(df.words) if w.startswith("unlock")), df.words.index("fetch")]
+    unlock, fetch = dependency_items(df, lus, ["opening", "bringing"])
+    assert "attempt" in unlock and "attempt" not in fetch
 
 
 def test_dependency_items_see_instead_and_the_end_of_a_branch(nlp) -> None:

@@ -55,6 +55,11 @@ def graph_words(text: str, tasks: list[Task]) -> list:
          ["opening open s | theme=the attic hatch", "bringing fetch s | theme=the long ladder"]),
         ("Wake up the laptop in the study. Should that fail, bring me the tablet.",
          ["switching Wake s | theme=the laptop", "bringing bring s | beneficiary=me | theme=the tablet"]),
+        ("start the dehumidifier in the cellar. no joy? then open the little window down there",
+         ["switching start s | theme=the dehumidifier | location=in the cellar",
+          "opening open s | theme=the little window | location=down there"]),
+        ("unscrew the lid of the jam jar, if that's no good bring the jar to me",
+         ["opening unscrew s | theme=the lid of the jam jar", "bringing bring s | theme=the jar | beneficiary=to me"]),
     ],
 )
 def test_a_failure_clause_after_a_plain_command_makes_it_the_condition(nlp, text: str, lines: list[str]) -> None:
