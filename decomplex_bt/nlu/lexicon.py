@@ -41,7 +41,7 @@ TASK_VERBS: dict[str, frozenset[str]] = {
         "put place leave drop set release lay store stack deposit position rest hang stow "
         "keep throw toss insert dump return park pour load unload move arrange tuck "
         "chuck plonk plop shove stick pop prop lean perch slot slip hang stash file shelve "
-        "stand lie pile heap bung drape hide hook sling dangle bin nestle wedge".split()
+        "stand lie pile heap bung drape hide sling dangle nestle wedge".split()
     ),
     "searching": frozenset(
         "find search look locate seek check spot hunt explore scan discover track "

@@ -86,11 +86,17 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
     return view
 
 
+_NOT_TASK_WORDS = frozenset({"NOUN", "PROPN", "DET", "PRON", "NUM", "PUNCT"})
+"""Parts of speech that are never a verbless command's task word (its theme, goal, ...)."""
+
+
 def task_items(df: DocFeatures) -> list[list[str]]:
     """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset).
 
     A verbless sentence ("lamp off", "remote to the sofa") marks each of its
-    tokens ``noverb``: its task word is a particle or a preposition. A verb or
+    tokens ``noverb``, and its other words (not nouns, pronouns, determiners)
+    also with their lemma (``noverb|l=to``: the CRF has no conjunctions of its
+    own): its task word is a particle or a preposition. A verb or
     an auxiliary of a task class makes a sentence not verbless: in "is the
     porch light on" the copula is the (check_state) task, and "on" no switching;
     a modal alone ("could you lamp off") does not.
@@ -116,6 +122,8 @@ def task_items(df: DocFeatures) -> list[list[str]]:
             item.extend(_class_view(df, i, sentence_verbs[sentence]))
         if verbless[sentence]:
             item.append("noverb")
+            if df.pos[i] not in _NOT_TASK_WORDS:
+                item.append("noverb|l=" + df.lemmas[i])
         items.append(item)
     return items
 

@@ -239,32 +239,61 @@ def _reword(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstructio
 
 
 VERBLESS_SHARE = 0.5
-"""The share of one-task switching examples that also train as a verbless command ("lamp off")."""
+"""The share of one-task switching, bringing and placing examples that also train as a verbless command ("lamp off")."""
 _VERBLESS_ROLES = ("theme", "state", "location")
+_VERBLESS_PLACES: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "bringing": (("goal", "beneficiary"), ("to",)),
+    "placing": (("goal",), ("in", "into", "on", "onto", "inside", "under")),
+}
+"""Per task type, the where-to roles whose preposition is a verbless command's lexical unit, and those prepositions."""
 _TRAILERS: tuple[str, ...] = ("", "", "please", "pls", "now")
 
 
-def _verbless(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstruction | None:
-    """"switch the lamp off in the hall" as a verbless command: "lamp off in the hall".
+def _verbless_parts(task: Task) -> tuple[list[tuple[str, str]], str] | None:
+    """The arguments a verbless command keeps, in order, and the role whose first word is its lexical unit.
 
-    Only for one switching task with a theme and an on/off state: the state
-    word becomes the lexical unit and stays the state argument (docs/annotation.md).
+    A switching task with a theme and an on/off state: "lamp off in the hall"
+    (the state word). A bringing or placing task with a theme and one where-to
+    phrase: "remote to the sofa", "plates in the sink" (its preposition,
+    docs/annotation.md).
     """
-    if len(ex.tasks) != 1 or ex.tasks[0].type != "switching":
+    by_role = {a.role: a for a in task.arguments}
+    if "theme" not in by_role:
+        return None
+    if task.type == "switching":
+        state = by_role.get("state")
+        if state is None or state.text.lower() not in ("on", "off") or set(by_role) - set(_VERBLESS_ROLES):
+            return None
+        roles = ["theme", "state"] + (["location"] if "location" in by_role else [])
+        return [(by_role[r].text, r) for r in roles], "state"
+    if task.type not in _VERBLESS_PLACES:
+        return None
+    places, prepositions = _VERBLESS_PLACES[task.type]
+    place = [r for r in by_role if r != "theme"]
+    if len(place) != 1 or place[0] not in places or by_role[place[0]].text.split()[0].lower() not in prepositions:
+        return None
+    return [(by_role["theme"].text, "theme"), (by_role[place[0]].text, place[0])], place[0]
+
+
+def _verbless(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstruction | None:
+    """"switch the lamp off in the hall" as a verbless command: "lamp off in the hall"; "take the cup to Anna": "cup to Anna".
+
+    Only for one task of :func:`_verbless_parts`: the state word (which stays
+    the state argument) or the where-to preposition (which stays inside its
+    argument) becomes the lexical unit.
+    """
+    if len(ex.tasks) != 1 or (found := _verbless_parts(ex.tasks[0])) is None:
         return None
     task = ex.tasks[0]
     by_role = {a.role: a for a in task.arguments}
-    state = by_role.get("state")
-    if "theme" not in by_role or state is None or state.text.lower() not in ("on", "off") or set(by_role) - set(_VERBLESS_ROLES):
-        return None
-    theme_words = by_role["theme"].text.split()
+    kept, unit_role = found
+    theme_words = kept[0][0].split()
     if theme_words[0].lower() in _DETERMINERS and len(theme_words) > 1 and rng.random() < 0.8:
         theme_words = theme_words[1:]
     if theme_words[0].lower() in ("it", "them", "that", "this"):
         return None
-    parts: list[tuple[str, str | None]] = [(" ".join(theme_words), "theme"), (state.text.lower(), "state")]
-    if "location" in by_role:
-        parts.append((by_role["location"].text, "location"))
+    parts: list[tuple[str, str | None]] = [(" ".join(theme_words), "theme")]
+    parts += [(words.lower() if role == "state" else words, role) for words, role in kept[1:]]
     trailer = rng.choice(_TRAILERS)
     if trailer:
         parts.append((trailer, None))
@@ -277,8 +306,8 @@ def _verbless(ex: AnnotatedInstruction, rng: random.Random) -> AugmentedInstruct
             words = words.lower()
         start = len(out) + (1 if out else 0)
         out += (" " if out else "") + words
-        if role == "state":
-            lexical_unit = Span(words, start, len(out))
+        if role == unit_role:
+            lexical_unit = Span(words.split()[0], start, start + len(words.split()[0]))
         if role is not None:
             arguments.append(replace(by_role[role], text=words, start=start, end=len(out), resolved=None))
     if not lower:
@@ -298,8 +327,8 @@ def augment(
     phrasal verbs in place of the task verbs, without determiners and
     punctuation, in lower case, with vocatives, fillers and repeated words and
     with commands run together teach every stage the verb classes and sloppy
-    speech. A :data:`VERBLESS_SHARE` of the one-task switching examples also
-    train as a verbless command (:func:`_verbless`). Deterministic: each
+    speech. A :data:`VERBLESS_SHARE` of the one-task switching, bringing and
+    placing examples also train as a verbless command (:func:`_verbless`). Deterministic: each
     example's copies depend on the seed and its id only.
     """
     out = []

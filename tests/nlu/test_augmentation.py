@@ -38,11 +38,22 @@ def test_copies_are_deterministic_and_vary_the_wording():
 
 
 def test_one_switching_task_also_trains_as_a_verbless_command():
-    terse = [c for c in augment(load_examples("train")) if c.id.endswith("~verbless")]
+    terse = [c for c in augment(load_examples("train")) if c.id.endswith("~verbless") and c.tasks[0].type == "switching"]
     assert len(terse) > 20
     for copy in terse:
         (task,) = copy.tasks
-        assert task.type == "switching" and task.lexical_unit.text.lower() in ("on", "off")
+        assert task.lexical_unit.text.lower() in ("on", "off")
         state = task.argument("state")
         assert state is not None and (state.start, state.end) == (task.lexical_unit.start, task.lexical_unit.end)
         assert not {"turn", "switch"} & set(copy.text.lower().split())
+
+
+def test_one_bringing_or_placing_task_also_trains_as_a_verbless_command_on_its_preposition():
+    terse = [c for c in augment(load_examples("train")) if c.id.endswith("~verbless") and c.tasks[0].type != "switching"]
+    assert {c.tasks[0].type for c in terse} == {"bringing", "placing"} and len(terse) > 20
+    for copy in terse:
+        (task,) = copy.tasks
+        place = next(a for a in task.arguments if a.role != "theme")
+        assert copy.text[task.lexical_unit.start : task.lexical_unit.end] == task.lexical_unit.text
+        assert (place.start, place.text.split()[0]) == (task.lexical_unit.start, task.lexical_unit.text)
+        assert copy.text[place.start : place.end] == place.text and task.argument("theme") is not None

@@ -38,3 +38,5 @@ def test_a_sentence_with_a_copula_or_a_task_verb_is_not_verbless(nlp) -> None:
         assert not any("noverb" in item for item in task_items(doc_features(nlp(text)))), text
     for text in ("porch light on", "remote to the sofa please"):
         assert all("noverb" in item for item in task_items(doc_features(nlp(text)))), text
+    df = doc_features(nlp("remote to the sofa please"))
+    assert "noverb|l=to" in task_items(df)[1] and not any(a.startswith("noverb|") for a in task_items(df)[2])  # "the"
