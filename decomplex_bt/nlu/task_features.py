@@ -35,11 +35,24 @@ def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[st
     return view
 
 
+_OBJECT_CLASSES = ("lex:appliance", "lex:openable", "lex:person", "lex:object", "lex:place")
+"""The lexicon classes of a verb's object, most telling first (a fridge is an appliance before a place)."""
+
+
+def _object_class(df: DocFeatures, child: int) -> str:
+    """What kind of thing a verb's object is by the lexicon: appliance, openable, person, object, place, pron or other."""
+    if df.pos[child] == "PRON":
+        return "pron"
+    return next((c[4:] for c in _OBJECT_CLASSES if c in df.own[child]), "other")
+
+
 def _verb_view(df: DocFeatures, i: int) -> list[str]:
-    """The prepositions and adverbs a verb governs.
+    """The prepositions and adverbs a verb governs, and the kind of thing its object is.
 
     "take the basket to the laundry room" is bringing but "take the basket out"
-    is taking: the destination ("to", "into") tells the two apart.
+    is taking: the destination ("to", "into") tells the two apart. "put the
+    kettle on" (an appliance) is switching, "put the cup on" placing; "get a
+    minute" (no thing) is no taking.
     """
     view = []
     for child in df.children[i]:
@@ -48,6 +61,8 @@ def _verb_view(df: DocFeatures, i: int) -> list[str]:
             view.append("cprep=" + df.words[child])
         elif dep == "advmod":
             view.append("cadv=" + df.words[child])
+        elif dep == "dobj":
+            view.append("cobj=" + _object_class(df, child))
     return view
 
 

@@ -50,3 +50,11 @@ def test_the_word_after_a_condition_without_a_verb_of_its_own_is_marked(nlp) -> 
         assert [w for w, item in zip(df.words, task_items(df)) if "after_bare_cond" in item] == [word], text
     df = doc_features(nlp("if it is locked, unlock it"))
     assert "after_bare_cond" not in task_items(df)[df.words.index("unlock")]
+
+
+def test_a_verb_sees_what_kind_of_thing_its_object_is(nlp) -> None:
+    for text, kind in (("put the kettle on", "appliance"), ("put the cup on the table", "object"),
+                       ("if you get a minute", "other"), ("bring it here", "pron")):
+        df = doc_features(nlp(text))
+        verb = next(i for i, p in enumerate(df.pos) if p == "VERB")
+        assert "cobj=" + kind in task_items(df)[verb], text
