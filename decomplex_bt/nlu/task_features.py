@@ -101,29 +101,6 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
     return view
 
 
-_BARE_CONDITION_WORDS = frozenset({"so", "not"})
-"""What may close a condition clause right after its mark ("if so", "if not")."""
-
-
-def _after_bare_condition(df: DocFeatures, i: int) -> bool:
-    """Whether a condition clause without a verb of its own ends just before token ``i``.
-
-    "if it is unlock it", "if she is bring her down", "if they don't bring the
-    feed bag", "if not fetch a towel": run on without a comma, the word after
-    the condition's bare auxiliary opens the next clause, whose task it may be.
-    """
-    if df.words[i] in ("not", "n't"):
-        return False
-    j = i - 1
-    if j >= 0 and df.words[j] in ("not", "n't") and j > 0 and df.pos[j - 1] == "AUX":
-        j -= 1
-    if j >= 1 and df.words[j] in _BARE_CONDITION_WORDS and df.words[j - 1] in CONDITION_MARKS:
-        return True
-    if j < 1 or df.pos[j] != "AUX":
-        return False
-    return any(df.words[k] in CONDITION_MARKS for k in range(max(0, j - 3), j)) and df.pos[j - 1] in ("PRON", "NOUN", "PROPN")
-
-
 _NOT_TASK_WORDS = frozenset({"NOUN", "PROPN", "DET", "PRON", "NUM", "PUNCT"})
 """Parts of speech that are never a verbless command's task word (its theme, goal, ...)."""
 
@@ -158,8 +135,6 @@ def task_items(df: DocFeatures) -> list[list[str]]:
             item.extend(_clause_view(df.words, i, df.sentence_starts[sentence], sentence_words[sentence]))
             item.extend(_verb_view(df, i))
             item.extend(_class_view(df, i, sentence_verbs[sentence]))
-        if df.pos[i] != "PUNCT" and _after_bare_condition(df, i):
-            item.append("after_bare_cond")
         if verbless[sentence]:
             item.append("noverb")
             if df.pos[i] not in _NOT_TASK_WORDS:

@@ -42,16 +42,6 @@ def test_a_sentence_with_a_copula_or_a_task_verb_is_not_verbless(nlp) -> None:
     assert "noverb|l=to" in task_items(df)[1] and not any(a.startswith("noverb|") for a in task_items(df)[2])  # "the"
 
 
-def test_the_word_after_a_condition_without_a_verb_of_its_own_is_marked(nlp) -> None:
-    for text, word in (("the front door might be locked, if it is unlock it", "unlock"),
-                       ("check the hens have food, if they don't bring the feed bag", "bring"),
-                       ("if not fetch a towel", "fetch")):
-        df = doc_features(nlp(text))
-        assert [w for w, item in zip(df.words, task_items(df)) if "after_bare_cond" in item] == [word], text
-    df = doc_features(nlp("if it is locked, unlock it"))
-    assert "after_bare_cond" not in task_items(df)[df.words.index("unlock")]
-
-
 def test_a_verb_sees_what_kind_of_thing_its_object_is(nlp) -> None:
     for text, kind in (("put the kettle on", "appliance"), ("put the cup on the table", "object"),
                        ("if you get a minute", "other"), ("bring it here", "pron")):
