@@ -25,7 +25,7 @@ TASK_VERBS: dict[str, frozenset[str]] = {
         "spin rotate pivot swivel twirl scoot shift sidestep slide budge inch reverse retreat face "
         "swing stride march jog amble mosey trundle scurry zip whizz zoom wheel nip venture stop "
         "hop shuffle toddle edge nudge creep scuttle scooch scootch saunter traipse sneak tiptoe shimmy "
-        "potter pootle mooch hobble waddle scamper dart".split()
+        "potter pootle mooch hobble waddle scamper dart park".split()
     ),
     "bringing": frozenset(
         "bring fetch get give hand deliver carry pass transport take serve return retrieve "
@@ -57,8 +57,8 @@ TASK_VERBS: dict[str, frozenset[str]] = {
         "dim plug unplug mute light extinguish flip toggle cut crank reboot restart fire click pop "
         "whack flick knock hit bang stick throw slap".split()
     ),
-    "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew crack raise prop throw fling pull roll pop".split()),
-    "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten push snap draw pull slide lower".split()),
+    "opening": frozenset("open unlock unseal uncover unzip unlatch unbolt unwrap unscrew crack raise prop throw fling pull roll pop wind".split()),
+    "closing": frozenset("close shut lock seal cover zip slam latch bolt fasten push snap draw pull slide lower shove wind".split()),
 }
 """Lemmas that can evoke each task type (docs/interpretation.md)."""
 
