@@ -52,9 +52,7 @@ def _verb_view(df: DocFeatures, i: int) -> list[str]:
     "take the basket to the laundry room" is bringing but "take the basket out"
     is taking: the destination ("to", "into") tells the two apart. "put the
     kettle on" (an appliance) is switching, "put the cup on" placing; "get a
-    minute" (no thing) is no taking. The verb's subject with its tense tells a
-    command (``subj_tag=none|VB``) from a narrative ("Priya opened the window":
-    ``subj_tag=noun|VBD``).
+    minute" (no thing) is no taking.
     """
     view = []
     for child in df.children[i]:
@@ -65,10 +63,6 @@ def _verb_view(df: DocFeatures, i: int) -> list[str]:
             view.append("cadv=" + df.words[child])
         elif dep == "dobj":
             view.append("cobj=" + _object_class(df, child))
-    # a command has no subject and a bare verb; "Priya opened the window" is narrative
-    subjects = [a[5:] for a in df.own[i] if a.startswith("subj=")] or ["none"]
-    tag = next(a[2:] for a in df.own[i] if a.startswith("t="))
-    view.extend(f"subj_tag={s}|{tag}" for s in subjects)
     return view
 
 

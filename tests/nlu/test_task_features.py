@@ -48,9 +48,3 @@ def test_a_verb_sees_what_kind_of_thing_its_object_is(nlp) -> None:
         df = doc_features(nlp(text))
         verb = next(i for i, p in enumerate(df.pos) if p == "VERB")
         assert "cobj=" + kind in task_items(df)[verb], text
-
-
-def test_a_verb_sees_its_subject_with_its_tense(nlp) -> None:
-    df = doc_features(nlp("Priya opened the window because it was hot. Shut it please."))
-    assert "subj_tag=noun|VBD" in task_items(df)[df.words.index("opened")]
-    assert "subj_tag=none|VB" in task_items(df)[df.words.index("shut")]
