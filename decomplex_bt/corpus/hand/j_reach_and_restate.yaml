@@ -277,3 +277,473 @@
     - "check_state are c | theme=the sofa cushions | location=on the floor"
     - "placing put dp | theme=them->the sofa cushions | goal=on the sofa"
     - "bringing take s | theme=the cups | source=in the lounge | goal=to the sink"
+- id: hj-0041
+  text: "if the oven's still on switch it off, otherwise leave it, and then come through to the study"
+  tasks:
+    - "check_state 's c | theme=the oven | state=on"
+    - "switching switch dp | theme=it->the oven | state=off"
+    - "motion come s | goal=to the study"
+  note: "'leave it' is no task; ', and then' ends the branch"
+- id: hj-0042
+  text: "check if the shed is locked. if it isn't, lock it; otherwise bring me the key. then go back to the kitchen"
+  tasks:
+    - "check_state check c | theme=the shed | state=locked"
+    - "check_state is@2 c | theme=it->the shed"
+    - "closing lock dn | theme=it->the shed"
+    - "bringing bring dp | beneficiary=me | theme=the key"
+    - "motion go s | goal=to the kitchen"
+  note: "after the else branch, a new sentence with 'then' is back at the top level"
+- id: hj-0043
+  text: "if the light in the pantry is on turn it off then fetch me the flour"
+  tasks:
+    - "check_state is c | theme=the light in the pantry | state=on"
+    - "switching turn dp | theme=it->the light in the pantry | state=off"
+    - "bringing fetch s | beneficiary=me | theme=the flour"
+  note: "'then' after the dependent ends the branch"
+- id: hj-0044
+  text: "if the light in the pantry is on then turn it off and fetch me the flour"
+  tasks:
+    - "check_state is c | theme=the light in the pantry | state=on"
+    - "switching turn dp | theme=it->the light in the pantry | state=off"
+    - "bringing fetch dp | beneficiary=me | theme=the flour"
+  note: "'then' right after the condition opens the branch; 'and' continues it"
+- id: hj-0045
+  text: "if the car's in the drive then open the garage and bring the shopping in"
+  tasks:
+    - "check_state 's c | theme=the car | location=in the drive"
+    - "opening open dp | theme=the garage"
+    - "bringing bring dp | theme=the shopping | goal=in"
+- id: hj-0046
+  text: "unless the kids are home switch the heating off, then lock up"
+  tasks:
+    - "check_state are c | theme=the kids | state=home"
+    - "switching switch dn | theme=the heating | state=off"
+    - "closing lock s"
+- id: hj-0047
+  text: "If the tap in the utility room is dripping, turn it off properly. Otherwise leave it. Then check on the baby."
+  tasks:
+    - "check_state is c | theme=the tap in the utility room | state=dripping"
+    - "switching turn dp | theme=it->the tap in the utility room | state=off"
+    - "check_state check s | theme=the baby"
+- id: hj-0048
+  text: "if you find the claw hammer in the shed bring it in, otherwise look in the toolbox in the garage, and then put the picture frame on the dining table"
+  tasks:
+    - "searching find c | theme=the claw hammer | location=in the shed"
+    - "bringing bring dp | theme=it->the claw hammer | goal=in"
+    - "searching look dn | location=in the toolbox in the garage"
+    - "placing put s | theme=the picture frame | goal=on the dining table"
+- id: hj-0049
+  text: "see if there's milk in the fridge, if there is bring me a glass, if there isn't bring me orange juice instead, then turn off the kitchen light"
+  tasks:
+    - "check_state see c | theme=milk | location=in the fridge"
+    - "check_state is c"
+    - "bringing bring dp | beneficiary=me | theme=a glass"
+    - "check_state is c"
+    - "bringing bring dn | beneficiary=me | theme=orange juice"
+    - "switching turn s | theme=the kitchen light | state=off"
+- id: hj-0050
+  text: "if the guest room radiator is cold turn it up, if not turn it down a bit and then open the guest room window"
+  tasks:
+    - "check_state is c | theme=the guest room radiator | state=cold"
+    - "switching turn dp | theme=it->the guest room radiator | state=up"
+    - "switching turn dn | theme=it->the guest room radiator | state=down"
+    - "opening open s | theme=the guest room window"
+- id: hj-0051
+  text: "if the cat is in the conservatory shut the door on her, otherwise look for her upstairs and put her in the conservatory and then switch the hall light off"
+  tasks:
+    - "check_state is c | theme=the cat | location=in the conservatory"
+    - "closing shut dp | theme=the door"
+    - "searching look dn | theme=her->the cat | location=upstairs"
+    - "placing put dn | theme=her->the cat | goal=in the conservatory"
+    - "switching switch s | theme=the hall light | state=off"
+  note: "'and' continues the else branch, 'and then' ends it"
+- id: hj-0052
+  text: "bring me the umbrella if its raining then shut the front door behind you"
+  tasks:
+    - "bringing bring dp | beneficiary=me | theme=the umbrella"
+    - "check_state its c | state=raining"
+    - "closing shut s | theme=the front door"
+- id: hj-0053
+  text: "If the post has come, put the letters on my desk; otherwise, wait by the door. Then go and charge."
+  tasks:
+    - "check_state come c | theme=the post"
+    - "placing put dp | theme=the letters | goal=on my desk"
+    - "motion go s"
+  note: "waiting is no task type"
+- id: hj-0054
+  text: "if the side gate's open close it, if it's shut check the bolt is across and after that walk back to the patio"
+  tasks:
+    - "check_state 's c | theme=the side gate | state=open"
+    - "closing close dp | theme=it->the side gate"
+    - "check_state 's c | theme=it->the side gate"
+    - "check_state check dn | theme=the bolt | state=across"
+    - "motion walk s | goal=to the patio"
+  note: "'shut' is the opposite of 'open': the restatement names no state of its own and its dependent is the negative branch"
+- id: hj-0055
+  text: "if the bath upstairs is overflowing turn the taps off and bring every towel you can find, then open the bathroom window"
+  tasks:
+    - "check_state is c | theme=the bath upstairs | state=overflowing"
+    - "switching turn dp | theme=the taps | state=off"
+    - "bringing bring dp | theme=every towel you can find"
+    - "opening open s | theme=the bathroom window"
+- id: hj-0056
+  text: "check whether the back door is locked. if it's unlocked, lock it"
+  tasks:
+    - "check_state check c | theme=the back door | state=locked"
+    - "check_state 's c | theme=it->the back door"
+    - "closing lock dn | theme=it->the back door"
+  note: "'unlocked' restates the test negated, as 'if it is not'; it merges"
+- id: hj-0057
+  text: "go see if the kettle is full. if its empty put it under the tap and switch it on"
+  tasks:
+    - "motion go s"
+    - "check_state see c | theme=the kettle | state=full"
+    - "check_state its c | theme=it->the kettle"
+    - "placing put dn | theme=it->the kettle | goal=under the tap"
+    - "switching switch dn | theme=it->the kettle | state=on"
+  note: "'empty' is the opposite of 'full': the negative branch of the one test"
+- id: hj-0058
+  text: "can u check the garage door is shut, if its open close it and if its shut already just come back"
+  tasks:
+    - "check_state check c | theme=the garage door | state=shut"
+    - "check_state its c | theme=it->the garage door"
+    - "closing close dn | theme=it->the garage door"
+    - "check_state its c | theme=it->the garage door"
+    - "motion come dp"
+  note: "'open' is the negative branch of 'shut'; 'shut already' restates it positively; both merge"
+- id: hj-0059
+  text: "see whether the hall heater is off. if it's still running, switch it off at the plug"
+  tasks:
+    - "check_state see c | theme=the hall heater | state=off"
+    - "check_state 's c | theme=it->the hall heater"
+    - "switching switch dn | theme=it->the hall heater | state=off"
+- id: hj-0060
+  text: "look in the fridge and see if the milk is still good. if it's gone off take it out and put it by the bin"
+  tasks:
+    - "searching look s | location=in the fridge"
+    - "check_state see c | theme=the milk | state=good"
+    - "check_state gone c | theme=it->the milk"
+    - "taking take dn | theme=it->the milk"
+    - "placing put dn | theme=it->the milk | goal=by the bin"
+- id: hj-0061
+  text: "Check the living room windows are closed. If any of them are open, shut them."
+  tasks:
+    - "check_state Check c | theme=the living room windows | state=closed"
+    - "check_state are@2 c | theme=any of them->the living room windows"
+    - "closing shut dn | theme=them->the living room windows"
+- id: hj-0062
+  text: "is the freezer door shut properly? if it's ajar close it"
+  tasks:
+    - "check_state is c | theme=the freezer door | state=shut"
+    - "check_state 's c | theme=it->the freezer door"
+    - "closing close dn | theme=it->the freezer door"
+  note: "a question as the test; 'ajar' restates it negated"
+- id: hj-0063
+  text: "check if the porch light's on, and if it's off put it on for me"
+  tasks:
+    - "check_state check c | theme=the porch light | state=on"
+    - "check_state 's@2 c | theme=it->the porch light"
+    - "switching put dn | theme=it->the porch light | state=on"
+- id: hj-0064
+  text: "have a look whether the bathroom is free. if it's occupied come back to the hall, if it's empty put the clean towels on the rail"
+  tasks:
+    - "check_state look c | theme=the bathroom | state=free"
+    - "check_state 's c | theme=it->the bathroom"
+    - "motion come dn | goal=to the hall"
+    - "check_state 's c | theme=it->the bathroom"
+    - "placing put dp | theme=the clean towels | goal=on the rail"
+  note: "'occupied' and 'empty' restate 'free' in other words: negative, then positive"
+- id: hj-0065
+  text: "Check the oven's off before we go out. If it's still on, turn it off. If it's already off, just lock the back door."
+  tasks:
+    - "check_state Check c | theme=the oven | state=off"
+    - "check_state 's@2 c | theme=it->the oven"
+    - "switching turn dn | theme=it->the oven | state=off"
+    - "check_state 's c | theme=it->the oven"
+    - "closing lock dp | theme=the back door"
+  note: "'before we go out' only says when"
+- id: hj-0066
+  text: "see whether the garden tap is running. if it's turned off leave it, if it's on turn it off"
+  tasks:
+    - "check_state see c | theme=the garden tap | state=running"
+    - "check_state 's c | theme=it->the garden tap"
+    - "check_state 's c | theme=it->the garden tap"
+    - "switching turn dp | theme=it->the garden tap | state=off"
+  note: "'turned off' is the negative branch, with nothing to do; 'on' restates 'running'"
+- id: hj-0067
+  text: "go and see if the study window is closed, if it's wide open shut it and pull the blind down too"
+  tasks:
+    - "motion go s"
+    - "check_state see c | theme=the study window | state=closed"
+    - "check_state 's c | theme=it->the study window"
+    - "closing shut dn | theme=it->the study window"
+    - "closing pull dn | theme=the blind"
+- id: hj-0068
+  text: "find out if the kids are in bed. if they're still up send them, no, just bring me the baby monitor"
+  tasks:
+    - "check_state find c | theme=the kids | location=in bed"
+    - "check_state 're c | theme=they->the kids"
+    - "bringing bring dn | beneficiary=me | theme=the baby monitor"
+  note: "'still up' is the opposite of 'in bed'; the self-correction keeps the bring"
+- id: hj-0069
+  text: "check whether the washing machine is empty. If there's still stuff in it take it out and hang it on the airer"
+  tasks:
+    - "check_state check c | theme=the washing machine | state=empty"
+    - "check_state 's c | location=in it->the washing machine"
+    - "taking take dn | theme=it"
+    - "placing hang dn | theme=it | goal=on the airer"
+  note: "'still stuff in it' says the machine is not empty"
+- id: hj-0070
+  text: "check the hob is cold. if it's still hot dont put anything on it, just bring the pan over to the table"
+  tasks:
+    - "check_state check c | theme=the hob | state=cold"
+    - "check_state 's c | theme=it->the hob"
+    - "bringing bring dn | theme=the pan | goal=to the table"
+  note: "the negated request is no task"
+- id: hj-0071
+  text: "see if the back bedroom is tidy, if its a mess shut the door so the guests dont see it"
+  tasks:
+    - "check_state see c | theme=the back bedroom | state=tidy"
+    - "check_state its c | theme=it->the back bedroom"
+    - "closing shut dn | theme=the door"
+- id: hj-0072
+  text: "Check that the car is locked. If it's not, lock it. If it is, bring me the keys."
+  tasks:
+    - "check_state Check c | theme=the car | state=locked"
+    - "check_state 's c | theme=it->the car"
+    - "closing lock dn | theme=it->the car"
+    - "check_state is c | theme=it->the car"
+    - "bringing bring dp | beneficiary=me | theme=the keys"
+- id: hj-0073
+  text: "see if the dog's bowl is full. if it's dry bring it to the kitchen sink"
+  tasks:
+    - "check_state see c | theme=the dog's bowl | state=full"
+    - "check_state 's@2 c | theme=it->the dog's bowl"
+    - "bringing bring dn | theme=it->the dog's bowl | goal=to the kitchen sink"
+  note: "'dry' restates 'full' negated"
+- id: hj-0074
+  text: "check whether there is any bread left. if there isn't any, bring me the crackers from the cupboard"
+  tasks:
+    - "check_state check c | theme=any bread"
+    - "check_state is@2 c | theme=any->any bread"
+    - "bringing bring dn | beneficiary=me | theme=the crackers | source=from the cupboard"
+- id: hj-0075
+  text: "the kids have been playing football in the hall again. their muddy boots are all over the floor. put them on the rack by the back door"
+  tasks:
+    - "placing put s | theme=them | goal=on the rack by the back door"
+  note: "two plain statements of context, then the request"
+- id: hj-0076
+  text: "ive just got back from the shops and the bags are in the boot. bring them into the kitchen pls"
+  tasks:
+    - "bringing bring s | theme=them | goal=into the kitchen"
+  note: "what the speaker did and where the bags are, said plainly, is context"
+- id: hj-0077
+  text: "I think the bags might still be in the boot. Bring them into the kitchen please."
+  tasks:
+    - "check_state be c | theme=the bags | location=in the boot"
+    - "bringing Bring dp | theme=them->the bags | goal=into the kitchen"
+  note: "the hedged place is the condition"
+- id: hj-0078
+  text: "grandma left her reading glasses somewhere in the lounge this morning, she needs them for the crossword. find them and take them up to her"
+  tasks:
+    - "searching find s | theme=them"
+    - "bringing take s | theme=them | goal=up | beneficiary=to her"
+  note: "what grandma did is context"
+- id: hj-0079
+  text: "grandma might have left her glasses in the lounge. if she has, take them up to her"
+  tasks:
+    - "check_state left c | theme=her glasses | location=in the lounge"
+    - "check_state has c"
+    - "bringing take dp | theme=them->her glasses | goal=up | beneficiary=to her"
+  note: "a hedge about what someone did tests the state it left; 'if she has' restates it"
+- id: hj-0080
+  text: "someone switched the sprinkler on and the lawn is flooding. turn it off"
+  tasks:
+    - "switching turn s | theme=it | state=off"
+  note: "narrative context with a task verb carries no task"
+- id: hj-0081
+  text: "the sprinkler could still be on. turn it off if it is"
+  tasks:
+    - "check_state be c | theme=the sprinkler | state=on"
+    - "switching turn dp | theme=it->the sprinkler | state=off"
+    - "check_state is c | theme=it->the sprinkler"
+- id: hj-0082
+  text: "we had a power cut last night so the freezer's been off for a bit. its back on now. bring me the ice cream so i can check it"
+  tasks:
+    - "bringing bring s | beneficiary=me | theme=the ice cream"
+  note: "the story of the power cut is context"
+- id: hj-0083
+  text: "the freezer may have switched itself off in the power cut. have a look and if it has, switch it back on"
+  tasks:
+    - "check_state switched c | theme=the freezer | state=off"
+    - "check_state look c"
+    - "check_state has c"
+    - "switching switch dp | theme=it->the freezer | state=on"
+  note: "hedge, then a look and 'if it has' restating it: all merge"
+- id: hj-0084
+  text: "my husband parked the bikes in front of the shed door. move them onto the lawn so i can get the mower out"
+  tasks:
+    - "bringing move s | theme=them | goal=onto the lawn"
+  note: "getting the mower out is the speaker's, inside a reason"
+- id: hj-0085
+  text: "the cat knocked the plant pot off the windowsill in the den, theres soil everywhere. put the pot back up there"
+  tasks:
+    - "placing put s | theme=the pot | goal=up there"
+- id: hj-0086
+  text: "i reckon the cat has knocked something over in the den. go and see, and if she has, pick it up"
+  tasks:
+    - "check_state knocked c | theme=something"
+    - "motion go s"
+    - "check_state see c"
+    - "check_state has c"
+    - "taking pick dp | theme=it->something"
+- id: hj-0087
+  text: "ok so the plumber is coming at ten. open the side gate for him and put the dog in the utility room"
+  tasks:
+    - "opening open s | theme=the side gate | beneficiary=for him"
+    - "placing put s | theme=the dog | goal=in the utility room"
+- id: hj-0088
+  text: "the plumber might already be here. if he is, open the side gate for him"
+  tasks:
+    - "check_state be c | theme=the plumber | location=here"
+    - "check_state is c | theme=he->the plumber"
+    - "opening open dp | theme=the side gate | beneficiary=for him->the plumber"
+- id: hj-0089
+  text: "the heating came on by itself at five this morning. switch it off and leave it off"
+  tasks:
+    - "switching switch s | theme=it | state=off"
+  note: "'leave it off' asks for no action"
+- id: hj-0090
+  text: "the twins said they shut the rabbit hutch but i doubt it. go check and if they didn't, shut it"
+  tasks:
+    - "motion go s"
+    - "check_state check c"
+    - "check_state did c"
+    - "closing shut dn | theme=it"
+  note: "what the twins said is context; 'if they didn't' restates the check negated"
+- id: hj-0091
+  text: "I'm fairly sure I left the landing window open. Close it if I did."
+  tasks:
+    - "check_state left c | theme=the landing window | state=open"
+    - "closing Close dp | theme=it->the landing window"
+    - "check_state did c"
+- id: hj-0092
+  text: "I left the landing window open this morning. Close it."
+  tasks:
+    - "closing Close s | theme=it"
+  note: "said plainly, what the speaker did is context"
+- id: hj-0093
+  text: "pretty sure there's a bag of frozen peas in the bottom drawer of the freezer, bring it to me my knee is killing me"
+  tasks:
+    - "check_state 's c | theme=a bag of frozen peas | location=in the bottom drawer of the freezer"
+    - "bringing bring dp | theme=it->a bag of frozen peas | beneficiary=to me"
+- id: hj-0094
+  text: "there's a bag of frozen peas in the bottom drawer of the freezer. bring it to me please"
+  tasks:
+    - "check_state 's c | theme=a bag of frozen peas | location=in the bottom drawer of the freezer"
+    - "bringing bring dp | theme=it->a bag of frozen peas | beneficiary=to me"
+  note: "an existential 'there's X' before a request on it is the condition (as 'there's a mug on the desk, bring it')"
+- id: hj-0095
+  text: "Switch the dehumidifier on in the cellar. If it won't come on, bring it up to the kitchen."
+  tasks:
+    - "switching Switch c | theme=the dehumidifier | state=on | location=in the cellar"
+    - "bringing bring dn | theme=it->the dehumidifier | goal=up | beneficiary=to the kitchen"
+  note: "a failure clause in the next sentence makes the command the condition"
+- id: hj-0096
+  text: "open the loft hatch. if it won't open, get the long pole from the landing cupboard"
+  tasks:
+    - "opening open c | theme=the loft hatch"
+    - "taking get dn | theme=the long pole | source=from the landing cupboard"
+  note: "'if it won't open' is a failure of the opening: no task of its own"
+- id: hj-0097
+  text: "put the casserole in the bottom oven. if there's no room in there, use the top one instead"
+  tasks:
+    - "placing put dp | theme=the casserole | goal=in the bottom oven"
+    - "check_state 's c | theme=room | location=in there"
+    - "placing use dn | theme=the top one"
+  note: "'no room' is a negated condition of its own; 'instead' makes the put its positive branch"
+- id: hj-0098
+  text: "unscrew the lid off the pickle jar for me. if it wont budge bring it over and ill do it"
+  tasks:
+    - "opening unscrew c | theme=the lid | source=off the pickle jar"
+    - "bringing bring dn | theme=it"
+- id: hj-0099
+  text: "Unlock the shed with the small key. If that doesn't work, try the big brass one. Then fetch the deckchairs."
+  tasks:
+    - "opening Unlock c | theme=the shed | manner=with the small key"
+    - "opening try dn | theme=the big brass one"
+    - "bringing fetch s | theme=the deckchairs"
+  note: "the failure branch ends with the sentence; the fetch is top level"
+- id: hj-0100
+  text: "start the robot mower. no joy? then drag it back into the garage"
+  tasks:
+    - "switching start c | theme=the robot mower"
+    - "bringing drag dn | theme=it->the robot mower | goal=into the garage"
+  note: "'no joy?' is a bare failure clause"
+- id: hj-0101
+  text: "turn on the telly in the den. if nothing happens check the plug is switched on at the wall"
+  tasks:
+    - "switching turn c | state=on | theme=the telly | location=in the den"
+    - "check_state check dn | theme=the plug | state=switched on"
+- id: hj-0102
+  text: "grab the stepladder from the garage and if you can't, bring me a chair from the kitchen"
+  tasks:
+    - "taking grab c | theme=the stepladder | source=from the garage"
+    - "bringing bring dn | beneficiary=me | theme=a chair | source=from the kitchen"
+- id: hj-0103
+  text: "see if you can get the window in the nursery open, otherwise switch the fan on in there"
+  tasks:
+    - "opening get c | theme=the window in the nursery | state=open"
+    - "switching switch dn | theme=the fan | state=on | location=in there"
+  note: "'see if you can' frames an attempt"
+- id: hj-0104
+  text: "shove the back door shut, failing that put the wedge against it"
+  tasks:
+    - "closing shove c | theme=the back door"
+    - "placing put dn | theme=the wedge | goal=against it->the back door"
+- id: hj-0105
+  text: "have a crack at opening the jam jar, if no luck just pass it to me"
+  tasks:
+    - "opening opening c | theme=the jam jar"
+    - "bringing pass dn | theme=it->the jam jar | beneficiary=to me"
+- id: hj-0106
+  text: "try and switch the hot tub pump off, and if that doesnt work flip the breaker in the garage"
+  tasks:
+    - "switching switch c | theme=the hot tub pump | state=off"
+    - "switching flip dn | theme=the breaker | location=in the garage"
+- id: hj-0107
+  text: "Try to find my good scissors in the craft drawer. Otherwise the kitchen ones will do, bring those."
+  tasks:
+    - "searching find c | theme=my good scissors | location=in the craft drawer"
+    - "bringing bring dn | theme=those"
+- id: hj-0108
+  text: "close the velux in the loft. if you can't reach it, just close the loft door"
+  tasks:
+    - "closing close c | theme=the velux | location=in the loft"
+    - "closing close dn | theme=the loft door"
+- id: hj-0109
+  text: "Move the sofa away from the radiator. Should it be too heavy, pull the armchair away instead."
+  tasks:
+    - "bringing Move dn | theme=the sofa | source=away from the radiator"
+    - "check_state be c | theme=it->the sofa | state=heavy"
+    - "bringing pull dp | theme=the armchair | source=away"
+  note: "'too heavy' is a condition of its own; 'instead' makes the move its else-branch"
+- id: hj-0110
+  text: "boot up the laptop on my desk, if it doesnt turn on plug it in at the wall and after that bring me my headphones"
+  tasks:
+    - "switching boot c | theme=the laptop | state=up | location=on my desk"
+    - "placing plug dn | theme=it->the laptop | goal=at the wall"
+    - "bringing bring s | beneficiary=me | theme=my headphones"
+- id: hj-0111
+  text: "open the garage with the clicker. if that doesnt work there's a key on the hook by the back door, use that and then park yourself by the car"
+  tasks:
+    - "opening open c | theme=the garage | manner=with the clicker"
+    - "opening use dn | theme=that"
+    - "motion park s | goal=by the car"
+  note: "the key's place is context"
+- id: hj-0112
+  text: "Turn the fairy lights on out on the balcony. If they don't light up, bring them in and put them on the kitchen table."
+  tasks:
+    - "switching Turn c | theme=the fairy lights | state=on | location=on the balcony"
+    - "bringing bring dn | theme=them->the fairy lights | goal=in"
+    - "placing put dn | theme=them->the fairy lights | goal=on the kitchen table"
