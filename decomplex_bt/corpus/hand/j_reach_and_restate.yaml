@@ -747,3 +747,690 @@
     - "switching Turn c | theme=the fairy lights | state=on | location=on the balcony"
     - "bringing bring dn | theme=them->the fairy lights | goal=in"
     - "placing put dn | theme=them->the fairy lights | goal=on the kitchen table"
+- id: hj-0113
+  text: "um if the router light is red switch it off and on again and then bring me my laptop"
+  tasks:
+    - "check_state is c | theme=the router light | state=red"
+    - "switching switch dp | theme=it->the router light | state=off"
+    - "bringing bring s | beneficiary=me | theme=my laptop"
+  note: "'off and on again' is one switching"
+- id: hj-0114
+  text: "if the printer in the office is jammed open the front panel and take out the stuck paper"
+  tasks:
+    - "check_state is c | theme=the printer in the office | state=jammed"
+    - "opening open dp | theme=the front panel"
+    - "taking take dp | theme=the stuck paper"
+- id: hj-0115
+  text: "if the printer in the office is jammed open the front panel. i'll sort out the paper myself, you go back to the lounge"
+  tasks:
+    - "check_state is c | theme=the printer in the office | state=jammed"
+    - "opening open dp | theme=the front panel"
+    - "motion go s | goal=to the lounge"
+  note: "what the speaker will do is no task"
+- id: hj-0116
+  text: "hey if the bird feeder is empty take the seed bag out to it and if the squirrels have been at it again close the shed door so they cant get the nuts"
+  tasks:
+    - "check_state is c | theme=the bird feeder | state=empty"
+    - "bringing take dp | theme=the seed bag | goal=to it->the bird feeder"
+    - "check_state been c | theme=the squirrels"
+    - "closing close dp | theme=the shed door"
+- id: hj-0117
+  text: "if the toddler gate at the top of the stairs is open shut it, and also bring the laundry basket down"
+  tasks:
+    - "check_state is c | theme=the toddler gate at the top of the stairs | state=open"
+    - "closing shut dp | theme=it->the toddler gate at the top of the stairs"
+    - "bringing bring s | theme=the laundry basket | goal=down"
+- id: hj-0118
+  text: "If the compost caddy is full take it out to the compost bin and rinse it, then put it back under the sink"
+  tasks:
+    - "check_state is c | theme=the compost caddy | state=full"
+    - "bringing take dp | theme=it->the compost caddy | goal=to the compost bin"
+    - "placing put s | theme=it->the compost caddy | goal=under the sink"
+  note: "rinsing is no task type; 'then' starts a new request"
+- id: hj-0119
+  text: "if there's a car in the way come and tell me, otherwise open the gates and switch the drive lights on"
+  tasks:
+    - "check_state 's c | theme=a car | location=in the way"
+    - "motion come dp"
+    - "opening open dn | theme=the gates"
+    - "switching switch dn | theme=the drive lights | state=on"
+  note: "'and' continues the else branch"
+- id: hj-0120
+  text: "if there's a car in the way come and tell me, otherwise open the gates. after that switch the drive lights on"
+  tasks:
+    - "check_state 's c | theme=a car | location=in the way"
+    - "motion come dp"
+    - "opening open dn | theme=the gates"
+    - "switching switch s | theme=the drive lights | state=on"
+- id: hj-0121
+  text: "when the bread maker beeps take the loaf out and put it on the rack. because it'll be hot, use the gloves. and also switch the bread maker off"
+  tasks:
+    - "check_state beeps c | theme=the bread maker"
+    - "taking take dp | theme=the loaf"
+    - "placing put dp | theme=it->the loaf | goal=on the rack"
+    - "switching switch s | theme=the bread maker | state=off"
+  note: "using the gloves is no task type"
+- id: hj-0122
+  text: "if the lawn sprinkler's still going turn the outside tap off. it's been on since lunch. then bring the hose in"
+  tasks:
+    - "check_state going c | theme=the lawn sprinkler"
+    - "switching turn dp | theme=the outside tap | state=off"
+    - "bringing bring s | theme=the hose | goal=in"
+- id: hj-0123
+  text: "could you check the attic skylight please, its probably open. if it is close it and if not just switch the attic light off"
+  tasks:
+    - "check_state check c | theme=the attic skylight"
+    - "check_state its c | state=open"
+    - "check_state is c | theme=it->the attic skylight"
+    - "closing close dp | theme=it->the attic skylight"
+    - "switching switch dn | theme=the attic light | state=off"
+  note: "a hedge ('its probably open') after the check; 'if it is' restates both"
+- id: hj-0124
+  text: "if the hamster cage door is open close it and check the hamster is inside. after that go to the kitchen"
+  tasks:
+    - "check_state is c | theme=the hamster cage door | state=open"
+    - "closing close dp | theme=it->the hamster cage door"
+    - "check_state check dp | theme=the hamster | state=inside"
+    - "motion go s | goal=to the kitchen"
+- id: hj-0125
+  text: "if dad's car isn't in the garage open the garage door so he can drive straight in and turn the garage light on"
+  tasks:
+    - "check_state is c | theme=dad's car | location=in the garage"
+    - "opening open dn | theme=the garage door"
+    - "switching turn dn | theme=the garage light | state=on"
+  note: "'so he can drive straight in' is a reason inside the clause; 'and' after it continues the branch"
+- id: hj-0126
+  text: "if the baby monitor is beeping bring it to me. and i also want the bottle from the fridge"
+  tasks:
+    - "check_state is c | theme=the baby monitor | state=beeping"
+    - "bringing bring dp | theme=it->the baby monitor | beneficiary=to me"
+    - "bringing want s | beneficiary=i | theme=the bottle | source=from the fridge"
+  note: "'i want X' is a bringing request, outside the branch"
+- id: hj-0127
+  text: "if the spare room is cold put the oil heater on in there because my sister is staying tonight, and make sure the spare room window is shut"
+  tasks:
+    - "check_state is c | theme=the spare room | state=cold"
+    - "switching put dp | theme=the oil heater | state=on | location=in there"
+    - "closing shut s | theme=the spare room window"
+  note: "after the reason, a new request"
+- id: hj-0128
+  text: "if the spare room is cold put the oil heater on in there and make sure the window is shut"
+  tasks:
+    - "check_state is c | theme=the spare room | state=cold"
+    - "switching put dp | theme=the oil heater | state=on | location=in there"
+    - "closing shut dp | theme=the window"
+- id: hj-0129
+  text: "If the pool cover is off, pull it back over the pool. Whatever you do, switch off the pool pump afterwards."
+  tasks:
+    - "check_state is c | theme=the pool cover | state=off"
+    - "placing pull dp | theme=it->the pool cover | goal=over the pool"
+    - "switching switch s | state=off | theme=the pool pump"
+- id: hj-0130
+  text: "if mum's asleep on the sofa put a blanket over her and switch the telly off, then come upstairs"
+  tasks:
+    - "check_state 's c | theme=mum | state=asleep | location=on the sofa"
+    - "placing put dp | theme=a blanket | goal=over her->mum"
+    - "switching switch dp | theme=the telly | state=off"
+    - "motion come s | goal=upstairs"
+- id: hj-0131
+  text: "check the guinea pigs have hay. if they haven't take the hay bale out to the hutch"
+  tasks:
+    - "check_state check c | theme=the guinea pigs"
+    - "check_state have@2 c"
+    - "bringing take dn | theme=the hay bale | goal=to the hutch"
+- id: hj-0132
+  text: "see if the paint in the garage has dried. if it's still tacky, leave the door open and come back; if it's dry, shut the garage"
+  tasks:
+    - "check_state see c | theme=the paint in the garage | state=dried"
+    - "check_state 's c | theme=it->the paint in the garage"
+    - "motion come dn"
+    - "check_state 's c | theme=it->the paint in the garage"
+    - "closing shut dp | theme=the garage"
+  note: "'tacky' is the negative branch, 'dry' the positive; 'leave the door open' asks for no action"
+- id: hj-0133
+  text: "check if the toaster is unplugged, and if its plugged in unplug it"
+  tasks:
+    - "check_state check c | theme=the toaster | state=unplugged"
+    - "check_state its c | theme=it->the toaster"
+    - "switching unplug dn | theme=it->the toaster"
+- id: hj-0134
+  text: "have a look if the patio doors are locked please, if they're unlocked lock them, if they're locked already come back"
+  tasks:
+    - "check_state look c | theme=the patio doors | state=locked"
+    - "check_state 're c | theme=they->the patio doors"
+    - "closing lock dn | theme=them->the patio doors"
+    - "check_state 're c | theme=they->the patio doors"
+    - "motion come dp"
+- id: hj-0135
+  text: "check whether the dishwasher is finished. if its still going leave it and bring me a clean mug from the cupboard instead"
+  tasks:
+    - "check_state check c | theme=the dishwasher | state=finished"
+    - "check_state going c"
+    - "bringing bring dn | beneficiary=me | theme=a clean mug | source=from the cupboard"
+- id: hj-0136
+  text: "see if the bathroom light is off. if someone's left it on turn it off"
+  tasks:
+    - "check_state see c | theme=the bathroom light | state=off"
+    - "check_state left c | theme=it->the bathroom light"
+    - "switching turn dn | theme=it->the bathroom light | state=off"
+  note: "'left it on' restates 'off' negated"
+- id: hj-0137
+  text: "go check the nursery window's shut. if it's letting a draught in, close it"
+  tasks:
+    - "motion go s"
+    - "check_state check c | theme=the nursery window | state=shut"
+    - "check_state letting c | theme=it->the nursery window"
+    - "closing close dn | theme=it->the nursery window"
+  note: "a draught coming in restates 'shut' negated"
+- id: hj-0138
+  text: "see whether the fridge door is closed. it doesnt always shut properly. if it's open close it"
+  tasks:
+    - "check_state see c | theme=the fridge door | state=closed"
+    - "check_state 's c | theme=it->the fridge door"
+    - "closing close dn | theme=it->the fridge door"
+  note: "the remark between is context"
+- id: hj-0139
+  text: "check if the car's been locked. if it hasn't been, lock it. if it has, put the keys on the hook"
+  tasks:
+    - "check_state check c | theme=the car | state=locked"
+    - "check_state been c | theme=it->the car"
+    - "closing lock dn | theme=it->the car"
+    - "check_state has c"
+    - "placing put dp | theme=the keys | goal=on the hook"
+- id: hj-0140
+  text: "are the garden lights on? if they're off switch them on, its getting dark"
+  tasks:
+    - "check_state are c | theme=the garden lights | state=on"
+    - "check_state 're c | theme=they->the garden lights"
+    - "switching switch dn | theme=them->the garden lights | state=on"
+- id: hj-0141
+  text: "if the weather's nice open all the windows upstairs and hang the duvet out on the line. then hoover, no, then come and find me in the kitchen"
+  tasks:
+    - "check_state 's c | theme=the weather | state=nice"
+    - "opening open dp | theme=all the windows | location=upstairs"
+    - "placing hang dp | theme=the duvet | goal=on the line"
+    - "motion come s"
+    - "searching find s | theme=me | location=in the kitchen"
+  note: "the self-correction drops the hoovering"
+- id: hj-0142
+  text: "if there's any red wine left in the cellar bring a bottle up, if not bring the white from the fridge, and after that put two glasses on the table"
+  tasks:
+    - "check_state 's c | theme=any red wine | location=in the cellar"
+    - "bringing bring dp | theme=a bottle | goal=up"
+    - "bringing bring dn | theme=the white | source=from the fridge"
+    - "placing put s | theme=two glasses | goal=on the table"
+- id: hj-0143
+  text: "if the bedroom blinds are still down, open them. it's a lovely morning. also put the kettle on"
+  tasks:
+    - "check_state are c | theme=the bedroom blinds | state=down"
+    - "opening open dp | theme=them->the bedroom blinds"
+    - "switching put s | theme=the kettle | state=on"
+- id: hj-0144
+  text: "when the pizza's ready take it out of the oven and turn the oven off and bring it to the sofa"
+  tasks:
+    - "check_state 's c | theme=the pizza | state=ready"
+    - "taking take dp | theme=it->the pizza | source=out of the oven"
+    - "switching turn dp | theme=the oven | state=off"
+    - "bringing bring dp | theme=it->the pizza | goal=to the sofa"
+  note: "three coordinated dependents of the one condition"
+- id: hj-0145
+  text: "when the pizza's ready take it out of the oven. The timer is set for ten minutes. Bring the plates in from the kitchen meanwhile."
+  tasks:
+    - "check_state 's c | theme=the pizza | state=ready"
+    - "taking take dp | theme=it->the pizza | source=out of the oven"
+    - "bringing Bring s | theme=the plates | goal=in | source=from the kitchen"
+- id: hj-0146
+  text: "if the kitchen bin smells take the bag out to the wheelie bin and put a new bag in because the old one is leaking"
+  tasks:
+    - "check_state smells c | theme=the kitchen bin"
+    - "bringing take dp | theme=the bag | goal=to the wheelie bin"
+    - "placing put dp | theme=a new bag | goal=in"
+  note: "the reason after both tasks ends the sentence, not the branch"
+- id: hj-0147
+  text: "if the rug is wet take it outside and hang it over the fence, then put the towels in the dryer, and also turn the dryer on"
+  tasks:
+    - "check_state is c | theme=the rug | state=wet"
+    - "bringing take dp | theme=it->the rug | goal=outside"
+    - "placing hang dp | theme=it->the rug | goal=over the fence"
+    - "placing put s | theme=the towels | goal=in the dryer"
+    - "switching turn s | theme=the dryer | state=on"
+- id: hj-0148
+  text: "in case the delivery comes while im out, open the porch door and put the box inside. after that close it again"
+  tasks:
+    - "check_state comes c | theme=the delivery"
+    - "opening open dp | theme=the porch door"
+    - "placing put dp | theme=the box | goal=inside"
+    - "closing close s | theme=it->the porch door"
+  note: "the close after 'after that' runs in any case"
+- id: hj-0149
+  text: "as long as the baby's asleep you can hoover downstairs, and switch the dishwasher on too. then go up and check on her"
+  tasks:
+    - "check_state 's c | theme=the baby | state=asleep"
+    - "switching switch dp | theme=the dishwasher | state=on"
+    - "motion go s | goal=up"
+    - "check_state check s | theme=her->the baby"
+  note: "hoovering is no task type"
+- id: hj-0150
+  text: "provided the path is dry bring the bikes round to the front, otherwise leave them in the shed, and lock the shed either way"
+  tasks:
+    - "check_state is c | theme=the path | state=dry"
+    - "bringing bring dp | theme=the bikes | goal=to the front"
+    - "closing lock s | theme=the shed"
+- id: hj-0151
+  text: "if the cooker hood is on turn it off and shut the kitchen door behind you because the smoke alarm keeps going off"
+  tasks:
+    - "check_state is c | theme=the cooker hood | state=on"
+    - "switching turn dp | theme=it->the cooker hood | state=off"
+    - "closing shut dp | theme=the kitchen door"
+- id: hj-0152
+  text: "if my phone is on the desk in the study bring it down. also can you lock the front door, i forgot earlier"
+  tasks:
+    - "check_state is c | theme=my phone | location=on the desk in the study"
+    - "bringing bring dp | theme=it->my phone | goal=down"
+    - "closing lock s | theme=the front door"
+- id: hj-0153
+  text: "Check the back door is locked. If it isn't, lock it. Then check the gas is off."
+  tasks:
+    - "check_state Check c | theme=the back door | state=locked"
+    - "check_state is@2 c | theme=it->the back door"
+    - "closing lock dn | theme=it->the back door"
+    - "check_state check s | theme=the gas | state=off"
+- id: hj-0154
+  text: "Shut the greenhouse door. If the latch is broken, just put a brick against it."
+  tasks:
+    - "closing Shut dn | theme=the greenhouse door"
+    - "check_state is c | theme=the latch | state=broken"
+    - "placing put dp | theme=a brick | goal=against it->the greenhouse door"
+  note: "'just' makes the shut the other branch of the later condition"
+- id: hj-0155
+  text: "turn the hot water on. if nothing happens, flick the boiler switch by the stairs off and on"
+  tasks:
+    - "switching turn c | theme=the hot water | state=on"
+    - "switching flick dn | theme=the boiler switch | location=by the stairs | state=off"
+- id: hj-0156
+  text: "take the recycling out. if the box is overflowing, bring the spare bag from the garage too"
+  tasks:
+    - "bringing take s | theme=the recycling | goal=out"
+    - "check_state is c | theme=the box | state=overflowing"
+    - "bringing bring dp | theme=the spare bag | source=from the garage"
+  note: "no 'instead': the take is a plain command before a new condition"
+- id: hj-0157
+  text: "have a go at getting the drawer in the desk open. if it's locked, the key is in the pen pot, use it. and then pass me the stapler from inside"
+  tasks:
+    - "opening getting s | theme=the drawer in the desk | state=open"
+    - "check_state 's c | theme=it->the drawer in the desk | state=locked"
+    - "opening use dp | theme=it"
+    - "bringing pass s | beneficiary=me | theme=the stapler | source=from inside"
+  note: "'if it's locked' is a condition of its own; the key's place is context"
+- id: hj-0158
+  text: "try turning the radio down, otherwise just switch it off"
+  tasks:
+    - "switching turning c | theme=the radio | state=down"
+    - "switching switch dn | theme=it->the radio | state=off"
+- id: hj-0159
+  text: "could u have a look for my gloves in the car, if they arent there try the hall cupboard"
+  tasks:
+    - "searching look s | theme=my gloves | location=in the car"
+    - "check_state are c | theme=they->my gloves | location=there->in the car"
+    - "searching try dn | location=the hall cupboard"
+- id: hj-0160
+  text: "look for the torch in the kitchen drawer. if you can't see it in there, bring me candles and matches instead"
+  tasks:
+    - "searching look c | theme=the torch | location=in the kitchen drawer"
+    - "searching see c | theme=it->the torch | location=in there->in the kitchen drawer"
+    - "bringing bring dn | beneficiary=me | theme=candles and matches"
+- id: hj-0161
+  text: "Lift the cat flap lock. If it's rusted shut, leave it and bring me the oil can from the shed."
+  tasks:
+    - "opening Lift c | theme=the cat flap lock"
+    - "bringing bring dn | beneficiary=me | theme=the oil can | source=from the shed"
+  note: "'rusted shut' is a failure of the lift; 'leave it' is no task"
+- id: hj-0162
+  text: "go to the porch and try to shut the storm door. no good? then put the bench against it"
+  tasks:
+    - "motion go s | goal=to the porch"
+    - "closing shut c | theme=the storm door"
+    - "placing put dn | theme=the bench | goal=against it->the storm door"
+- id: hj-0163
+  text: "pull the curtains in the lounge shut. if the rail comes down again, just leave them and switch the lamp on"
+  tasks:
+    - "closing pull dn | theme=the curtains | location=in the lounge"
+    - "check_state comes c | theme=the rail | state=down"
+    - "switching switch dp | theme=the lamp | state=on"
+  note: "'just' makes the pull the other branch; 'leave them' is no task"
+- id: hj-0164
+  text: "Hang my coat on the peg in the hall. If the pegs are all taken, put it over the banister."
+  tasks:
+    - "placing Hang dn | theme=my coat | goal=on the peg in the hall"
+    - "check_state are c | theme=the pegs | state=taken"
+    - "placing put dp | theme=it->my coat | goal=over the banister"
+  note: "a full place: the first placing is the other branch"
+- id: hj-0165
+  text: "bring the deckchairs out to the lawn. if you cant manage them both, just bring one"
+  tasks:
+    - "bringing bring c | theme=the deckchairs | goal=to the lawn"
+    - "bringing bring dn | theme=one"
+  note: "'if you cant manage' is a bare failure of the bringing"
+- id: hj-0166
+  text: "robot if the tumble dryer's finished fold—sorry, just take the clothes out and put them in the basket, then carry the basket up to my room"
+  tasks:
+    - "check_state finished c | theme=the tumble dryer"
+    - "taking take dp | theme=the clothes"
+    - "placing put dp | theme=them->the clothes | goal=in the basket"
+    - "bringing carry s | theme=the basket | goal=to my room"
+- id: hj-0167
+  text: "if the hens have laid collect the eggs and bring them in, and also top up their water, no, just close the coop"
+  tasks:
+    - "check_state laid c | theme=the hens"
+    - "taking collect dp | theme=the eggs"
+    - "bringing bring dp | theme=them->the eggs | goal=in"
+    - "closing close s | theme=the coop"
+- id: hj-0168
+  text: "if its sunny tomorrow morning open the conservatory blinds and the roof vent. if its raining leave them"
+  tasks:
+    - "check_state its c | state=sunny"
+    - "opening open dp | theme=the conservatory blinds and the roof vent"
+    - "check_state its c | state=raining"
+  note: "the second condition has nothing to do; coordinated themes are one task"
+- id: hj-0169
+  text: "Switch off the lights in the garage if nobody's in there. Also bring the jump leads in from the car."
+  tasks:
+    - "switching Switch dp | state=off | theme=the lights | location=in the garage"
+    - "check_state 's c | theme=nobody | location=in there"
+    - "bringing bring s | theme=the jump leads | goal=in | source=from the car"
+- id: hj-0170
+  text: "if the sun's on the telly screen pull the blind down, because we're watching the match later, and put the beers in the fridge"
+  tasks:
+    - "check_state 's c | theme=the sun | location=on the telly screen"
+    - "closing pull dp | theme=the blind"
+    - "placing put s | theme=the beers | goal=in the fridge"
+  note: "the reason ends the branch; the beers are a new request"
+- id: hj-0171
+  text: "if the kids' shoes are in the hall put them in the shoe box and put the box under the stairs"
+  tasks:
+    - "check_state are c | theme=the kids' shoes | location=in the hall"
+    - "placing put dp | theme=them->the kids' shoes | goal=in the shoe box"
+    - "placing put dp | theme=the box | goal=under the stairs"
+- id: hj-0172
+  text: "if the smoke alarm's beeping take the battery out of it and bring it to me. after that come back to the lounge"
+  tasks:
+    - "check_state beeping c | theme=the smoke alarm"
+    - "taking take dp | theme=the battery | source=out of it->the smoke alarm"
+    - "bringing bring dp | theme=it->the battery | beneficiary=to me"
+    - "motion come s | goal=to the lounge"
+- id: hj-0173
+  text: "when grandpa wakes up from his nap bring him a cup of tea and the newspaper. before that, close the curtains in the den"
+  tasks:
+    - "check_state wakes c | theme=grandpa"
+    - "bringing bring dp | beneficiary=him->grandpa | theme=a cup of tea and the newspaper"
+    - "closing close s | theme=the curtains | location=in the den"
+- id: hj-0174
+  text: "if the laundry basket in the bathroom is full bring it down to the utility room and put a wash on. also open the bathroom window its steamy in there"
+  tasks:
+    - "check_state is c | theme=the laundry basket in the bathroom | state=full"
+    - "bringing bring dp | theme=it->the laundry basket in the bathroom | goal=down | beneficiary=to the utility room"
+    - "switching put dp | theme=a wash | state=on"
+    - "opening open s | theme=the bathroom window"
+- id: hj-0175
+  text: "If the lights in the cellar are on, switch them off. If the cellar door is open, close it. Then come upstairs."
+  tasks:
+    - "check_state are c | theme=the lights in the cellar | state=on"
+    - "switching switch dp | theme=them->the lights in the cellar | state=off"
+    - "check_state is c | theme=the cellar door | state=open"
+    - "closing close dp | theme=it->the cellar door"
+    - "motion come s | goal=upstairs"
+- id: hj-0177
+  text: "if the dog's barking at the back door open it for him and close it again once he's out. and dont forget to bring his ball in later"
+  tasks:
+    - "check_state barking c | theme=the dog | location=at the back door"
+    - "opening open dp | theme=it | beneficiary=for him->the dog"
+    - "closing close dp | theme=it"
+    - "bringing bring s | theme=his ball | goal=in"
+- id: hj-0178
+  text: "Check whether the paddling pool is full. If it's empty, bring the hose over. If it's full, put the net over it."
+  tasks:
+    - "check_state Check c | theme=the paddling pool | state=full"
+    - "check_state 's c | theme=it->the paddling pool"
+    - "bringing bring dn | theme=the hose | goal=over"
+    - "check_state 's c | theme=it->the paddling pool"
+    - "placing put dp | theme=the net | goal=over it->the paddling pool"
+  note: "'empty' says no, 'full' says yes: both restate the check and merge"
+- id: hj-0180
+  text: "check if the bath water is still warm. if it's gone cold pull the plug out and bring me a towel"
+  tasks:
+    - "check_state check c | theme=the bath water | state=warm"
+    - "check_state gone c | theme=it->the bath water"
+    - "taking pull dn | theme=the plug"
+    - "bringing bring dn | beneficiary=me | theme=a towel"
+- id: hj-0181
+  text: "check the front door's shut properly, and if its not close it. also lock it while ur there"
+  tasks:
+    - "check_state check c | theme=the front door | state=shut"
+    - "check_state its c"
+    - "closing close dn | theme=it->the front door"
+    - "closing lock s | theme=it->the front door"
+- id: hj-0182
+  text: "is the back gate bolted? if it's been left unbolted, bolt it"
+  tasks:
+    - "check_state is c | theme=the back gate | state=bolted"
+    - "check_state left c | theme=it->the back gate"
+    - "closing bolt dn | theme=it->the back gate"
+- id: hj-0183
+  text: "look in the fruit bowl and see if the bananas are ripe. if they're still green bring me an apple instead, and if they're ready bring me one of those"
+  tasks:
+    - "searching look s | location=in the fruit bowl"
+    - "check_state see c | theme=the bananas | state=ripe"
+    - "check_state 're c | theme=they->the bananas"
+    - "bringing bring dn | beneficiary=me | theme=an apple"
+    - "check_state 're c | theme=they->the bananas"
+    - "bringing bring dp | beneficiary=me | theme=one of those"
+- id: hj-0184
+  text: "go and check if the kids are asleep. if they're still awake tell them— no, just switch off their light. if they're asleep come back down"
+  tasks:
+    - "motion go s"
+    - "check_state check c | theme=the kids | state=asleep"
+    - "check_state 're c | theme=they->the kids"
+    - "switching switch dn | state=off | theme=their light"
+    - "check_state 're c | theme=they->the kids"
+    - "motion come dp | goal=down"
+- id: hj-0185
+  text: "check whether the side door is bolted. if it's open shut it and bolt it. either way bring me the back door key"
+  tasks:
+    - "check_state check c | theme=the side door | state=bolted"
+    - "check_state 's c | theme=it->the side door"
+    - "closing shut dn | theme=it->the side door"
+    - "closing bolt dn | theme=it->the side door"
+    - "bringing bring s | beneficiary=me | theme=the back door key"
+- id: hj-0186
+  text: "see if the greenhouse is warm enough. if it's chilly in there close the vents, if it's baking open the door"
+  tasks:
+    - "check_state see c | theme=the greenhouse | state=warm enough"
+    - "check_state 's c | theme=it"
+    - "closing close dn | theme=the vents"
+    - "check_state 's c | theme=it"
+    - "opening open dp | theme=the door"
+  note: "'chilly' says not warm enough; 'baking' says warm enough (and more)"
+- id: hj-0188
+  text: "check whether the dog is inside. if he's still out in the garden call—sorry, open the back door for him"
+  tasks:
+    - "check_state check c | theme=the dog | state=inside"
+    - "check_state 's c | theme=he->the dog"
+    - "opening open dn | theme=the back door | beneficiary=for him->the dog"
+- id: hj-0189
+  text: "see whether the cat's got food. if she hasn't, put some biscuits in her bowl"
+  tasks:
+    - "check_state see c | theme=the cat"
+    - "check_state has c"
+    - "placing put dn | theme=some biscuits | goal=in her bowl"
+- id: hj-0190
+  text: "ok robot if the car windows are down wind them up and lock the car, cause it's meant to rain, and bring my sunglasses in from the glovebox"
+  tasks:
+    - "check_state are c | theme=the car windows | state=down"
+    - "closing wind dp | theme=them->the car windows"
+    - "closing lock dp | theme=the car"
+    - "bringing bring s | theme=my sunglasses | goal=in | source=from the glovebox"
+- id: hj-0191
+  text: "if the bedside lamp in the guest room is broken take it down to the garage. then bring the spare lamp from the loft and put it on the bedside table"
+  tasks:
+    - "check_state is c | theme=the bedside lamp in the guest room | state=broken"
+    - "bringing take dp | theme=it->the bedside lamp in the guest room | goal=down | beneficiary=to the garage"
+    - "bringing bring s | theme=the spare lamp | source=from the loft"
+    - "placing put s | theme=it->the spare lamp | goal=on the bedside table"
+- id: hj-0192
+  text: "If you see my keys on the sideboard, bring them. If you can't see them there, look in my coat pockets, and after that switch the hall light off."
+  tasks:
+    - "searching see c | theme=my keys | location=on the sideboard"
+    - "bringing bring dp | theme=them->my keys"
+    - "searching see c | theme=them->my keys | location=there->on the sideboard"
+    - "searching look dn | location=in my coat pockets"
+    - "switching switch s | theme=the hall light | state=off"
+  note: "'if you can't see them there' restates the search negated and merges"
+- id: hj-0193
+  text: "when mum gets home open the garage for her and help her with the bags, bring them into the kitchen"
+  tasks:
+    - "check_state gets c | theme=mum | state=home"
+    - "opening open dp | theme=the garage | beneficiary=for her->mum"
+    - "bringing bring dp | theme=them | goal=into the kitchen"
+  note: "helping is no task; the bring is coordinated under the condition"
+- id: hj-0194
+  text: "if the baby wakes up bring her down to me. i'll be in the garden. otherwise leave her and fold—no, put the washing away in the airing cupboard"
+  tasks:
+    - "check_state wakes c | theme=the baby"
+    - "bringing bring dp | theme=her->the baby | goal=down | beneficiary=to me"
+    - "placing put dn | theme=the washing | goal=in the airing cupboard"
+  note: "where the speaker will be is context; 'otherwise' still opens the else branch"
+- id: hj-0195
+  text: "if there's washing up in the sink put it in the dishwasher and switch the dishwasher on and then wipe, sorry, just put the kettle on"
+  tasks:
+    - "check_state 's c | theme=washing up | location=in the sink"
+    - "placing put dp | theme=it->washing up | goal=in the dishwasher"
+    - "switching switch dp | theme=the dishwasher | state=on"
+    - "switching put s | theme=the kettle | state=on"
+- id: hj-0196
+  text: "if the guests arrive before im back open the door for them and put the fire on in the lounge. i'll be back by eight"
+  tasks:
+    - "check_state arrive c | theme=the guests"
+    - "opening open dp | theme=the door | beneficiary=for them->the guests"
+    - "switching put dp | theme=the fire | state=on | location=in the lounge"
+- id: hj-0197
+  text: "if the shopping comes put the frozen stuff in the freezer straight away, the rest can wait. and also text me—no, just come and find me"
+  tasks:
+    - "check_state comes c | theme=the shopping"
+    - "placing put dp | theme=the frozen stuff | goal=in the freezer"
+    - "motion come s"
+    - "searching find s | theme=me"
+- id: hj-0198
+  text: "if the snow's settled on the path bring the salt from the garage and put some on the steps. after that close the garage"
+  tasks:
+    - "check_state settled c | theme=the snow | location=on the path"
+    - "bringing bring dp | theme=the salt | source=from the garage"
+    - "placing put dp | theme=some | goal=on the steps"
+    - "closing close s | theme=the garage"
+- id: hj-0199
+  text: "the bathroom tap was dripping all night. I think the washer's gone. turn the water off under the sink"
+  tasks:
+    - "check_state gone c | theme=the washer"
+    - "switching turn dp | theme=the water | state=off | location=under the sink"
+  note: "the night's dripping is context; the hedge about the washer is the condition"
+- id: hj-0200
+  text: "the bathroom tap was dripping all night, it kept me awake. turn the water off under the sink"
+  tasks:
+    - "switching turn s | theme=the water | state=off | location=under the sink"
+- id: hj-0201
+  text: "our neighbour dropped off a parcel for us, its on the doorstep. bring it in and put it on the hall table"
+  tasks:
+    - "bringing bring s | theme=it | goal=in"
+    - "placing put s | theme=it | goal=on the hall table"
+  note: "the neighbour's doing and the parcel's place, said plainly, are context"
+- id: hj-0202
+  text: "our neighbour might have left a parcel on the doorstep. if she has, bring it in"
+  tasks:
+    - "check_state left c | theme=a parcel | location=on the doorstep"
+    - "check_state has c"
+    - "bringing bring dp | theme=it->a parcel | goal=in"
+- id: hj-0203
+  text: "i've put the lasagne in the oven. in half an hour take it out and put it on the side"
+  tasks:
+    - "taking take s | theme=it"
+    - "placing put s | theme=it | goal=on the side"
+  note: "what the speaker did is context; 'in half an hour' only says when"
+- id: hj-0204
+  text: "i think the lasagne might be done. if it's bubbling take it out"
+  tasks:
+    - "check_state be c | theme=the lasagne | state=done"
+    - "check_state bubbling c | theme=it->the lasagne"
+    - "taking take dp | theme=it->the lasagne"
+  note: "'bubbling' restates 'done' in other words and merges"
+- id: hj-0205
+  text: "my son's friends are coming round at four. they always leave their bikes on the lawn. put them by the shed when they arrive"
+  tasks:
+    - "placing put dp | theme=them | goal=by the shed"
+    - "check_state arrive c | theme=they"
+  note: "the two statements are context"
+- id: hj-0206
+  text: "the window cleaner's been and left the side gate open. close it and put the bin back against it"
+  tasks:
+    - "closing close s | theme=it"
+    - "placing put s | theme=the bin | goal=against it"
+- id: hj-0207
+  text: "the window cleaner may have left the side gate open, have a look and shut it if he did"
+  tasks:
+    - "check_state left c | theme=the side gate | state=open"
+    - "check_state look c"
+    - "closing shut dp | theme=it->the side gate"
+    - "check_state did c"
+- id: hj-0208
+  text: "apparently the front garden light has been on all day. switch it off"
+  tasks:
+    - "switching switch s | theme=it | state=off"
+  note: "a report from someone else, said as fact: context, not a hedge"
+- id: hj-0209
+  text: "the front garden light could have been on all day. switch it off if it is"
+  tasks:
+    - "check_state been c | theme=the front garden light | state=on"
+    - "switching switch dp | theme=it->the front garden light | state=off"
+    - "check_state is c | theme=it->the front garden light"
+- id: hj-0211
+  text: "pop the dinner plates in the warming drawer. if that doesn't work, just stack them by the hob"
+  tasks:
+    - "placing pop c | theme=the dinner plates | goal=in the warming drawer"
+    - "placing stack dn | theme=them->the dinner plates | goal=by the hob"
+- id: hj-0212
+  text: "Lock the car with the remote. Should the remote not work, lock it with the key from the hall drawer. Afterwards put the key back."
+  tasks:
+    - "closing Lock c | theme=the car | manner=with the remote"
+    - "closing lock dn | theme=it->the car | manner=with the key from the hall drawer"
+    - "placing put s | theme=the key | goal=back"
+- id: hj-0213
+  text: "ring the—no, open the front gate with the keypad. if the code's wrong, go and get the spare fob from the key box"
+  tasks:
+    - "opening open c | theme=the front gate | manner=with the keypad"
+    - "motion go dn"
+    - "taking get dn | theme=the spare fob | source=from the key box"
+  note: "a wrong code is a failure of the opening"
+- id: hj-0214
+  text: "water the herbs—no sorry, bring the herb pots in from the windowsill. if they're too heavy, just bring the basil"
+  tasks:
+    - "bringing bring dn | theme=the herb pots | goal=in | source=from the windowsill"
+    - "check_state 're c | theme=they->the herb pots | state=heavy"
+    - "bringing bring dp | theme=the basil"
+  note: "'just' turns the first bring into the other branch"
+- id: hj-0215
+  text: "Try and get the lid off the paint tin with a screwdriver. If that's no good, bring the tin to me. Either way put the screwdriver back in the toolbox."
+  tasks:
+    - "taking get c | theme=the lid | source=off the paint tin | manner=with a screwdriver"
+    - "bringing bring dn | theme=the tin | beneficiary=to me"
+    - "placing put s | theme=the screwdriver | goal=in the toolbox"
+- id: hj-0216
+  text: "plug my phone in by the bed. if the charger isn't there, it'll be in the kitchen, use that one"
+  tasks:
+    - "placing plug s | theme=my phone | goal=by the bed"
+    - "check_state is c | theme=the charger | location=there"
+    - "placing use dn | theme=that one"
+  note: "where the charger will be is context; the charger is a new test"
+- id: hj-0217
+  text: "please put the milk in the fridge door. if it won't fit there, put it on the bottom shelf instead"
+  tasks:
+    - "placing put c | theme=the milk | goal=in the fridge door"
+    - "placing put dn | theme=it->the milk | goal=on the bottom shelf"
+  note: "'if it won't fit there' is a failure of the put"
