@@ -82,7 +82,7 @@
     - "motion go s | goal=to Priya's room"
     - "bringing hand s | beneficiary=her | theme=this letter"
 - id: ha-0092
-  text: "If the cupboard is closed, open it and get out the coffee. If it is already open, just take the coffee."
+  text: "If the cupboard is closed, open it and get out the coffee, and if it is already open just take the coffee."
   tasks:
     - "check_state is c | theme=the cupboard | state=closed"
     - "opening open dp | theme=it->the cupboard"

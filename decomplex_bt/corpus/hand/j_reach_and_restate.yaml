@@ -88,10 +88,10 @@
     - "motion go s"
     - "check_state check s | theme=the side gate"
 - id: hj-0012
-  text: "when the dryer beeps take the towels out and hang them on the rail in the bathroom"
+  text: "once the dryer stops pull the towels out and hang them on the rail in the bathroom"
   tasks:
-    - "check_state beeps c | theme=the dryer"
-    - "taking take dp | theme=the towels"
+    - "check_state stops c | theme=the dryer"
+    - "taking pull dp | theme=the towels"
     - "placing hang dp | theme=them->the towels | goal=on the rail in the bathroom"
 - id: hj-0013
   text: "when the dryer beeps take the towels out. after that head back to your dock"
@@ -138,11 +138,11 @@
     - "taking take dp | theme=the parcel | source=off them"
   note: "the call is context and 'dont let them in' is a negated request: no task"
 - id: hj-0020
-  text: "if the dishwasher's done take the glasses out and put them in the top cupboard and after that switch the kitchen light off"
+  text: "if the dishwasher's done unload the mugs and hang them on the mug tree and after that switch the kitchen light off"
   tasks:
     - "check_state done c | theme=the dishwasher"
-    - "taking take dp | theme=the glasses"
-    - "placing put dp | theme=them->the glasses | goal=in the top cupboard"
+    - "taking unload dp | theme=the mugs"
+    - "placing hang dp | theme=them->the mugs | goal=on the mug tree"
     - "switching switch s | theme=the kitchen light | state=off"
 - id: hj-0021
   text: "if my phone's on the charger bring it up to me oh and also turn the landing light on"
@@ -192,9 +192,9 @@
     - "opening open s | theme=the window"
   note: "'A if C and B': the condition closes A's clause, B is a new request"
 - id: hj-0028
-  text: "close the curtains and put the big lamp on if it's getting dark"
+  text: "draw the study blinds and put the big lamp on if it's getting dark"
   tasks:
-    - "closing close dp | theme=the curtains"
+    - "closing draw dp | theme=the study blinds"
     - "switching put dp | theme=the big lamp | state=on"
     - "check_state getting c | theme=it | state=dark"
   note: "the writer means both under the trailing condition"
@@ -432,11 +432,11 @@
     - "check_state are@2 c | theme=any of them->the living room windows"
     - "closing shut dn | theme=them->the living room windows"
 - id: hj-0062
-  text: "is the freezer door shut properly? if it's ajar close it"
+  text: "is the chest freezer lid down properly? if it's ajar shut it"
   tasks:
-    - "check_state is c | theme=the freezer door | state=shut"
-    - "check_state 's c | theme=it->the freezer door"
-    - "closing close dn | theme=it->the freezer door"
+    - "check_state is c | theme=the chest freezer lid | state=down"
+    - "check_state 's c | theme=it->the chest freezer lid"
+    - "closing shut dn | theme=it->the chest freezer lid"
   note: "a question as the test; 'ajar' restates it negated"
 - id: hj-0063
   text: "check if the porch light's on, and if it's off put it on for me"
@@ -515,11 +515,11 @@
     - "check_state is c | theme=it->the car"
     - "bringing bring dp | beneficiary=me | theme=the keys"
 - id: hj-0073
-  text: "see if the dog's bowl is full. if it's dry bring it to the kitchen sink"
+  text: "see if the rabbit's water bottle is full. if it's dry fetch the jug from the pantry"
   tasks:
-    - "check_state see c | theme=the dog's bowl | state=full"
-    - "check_state 's@2 c | theme=it->the dog's bowl"
-    - "bringing bring dn | theme=it->the dog's bowl | goal=to the kitchen sink"
+    - "check_state see c | theme=the rabbit's water bottle | state=full"
+    - "check_state 's@2 c | theme=it->the rabbit's water bottle"
+    - "bringing fetch dn | theme=the jug | source=from the pantry"
   note: "'dry' restates 'full' negated"
 - id: hj-0074
   text: "check whether there is any bread left. if there isn't any, bring me the crackers from the cupboard"
@@ -562,10 +562,10 @@
     - "switching turn s | theme=it | state=off"
   note: "narrative context with a task verb carries no task"
 - id: hj-0081
-  text: "the sprinkler could still be on. turn it off if it is"
+  text: "the sprinkler out front could still be going. shut it off if it is"
   tasks:
-    - "check_state be c | theme=the sprinkler | state=on"
-    - "switching turn dp | theme=it->the sprinkler | state=off"
+    - "check_state be c | theme=the sprinkler | location=out front | state=going"
+    - "switching shut dp | theme=it->the sprinkler | state=off"
     - "check_state is c | theme=it->the sprinkler"
 - id: hj-0082
   text: "we had a power cut last night so the freezer's been off for a bit. its back on now. bring me the ice cream so i can check it"
@@ -622,10 +622,10 @@
     - "closing shut dn | theme=it"
   note: "what the twins said is context; 'if they didn't' restates the check negated"
 - id: hj-0091
-  text: "I'm fairly sure I left the landing window open. Close it if I did."
+  text: "I'm fairly sure I left the landing window open when I went out. Shut it if I did."
   tasks:
     - "check_state left c | theme=the landing window | state=open"
-    - "closing Close dp | theme=it->the landing window"
+    - "closing Shut dp | theme=it->the landing window"
     - "check_state did c"
 - id: hj-0092
   text: "I left the landing window open this morning. Close it."
@@ -987,13 +987,13 @@
     - "placing put dp | theme=a new bag | goal=in"
   note: "the reason after both tasks ends the sentence, not the branch"
 - id: hj-0147
-  text: "if the rug is wet take it outside and hang it over the fence, then put the towels in the dryer, and also turn the dryer on"
+  text: "if the rug is wet take it outside and hang it over the fence, then put the bath mats on the radiator, and also turn the heating on"
   tasks:
     - "check_state is c | theme=the rug | state=wet"
     - "bringing take dp | theme=it->the rug | goal=outside"
     - "placing hang dp | theme=it->the rug | goal=over the fence"
-    - "placing put s | theme=the towels | goal=in the dryer"
-    - "switching turn s | theme=the dryer | state=on"
+    - "placing put s | theme=the bath mats | goal=on the radiator"
+    - "switching turn s | theme=the heating | state=on"
 - id: hj-0148
   text: "in case the delivery comes while im out, open the porch door and put the box inside. after that close it again"
   tasks:
@@ -1074,11 +1074,11 @@
     - "check_state are c | theme=they->my gloves | location=there->in the car"
     - "searching try dn | location=the hall cupboard"
 - id: hj-0160
-  text: "look for the torch in the kitchen drawer. if you can't see it in there, bring me candles and matches instead"
+  text: "look for the torch in the kitchen drawer. if you can't spot it in there, bring me the candles and the matches instead"
   tasks:
     - "searching look c | theme=the torch | location=in the kitchen drawer"
-    - "searching see c | theme=it->the torch | location=in there->in the kitchen drawer"
-    - "bringing bring dn | beneficiary=me | theme=candles and matches"
+    - "searching spot c | theme=it->the torch | location=in there->in the kitchen drawer"
+    - "bringing bring dn | beneficiary=me | theme=the candles and the matches"
 - id: hj-0161
   text: "Lift the cat flap lock. If it's rusted shut, leave it and bring me the oil can from the shed."
   tasks:
@@ -1112,11 +1112,11 @@
     - "bringing bring dn | theme=one"
   note: "'if you cant manage' is a bare failure of the bringing"
 - id: hj-0166
-  text: "robot if the tumble dryer's finished fold—sorry, just take the clothes out and put them in the basket, then carry the basket up to my room"
+  text: "robot if the tumble dryer's finished fold—sorry, just pull the sheets out and drop them in the basket, then carry the basket up to my room"
   tasks:
     - "check_state finished c | theme=the tumble dryer"
-    - "taking take dp | theme=the clothes"
-    - "placing put dp | theme=them->the clothes | goal=in the basket"
+    - "taking pull dp | theme=the sheets"
+    - "placing drop dp | theme=them->the sheets | goal=in the basket"
     - "bringing carry s | theme=the basket | goal=to my room"
 - id: hj-0167
   text: "if the hens have laid collect the eggs and bring them in, and also top up their water, no, just close the coop"
@@ -1434,3 +1434,84 @@
     - "placing put c | theme=the milk | goal=in the fridge door"
     - "placing put dn | theme=it->the milk | goal=on the bottom shelf"
   note: "'if it won't fit there' is a failure of the put"
+- id: hj-0218
+  text: "if the lounge is a tip pick the toys up off the floor and put them in the toy box, because the in-laws are coming, and then plump—no, just open the lounge window"
+  tasks:
+    - "check_state is c | theme=the lounge | state=a tip"
+    - "taking pick dp | theme=the toys | source=off the floor"
+    - "placing put dp | theme=them->the toys | goal=in the toy box"
+    - "opening open s | theme=the lounge window"
+- id: hj-0219
+  text: "if the bathroom bin's full take the bag out and put it in the big bin outside. also bring the loo rolls up from the garage"
+  tasks:
+    - "check_state 's c | theme=the bathroom bin | state=full"
+    - "taking take dp | theme=the bag"
+    - "placing put dp | theme=it->the bag | goal=in the big bin outside"
+    - "bringing bring s | theme=the loo rolls | goal=up | source=from the garage"
+- id: hj-0220
+  text: "if the rain's stopped open the back door and let some air in and switch the extractor fan off"
+  tasks:
+    - "check_state stopped c | theme=the rain"
+    - "opening open dp | theme=the back door"
+    - "switching switch dp | theme=the extractor fan | state=off"
+  note: "letting air in is no task; the switch is still under the condition"
+- id: hj-0221
+  text: "if the rain's stopped open the back door. i'm going to do some baking so switch the oven on too"
+  tasks:
+    - "check_state stopped c | theme=the rain"
+    - "opening open dp | theme=the back door"
+    - "switching switch s | theme=the oven | state=on"
+- id: hj-0222
+  text: "Check the rabbit hutch is latched. If it's come undone, latch it and count the rabbits—sorry, just latch it."
+  tasks:
+    - "check_state Check c | theme=the rabbit hutch | state=latched"
+    - "check_state come c | theme=it->the rabbit hutch"
+    - "closing latch dn | theme=it->the rabbit hutch"
+  note: "'come undone' restates 'latched' negated; the correction leaves one latch"
+- id: hj-0223
+  text: "see whether the oven's preheated. if it's still cold, turn it up to two hundred, and if it's hot put the tray in"
+  tasks:
+    - "check_state see c | theme=the oven | state=preheated"
+    - "check_state 's c | theme=it->the oven"
+    - "switching turn dn | theme=it->the oven | state=up"
+    - "check_state 's c | theme=it->the oven"
+    - "placing put dp | theme=the tray | goal=in"
+- id: hj-0224
+  text: "check the cot in the nursery. if the sheet's wet change—no, take it off and bring it down to the washer"
+  tasks:
+    - "check_state check s | theme=the cot | location=in the nursery"
+    - "check_state 's c | theme=the sheet | state=wet"
+    - "taking take dp | theme=it->the sheet"
+    - "bringing bring dp | theme=it->the sheet | goal=down | beneficiary=to the washer"
+  note: "a plain look, then a new condition on the sheet"
+- id: hj-0225
+  text: "is the car charger plugged in? if it's come out of the socket push it back in"
+  tasks:
+    - "check_state is c | theme=the car charger | state=plugged in"
+    - "check_state come c | theme=it->the car charger | source=out of the socket"
+    - "placing push dn | theme=it->the car charger | goal=in"
+- id: hj-0226
+  text: "Check if the hose is wound up. If it's lying all over the lawn, wind it back onto the reel."
+  tasks:
+    - "check_state Check c | theme=the hose | state=wound up"
+    - "check_state lying c | theme=it->the hose | location=all over the lawn"
+    - "placing wind dn | theme=it->the hose | goal=onto the reel"
+- id: hj-0227
+  text: "try to find my wallet in my work bag, and if it's not in there, check the car. afterwards bring me the bag"
+  tasks:
+    - "searching find s | theme=my wallet | location=in my work bag"
+    - "check_state 's c | theme=it->my wallet | location=in there->in my work bag"
+    - "searching check dn | location=the car"
+    - "bringing bring s | beneficiary=me | theme=the bag"
+- id: hj-0228
+  text: "Shut the conservatory door. If the cat is in there, leave it open a crack instead so she can get out."
+  tasks:
+    - "closing Shut dn | theme=the conservatory door"
+    - "check_state is c | theme=the cat | location=in there"
+  note: "'instead': the shut is the other branch; leaving it open asks for no action"
+- id: hj-0231
+  text: "put the flowers in the tall vase. if it's cracked, use a jug instead"
+  tasks:
+    - "placing put dn | theme=the flowers | goal=in the tall vase"
+    - "check_state 's c | theme=it | state=cracked"
+    - "placing use dp | theme=a jug"
