@@ -1515,3 +1515,86 @@
     - "placing put dn | theme=the flowers | goal=in the tall vase"
     - "check_state 's c | theme=it | state=cracked"
     - "placing use dp | theme=a jug"
+- id: hj-0232
+  text: "if the cellar light's on switch it off and shut the cellar door. then bring up a bag of potatoes"
+  tasks:
+    - "check_state 's c | theme=the cellar light | state=on"
+    - "switching switch dp | theme=it->the cellar light | state=off"
+    - "closing shut dp | theme=the cellar door"
+    - "bringing bring s | goal=up | theme=a bag of potatoes"
+- id: hj-0233
+  text: "if the recycling's been collected bring the box back up the drive and put it by the garage and also bring the green bin in"
+  tasks:
+    - "check_state collected c | theme=the recycling"
+    - "bringing bring dp | theme=the box | goal=up the drive"
+    - "placing put dp | theme=it->the box | goal=by the garage"
+    - "bringing bring s | theme=the green bin | goal=in"
+- id: hj-0234
+  text: "if the front porch is wet put the doormat inside because it'll get soaked, then switch the porch light on"
+  tasks:
+    - "check_state is c | theme=the front porch | state=wet"
+    - "placing put dp | theme=the doormat | goal=inside"
+    - "switching switch s | theme=the porch light | state=on"
+- id: hj-0235
+  text: "if the pan on the hob is boiling over turn the ring down and take the lid off"
+  tasks:
+    - "check_state boiling c | theme=the pan on the hob"
+    - "switching turn dp | theme=the ring | state=down"
+    - "taking take dp | theme=the lid"
+- id: hj-0236
+  text: "if the pan on the hob is boiling over turn the ring down. after that lay the table for four"
+  tasks:
+    - "check_state boiling c | theme=the pan on the hob"
+    - "switching turn dp | theme=the ring | state=down"
+  note: "laying the table is no task type"
+- id: hj-0237
+  text: "check whether the garage freezer is running. if its silent, flip the switch on the socket, and then bring me a tub of ice cream from it"
+  tasks:
+    - "check_state check c | theme=the garage freezer | state=running"
+    - "check_state silent c"
+    - "switching flip dn | theme=the switch | location=on the socket"
+    - "bringing bring s | beneficiary=me | theme=a tub of ice cream | source=from it->the garage freezer"
+  note: "'silent' restates 'running' negated; ', and then' ends the branch"
+- id: hj-0238
+  text: "see if the toilet roll holder in the downstairs loo is empty. if there's none left put a new roll on"
+  tasks:
+    - "check_state see c | theme=the toilet roll holder in the downstairs loo | state=empty"
+    - "check_state 's c"
+    - "placing put dp | theme=a new roll | goal=on"
+  note: "'none left' says yes to 'empty'"
+- id: hj-0239
+  text: "check the hot tub cover is on. if it's been blown off put it back on"
+  tasks:
+    - "check_state check c | theme=the hot tub cover | state=on"
+    - "check_state blown c | theme=it->the hot tub cover"
+    - "placing put dn | theme=it->the hot tub cover | goal=on"
+- id: hj-0240
+  text: "see if the porch is clear. if there are parcels piled up bring them in, if it's empty just lock the door"
+  tasks:
+    - "check_state see c | theme=the porch | state=clear"
+    - "check_state are c"
+    - "bringing bring dn | theme=them | goal=in"
+    - "check_state 's c | theme=it->the porch"
+    - "closing lock dp | theme=the door"
+- id: hj-0241
+  text: "close the garage door with the button. if it gets stuck halfway, pull it down by hand"
+  tasks:
+    - "closing close c | theme=the garage door | manner=with the button"
+    - "closing pull dn | theme=it->the garage door | state=down | manner=by hand"
+  note: "getting stuck is a failure of the closing"
+- id: hj-0242
+  text: "try and turn the shower on in the ensuite. if no hot water comes out, switch the boiler on in the airing cupboard"
+  tasks:
+    - "switching turn c | theme=the shower | state=on | location=in the ensuite"
+    - "switching switch dn | theme=the boiler | state=on | location=in the airing cupboard"
+- id: hj-0243
+  text: "open the bottle of wine on the side. if the cork snaps, bring me the other bottle from the rack"
+  tasks:
+    - "opening open c | theme=the bottle of wine | location=on the side"
+    - "bringing bring dn | beneficiary=me | theme=the other bottle | source=from the rack"
+- id: hj-0244
+  text: "fetch the big torch from the cupboard under the stairs and if it's flat bring the small one instead"
+  tasks:
+    - "bringing fetch dn | theme=the big torch | source=from the cupboard under the stairs"
+    - "check_state 's c | theme=it->the big torch | state=flat"
+    - "bringing bring dp | theme=the small one"
