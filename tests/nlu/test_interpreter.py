@@ -157,3 +157,24 @@ def test_refused_characters_are_the_refused_categories() -> None:
     with pytest.raises(InputError, match=r"U\+0007"):
         check_instruction_text("ring \x07 the bell \x01")
     assert check_instruction_text("tab\tnew\nline\r ok é 日本 🙂") == "tab\tnew\nline\r ok é 日本 🙂"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # a copula is the task of a question about a state; its "on" is no switching
+        ("is the hallway lamp on", [("is", "check_state", "sequential")]),
+        ("are the garden lights still on?", [("are", "check_state", "sequential")]),
+        # verbless commands: the preposition of the where-to is the task word
+        ("the newspaper to my armchair please", [("to", "bringing", "sequential")]),
+        ("the wet umbrella in the stand please", [("in", "placing", "sequential")]),
+        # an attempt, then a failure question or clause: the attempt is the condition
+        ("have a go at opening the garden gate, otherwise fetch the spare key",
+         [("opening", "opening", "conditional"), ("fetch", "bringing", "dependent_negative")]),
+        ("switch the radiator on in the den. no joy? then bring me a blanket",
+         [("switch", "switching", "conditional"), ("bring", "bringing", "dependent_negative")]),
+    ],
+)
+def test_spoken_kinds_parse_as_a_person_means_them(interpreter, text, expected) -> None:
+    interp = interpreter.interpret(text)
+    assert [(t.lexical_unit.text, t.type, t.dependency) for t in interp.tasks] == expected
