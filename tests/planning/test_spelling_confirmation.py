@@ -10,26 +10,26 @@ from decomplex_bt.planning.confirmation import SPELLING_CONFIRM_THRESHOLD, SPELL
 from decomplex_bt.planning.planner import plan_interpretation
 from decomplex_bt.planning.questions import FixedAnswerer
 
-UNSURE = "bring me the stapler from the metting room"
-"""'metting' is one edit from 'getting' and from 'meeting': the robot's list alone knows only 'getting'."""
+UNSURE = "bring me the stapler from the seeting room"
+"""'seeting' is one edit from 'meeting' and from 'setting': the robot's list alone is unsure, the office's names are not."""
 
 
 def test_an_unsure_correction_is_asked_and_no_rejects_naming_the_word(interpreter, office) -> None:
     interp = interpreter.interpret(UNSURE)
     (c,) = interp.corrections
-    assert (c.original, c.corrected) == ("metting", "getting") and c.confidence < SPELLING_CONFIRM_THRESHOLD
+    assert (c.original, c.corrected) == ("seeting", "meeting") and c.confidence < SPELLING_CONFIRM_THRESHOLD
     answerer = FixedAnswerer({SPELLING_ROLE: "no"})
-    with pytest.raises(GroundingError, match="'metting'") as err:
+    with pytest.raises(GroundingError, match="'seeting'") as err:
         plan_interpretation(interp, office, answerer=answerer)
     assert "rejected" in str(err.value)
     (question,) = answerer.asked
     assert question.kind == "confirm" and question.role == SPELLING_ROLE
-    assert question.text == "Did you mean 'getting' (you wrote 'metting')?" == spelling_text(c)
+    assert question.text == "Did you mean 'meeting' (you wrote 'seeting')?" == spelling_text(c)
     assert question.task_id == interp.tasks[0].id  # the word stands in the bringing's source
 
 
 def test_silence_does_not_confirm_a_guess(interpreter, office) -> None:
-    with pytest.raises(GroundingError, match=r"not confirmed.*'metting'"):
+    with pytest.raises(GroundingError, match=r"not confirmed.*'seeting'"):
         plan_interpretation(interpreter.interpret(UNSURE), office)
 
 
