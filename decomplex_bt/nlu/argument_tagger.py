@@ -62,14 +62,22 @@ def bio_labels(n: int, spans: Sequence[tuple[str, int, int]], lo: int = 0, hi: i
     return labels
 
 
+_CLITICS = frozenset({"'s", "'re", "'m", "'ve", "'ll", "'d", "n't", "\u2019s", "\u2019re", "\u2019m", "\u2019ve", "\u2019ll", "\u2019d"})
+"""Clitics of the word before them: no argument opens with one ("there's milk": the theme is "milk")."""
+
+
 def arguments_from_labels(df: DocFeatures, labels: Sequence[str], lo: int = 0) -> list[Argument]:
-    """Arguments from BIO labels of tokens starting at ``lo`` (an I- without B- opens a span)."""
+    """Arguments from BIO labels of tokens starting at ``lo`` (an I- without B- opens a span; a leading clitic is left out)."""
     args: list[Argument] = []
     current: tuple[str, int, int] | None = None
 
     def close() -> None:
         if current is not None:
             role, s, e = current
+            while s < e and df.words[s] in _CLITICS:
+                s += 1
+            if s == e:
+                return
             text = df.span_text(s, e)
             args.append(Argument(role=role, text=text, start=df.token_starts[s], end=df.token_ends[e - 1]))
 

@@ -196,3 +196,12 @@ def test_all_starts_in_one_batch_equals_gap_by_gap(taggers, nlp) -> None:
     # fewer than ALL_STARTS_BELOW at a time: all passes in one batch
     one_batch = [tagger.tag_batch([one])[0] for one in inputs]
     assert one_batch == by_gaps
+
+
+def test_no_argument_opens_with_a_clitic(nlp) -> None:
+    df = doc_features(nlp("check if there's milk in the fridge"))
+    s = df.words.index("'s")
+    labels = ["O"] * len(df.words)
+    labels[s], labels[s + 1] = "B-theme", "I-theme"
+    (theme,) = arguments_from_labels(df, labels)
+    assert (theme.role, theme.text) == ("theme", "milk")
