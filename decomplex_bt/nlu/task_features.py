@@ -35,11 +35,24 @@ def _clause_view(words: list[str], i: int, sentence_start: int, sentence: set[st
     return view
 
 
+_OBJECT_CLASSES = ("lex:appliance", "lex:openable", "lex:person", "lex:object", "lex:place")
+"""The lexicon classes of a verb's object, most telling first (a fridge is an appliance before a place)."""
+
+
+def _object_class(df: DocFeatures, child: int) -> str:
+    """What kind of thing a verb's object is by the lexicon: appliance, openable, person, object, place, pron or other."""
+    if df.pos[child] == "PRON":
+        return "pron"
+    return next((c[4:] for c in _OBJECT_CLASSES if c in df.own[child]), "other")
+
+
 def _verb_view(df: DocFeatures, i: int) -> list[str]:
-    """The prepositions and adverbs a verb governs.
+    """The prepositions and adverbs a verb governs, and the kind of thing its object is.
 
     "take the basket to the laundry room" is bringing but "take the basket out"
-    is taking: the destination ("to", "into") tells the two apart.
+    is taking: the destination ("to", "into") tells the two apart. "put the
+    kettle on" (an appliance) is switching, "put the cup on" placing; "get a
+    minute" (no thing) is no taking.
     """
     view = []
     for child in df.children[i]:
@@ -48,6 +61,8 @@ def _verb_view(df: DocFeatures, i: int) -> list[str]:
             view.append("cprep=" + df.words[child])
         elif dep == "advmod":
             view.append("cadv=" + df.words[child])
+        elif dep == "dobj":
+            view.append("cobj=" + _object_class(df, child))
     return view
 
 
@@ -86,17 +101,29 @@ def _class_view(df: DocFeatures, i: int, verbs: list[int]) -> list[str]:
     return view
 
 
+_NOT_TASK_WORDS = frozenset({"NOUN", "PROPN", "DET", "PRON", "NUM", "PUNCT"})
+"""Parts of speech that are never a verbless command's task word (its theme, goal, ...)."""
+
+
 def task_items(df: DocFeatures) -> list[list[str]]:
     """Items of the task CRF, one per token: own attributes plus the neighbours' (prefixed by offset).
 
     A verbless sentence ("lamp off", "remote to the sofa") marks each of its
-    tokens ``noverb``: its task word is a particle or a preposition.
+    tokens ``noverb``, and its other words (not nouns, pronouns, determiners)
+    also with their lemma (``noverb|l=to``: the CRF has no conjunctions of its
+    own): its task word is a particle or a preposition. A verb or
+    an auxiliary of a task class makes a sentence not verbless: in "is the
+    porch light on" the copula is the (check_state) task, and "on" no switching;
+    a modal alone ("could you lamp off") does not.
     """
     n = len(df.words)
     views = df.views
-    sentence_words = [set(df.words[lo:hi]) for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
-    sentence_verbs = [[i for i in range(lo, hi) if df.pos[i] == "VERB"] for lo, hi in zip(df.sentence_starts, df.sentence_ends)]
-    verbless = [not any(verb_classes(df.lemmas[i]) for i in verbs) for verbs in sentence_verbs]
+    bounds = list(zip(df.sentence_starts, df.sentence_ends))
+    sentence_words = [set(df.words[lo:hi]) for lo, hi in bounds]
+    sentence_verbs = [[i for i in range(lo, hi) if df.pos[i] == "VERB"] for lo, hi in bounds]
+    verbless = [
+        not any(verb_classes(df.lemmas[i]) for i in range(lo, hi) if df.pos[i] in ("VERB", "AUX")) for lo, hi in bounds
+    ]
     items = []
     for i in range(n):
         item = df.own[i].copy()
@@ -110,6 +137,8 @@ def task_items(df: DocFeatures) -> list[list[str]]:
             item.extend(_class_view(df, i, sentence_verbs[sentence]))
         if verbless[sentence]:
             item.append("noverb")
+            if df.pos[i] not in _NOT_TASK_WORDS:
+                item.append("noverb|l=" + df.lemmas[i])
         items.append(item)
     return items
 
